@@ -1,0 +1,1 @@
+"""hairry's interpreter: a CONNIVER-dialect Lisp (reader, evaluator, database) and its planner."""

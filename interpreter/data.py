@@ -1,0 +1,146 @@
+"""The Lisp data model: symbols, cons cells, NIL and T, source positions.
+
+NIL is Python's None (the empty list and false); every other object is true,
+0 included.  Symbols are upper-case `str` subclasses compared by name, lists are
+chains of `Cons` cells ending in None, numbers are `int` / `float`, strings are
+plain `str`.
+"""
+
+from typing import Any, Iterable, Iterator, NamedTuple, Optional
+
+
+class Pos(NamedTuple):
+    """Where a datum was read: file name (or "<stdin>"), 1-based line and column."""
+
+    file: str
+    line: int
+    col: int
+
+    def __str__(self) -> str:
+        return f"{self.file}:{self.line}:{self.col}"
+
+
+class Symbol(str):
+    """A Lisp symbol; its name is its (upper-case) string.  `pos` is where it was read."""
+
+    # str subclasses cannot take non-empty __slots__, so each occurrence the
+    # reader makes carries its position in the instance dict.
+    def __new__(cls, name: str, pos: Optional[Pos] = None):
+        self = str.__new__(cls, name)
+        self.pos = pos
+        return self
+
+    def __repr__(self) -> str:
+        return f"Symbol({str.__repr__(self)})"
+
+    def __reduce__(self):
+        return (Symbol, (str(self),))
+
+
+def sym(name: str) -> Symbol:
+    """Return the symbol with this name, upper-cased."""
+    return Symbol(name.upper())
+
+
+NIL = None
+T = Symbol("T")
+QUOTE = Symbol("QUOTE")
+
+
+class Cons:
+    """A cons cell.  `pos` is the position of the list's open paren when read."""
+
+    __slots__ = ("car", "cdr", "pos")
+
+    def __init__(self, car: Any, cdr: Any = None, pos: Optional[Pos] = None):
+        self.car = car
+        self.cdr = cdr
+        self.pos = pos
+
+    def __iter__(self) -> Iterator[Any]:
+        """Iterate the elements of a proper list (stops at a non-Cons tail)."""
+        cell = self
+        while type(cell) is Cons:
+            yield cell.car
+            cell = cell.cdr
+
+    def __eq__(self, other: Any) -> bool:
+        return equal(self, other)
+
+    def __hash__(self) -> int:
+        return hash(tuple(_hashable(x) for x in self))
+
+    def __repr__(self) -> str:
+        return f"<Cons {to_str(self)}>"
+
+
+def _hashable(x):
+    return x if type(x) is not Cons else hash(x)
+
+
+def lisp_list(*items: Any) -> Any:
+    """Build a proper Lisp list of the arguments."""
+    return from_iter(items)
+
+
+def from_iter(items: Iterable[Any], tail: Any = None) -> Any:
+    """Build a Lisp list from a Python iterable, ending in `tail`."""
+    seq = list(items)
+    result = tail
+    for x in reversed(seq):
+        result = Cons(x, result)
+    return result
+
+
+def to_pylist(lst: Any) -> list:
+    """Return the elements of a proper Lisp list as a Python list."""
+    return [] if lst is None else list(lst)
+
+
+def is_list(x: Any) -> bool:
+    """True for NIL or a cons (LISTP)."""
+    return x is None or type(x) is Cons
+
+
+def length(lst: Any) -> int:
+    """Number of cons cells in a list."""
+    n = 0
+    while type(lst) is Cons:
+        n += 1
+        lst = lst.cdr
+    return n
+
+
+def equal(a: Any, b: Any) -> bool:
+    """Lisp EQUAL: same structure, symbols and strings kept apart."""
+    while True:
+        if a is b:
+            return True
+        ta, tb = type(a), type(b)
+        if ta is Cons:
+            if tb is not Cons or not equal(a.car, b.car):
+                return False
+            a, b = a.cdr, b.cdr
+            continue
+        if tb is Cons:
+            return False
+        # Same type required: symbol FOO is not string "FOO", 1 is not 1.0.
+        return ta is tb and a == b
+
+
+def to_str(x: Any) -> str:
+    """Short printed form for debugging (the real printer is interpreter.printer)."""
+    if x is None:
+        return "NIL"
+    if type(x) is Cons:
+        parts = []
+        while type(x) is Cons:
+            parts.append(to_str(x.car))
+            x = x.cdr
+        tail = "" if x is None else " . " + to_str(x)
+        return "(" + " ".join(parts) + tail + ")"
+    if isinstance(x, Symbol):
+        return str.__str__(x)
+    if isinstance(x, str):
+        return '"' + x.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    return str(x)
