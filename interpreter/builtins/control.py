@@ -1,0 +1,143 @@
+"""Functions on functions and control: APPLY, FUNCALL, EVAL, MAPCAR / MAPC / MAPCAN, RETURN, ERROR."""
+
+from ..data import Cons, Symbol, from_iter
+from ..errors import LispRuntimeError, LispThrow
+from ..evaluator import ReturnSignal
+from .registry import Registry
+
+registry = Registry()
+primitive = registry.primitive
+
+
+def _fail(message: str) -> LispRuntimeError:
+    """A run-time error whose form the evaluator names."""
+    err = LispRuntimeError(message)
+    err.named = False
+    return err
+
+
+def _show(x):
+    """Printed form for messages."""
+    from ..evaluator import show
+
+    return show(x)
+
+
+# (APPLY fn args)
+@primitive("APPLY", nargs=(2, 2))
+def apply_(interp, fn, args):
+    """Call fn with the elements of the list args."""
+    if args is not None and type(args) is not Cons:
+        raise _fail(f"APPLY needs a list of arguments, not {_show(args)}")
+    return interp.apply(fn, list(args) if args is not None else [])
+
+
+# (FUNCALL fn arg ...)
+@primitive("FUNCALL", nargs=(1, None))
+def funcall(interp, fn, *args):
+    """Call fn with the arguments."""
+    return interp.apply(fn, list(args))
+
+
+# (EVAL form)
+@primitive("EVAL", nargs=(1, 1))
+def eval_(interp, form):
+    """Evaluate the form (in the current dynamic environment)."""
+    return interp.eval(form)
+
+
+def _columns(name: str, lists: tuple):
+    """The argument tuples for mapping over several lists (stops at the shortest)."""
+    for lst in lists:
+        if lst is not None and type(lst) is not Cons:
+            raise _fail(f"{name} needs lists, not {_show(lst)}")
+    cells = list(lists)
+    while all(type(c) is Cons for c in cells):
+        yield [c.car for c in cells]
+        cells = [c.cdr for c in cells]
+
+
+def _tails(lists: tuple):
+    """The argument tuples of successive tails, for MAPLIST."""
+    cells = list(lists)
+    while all(type(c) is Cons for c in cells):
+        yield list(cells)
+        cells = [c.cdr for c in cells]
+
+
+# (MAPCAR fn list ...)
+@primitive("MAPCAR", nargs=(2, None))
+def mapcar(interp, fn, *lists):
+    """The list of fn applied to successive elements."""
+    return from_iter([interp.apply(fn, args) for args in _columns("MAPCAR", lists)])
+
+
+# (MAPC fn list ...)
+@primitive("MAPC", nargs=(2, None))
+def mapc(interp, fn, *lists):
+    """Apply fn to successive elements for effect; returns the first list."""
+    for args in _columns("MAPC", lists):
+        interp.apply(fn, args)
+    return lists[0]
+
+
+# (MAPCAN fn list ...)
+@primitive("MAPCAN", nargs=(2, None))
+def mapcan(interp, fn, *lists):
+    """NCONC of the results of fn on successive elements."""
+    from .lists import nconc
+
+    return nconc(interp, *[interp.apply(fn, args) for args in _columns("MAPCAN", lists)])
+
+
+# (MAPLIST fn list ...)
+@primitive("MAPLIST", nargs=(2, None))
+def maplist(interp, fn, *lists):
+    """The list of fn applied to successive tails."""
+    list(_columns("MAPLIST", lists))  # type check only
+    return from_iter([interp.apply(fn, args) for args in _tails(lists)])
+
+
+# (RETURN [value])
+@primitive("RETURN", nargs=(0, 1))
+def return_(interp, value=None):
+    """Leave the innermost PROG or DO with value."""
+    if not interp.prog_tags:
+        raise _fail("RETURN outside PROG")
+    raise ReturnSignal(value)
+
+
+# (ERROR message [irritant])
+@primitive("ERROR", nargs=(0, None))
+def error(interp, message="error", *irritants):
+    """Signal a Lisp error: the message, then the printed irritant(s)."""
+    from ..printer import to_display, to_string
+
+    text = to_display(message)
+    if irritants:
+        text += " " + " ".join(to_string(x) for x in irritants[:1])
+    err = LispThrow(text)
+    err.lisp_message = message
+    err.irritant = irritants[0] if irritants else None
+    raise err
+
+
+# (PROG1 form ...)
+@primitive("PROG1", nargs=(1, None))
+def prog1(interp, first, *rest):
+    """The first argument's value."""
+    return first
+
+
+# (PROG2 form form ...)
+@primitive("PROG2", nargs=(2, None))
+def prog2(interp, first, second, *rest):
+    """The second argument's value."""
+    return second
+
+
+# (IDENTITY x)
+@primitive("IDENTITY", nargs=(1, 1))
+def identity(interp, x):
+    """x itself."""
+    return x

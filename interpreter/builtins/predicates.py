@@ -1,0 +1,113 @@
+"""Predicates: EQ, EQUAL, NULL, NOT, ATOM, NUMBERP, SYMBOLP, LISTP, STRINGP, ..."""
+
+from typing import Any
+
+from ..data import Cons, Symbol, equal
+from .registry import Registry, truth
+
+registry = Registry()
+primitive = registry.primitive
+
+_FIXNUM = 2**35  # MACLISP fixnums are 36-bit: EQ compares them by value
+
+
+def eq(a: Any, b: Any) -> bool:
+    """MACLISP EQ: symbols by name, fixnums by value, everything else by identity."""
+    if a is b:
+        return True
+    ta = type(a)
+    if ta is Symbol:
+        return type(b) is Symbol and str.__eq__(a, b)
+    if ta is int:
+        return type(b) is int and a == b and -_FIXNUM <= a < _FIXNUM
+    return False
+
+
+def is_number(x: Any) -> bool:
+    """An int or a float (never a bool: those are not Lisp data)."""
+    t = type(x)
+    return t is int or t is float
+
+
+# (EQ a b)
+@primitive("EQ", nargs=(2, 2))
+def eq_(interp, a, b):
+    """T if a and b are the same object (symbols by name, fixnums by value)."""
+    return truth(eq(a, b))
+
+
+# (EQUAL a b)
+@primitive("EQUAL", nargs=(2, 2))
+def equal_(interp, a, b):
+    """T if a and b have the same structure."""
+    return truth(equal(a, b))
+
+
+# (NULL x) / (NOT x)
+@primitive("NULL", "NOT", nargs=(1, 1))
+def null(interp, x):
+    """T if x is NIL."""
+    return truth(x is None)
+
+
+# (ATOM x)
+@primitive("ATOM", nargs=(1, 1))
+def atom(interp, x):
+    """T unless x is a cons."""
+    return truth(type(x) is not Cons)
+
+
+# (NUMBERP x)
+@primitive("NUMBERP", nargs=(1, 1))
+def numberp(interp, x):
+    """T for a number."""
+    return truth(is_number(x))
+
+
+# (FIXP x)
+@primitive("FIXP", nargs=(1, 1))
+def fixp(interp, x):
+    """T for an integer."""
+    return truth(type(x) is int)
+
+
+# (FLOATP x)
+@primitive("FLOATP", nargs=(1, 1))
+def floatp(interp, x):
+    """T for a flonum."""
+    return truth(type(x) is float)
+
+
+# (SYMBOLP x)
+@primitive("SYMBOLP", nargs=(1, 1))
+def symbolp(interp, x):
+    """T for a symbol, NIL and T included."""
+    return truth(x is None or type(x) is Symbol)
+
+
+# (LISTP x)
+@primitive("LISTP", nargs=(1, 1))
+def listp(interp, x):
+    """T for NIL or a cons."""
+    return truth(x is None or type(x) is Cons)
+
+
+# (STRINGP x)
+@primitive("STRINGP", nargs=(1, 1))
+def stringp(interp, x):
+    """T for a string."""
+    return truth(type(x) is str)
+
+
+# (BOUNDP symbol)
+@primitive("BOUNDP", nargs=(1, 1))
+def boundp(interp, x):
+    """T if the variable has a value."""
+    return truth(interp.boundp(x))
+
+
+# (FBOUNDP symbol)
+@primitive("FBOUNDP", nargs=(1, 1))
+def fboundp(interp, x):
+    """T if the symbol names a function or special form."""
+    return truth(x is not None and isinstance(x, Symbol) and (x in interp.functions or x in interp.specials))

@@ -1,0 +1,171 @@
+"""The `hairry` command: subcommands registered in a table, one exit-status policy.
+
+Exit statuses: 0 success, 64 usage, 65 syntax error, 66 missing input file,
+70 run-time error, 130 interrupted.  No traceback reaches the user for a
+mistake in their Lisp: `main` catches every HairryError.
+"""
+
+import argparse
+import sys
+from typing import Callable, Dict, List, NamedTuple, Optional
+
+from .errors import HairryError, LispRuntimeError, LispSyntaxError, PlanningError
+
+EX_OK = 0
+EX_USAGE = 64
+EX_DATAERR = 65  # syntax error in the Lisp
+EX_NOINPUT = 66  # input file missing or unreadable
+EX_SOFTWARE = 70  # run-time error in the Lisp
+EX_INTERRUPTED = 130
+
+
+class Command(NamedTuple):
+    """One subcommand: its help line, how to add its arguments, and what it runs."""
+
+    help: str
+    configure: Callable[[argparse.ArgumentParser], None]
+    run: Callable[[argparse.Namespace], int]
+
+
+# The subcommand table: the planner layer adds `plan`, `solve`, `example` with `command`.
+COMMANDS: Dict[str, Command] = {}
+
+
+def command(name: str, help: str, configure: Callable[[argparse.ArgumentParser], None] = lambda p: None):
+    """Register the decorated `run(args) -> exit status` as subcommand `name`."""
+
+    def register(run: Callable[[argparse.Namespace], int]):
+        COMMANDS[name] = Command(help, configure, run)
+        return run
+
+    return register
+
+
+def exit_status(err: HairryError) -> int:
+    """The exit status for an error a user caused."""
+    if isinstance(err, LispSyntaxError):
+        return EX_DATAERR
+    if isinstance(err, (LispRuntimeError, PlanningError)):
+        return EX_SOFTWARE
+    return 1
+
+
+def make_interpreter(args: argparse.Namespace):
+    """A fresh Lisp world configured from the common options."""
+    from .evaluator import Interpreter
+
+    interp = Interpreter()
+    depth = getattr(args, "max_depth", None)
+    if depth is not None:
+        interp.max_depth = depth
+    return interp
+
+
+def _add_depth_option(p: argparse.ArgumentParser) -> None:
+    """--max-depth N, the Lisp evaluation depth limit."""
+    p.add_argument("--max-depth", type=int, metavar="N", help="limit on the depth of Lisp evaluation (default 10000)")
+
+
+# ============================================================ subcommands
+
+
+def _configure_lisp(p: argparse.ArgumentParser) -> None:
+    """Arguments of `hairry lisp`."""
+    _add_depth_option(p)
+
+
+@command("lisp", "a read-eval-print loop for the bare Lisp (Ctrl-D leaves)", _configure_lisp)
+def lisp_command(args: argparse.Namespace) -> int:
+    """Run the REPL on stdin."""
+    from .repl import Repl
+
+    return Repl(make_interpreter(args)).run()
+
+
+def _configure_run(p: argparse.ArgumentParser) -> None:
+    """Arguments of `hairry run`."""
+    p.add_argument("file", metavar="FILE.lisp", help="the Lisp file to evaluate")
+    _add_depth_option(p)
+
+
+@command("run", "evaluate a Lisp file (exit 65 on a syntax error, 70 on a run-time error)", _configure_run)
+def run_command(args: argparse.Namespace) -> int:
+    """Evaluate every form of a file."""
+    from .repl import run_source
+
+    try:
+        with open(args.file, encoding="utf-8") as f:
+            text = f.read()
+    except OSError as exc:
+        print(f"hairry: cannot open {args.file}: {exc.strerror or exc}", file=sys.stderr)
+        return EX_NOINPUT
+    except UnicodeDecodeError as exc:
+        print(f"hairry: {args.file} is not UTF-8 text: {exc.reason}", file=sys.stderr)
+        return EX_NOINPUT
+    interp = make_interpreter(args)
+    try:
+        run_source(interp, text, args.file)
+    except HairryError as err:
+        sys.stdout.flush()
+        print(err.format(interp.sources), file=sys.stderr)
+        return exit_status(err)
+    sys.stdout.flush()
+    return EX_OK
+
+
+def default_command(args: argparse.Namespace) -> int:
+    """What `hairry` with no subcommand does (for now: the REPL; the planner layer replaces it)."""
+    return lisp_command(args)
+
+
+# ============================================================ main
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser with one subparser per registered command."""
+    parser = argparse.ArgumentParser(
+        prog="hairry",
+        description="Weissman's 1976 planner (HAIRRY-REASONER) and its CONNIVER-style Lisp.",
+    )
+    _add_depth_option(parser)
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name, cmd in COMMANDS.items():
+        p = sub.add_parser(name, help=cmd.help, description=cmd.help)
+        cmd.configure(p)
+        p.set_defaults(run=cmd.run)
+    return parser
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """Parse the arguments, run the command, turn user errors into messages and exit statuses."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # --help (0) or a usage error (2 from argparse)
+        code = exc.code if isinstance(exc.code, int) else EX_USAGE
+        return EX_USAGE if code == 2 else code
+    run = getattr(args, "run", None) or default_command
+    try:
+        return run(args)
+    except HairryError as err:
+        print(err.format(_sources_of(err)), file=sys.stderr)
+        return exit_status(err)
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return EX_INTERRUPTED
+    except BrokenPipeError:
+        return EX_OK
+
+
+def _sources_of(err: HairryError):
+    """A SourceTable able to show the error's line (read back from its file if need be)."""
+    from .errors import SourceTable
+
+    table = SourceTable()
+    if err.pos is not None and not err.pos.file.startswith("<"):
+        try:
+            with open(err.pos.file, encoding="utf-8") as f:
+                table.add(err.pos.file, f.read())
+        except (OSError, UnicodeDecodeError):
+            pass
+    return table

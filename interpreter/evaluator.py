@@ -1,0 +1,663 @@
+"""The evaluator: one Lisp world (`Interpreter`) with MACLISP dynamic scoping.
+
+Variables are shallow-bound: `values` maps a name to its current value, and
+every binding (a lambda call, PROG, LET, DO, `bindings`) saves the old value on
+the Python stack and restores it on exit, exceptions included.  Special forms
+dispatch through a dict (see `specials.py`), functions live in their own dict.
+"""
+
+import os
+import sys
+from contextlib import contextmanager
+from typing import Any, Callable, Dict, Iterator, List, Optional, Tuple
+
+from .data import Cons, Pos, Symbol, T
+from .errors import HairryError, LispRuntimeError, LispThrow, SourceTable
+
+# ============================================================ values and signals
+
+UNBOUND = object()  # marks "no value" in `values` save slots
+LAMBDA = Symbol("LAMBDA")
+OPTIONAL = Symbol("&OPTIONAL")
+REST = Symbol("&REST")
+
+DEFAULT_MAX_DEPTH = 10000
+# Python frames used per level of Lisp nesting, with room to spare.
+_PY_FRAMES_PER_LEVEL = 6
+
+
+class ControlSignal(BaseException):
+    """Non-local exits (GO, RETURN); BaseException so `except Exception` never eats them."""
+
+
+class GoSignal(ControlSignal):
+    """(GO tag) unwinding to the PROG that holds the tag."""
+
+    def __init__(self, tag: Any) -> None:
+        self.tag = tag
+
+
+class ReturnSignal(ControlSignal):
+    """(RETURN value) unwinding to the innermost PROG or DO."""
+
+    def __init__(self, value: Any) -> None:
+        self.value = value
+
+
+class Builtin:
+    """A primitive written in Python: `fn(interp, *args)` with evaluated arguments."""
+
+    __slots__ = ("name", "fn", "min", "max")
+    kind = "SUBR"
+
+    def __init__(self, name: str, fn: Callable, nargs: Tuple[int, Optional[int]]) -> None:
+        self.name = name
+        self.fn = fn
+        self.min, self.max = nargs
+
+    def __repr__(self) -> str:
+        return f"#<SUBR {self.name}>"
+
+    def lisp_repr(self) -> tuple:
+        """How the printer shows it: #<SUBR CAR>."""
+        return ("SUBR", self.name)
+
+
+class Lambda:
+    """A function written in Lisp: an EXPR (evaluated arguments) or a FEXPR (the unevaluated list)."""
+
+    __slots__ = ("name", "required", "optional", "rest", "body", "kind", "min", "max", "simple", "source")
+
+    def __init__(self, name: str, params: Any, body: Any, kind: str = "EXPR", source: Any = None) -> None:
+        self.name = name
+        self.kind = kind
+        self.body = tuple(body) if body is not None else ()
+        self.source = source
+        self.required: Tuple = ()
+        self.optional: Tuple = ()  # (name, default form) pairs
+        self.rest: Optional[str] = None
+        _parse_lambda_list(self, params)
+        self.min = len(self.required)
+        self.max = None if self.rest is not None else self.min + len(self.optional)
+        self.simple = not self.optional and self.rest is None
+
+    def __repr__(self) -> str:
+        return f"#<{self.kind} {self.name}>"
+
+    def lisp_repr(self) -> tuple:
+        """How the printer shows it: #<EXPR FACT>."""
+        return (self.kind, self.name)
+
+
+class Special:
+    """A special form: `fn(interp, form)` gets the whole unevaluated form."""
+
+    __slots__ = ("name", "fn", "min", "max", "shape", "check")
+    kind = "FSUBR"
+
+    def __init__(self, name: str, fn: Callable, nargs: Tuple[int, Optional[int]] = (0, None), shape: str = "") -> None:
+        self.name = name
+        self.fn = fn
+        self.min, self.max = nargs
+        self.shape = shape
+        self.check = self.min > 0 or self.max is not None
+
+    def __repr__(self) -> str:
+        return f"#<FSUBR {self.name}>"
+
+    def lisp_repr(self) -> tuple:
+        """How the printer shows it: #<FSUBR COND>."""
+        return ("FSUBR", self.name)
+
+
+def _parse_lambda_list(fn: Lambda, params: Any) -> None:
+    """Fill `fn`'s required / optional / rest from a lambda list (a symbol alone is a rest list)."""
+    if params is None:
+        return
+    if isinstance(params, Symbol):
+        fn.rest = params  # MACLISP lexpr-like (LAMBDA ARGS ...): all arguments as a list
+        return
+    if type(params) is not Cons:
+        raise LispRuntimeError(f"bad lambda list {show(params)} in {fn.name}")
+    required: List = []
+    optional: List = []
+    mode = "required"
+    cell = params
+    while type(cell) is Cons:
+        p = cell.car
+        cell = cell.cdr
+        if p == OPTIONAL:
+            mode = "optional"
+        elif p == REST:
+            mode = "rest"
+        elif mode == "required":
+            _require_var(p, fn)
+            required.append(p)
+        elif mode == "optional":
+            if type(p) is Cons:
+                _require_var(p.car, fn)
+                default = p.cdr.car if type(p.cdr) is Cons else None
+                optional.append((p.car, default))
+            else:
+                _require_var(p, fn)
+                optional.append((p, None))
+        else:
+            _require_var(p, fn)
+            fn.rest = p
+            mode = "done"
+    if cell is not None:  # dotted lambda list (A B . C): C takes the rest
+        _require_var(cell, fn)
+        fn.rest = cell
+    fn.required = tuple(required)
+    fn.optional = tuple(optional)
+
+
+def _require_var(p: Any, fn: Lambda) -> None:
+    """A parameter must be a symbol other than NIL and T."""
+    if not isinstance(p, Symbol) or p == "T":
+        raise LispRuntimeError(f"bad parameter {show(p)} in the lambda list of {fn.name}")
+
+
+def show(x: Any, limit: int = 70) -> str:
+    """Printed form of `x` for an error message, shortened if long."""
+    from .printer import to_string
+
+    try:
+        text = to_string(x)
+    except Exception:  # the message must not fail because the printer did
+        text = repr(x)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _runtime_error(message: str, form: Any = None) -> LispRuntimeError:
+    """A LispRuntimeError positioned at `form` when it carries a position."""
+    # The message does not name a form yet: the innermost enclosing (compound)
+    # form does so in `_locate` as the error leaves it.
+    err = LispRuntimeError(message, getattr(form, "pos", None))
+    err.named = False
+    return err
+
+
+def arity_message(name: str, lo: int, hi: Optional[int], given: int) -> str:
+    """'CAR takes 1 argument, given 2' and its variants."""
+    def plural(n: int) -> str:
+        return f"{n} argument" + ("" if n == 1 else "s")
+
+    if hi == lo:
+        wants = plural(lo)
+    elif hi is None:
+        wants = "at least " + plural(lo)
+    elif hi == lo + 1:
+        wants = f"{lo} or {plural(hi)}"
+    else:
+        wants = f"{lo} to {plural(hi)}"
+    return f"{name} takes {wants}, given {given}"
+
+
+# ============================================================ the interpreter
+
+
+class Interpreter:
+    """One Lisp world: global values, functions, property lists, sources, gensym counter."""
+
+    def __init__(self, max_depth: int = DEFAULT_MAX_DEPTH, out: Any = None, install_conniver: bool = True) -> None:
+        self.values: Dict[str, Any] = {"T": T, "NIL": None}
+        self.functions: Dict[str, Any] = {}
+        self.specials: Dict[str, Special] = {}
+        self.plists: Dict[str, Dict[str, Any]] = {}
+        self.plist_providers: List[Callable[[Any], Optional[dict]]] = []
+        self.sources = SourceTable()
+        self.gensym_counter = 0
+        self.gensym_prefix = "G"
+        self.out = out  # None means "sys.stdout at the time of writing", so capture works
+        self.depth = 0
+        self.prog_tags: List[dict] = []  # tag tables of the PROG / DO forms being run, innermost last
+        self.form_cache: Dict[int, tuple] = {}  # per-form precomputed data (PROG bodies)
+        self.load_dirs: List[str] = []  # directories of the files being loaded, innermost last
+        self._lambda_cache: Dict[int, Tuple[Any, Lambda]] = {}
+        self.max_depth = max_depth
+        from . import specials, builtins
+
+        specials.install(self)
+        builtins.install(self)
+        if install_conniver:
+            self._install_conniver()
+
+    def _install_conniver(self) -> None:
+        """Let the CONNIVER layer add its database and primitives, if it is present."""
+        try:
+            from . import conniver
+        except ImportError as exc:
+            if exc.name not in ("interpreter.conniver", __package__ + ".conniver"):
+                raise
+            return
+        install = getattr(conniver, "install", None)
+        if install is not None:
+            install(self)
+
+    # ---------------------------------------------------------- configuration
+
+    @property
+    def max_depth(self) -> int:
+        """Deepest nesting of Lisp evaluation allowed before an error."""
+        return self._max_depth
+
+    @max_depth.setter
+    def max_depth(self, n: int) -> None:
+        self._max_depth = n
+        # Our own counter must trip before Python's recursion limit does.
+        need = n * _PY_FRAMES_PER_LEVEL + 2000
+        if sys.getrecursionlimit() < need:
+            sys.setrecursionlimit(need)
+
+    @property
+    def output(self) -> Any:
+        """The stream PRINT and friends write to."""
+        return self.out if self.out is not None else sys.stdout
+
+    # ---------------------------------------------------------- registration
+
+    def defprimitive(self, name: str, fn: Callable, nargs: Tuple[int, Optional[int]] = (0, None)) -> Builtin:
+        """Define Lisp function NAME as `fn(interp, *evaluated_args)`."""
+        name = name.upper()
+        b = Builtin(name, fn, nargs)
+        self.functions[name] = b
+        self.specials.pop(name, None)
+        return b
+
+    def defspecial(self, name: str, fn: Callable, nargs: Tuple[int, Optional[int]] = (0, None), shape: str = "") -> Special:
+        """Define special form NAME as `fn(interp, form)` with the form unevaluated."""
+        name = name.upper()
+        s = Special(name, fn, nargs, shape)
+        self.specials[name] = s
+        return s
+
+    def add_plist_provider(self, provider: Callable[[Any], Optional[dict]]) -> None:
+        """Register `provider(obj) -> dict | None`: a dict there is obj's own plist (frames)."""
+        self.plist_providers.append(provider)
+
+    # ---------------------------------------------------------- variables
+
+    def lookup(self, name: Any) -> Any:
+        """Current value of variable `name` (`?X` / `=?X` read X); error if unbound."""
+        v = self.values.get(_var_name(name), UNBOUND)
+        if v is UNBOUND:
+            raise _runtime_error(f"unbound variable {_var_name(name)}", name if isinstance(name, Symbol) else None)
+        return v
+
+    def setq(self, name: Any, value: Any) -> Any:
+        """Set the current binding of `name` (the global value if it is not bound)."""
+        name = _var_name(name)
+        if name == "NIL" or name == "T":
+            raise _runtime_error(f"cannot set {name}")
+        self.values[name] = value
+        return value
+
+    def boundp(self, name: Any) -> bool:
+        """True if `name` has a value."""
+        return self.values.get(_var_name(name), UNBOUND) is not UNBOUND
+
+    @contextmanager
+    def bindings(self, mapping: Dict[Any, Any]) -> Iterator[None]:
+        """Bind each variable of `mapping` for the extent of the with-block."""
+        saved = self.bind(mapping.items())
+        try:
+            yield
+        finally:
+            self.unbind(saved)
+
+    def bind(self, pairs: Any) -> list:
+        """Bind (name, value) pairs now; return what `unbind` needs to undo it."""
+        values = self.values
+        saved = []
+        for name, value in pairs:
+            name = _var_name(name)
+            saved.append((name, values.get(name, UNBOUND)))
+            values[name] = value
+        return saved
+
+    def unbind(self, saved: list) -> None:
+        """Restore the bindings that `bind` saved, newest first."""
+        values = self.values
+        for name, old in reversed(saved):
+            if old is UNBOUND:
+                values.pop(name, None)
+            else:
+                values[name] = old
+
+    # ---------------------------------------------------------- property lists
+
+    def _own_plist(self, obj: Any) -> Optional[dict]:
+        """The plist a provider gives `obj`, if any."""
+        for provider in self.plist_providers:
+            d = provider(obj)
+            if d is not None:
+                return d
+        return None
+
+    def get(self, obj: Any, prop: Any) -> Any:
+        """(GET obj prop): the property's value or NIL."""
+        if self.plist_providers:
+            d = self._own_plist(obj)
+            if d is not None:
+                return d.get(prop)
+        key = _plist_key(obj)
+        if key is None:
+            return None
+        d = self.plists.get(key)
+        return None if d is None else d.get(prop)
+
+    def putprop(self, obj: Any, value: Any, prop: Any) -> Any:
+        """(PUTPROP obj value prop), MACLISP's order; returns value."""
+        if self.plist_providers:
+            d = self._own_plist(obj)
+            if d is not None:
+                d[prop] = value
+                return value
+        key = _plist_key(obj)
+        if key is None:
+            raise _runtime_error(f"PUTPROP on a non-symbol {show(obj)}")
+        self.plists.setdefault(key, {})[prop] = value
+        return value
+
+    def remprop(self, obj: Any, prop: Any) -> Any:
+        """(REMPROP obj prop): T if the property was there, else NIL."""
+        d = self._own_plist(obj) if self.plist_providers else None
+        if d is None:
+            key = _plist_key(obj)
+            d = self.plists.get(key) if key is not None else None
+        if d is not None and prop in d:
+            del d[prop]
+            return T
+        return None
+
+    def plist(self, obj: Any) -> dict:
+        """The whole property list of `obj` as a dict (empty if none)."""
+        d = self._own_plist(obj) if self.plist_providers else None
+        if d is None:
+            key = _plist_key(obj)
+            d = self.plists.get(key, {}) if key is not None else {}
+        return d
+
+    # ---------------------------------------------------------- symbols
+
+    def gensym(self, prefix: Optional[str] = None) -> Symbol:
+        """A fresh symbol G0001, G0002, ... (counter kept on this interpreter)."""
+        if prefix:
+            self.gensym_prefix = prefix
+        self.gensym_counter += 1
+        return Symbol(f"{self.gensym_prefix}{self.gensym_counter:04d}")
+
+    # ---------------------------------------------------------- eval
+
+    def eval(self, x: Any) -> Any:
+        """Evaluate `x` in the current dynamic environment."""
+        t = type(x)
+        if t is Symbol:
+            v = self.values.get(x, UNBOUND)
+            if v is UNBOUND:
+                return self._eval_odd_symbol(x)
+            return v
+        if t is not Cons:
+            return x  # NIL, numbers, strings and foreign objects evaluate to themselves
+        self.depth += 1
+        try:
+            if self.depth > self._max_depth:
+                raise _runtime_error(f"evaluation too deep (limit {self._max_depth})", x)
+            head = x.car
+            if type(head) is Symbol:
+                sp = self.specials.get(head)
+                if sp is not None:
+                    if sp.check:
+                        _check_special(sp, x)
+                    return sp.fn(self, x)
+                fn = self.functions.get(head)
+                if fn is None:
+                    fn = self._function_of_value(head, x)
+            elif type(head) is Cons and head.car == LAMBDA:
+                fn = self.as_lambda(head)
+            else:
+                raise _runtime_error(f"not a function: {show(head)}", x)
+            tf = type(fn)
+            if tf is Lambda and fn.kind != "EXPR":
+                if fn.kind == "FEXPR":
+                    return self.call_lambda(fn, [x.cdr])
+                return self.eval(self.call_lambda(fn, [x]))  # MACRO: evaluate the expansion
+            args = []
+            cell = x.cdr
+            while type(cell) is Cons:
+                args.append(self.eval(cell.car))
+                cell = cell.cdr
+            if tf is Builtin:
+                n = len(args)
+                if n < fn.min or (fn.max is not None and n > fn.max):
+                    raise _runtime_error(arity_message(fn.name, fn.min, fn.max, n), x)
+                return fn.fn(self, *args)
+            if tf is Lambda:
+                return self.call_lambda(fn, args)
+            return self.apply(fn, args)
+        except HairryError as e:
+            _locate(e, x)
+            raise
+        except RecursionError:
+            e = _runtime_error(f"evaluation too deep (Python stack; limit {self._max_depth})", x)
+            raise e from None
+        except Exception as exc:
+            e = _runtime_error(f"internal error in {show(x.car)}: {type(exc).__name__}: {exc}", x)
+            _locate(e, x)
+            raise e from exc
+        finally:
+            self.depth -= 1
+
+    def _eval_odd_symbol(self, x: Symbol) -> Any:
+        """A symbol with no value: a pattern variable `?X` / `=?X` reads X, else an error."""
+        name = _var_name(x)
+        if name is not x:
+            v = self.values.get(name, UNBOUND)
+            if v is not UNBOUND:
+                return v
+        raise _runtime_error(f"unbound variable {name}", x if x.pos is not None else None)
+
+    def _function_of_value(self, head: Symbol, form: Any) -> Any:
+        """MACLISP falls back to a symbol's value when it has no function definition."""
+        v = self.values.get(head, UNBOUND)
+        if type(v) in (Builtin, Lambda) or (type(v) is Cons and v.car == LAMBDA):
+            return v
+        raise _runtime_error(f"undefined function {head}", form)
+
+    def eval_body(self, body: Any) -> Any:
+        """Evaluate each form of a Lisp list in turn; return the last value (NIL if none)."""
+        result = None
+        while type(body) is Cons:
+            result = self.eval(body.car)
+            body = body.cdr
+        return result
+
+    # ---------------------------------------------------------- apply
+
+    def apply(self, fn: Any, args: list) -> Any:
+        """Apply a function designator (symbol, builtin, Lambda, LAMBDA list) to evaluated args."""
+        t = type(fn)
+        if t is Symbol:
+            f = self.functions.get(fn)
+            if f is None:
+                if fn in self.specials:
+                    raise _runtime_error(f"cannot apply the special form {fn}")
+                v = self.values.get(fn, UNBOUND)
+                if v is UNBOUND or type(v) is Symbol:
+                    raise _runtime_error(f"undefined function {fn}")
+                f = v
+            fn, t = f, type(f)
+        if t is Builtin:
+            n = len(args)
+            if n < fn.min or (fn.max is not None and n > fn.max):
+                raise _runtime_error(arity_message(fn.name, fn.min, fn.max, n))
+            try:
+                return fn.fn(self, *args)
+            except HairryError:
+                raise
+            except RecursionError:
+                raise _runtime_error(f"evaluation too deep (Python stack; limit {self._max_depth})") from None
+            except Exception as exc:
+                raise _runtime_error(f"internal error in {fn.name}: {type(exc).__name__}: {exc}") from exc
+        if t is Cons and fn.car == LAMBDA:
+            fn, t = self.as_lambda(fn), Lambda
+        if t is Lambda:
+            if fn.kind == "FEXPR":
+                from .data import from_iter
+
+                return self.call_lambda(fn, [from_iter(args)])
+            return self.call_lambda(fn, args)
+        raise _runtime_error(f"not a function: {show(fn)}")
+
+    def as_lambda(self, form: Cons) -> Lambda:
+        """The Lambda for a (LAMBDA params . body) list, cached per cons."""
+        hit = self._lambda_cache.get(id(form))
+        if hit is not None and hit[0] is form:
+            return hit[1]
+        rest = form.cdr
+        if type(rest) is not Cons:
+            raise _runtime_error(f"bad LAMBDA {show(form)}", form)
+        fn = Lambda("LAMBDA", rest.car, rest.cdr, source=form)
+        # The cache holds the cons too, so its id cannot be reused while cached.
+        self._lambda_cache[id(form)] = (form, fn)
+        return fn
+
+    def call_lambda(self, fn: Lambda, args: list) -> Any:
+        """Bind `fn`'s parameters dynamically to `args`, run its body, restore."""
+        n = len(args)
+        if n < fn.min or (fn.max is not None and n > fn.max):
+            raise _runtime_error(arity_message(fn.name, fn.min, fn.max, n))
+        values = self.values
+        saved = []
+        try:
+            for p, a in zip(fn.required, args):
+                saved.append((p, values.get(p, UNBOUND)))
+                values[p] = a
+            if not fn.simple:
+                i = len(fn.required)
+                for p, default in fn.optional:
+                    # Defaults see the parameters bound before them.
+                    a = args[i] if i < n else self.eval(default)
+                    saved.append((p, values.get(p, UNBOUND)))
+                    values[p] = a
+                    i += 1
+                if fn.rest is not None:
+                    from .data import from_iter
+
+                    saved.append((fn.rest, values.get(fn.rest, UNBOUND)))
+                    values[fn.rest] = from_iter(args[i:])
+            result = None
+            for form in fn.body:
+                result = self.eval(form)
+            return result
+        finally:
+            for p, old in reversed(saved):
+                if old is UNBOUND:
+                    values.pop(p, None)
+                else:
+                    values[p] = old
+
+    # ---------------------------------------------------------- text and files
+
+    def eval_text(self, text: str, file: str = "<string>", on_value: Optional[Callable[[Any], None]] = None) -> Any:
+        """Read and evaluate every form of `text`; return the last value.
+
+        Every form is read before any is evaluated, so an open form raises
+        IncompleteInput with nothing evaluated; `on_value` sees each form's value.
+        """
+        from .reader import read_all
+
+        self.sources.add(file, text)
+        forms = read_all(text, file)
+        pushed = not file.startswith("<")  # a real file: LOADs inside resolve against its directory
+        if pushed:
+            self.load_dirs.append(os.path.dirname(os.path.abspath(file)))
+        try:
+            result = None
+            for form in forms:
+                result = self.eval(form)
+                if on_value is not None:
+                    on_value(result)
+            return result
+        finally:
+            if pushed:
+                self.load_dirs.pop()
+
+    def resolve_load_path(self, path: str) -> str:
+        """Resolve a LOAD path: against the loading file's directory, else the cwd, else lib/."""
+        path = os.path.expanduser(path)
+        if os.path.isabs(path):
+            return path
+        base = self.load_dirs[-1] if self.load_dirs else os.getcwd()
+        candidate = os.path.join(base, path)
+        if os.path.exists(candidate):
+            return candidate
+        from .paths import lib_dir_or_none
+
+        lib = lib_dir_or_none()
+        if lib is not None and os.path.exists(os.path.join(lib, path)):
+            return os.path.join(lib, path)
+        return candidate
+
+    def load(self, path: str) -> Any:
+        """LOAD a .lisp file (relative paths resolve against the file doing the loading)."""
+        path = str(path)
+        if not path.endswith(".lisp"):
+            raise _runtime_error(f"LOAD only loads .lisp files, not {path!r}")
+        full = self.resolve_load_path(path)
+        try:
+            with open(full, encoding="utf-8") as f:
+                text = f.read()
+        except OSError as exc:
+            raise _runtime_error(f"LOAD cannot open {path!r}: {exc.strerror or exc}") from None
+        self.eval_text(text, full)
+        return T
+
+
+# ============================================================ helpers
+
+
+def _var_name(x: Any) -> Any:
+    """The variable a symbol reads: `?X` and `=?X` read X (a lone `?` reads itself)."""
+    if x is None:
+        return "NIL"
+    if x[:1] == "?" and len(x) > 1:
+        return Symbol(x[1:])
+    if x[:2] == "=?" and len(x) > 2:
+        return Symbol(x[2:])
+    return x
+
+
+def _plist_key(obj: Any) -> Optional[str]:
+    """The key of a symbol's property list (NIL included); None for a non-symbol."""
+    if obj is None:
+        return "NIL"
+    if isinstance(obj, Symbol):
+        return str.__str__(obj)
+    return None
+
+
+def _check_special(sp: Special, form: Cons) -> None:
+    """Raise if a special form has the wrong number of arguments for its shape."""
+    n = 0
+    cell = form.cdr
+    while type(cell) is Cons:
+        n += 1
+        cell = cell.cdr
+    if n < sp.min or (sp.max is not None and n > sp.max):
+        msg = arity_message(sp.name, sp.min, sp.max, n)
+        if sp.shape:
+            msg += f"; its shape is {sp.shape}"
+        raise _runtime_error(msg, form)
+
+
+def _locate(e: HairryError, form: Any) -> None:
+    """On the way out of `form`: give the error a position and name the form once."""
+    pos = getattr(form, "pos", None)
+    if e.pos is None and pos is not None:
+        e.pos = pos
+    if not getattr(e, "named", False) and not isinstance(e, LispThrow) and isinstance(e, LispRuntimeError):
+        e.message = f"{e.message} in {show(form)}"
+        e.args = (e.message,)
+        e.named = True
