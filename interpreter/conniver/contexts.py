@@ -1,0 +1,211 @@
+"""Contexts as lists of context layers (thesis §6.9).
+
+A Layer records items present and items absent.  A Context is a list of layers searched
+in order: the first layer that mentions an item decides, so an absent marker in a newer
+layer hides the item in an older one.  Layers are indexed by predicate (the car) and by
+(predicate, first argument) when the first argument is an atom, so lookups never scan
+the database.  Pushing a context shares the older layer objects.
+"""
+
+from typing import Any, Iterator, List, Optional
+
+from ..data import Cons, Symbol
+
+# Tags that keep keys apart which Python would confuse: "FOO" vs FOO, 1 vs 1.0.
+_STR, _FLOAT, _DOT = object(), object(), object()
+ABSENT = object()      # the value of an absent marker in a layer's buckets
+NOKEY = object()       # "no usable index key" (a variable, or a list)
+
+
+def item_key(x: Any) -> Any:
+    """A hashable key with data.equal semantics for a Lisp datum."""
+    t = type(x)
+    if t is Cons:
+        out = []
+        while type(x) is Cons:
+            y = x.car
+            ty = type(y)
+            out.append(y if (ty is Symbol or ty is int or y is None) else item_key(y))
+            x = x.cdr
+        if x is not None:
+            out.append((_DOT, item_key(x)))
+        return tuple(out)
+    if t is Symbol or t is int or x is None:
+        return x
+    if t is str:
+        return (_STR, x)
+    if t is float:
+        return (_FLOAT, x)
+    return x
+
+
+def atom_key(x: Any) -> Any:
+    """Index key of an atom in predicate / first-argument position, or NOKEY for a list."""
+    return NOKEY if type(x) is Cons else item_key(x)
+
+
+def index_keys(item: Any):
+    """(predicate key, first-argument key) of an item, NOKEY where not indexable."""
+    if type(item) is not Cons:
+        return NOKEY, NOKEY
+    pred = atom_key(item.car)
+    rest = item.cdr
+    a1 = atom_key(rest.car) if type(rest) is Cons else NOKEY
+    return pred, a1
+
+
+class Layer:
+    """One context layer: items marked present or absent, indexed for lookup."""
+
+    __slots__ = ("entries", "by_pred", "by_arg", "name")
+
+    def __init__(self, present=(), absent=(), name: Optional[str] = None) -> None:
+        self.entries: dict = {}    # key -> item, or ABSENT
+        self.by_pred: dict = {}    # pred key -> {key: item or ABSENT}
+        self.by_arg: dict = {}     # (pred key, arg key) -> {key: item or ABSENT}
+        self.name = name
+        for item in present:
+            self.add(item)
+        for item in absent:
+            self.remove(item)
+
+    def _mark(self, item: Any, value: Any) -> None:
+        key = item_key(item)
+        self.entries[key] = value
+        pred, a1 = index_keys(item)
+        if pred is not NOKEY:
+            b = self.by_pred.get(pred)
+            if b is None:
+                b = self.by_pred[pred] = {}
+            b[key] = value
+            if a1 is not NOKEY:
+                ak = (pred, a1)
+                b = self.by_arg.get(ak)
+                if b is None:
+                    b = self.by_arg[ak] = {}
+                b[key] = value
+
+    def add(self, item: Any) -> None:
+        """Mark `item` present in this layer."""
+        self._mark(item, item)
+
+    def remove(self, item: Any) -> None:
+        """Mark `item` absent in this layer (hides it in older layers)."""
+        # The absent marker remembers the item itself so REMOVE's IF-REMOVED has data.
+        self._mark(item, ABSENT)
+
+    def mentions(self, item: Any) -> bool:
+        """True if this layer says anything (present or absent) about `item`."""
+        return item_key(item) in self.entries
+
+    def present(self):
+        """The items marked present here."""
+        return [v for v in self.entries.values() if v is not ABSENT]
+
+    def absent_keys(self):
+        """Keys of the items marked absent here."""
+        return [k for k, v in self.entries.items() if v is ABSENT]
+
+    def __len__(self) -> int:
+        return len(self.entries)
+
+    def lisp_repr(self) -> tuple:
+        """How the printer shows it: #<LAYER +present -absent>."""
+        n = sum(1 for v in self.entries.values() if v is not ABSENT)
+        return ("LAYER", f"{self.name + ' ' if self.name else ''}+{n} -{len(self.entries) - n}")
+
+    def __repr__(self) -> str:
+        return "#<%s %s>" % self.lisp_repr()
+
+
+class Context:
+    """A list of layers, newest first.  Optionally named (INITIAL, PRESENT, ...)."""
+
+    __slots__ = ("layers", "name")
+
+    lisp_kind = "CONTEXT"
+
+    def __init__(self, layers: Optional[List[Layer]] = None, name: Optional[str] = None) -> None:
+        self.layers: List[Layer] = list(layers) if layers is not None else [Layer()]
+        self.name = name
+
+    def push(self, layer: Optional[Layer] = None) -> "Context":
+        """A new context: one new layer in front of this context's (shared) layers."""
+        return Context([layer if layer is not None else Layer()] + self.layers)
+
+    def pop(self) -> "Context":
+        """A new context without the front layer (sharing the rest)."""
+        return Context(self.layers[1:])
+
+    def insert_layer(self, i: int, layer: Optional[Layer] = None) -> Layer:
+        """Insert a layer at position `i` (0 = front) of this context; return it."""
+        if layer is None:
+            layer = Layer()
+        self.layers.insert(i, layer)
+        return layer
+
+    def top(self) -> Layer:
+        """The front layer (made if the context has none)."""
+        if not self.layers:
+            self.layers.append(Layer())
+        return self.layers[0]
+
+    def add(self, item: Any) -> None:
+        """Mark `item` present in the front layer (no IF-ADDED methods; see Database.add)."""
+        self.top().add(item)
+
+    def remove(self, item: Any) -> None:
+        """Mark `item` absent in the front layer (no IF-REMOVED methods)."""
+        self.top().remove(item)
+
+    def contains(self, item: Any) -> bool:
+        """True when `item` is visible (present) in this context."""
+        key = item_key(item)
+        for layer in self.layers:
+            v = layer.entries.get(key, NOKEY)
+            if v is not NOKEY:
+                return v is not ABSENT
+        return False
+
+    __contains__ = contains
+
+    def candidates(self, pred: Any = NOKEY, a1: Any = NOKEY) -> Iterator[Any]:
+        """Visible items with predicate key `pred` and first-argument key `a1` (NOKEY = any)."""
+        layers = self.layers
+        if len(layers) == 1:
+            bucket = _bucket(layers[0], pred, a1)
+            if bucket:
+                for v in bucket.values():
+                    if v is not ABSENT:
+                        yield v
+            return
+        seen = set()
+        for layer in layers:
+            bucket = _bucket(layer, pred, a1)
+            if not bucket:
+                continue
+            for k, v in bucket.items():
+                if k in seen:
+                    continue
+                seen.add(k)
+                if v is not ABSENT:
+                    yield v
+
+    def facts(self) -> Iterator[Any]:
+        """Every visible item, newest layer first."""
+        return self.candidates()
+
+    def lisp_repr(self) -> tuple:
+        """How the printer shows it: #<CONTEXT INITIAL>, or #<CONTEXT n-LAYERS> unnamed."""
+        return ("CONTEXT", self.name if self.name else f"{len(self.layers)}-LAYERS")
+
+    def __repr__(self) -> str:
+        return "#<%s %s>" % self.lisp_repr()
+
+
+def _bucket(layer: Layer, pred: Any, a1: Any) -> Optional[dict]:
+    if pred is NOKEY:
+        return layer.entries
+    if a1 is NOKEY:
+        return layer.by_pred.get(pred)
+    return layer.by_arg.get((pred, a1))

@@ -1,0 +1,276 @@
+"""The CONNIVER database of one interpreter: named contexts, items, methods and frames.
+
+Possibilities lists are ordinary Lisp lists, so Lisp can inspect and edit them:
+  (POSSIBILITIES (FACT item alist) ... (METHOD name alist goal-alist) ...)
+alist is ((?X . value) ...) keyed by ?-symbols; for a METHOD entry it holds the method's
+bindings and goal-alist the bindings the goal's own variables got from the method pattern.
+"""
+
+from typing import Any, List, Optional, Tuple
+
+from ..data import Cons, Symbol, from_iter, lisp_list, to_str
+from ..errors import LispRuntimeError
+from .contexts import NOKEY, Context, Layer, atom_key
+from .frames import Frames, alist_to_dict, dict_to_alist
+from .matcher import UNBOUND, Link, MatchEnv, _m, check_pattern, instantiate, interp_env, match, \
+    match_two_way
+from .methods import Method, MethodTable, is_method_form
+
+POSSIBILITIES, FACT, METHOD = Symbol("POSSIBILITIES"), Symbol("FACT"), Symbol("METHOD")
+
+
+def _pos(x: Any):
+    return getattr(x, "pos", None)
+
+
+def _show(x: Any) -> str:
+    return repr(x) if isinstance(x, (Context, Layer)) else to_str(x)
+
+
+class Database:
+    """Contexts (INITIAL and PRESENT made at start), methods and frames of one Lisp world."""
+
+    def __init__(self, interp: Any = None, preds: Optional[dict] = None) -> None:
+        self.interp = interp
+        self.env = interp_env(interp) if interp is not None else MatchEnv(preds=preds)
+        if preds and interp is not None:
+            self.env.preds.update(preds)
+        self.contexts: dict = {}
+        self.table = MethodTable()
+        self.frames = Frames()
+        self.name_context("INITIAL", Context(name="INITIAL"))
+        self.name_context("PRESENT", Context(name="PRESENT"))
+
+    # ------------------------------------------------------------ contexts
+
+    def named(self, name: str) -> Context:
+        """The context registered under `name` (INITIAL, PRESENT, ...)."""
+        ctx = self.contexts.get(name)
+        if ctx is None:
+            raise LispRuntimeError(f"no context named {name}", _pos(name))
+        return ctx
+
+    def name_context(self, name: str, ctx: Context) -> Context:
+        """Register `ctx` under `name` (naming it too, if it has no name yet)."""
+        ctx = self.context(ctx)
+        if ctx.name is None:
+            ctx.name = str(name)
+        self.contexts[str(name)] = ctx
+        return ctx
+
+    def context(self, x: Any, form: Any = None) -> Context:
+        """`x` as a context (a Context, or the name of a registered one); else a positioned error."""
+        if type(x) is Context:
+            return x
+        if type(x) is Symbol and str(x) in self.contexts:
+            return self.contexts[str(x)]
+        raise LispRuntimeError(f"{_show(x)} is not a context", _pos(x) or _pos(form))
+
+    def push_context(self, ctx: Any) -> Context:
+        """A new context: a fresh layer in front of `ctx`'s layers (shared, not copied)."""
+        return self.context(ctx).push()
+
+    # ------------------------------------------------------------ items
+
+    def add(self, item: Any, where: Any = None) -> Any:
+        """ADD: file a method under a class, or add an item to a context (running IF-ADDED)."""
+        if is_method_form(item):
+            if where is None or type(where) is not Symbol:
+                raise LispRuntimeError(
+                    f"method {to_str(item.cdr.car if type(item.cdr) is Cons else None)} filed under "
+                    f"no class: ADD of an {item.car} form wants a class symbol (TO, UNKNOWN), "
+                    f"got {_show(where) if where is not None else 'none'}", item.pos)
+            self.file_method(item, where)
+            return item
+        ctx = self.context(where, item)
+        if ctx.contains(item):
+            return item
+        ctx.add(item)
+        self._run_demons("IF-ADDED", item)
+        return item
+
+    def remove(self, item: Any, where: Any = None) -> Any:
+        """REMOVE: mark `item` absent in `where`'s front layer; run IF-REMOVED if it was visible."""
+        ctx = self.context(where, item)
+        was = ctx.contains(item)
+        ctx.remove(item)
+        if was:
+            self._run_demons("IF-REMOVED", item)
+            return item
+        return None
+
+    def _run_demons(self, kind: str, item: Any) -> None:
+        pk = atom_key(item.car) if type(item) is Cons else NOKEY
+        for m in self.table.candidates(kind, None, pk):
+            b = match(m.pattern, item, None, self.env)
+            if b is not None:
+                self.run_method(m, b)
+
+    def _keys(self, pattern: Any, bindings: Optional[dict]):
+        """Index keys (predicate, first argument) usable for `pattern`, NOKEY where variable."""
+        if type(pattern) is not Cons:
+            return NOKEY, NOKEY
+        pk = self._const_key(pattern.car, bindings)
+        if pk is NOKEY:
+            return NOKEY, NOKEY
+        rest = pattern.cdr
+        ak = self._const_key(rest.car, bindings) if type(rest) is Cons else NOKEY
+        return pk, ak
+
+    def _const_key(self, x: Any, bindings: Optional[dict]) -> Any:
+        if type(x) is Symbol:
+            if x[:1] == "?":
+                return NOKEY
+            if x[:2] == "=?":
+                v = bindings.get(x[2:], UNBOUND) if bindings else UNBOUND
+                if v is UNBOUND:
+                    v = self.env.lookup(Symbol(x[2:]))
+                return NOKEY if v is UNBOUND else atom_key(v)
+            return x
+        if type(x) is Cons:
+            return NOKEY
+        return atom_key(x)
+
+    def search(self, pattern: Any, ctx: Any, bindings: Optional[dict] = None,
+               first: bool = False) -> List[Tuple[Any, dict]]:
+        """(item, bindings) for every visible item matching `pattern` (only the first if `first`)."""
+        ctx = self.context(ctx, pattern)
+        pk, ak = self._keys(pattern, bindings)
+        env = self.env
+        b0 = bindings or {}
+        out = []
+        for item in ctx.candidates(pk, ak):
+            b = dict(b0)
+            if _m(pattern, item, b, env):
+                out.append((item, b))
+                if first:
+                    break
+        if not out:
+            # A successful match has visited every !R; a failed search checks the pattern here.
+            check_pattern(pattern)
+        return out
+
+    def here(self, pattern: Any, ctx: Any, bindings: Optional[dict] = None) -> Optional[dict]:
+        """First match of `pattern` in `ctx`: its bindings (bare names), or None."""
+        r = self.search(pattern, ctx, bindings, first=True)
+        return r[0][1] if r else None
+
+    def here_item(self, pattern: Any, ctx: Any, bindings: Optional[dict] = None):
+        """First match of `pattern` in `ctx` as (item, bindings), or None."""
+        r = self.search(pattern, ctx, bindings, first=True)
+        return r[0] if r else None
+
+    def getall(self, pattern: Any, ctx: Any, bindings: Optional[dict] = None) -> List[Tuple[Any, dict]]:
+        """Every match of `pattern` in `ctx` as (item, bindings)."""
+        return self.search(pattern, ctx, bindings)
+
+    def getall_lisp(self, pattern: Any, ctx: Any, bindings: Optional[dict] = None) -> Any:
+        """GETALL's Lisp shape: (POSSIBILITIES (FACT item alist) ...)."""
+        return Cons(POSSIBILITIES, from_iter(fact_entry(i, b) for i, b in self.getall(pattern, ctx, bindings)))
+
+    # ------------------------------------------------------------ methods
+
+    def file_method(self, form: Any, cls: Any) -> Method:
+        """File a method form (IF-NEEDED / IF-ADDED / IF-REMOVED) under class `cls`."""
+        if not is_method_form(form):
+            raise LispRuntimeError(f"{to_str(form)} is not an IF-NEEDED, IF-ADDED or IF-REMOVED form",
+                                   _pos(form))
+        return self.table.file(form, cls)
+
+    def methods(self, cls: Any, kind: Optional[str] = None) -> List[Method]:
+        """Methods filed under `cls` (optionally of one kind)."""
+        return self.table.of_class(cls, kind)
+
+    def method(self, name: Any) -> Optional[Method]:
+        """The method named `name`, or None."""
+        return self.table.by_name.get(name)
+
+    def matching_methods(self, cls: Any, goal: Any, bindings: Optional[dict] = None,
+                         kind: str = "IF-NEEDED", goal_side: bool = False) -> list:
+        """Methods of `cls` (None = every class) whose pattern two-way matches `goal`.
+
+        Returns [(Method, method_bindings)], or with goal_side=True
+        [(Method, method_bindings, goal_bindings)].
+        """
+        pk = self._const_key(goal.car, bindings) if type(goal) is Cons else NOKEY
+        out = []
+        for m in self.table.candidates(kind, cls, pk):
+            r = match_two_way(m.pattern, goal, None, bindings, self.env)
+            if r is not None:
+                out.append((m, r[0], r[1]) if goal_side else (m, r[0]))
+        return out
+
+    def run_method(self, method: Method, bindings: Optional[dict] = None) -> Any:
+        """Evaluate a method's body with every ?var bound fresh to NIL, then `bindings` bound."""
+        interp = self.interp
+        if interp is None:
+            raise LispRuntimeError(f"method {method.name}: no interpreter to run its body", _pos(method.form))
+        frame = {Symbol(v): None for v in method.vars}
+        for k, v in (bindings or {}).items():
+            frame[Symbol(str(k))] = None if type(v) is Link else v
+        result = None
+        with interp.bindings(frame):
+            for form in method.body_forms:
+                result = interp.eval(form)
+        return result
+
+    def invoke(self, method: Method, bindings: Optional[dict] = None) -> Any:
+        """Run a code body, or return a data body instantiated with `bindings`."""
+        if method.is_code(self.interp):
+            return self.run_method(method, bindings)
+        return instantiate(method.body, {k: v for k, v in (bindings or {}).items() if type(v) is not Link})
+
+    # ------------------------------------------------------------ possibilities
+
+    def fetch(self, pattern: Any, ctx: Any, cls: Any = None, bindings: Optional[dict] = None) -> Any:
+        """FETCH: (POSSIBILITIES (FACT ...) ... (METHOD name alist goal-alist) ...), facts first."""
+        entries = [fact_entry(i, b) for i, b in self.getall(pattern, ctx, bindings)]
+        for m, mb, gb in self.matching_methods(cls, pattern, bindings, goal_side=True):
+            entries.append(lisp_list(METHOD, m.name, dict_to_alist(_values(mb)),
+                                     dict_to_alist(_values(gb, bindings))))
+        return Cons(POSSIBILITIES, from_iter(entries))
+
+    def try_next(self, poss: Any, setq=None) -> Any:
+        """TRY-NEXT: pop the first possibility; a fact binds its alist and returns the item,
+        a method runs (code) or returns its instantiated data body.  NIL when none is left."""
+        if poss is None:
+            return None
+        if type(poss) is not Cons or poss.car != POSSIBILITIES:
+            raise LispRuntimeError(f"{_show(poss)} is not a possibilities list", _pos(poss))
+        entry = poss.cdr
+        if entry is None:
+            return None
+        poss.cdr = entry.cdr
+        entry = entry.car
+        if setq is None:
+            setq = self.interp.setq if self.interp is not None else (lambda s, v: None)
+        if type(entry) is not Cons or entry.car not in (FACT, METHOD) or type(entry.cdr) is not Cons:
+            raise LispRuntimeError(f"bad possibility {_show(entry)}: want (FACT item alist) "
+                                   f"or (METHOD name alist)", _pos(entry))
+        parts = list(entry)
+        alist = alist_to_dict(parts[2]) if len(parts) > 2 else {}
+        if entry.car == FACT:
+            for k, v in alist.items():
+                setq(k, v)
+            return parts[1]
+        m = self.method(parts[1])
+        if m is None:
+            raise LispRuntimeError(f"no method named {_show(parts[1])}", _pos(entry))
+        for k, v in (alist_to_dict(parts[3]) if len(parts) > 3 else {}).items():
+            setq(k, v)
+        return self.invoke(m, alist)
+
+
+def _values(d: dict, exclude: Optional[dict] = None) -> dict:
+    """Bindings without Links (and without those already given in `exclude`)."""
+    return {k: v for k, v in d.items() if type(v) is not Link and not (exclude and k in exclude)}
+
+
+def fact_entry(item: Any, bindings: dict) -> Any:
+    """(FACT item ((?X . value) ...))."""
+    return lisp_list(FACT, item, dict_to_alist(bindings))
+
+
+def entries(poss: Any) -> list:
+    """The entries of a possibilities list as a Python list."""
+    return [] if poss is None or poss.cdr is None else list(poss.cdr)

@@ -1,0 +1,205 @@
+"""Planning-environment frames (thesis §6.6): MG, PC, LINK, SC, EXECUTE, PCS, A ...
+
+Every frame is named by CGEN from one shared counter (MG1, EX4, PCS5, ...).  In Lisp a
+frame is its name symbol; GET / PUTPROP / FVAL on that symbol reach the frame.  A few
+properties are views of the frame's own fields: ALIST (the binding alist as
+((?X . value) ...)), TYPE, PARENT (a name) and PARTS (a list of names).
+"""
+
+from collections.abc import MutableMapping
+from typing import Any, Dict, Iterator, List, Optional
+
+from ..data import Cons, Symbol, from_iter, to_str
+from ..errors import LispRuntimeError
+
+ALIST, TYPE, PARENT, PARTS = Symbol("ALIST"), Symbol("TYPE"), Symbol("PARENT"), Symbol("PARTS")
+
+
+def bare(var: Any) -> Symbol:
+    """X for ?X, =?X or X."""
+    s = str(var)
+    if s.startswith("=?"):
+        s = s[2:]
+    elif s.startswith("?"):
+        s = s[1:]
+    return Symbol(s)
+
+
+def alist_to_dict(alist: Any) -> dict:
+    """((?X . v) ...) -> {X: v}; entries that are not pairs are an error."""
+    out: dict = {}
+    for pair in (alist if alist is not None else ()):
+        if type(pair) is not Cons or type(pair.car) is not Symbol:
+            raise LispRuntimeError(f"bad alist entry {to_str(pair)}: want (?VAR . value)",
+                                   getattr(alist, "pos", None))
+        out.setdefault(bare(pair.car), pair.cdr)
+    return out
+
+
+def dict_to_alist(d: dict) -> Any:
+    """{X: v} -> ((?X . v) ...), the Lisp view of a binding dict."""
+    return from_iter(Cons(Symbol("?" + str(k)), v) for k, v in d.items())
+
+
+class Frame:
+    """A named frame: type, properties, binding alist, parent and parts."""
+
+    __slots__ = ("name", "type", "props", "alist", "parent", "parts")
+
+    lisp_kind = "FRAME"
+
+    def __init__(self, name: Symbol, ftype: Symbol) -> None:
+        self.name = name
+        self.type = ftype
+        self.props: Dict[Symbol, Any] = {}
+        self.alist: Dict[Symbol, Any] = {}     # bare variable name -> value
+        self.parent: Optional["Frame"] = None
+        self.parts: List["Frame"] = []
+
+    def lisp_alist(self) -> Any:
+        """The binding alist as a Lisp list ((?X . value) ...)."""
+        return dict_to_alist(self.alist)
+
+    def fval(self, var: Any) -> Any:
+        """Value of ?X (or X) in this frame's alist, NIL if unbound."""
+        return self.alist.get(bare(var))
+
+    def set_parent(self, parent: Optional["Frame"]) -> None:
+        """Link this frame under `parent` (unlinking it from any old parent)."""
+        if self.parent is not None and self in self.parent.parts:
+            self.parent.parts.remove(self)
+        self.parent = parent
+        if parent is not None:
+            parent.parts.append(self)
+
+    def __str__(self) -> str:
+        return str.__str__(self.name)
+
+    __repr__ = __str__
+
+
+class Frames:
+    """The frames of one interpreter, with the one shared CGEN counter."""
+
+    def __init__(self) -> None:
+        self.counter = 0
+        self.table: Dict[str, Frame] = {}
+
+    def cgen(self, prefix: Any, parent: Optional[Frame] = None, **props: Any) -> Frame:
+        """Make a frame named prefix+N from the shared counter (MG1, EX2, PCS3, ...)."""
+        if type(prefix) is not Symbol and not isinstance(prefix, str):
+            raise LispRuntimeError(f"CGEN wants a symbol prefix, got {to_str(prefix)}")
+        self.counter += 1
+        name = Symbol(f"{str(prefix).upper()}{self.counter}")
+        frame = Frame(name, Symbol(str(prefix).upper()))
+        for k, v in props.items():
+            frame.props[Symbol(k.upper())] = v
+        if parent is not None:
+            frame.set_parent(parent)
+        self.table[name] = frame
+        return frame
+
+    def __getitem__(self, name: Any) -> Frame:
+        return self.table[name if isinstance(name, str) else name.name]
+
+    def get(self, name: Any) -> Optional[Frame]:
+        """The frame named `name` (a symbol or Frame), or None."""
+        if isinstance(name, Frame):
+            return name
+        return self.table.get(name) if isinstance(name, str) else None
+
+    def __contains__(self, name: Any) -> bool:
+        return isinstance(name, str) and name in self.table
+
+    def __iter__(self) -> Iterator[Frame]:
+        return iter(self.table.values())
+
+    def __len__(self) -> int:
+        return len(self.table)
+
+    def reset(self) -> None:
+        """Forget every frame and restart the counter at 1."""
+        self.counter = 0
+        self.table.clear()
+
+    # -- the Lisp property view of a frame (plist provider)
+
+    def getprop(self, frame: Frame, prop: Any) -> Any:
+        """GET on a frame's name: ALIST / TYPE / PARENT / PARTS are views, others are props."""
+        if prop == ALIST:
+            return frame.lisp_alist()
+        if prop == TYPE:
+            return frame.type
+        if prop == PARENT:
+            return frame.parent.name if frame.parent is not None else None
+        if prop == PARTS:
+            return from_iter(p.name for p in frame.parts)
+        return frame.props.get(prop)
+
+    def putprop(self, frame: Frame, value: Any, prop: Any) -> Any:
+        """PUTPROP on a frame's name; returns `value`."""
+        if prop == ALIST:
+            frame.alist = alist_to_dict(value)
+        elif prop == TYPE:
+            frame.type = value
+        elif prop == PARENT:
+            parent = self.get(value) if value is not None else None
+            if value is not None and parent is None:
+                raise LispRuntimeError(f"PARENT of {frame.name} must be a frame, got {to_str(value)}")
+            frame.set_parent(parent)
+        elif prop == PARTS:
+            for p in list(frame.parts):
+                p.set_parent(None)
+            for name in (value if value is not None else ()):
+                part = self.get(name)
+                if part is None:
+                    raise LispRuntimeError(f"PARTS of {frame.name}: {to_str(name)} is not a frame")
+                part.set_parent(frame)
+        else:
+            frame.props[Symbol(str(prop))] = value
+        return value
+
+    def remprop(self, frame: Frame, prop: Any) -> Any:
+        """REMPROP on a frame's name; returns the old value."""
+        old = self.getprop(frame, prop)
+        if prop == ALIST:
+            frame.alist = {}
+        elif prop == PARENT:
+            frame.set_parent(None)
+        else:
+            frame.props.pop(prop, None)
+        return old
+
+
+class FramePlist(MutableMapping):
+    """A frame's property list as the evaluator's plist-provider hook wants it (a mapping)."""
+
+    VIEWS = (ALIST, TYPE, PARENT, PARTS)
+
+    def __init__(self, frames: Frames, frame: Frame) -> None:
+        self.frames = frames
+        self.frame = frame
+
+    def __getitem__(self, prop: Any) -> Any:
+        if prop not in self.VIEWS and prop not in self.frame.props:
+            raise KeyError(prop)
+        return self.frames.getprop(self.frame, prop)
+
+    def get(self, prop: Any, default: Any = None) -> Any:
+        return self.frames.getprop(self.frame, prop) if prop in self or default is None else default
+
+    def __setitem__(self, prop: Any, value: Any) -> None:
+        self.frames.putprop(self.frame, value, prop)
+
+    def __delitem__(self, prop: Any) -> None:
+        self.frames.remprop(self.frame, prop)
+
+    def __contains__(self, prop: Any) -> bool:
+        return prop in self.VIEWS or prop in self.frame.props
+
+    def __iter__(self) -> Iterator[Any]:
+        yield from self.VIEWS
+        yield from self.frame.props
+
+    def __len__(self) -> int:
+        return len(self.VIEWS) + len(self.frame.props)

@@ -1,0 +1,434 @@
+"""CONNIVER pattern matching: one-way (pattern against datum) and two-way (method against goal).
+
+Pattern syntax (thesis §6.3, Appendix II):
+  ?X          binds X; if X is already bound in this match it must equal that value
+  =?X         the current value of X: from the bindings, else the caller's dynamic
+              environment (env.lookup); if unbound everywhere it binds like ?X
+  ?           matches anything, binds nothing
+  (!R ?X P)   binds X like ?X and requires (P X) to be true
+Bindings are dicts keyed by the bare variable name as a Symbol ("X" for ?X).
+"""
+
+from typing import Any, Callable, Dict, Optional
+
+from ..data import Cons, Symbol
+from ..errors import LispRuntimeError
+
+BANG_R = "!R"
+
+
+class _Unbound:
+    """The value of a variable that has no value (distinct from NIL)."""
+
+    __slots__ = ()
+
+    def __repr__(self) -> str:
+        return "#<UNBOUND>"
+
+
+UNBOUND = _Unbound()
+
+
+class MatchEnv:
+    """What a match needs from the outside world: dynamic values and predicate calls."""
+
+    def __init__(self, lookup: Optional[Callable[[Symbol], Any]] = None,
+                 preds: Optional[Dict[str, Callable[[Any], Any]]] = None,
+                 apply: Optional[Callable[[Any, list], Any]] = None) -> None:
+        self._lookup = lookup
+        self.preds = preds if preds is not None else {}
+        self._apply = apply
+
+    def lookup(self, name: Symbol) -> Any:
+        """The dynamic value of `name`, or UNBOUND."""
+        if self._lookup is None:
+            return UNBOUND
+        return self._lookup(name)
+
+    def test(self, pred: Any, value: Any) -> bool:
+        """True when predicate `pred` (a name or callable) holds of `value` (non-NIL result)."""
+        if callable(pred) and not isinstance(pred, str):
+            r = pred(value)
+            return r is not None and r is not False
+        fn = self.preds.get(pred)
+        if fn is not None:
+            r = fn(value)
+            return r is not None and r is not False
+        if self._apply is None:
+            raise LispRuntimeError(f"predicate {pred} is not defined", getattr(pred, "pos", None))
+        return self._apply(pred, [value]) is not None
+
+
+NO_ENV = MatchEnv()
+
+
+def var_name(x: Any) -> Optional[Symbol]:
+    """The bare variable name of ?X or =?X, else None (a lone ? is not a variable)."""
+    if type(x) is Symbol:
+        if x[:1] == "?":
+            return Symbol(x[1:]) if len(x) > 1 else None
+        if x[:2] == "=?" and len(x) > 2:
+            return Symbol(x[2:])
+    return None
+
+
+def is_var(x: Any) -> bool:
+    """True for ?X, =?X and a lone ?."""
+    return type(x) is Symbol and (x[:1] == "?" or x[:2] == "=?")
+
+
+def restriction(p: Cons):
+    """Check a (!R ?X PRED) form and return (var_symbol, pred); raise if malformed."""
+    rest = p.cdr
+    if (type(rest) is not Cons or type(rest.cdr) is not Cons or rest.cdr.cdr is not None):
+        raise LispRuntimeError("malformed restriction: (!R ?var predicate) wants 2 arguments", p.pos)
+    v = rest.car
+    if not (type(v) is Symbol and v[:1] == "?" and len(v) > 1):
+        raise LispRuntimeError(f"malformed restriction: {_show(v)} is not a ?variable", p.pos)
+    pred = rest.cdr.car
+    if pred is None or (type(pred) is Cons and pred.car != "LAMBDA") or type(pred) in (int, float):
+        raise LispRuntimeError(f"malformed restriction: {_show(pred)} is not a predicate", p.pos)
+    return v, pred
+
+
+def _show(x: Any) -> str:
+    from ..data import to_str
+    return to_str(x)
+
+
+def _atom_eq(p: Any, d: Any) -> bool:
+    # data.equal on atoms: same type and same value (1 is not 1.0, FOO is not "FOO").
+    return p is d or (type(p) is type(d) and p == d)
+
+
+def match(pattern: Any, datum: Any, bindings: Optional[dict] = None, env: Any = None) -> Optional[dict]:
+    """Match `pattern` against ground `datum`; return the extended bindings (a new dict) or None."""
+    b = dict(bindings) if bindings else {}
+    if env is None:
+        env = NO_ENV
+    elif not isinstance(env, MatchEnv):
+        env = env_for(env)
+    return b if _m(pattern, datum, b, env) else None
+
+
+def env_for(interp: Any) -> MatchEnv:
+    """The MatchEnv of an interpreter (its CONNIVER database's), built once."""
+    db = getattr(interp, "db", None)
+    env = getattr(db, "env", None)
+    return env if env is not None else interp_env(interp)
+
+
+def interp_env(interp: Any) -> MatchEnv:
+    """A MatchEnv reading dynamic variables of, and calling predicates through, `interp`."""
+    from ..errors import HairryError
+
+    if type(getattr(interp, "values", None)) is dict:
+        # The evaluator's shallow-binding table: one dict probe, no exception on unbound.
+        def lookup(name: Symbol) -> Any:
+            return interp.values.get(name, UNBOUND)
+    else:
+        def lookup(name: Symbol) -> Any:
+            try:
+                return interp.lookup(name)
+            except HairryError:
+                return UNBOUND
+    return MatchEnv(lookup=lookup, apply=interp.apply)
+
+
+def _m(p: Any, d: Any, b: dict, env: MatchEnv) -> bool:
+    """Match loop; mutates `b`; walks lists iteratively along the cdr."""
+    while True:
+        tp = type(p)
+        if tp is Symbol:
+            c = p[:1]
+            if c == "?":
+                if len(p) == 1:
+                    return True
+                name = p[1:]
+                old = b.get(name, UNBOUND)
+                if old is UNBOUND:
+                    b[Symbol(name)] = d
+                    return True
+                return old is d or _eq(old, d)
+            if c == "=" and p[1:2] == "?":
+                name = p[2:]
+                old = b.get(name, UNBOUND)
+                if old is UNBOUND:
+                    old = env.lookup(Symbol(name))
+                    if old is UNBOUND:
+                        b[Symbol(name)] = d
+                        return True
+                return old is d or _eq(old, d)
+            return p is d or (type(d) is Symbol and p == d)
+        if tp is Cons:
+            car = p.car
+            if type(car) is Symbol and car == BANG_R:
+                v, pred = restriction(p)
+                if not _m(v, d, b, env):
+                    return False
+                return env.test(pred, d)
+            if type(d) is not Cons:
+                return False
+            if not _m(car, d.car, b, env):
+                return False
+            p, d = p.cdr, d.cdr
+            continue
+        return p is d or (type(p) is type(d) and p == d)
+
+
+def _eq(a: Any, b: Any) -> bool:
+    from ..data import equal
+    return equal(a, b)
+
+
+def instantiate(pattern: Any, bindings: Optional[dict] = None, env: Any = None) -> Any:
+    """Replace ?X, =?X and (!R ?X P) by X's value where bound (bindings, then env); share unchanged parts."""
+    if env is not None and not isinstance(env, MatchEnv):
+        env = env_for(env)
+    return _inst(pattern, bindings or {}, env or NO_ENV)
+
+
+def _value(name: str, b: dict, env: MatchEnv) -> Any:
+    v = b.get(name, UNBOUND)
+    if v is UNBOUND:
+        v = env.lookup(Symbol(name))
+    return UNBOUND if isinstance(v, Link) else v
+
+
+def _inst(p: Any, b: dict, env: MatchEnv) -> Any:
+    tp = type(p)
+    if tp is Symbol:
+        if p[:1] == "?" and len(p) > 1:
+            v = _value(p[1:], b, env)
+            return p if v is UNBOUND else v
+        if p[:2] == "=?" and len(p) > 2:
+            v = _value(p[2:], b, env)
+            return p if v is UNBOUND else v
+        return p
+    if tp is not Cons:
+        return p
+    if type(p.car) is Symbol and p.car == BANG_R:
+        v, _ = restriction(p)
+        val = _value(v[1:], b, env)
+        return p if val is UNBOUND else val
+    car = _inst(p.car, b, env)
+    cdr = _inst(p.cdr, b, env)
+    if car is p.car and cdr is p.cdr:
+        return p
+    return Cons(car, cdr, p.pos)
+
+
+def pattern_vars(x: Any, out: Optional[dict] = None) -> dict:
+    """Every bare variable name occurring in `x` (as ?X, =?X or inside !R), in order of appearance."""
+    if out is None:
+        out = {}
+    stack = [x]
+    while stack:
+        y = stack.pop()
+        if type(y) is Symbol:
+            n = var_name(y)
+            if n is not None and n not in out:
+                out[n] = None
+        elif type(y) is Cons:
+            items = []
+            while type(y) is Cons:
+                items.append(y.car)
+                y = y.cdr
+            if y is not None:
+                items.append(y)
+            stack.extend(reversed(items))
+    return out
+
+
+def check_pattern(x: Any) -> None:
+    """Raise LispRuntimeError (with pos) for a malformed !R anywhere inside `x`."""
+    stack = [x]
+    while stack:
+        y = stack.pop()
+        if type(y) is Cons:
+            if type(y.car) is Symbol and y.car == BANG_R:
+                restriction(y)
+                continue
+            while type(y) is Cons:
+                stack.append(y.car)
+                y = y.cdr
+
+
+# ---------------------------------------------------------------- two-way matching
+
+class Link:
+    """Result of two-way matching: this variable is tied to the other side's still-unbound variable."""
+
+    __slots__ = ("side", "name")
+
+    def __init__(self, side: str, name: Symbol) -> None:
+        self.side = side   # "method" or "goal": the side the named variable belongs to
+        self.name = name
+
+    def __eq__(self, other: Any) -> bool:
+        return type(other) is Link and other.side == self.side and other.name == self.name
+
+    def __hash__(self) -> int:
+        return hash((self.side, str(self.name)))
+
+    def lisp_repr(self) -> tuple:
+        """How the printer shows it: #<LINK goal ?X>."""
+        return ("LINK", f"{self.side} ?{self.name}")
+
+    def __repr__(self) -> str:
+        return f"#<LINK {self.side} ?{self.name}>"
+
+
+METHOD, GOAL = "method", "goal"
+
+
+class _TwoWay:
+    """Unification state for one two-way match; variables are (side, name) keys."""
+
+    def __init__(self, mb: dict, gb: dict, env: MatchEnv) -> None:
+        self.store: dict = {}
+        for k, v in mb.items():
+            self.store[(METHOD, str(k))] = (GOAL, str(v.name)) if type(v) is Link and v.side == GOAL else v
+        for k, v in gb.items():
+            self.store[(GOAL, str(k))] = (METHOD, str(v.name)) if type(v) is Link and v.side == METHOD else v
+        self.env = env
+        self.checks: list = []
+        self.seen: dict = {}
+
+    def deref(self, key: tuple):
+        """Follow links; return (key, UNBOUND) for an unbound root or (None, value)."""
+        hops = 0
+        while True:
+            v = self.store.get(key, UNBOUND)
+            if type(v) is tuple:
+                key = v
+                hops += 1
+                if hops > 1000:
+                    return key, UNBOUND
+                continue
+            if v is UNBOUND or type(v) is Link:
+                return key, UNBOUND
+            return None, v
+
+    def term(self, t: Any, side: str):
+        """Classify: ('any',), ('var', key), ('const', value)."""
+        if type(t) is Symbol:
+            if t[:1] == "?":
+                if len(t) == 1:
+                    return ("any", None)
+                return ("var", (side, t[1:]))
+            if t[:2] == "=?" and len(t) > 2:
+                key = (side, t[2:])
+                if side == GOAL and key not in self.store:
+                    v = self.env.lookup(Symbol(t[2:]))
+                    if v is not UNBOUND:
+                        return ("const", v)
+                return ("var", key)
+        elif type(t) is Cons and type(t.car) is Symbol and t.car == BANG_R:
+            v, pred = restriction(t)
+            key = (side, v[1:])
+            self.checks.append((key, pred, t))
+            return ("var", key)
+        return ("const", t)
+
+    def unify(self, a: Any, sa: Optional[str], b: Any, sb: Optional[str]) -> bool:
+        """Unify term a of side sa with term b of side sb (side None means ground data)."""
+        while True:
+            ka, va = self.term(a, sa) if sa else ("const", a)
+            kb, vb = self.term(b, sb) if sb else ("const", b)
+            if ka == "any" or kb == "any":
+                return True
+            if ka == "var":
+                self.seen[va] = None
+                ra, xa = self.deref(va)
+            else:
+                ra, xa = None, va
+            if kb == "var":
+                self.seen[vb] = None
+                rb, xb = self.deref(vb)
+            else:
+                rb, xb = None, vb
+            if ka == "var" and kb == "var":
+                if ra is not None and rb is not None:
+                    if ra != rb:
+                        self.store[ra] = rb
+                    return True
+                if ra is not None:
+                    self.store[ra] = xb
+                    return True
+                if rb is not None:
+                    self.store[rb] = xa
+                    return True
+                return _eq(xa, xb)
+            if ka == "var":
+                if ra is not None:
+                    self.store[ra] = self.ground(b, sb)
+                    return True
+                a, sa = xa, None     # bound: compare its value with b
+                continue
+            if kb == "var":
+                if rb is not None:
+                    self.store[rb] = self.ground(a, sa)
+                    return True
+                b, sb = xb, None
+                continue
+            # Both constants (possibly structured, possibly with variables inside).
+            if type(a) is Cons:
+                if type(b) is not Cons:
+                    return False
+                if not self.unify(a.car, sa, b.car, sb):
+                    return False
+                a, b = a.cdr, b.cdr
+                continue
+            if type(b) is Cons:
+                return False
+            return _atom_eq(a, b)
+
+    def ground(self, t: Any, side: Optional[str]) -> Any:
+        """The value a variable takes when tied to structure t (its bound variables filled in)."""
+        if side is None or type(t) is not Cons:
+            return t
+        b = {k[1]: v for k, v in self.store.items() if k[0] == side and type(v) is not tuple}
+        return _inst(t, b, NO_ENV)
+
+    def result(self, mb: dict, gb: dict):
+        """Check deferred restrictions, then build the two sides' binding dicts."""
+        for key, pred, form in self.checks:
+            root, val = self.deref(key)
+            if root is None and not self.env.test(pred, val):
+                return None
+        out_m, out_g = dict(mb), dict(gb)
+        keys = list(self.store) + [k for k in self.seen if k not in self.store]
+        for key in keys:
+            side, name = key
+            root, val = self.deref(key)
+            target = out_m if side == METHOD else out_g
+            if root is None:
+                target[Symbol(name)] = val
+            elif root != key:
+                target[Symbol(name)] = Link(root[0], Symbol(root[1]))
+                # Show the tie on both sides: the root names one variable that shares it.
+                back = out_m if root[0] == METHOD else out_g
+                if root[0] != side and root[1] not in back:
+                    back[Symbol(root[1])] = Link(side, Symbol(name))
+        return out_m, out_g
+
+
+def match_two_way(method_pattern: Any, goal: Any, method_bindings: Optional[dict] = None,
+                  goal_bindings: Optional[dict] = None, env: Any = None):
+    """Unify a method's pattern with a goal that may carry variables of its own.
+
+    Returns (method_bindings, goal_bindings) as new dicts, or None.  A variable left unbound
+    on one side but tied to an unbound variable of the other holds a `Link`.  Restrictions
+    (!R ?X P) are tested when X ends up with a value and skipped when it stays unbound.
+    """
+    if env is None:
+        env = NO_ENV
+    elif not isinstance(env, MatchEnv):
+        env = env_for(env)
+    mb = method_bindings or {}
+    gb = goal_bindings or {}
+    st = _TwoWay(mb, gb, env)
+    if not st.unify(method_pattern, METHOD, goal, GOAL):
+        return None
+    return st.result(mb, gb)
