@@ -259,23 +259,164 @@
 ;;; ==================================================================
 ;;; Ranks (Figure 6-1: criticalities of predicates)
 ;;; ==================================================================
+;;; A rank depends on the predicate and on the type of the object (6.1): each
+;;; RANK method's pattern picks the conditions, its body is the rank.  The first
+;;; matching method decides, so the robot's INROOM comes before a box's.
 
-;; To be written by the planner owner.
+(ADD '(IF-NEEDED RANK-TYPE (TYPE ? ?) 5) 'RANK)                 ;; 5 (TYPE bx OBJECT), (TYPE dx DOOR)
+(ADD '(IF-NEEDED RANK-CONNECTS (CONNECTS ? ? ?) 5) 'RANK)       ;; 5 (CONNECTS dx rx ry)
+(ADD '(IF-NEEDED RANK-PUSHABLE (PUSHABLE ?) 5) 'RANK)           ;; 5 (PUSHABLE bx)
+(ADD '(IF-NEEDED RANK-LOCINROOM (LOCINROOM ? ? ?) 5) 'RANK)     ;; 5 (LOCINROOM x y rx)
+(ADD '(IF-NEEDED RANK-OPEN-INTO (OPEN-INTO ? ?) 5) 'RANK)       ;; 5 (OPEN-INTO dx rx)
+(ADD '(IF-NEEDED RANK-INROOM-ROBOT (INROOM HAIRRY-REASONER ?) 2) 'RANK) ;; 2 (INROOM HAIRRY-REASONER rx)
+(ADD '(IF-NEEDED RANK-INROOM-BOX (INROOM ? ?) 4) 'RANK)         ;; 4 (INROOM bx rx)
+(ADD '(IF-NEEDED RANK-STATE (STATE ? ?) 4) 'RANK)               ;; 4 (STATE dx state)
+(ADD '(IF-NEEDED RANK-AT-ROBOT (AT HAIRRY-REASONER ? ?) 1) 'RANK) ;; 1 (AT HAIRRY-REASONER x y)
+(ADD '(IF-NEEDED RANK-NEXTTO-ROBOT (NEXTTO HAIRRY-REASONER ?) 1) 'RANK) ;; 1 (NEXTTO HAIRRY-REASONER bx/dx)
+(ADD '(IF-NEEDED RANK-NEXTTO (NEXTTO ? ?) 3) 'RANK)             ;; 3 (NEXTTO bx dx), (NEXTTO bx by)
+(ADD '(IF-NEEDED RANK-AT (AT ? ? ?) 3) 'RANK)                   ;; 3 (AT bx x y)
 
 ;;; ==================================================================
 ;;; Unknown theorems (Figure 6-2's U-II for STATE; INROOM and NEXTTO, section 6.3)
 ;;; ==================================================================
+;;; Each returns NIL (nothing is missing), an observation environment
+;;; (CONCLUSIVE rooms [INCONCLUSIVE rooms]) when the fact is unknown, or a
+;;; protection result.  PRESENT is the local planning world, INITIAL the model
+;;; of the real world.
 
-;; To be written by the planner owner.
+;; U-II, Figure 6-2, as printed.  scan: the quotes before (IF-NEEDED, (STATE =?UDX ?US),
+;; 'OPEN, 'CLOSED and 'UNKNOWN are lost in the scan and restored.
+(ADD '(IF-NEEDED U-II (STATE ?UDX ?USTATE)
+        (PROG (X)
+          (COND ((SETQ X (OR (PROTECTED? (LIST 'STATE ?UDX 'OPEN))
+                             (PROTECTED? (LIST 'STATE ?UDX 'CLOSED))))
+                 (RETURN X))
+                ((OR (HERE '(STATE =?UDX ?US) PRESENT)
+                     (HERE '(STATE =?UDX ?US) INITIAL))
+                 (MEMQ ?US '(OPEN CLOSED))
+                 (RETURN NIL)))
+          (HERE '(CONNECTS =?UDX ?URX ?URY) INITIAL)
+          (RETURN (!= '(CONCLUSIVE (=?URX =?URY))))))
+     'UNKNOWN)
+
+;; U-IBR, (6-3): a box is in some room; if no model places it, the room sought is the
+;; CONCLUSIVE environment and every other room the INCONCLUSIVE one.
+(ADD '(IF-NEEDED U-IBR (INROOM (!R ?UBX BOX?) ?URX)
+        (PROG (ROOMS)
+          (COND ((OR (HERE '(INROOM =?UBX ?UR) PRESENT)
+                     (HERE '(INROOM =?UBX ?UR) INITIAL))
+                 (RETURN NIL)))
+          (SETQ ROOMS (DELETE ?URX (ALL-ROOMS)))
+          (RETURN (LIST 'CONCLUSIVE (LIST ?URX) 'INCONCLUSIVE ROOMS))))
+     'UNKNOWN)
+
+;; U-NBD, (6-4): a box can only be next to a door of the room it is in; if it is in
+;; such a room, whether it is next to the door is missing, observable in that room.
+(ADD '(IF-NEEDED U-NBD (NEXTTO (!R ?UBX BOX?) (!R ?UDX DOOR?))
+        (PROG ()
+          (COND ((OR (HERE '(INROOM =?UBX ?UR) PRESENT)
+                     (HERE '(INROOM =?UBX ?UR) INITIAL))
+                 (COND ((HERE '(CONNECTS =?UDX =?UR ?) INITIAL)
+                        (RETURN (LIST 'CONCLUSIVE (LIST ?UR))))
+                       (T (RETURN NIL)))))
+          (RETURN NIL)))
+     'UNKNOWN)
 
 ;;; ==================================================================
 ;;; Observation environments (section 6.3: CONCLUSIVE and INCONCLUSIVE)
 ;;; ==================================================================
+;;; The unknown theorems above return them; the robot can observe a fact of a
+;;; door or a box while it is in one of the CONCLUSIVE rooms.
 
-;; To be written by the planner owner.
+;; ALL-ROOMS: every room of the floor plan, for INCONCLUSIVE environments.
+(DEFUN ALL-ROOMS ()
+  (MAPCAR (FUNCTION (LAMBDA (E) (CDR (ASSQ '?R (CADDR E)))))
+          (CDR (GETALL '(TYPE ?R ROOM) INITIAL))))
 
 ;;; ==================================================================
 ;;; Assumption programs (section 6.4; Appendix III's ASSUMPTION-S-B etc.)
 ;;; ==================================================================
+;;; Filed under ASSUMPTION; each runs with FRAME bound to the PCS frame whose
+;;; precondition it is asked about, and returns (name TYPE frame) or NIL.
 
-;; To be written by the planner owner.
+;; ASSUMPTION-S-B, Appendix III, as printed: may a door be assumed openable while a
+;; box is pushed through it?  scan: the prose comments run into the code are moved
+;; out as comments; lost quotes restored ('OPEN-INTO '?D 'OPEN 'A 'LOGIC 'INROOM);
+;; MEMO read for MEMQ; (LIST) as the DO's result variable is named DOORS; the
+;; unbalanced parentheses of the LINKAID calls are closed.
+(DEFUN ASSUMPTION-S-B (DOOR FRAME)
+  ;; The arguments are the door which is to be assumed openable and the PCS frame.
+  (PROG (ASSUMPTION-NAME P BOX OTHER SOURCE GOAL REASON OTHER-BOX WHERE)
+    ;; Find the source and goal rooms from information on the PCS frame.
+    (SETQ GOAL (FVAL '?RX FRAME) SOURCE (FVAL '?RY FRAME))
+    (COND ((HERE (LIST 'OPEN-INTO DOOR GOAL) INITIAL)
+           ;; Does the door open into the goal room?
+           (COND ((NULL (MEMQ SOURCE (WHERE-IS (SETQ BOX (CDR (ASSQ '?BX (GET FRAME 'ALIST)))) FRAME)))
+                  ;; Is the box going to get into the source room because of an action?
+                  ;; If so, an assumption can be made; LINKAID alters the precondition
+                  ;; ordering and sets up the LINKAIDS.
+                  (SETQ ASSUMPTION-NAME (CGEN 'A))
+                  (LINKAID '(INROOM) (LIST 'STATE DOOR 'OPEN) NIL 'LOGIC FRAME ASSUMPTION-NAME)
+                  (LINKAID '(INROOM HAIRRY-REASONER) (LIST 'STATE DOOR 'OPEN) NIL 'LOGIC FRAME ASSUMPTION-NAME)
+                  (RETURN (LIST ASSUMPTION-NAME 'LOGIC FRAME)))
+                 ((SETQ OTHER (OR (DO ((POSS (CDR (GETALL (LIST 'OPEN-INTO '?D SOURCE) INITIAL)) (CDR POSS))
+                                       (DOORS))
+                                      ((NULL POSS) (DELQ DOOR DOORS))
+                                    (SETQ DOORS (CONS (CDR (ASSQ '?D (CADDAR POSS))) DOORS)))
+                                  (OPEN-DOOR-X? SOURCE DOOR FRAME)
+                                  (HERE (LIST 'INROOM 'HAIRRY-REASONER SOURCE) INITIAL)))
+                  ;; If the box is expected to be there initially, an assumption can be made
+                  ;; if there are other doors which open into the source, if a door of the
+                  ;; source is already open, or if HAIRRY-REASONER is there originally.
+                  (SETQ ASSUMPTION-NAME (CGEN 'A))
+                  (LINKAID '(INROOM HAIRRY-REASONER) (LIST 'STATE DOOR 'OPEN) NIL 'LOGIC FRAME ASSUMPTION-NAME)
+                  (RETURN (LIST ASSUMPTION-NAME 'LOGIC FRAME)))
+                 ((RETURN NIL)))))
+    ;; An assumption cannot be made.
+    ;; The door opens into the source and the box will be there because of an action:
+    ;; no assumption can be made.
+    (AND (NULL (MEMQ SOURCE (WHERE-IS (CDR (ASSQ '?BX (GET FRAME 'ALIST))) FRAME)))
+         (RETURN NIL))
+    ;; Check the planning environment to see if the goal somewhere up the line is to
+    ;; push two boxes together; if so, what is the other box, and where is it?
+    (AND (SETQ REASON (ASSQ 'NEXTTO (GET FRAME 'GOAL-LIST)))
+         (BOX? (CADR REASON))
+         (BOX? (CADDR REASON))
+         (SETQ OTHER-BOX (CAR (DELQ (FVAL '?BX FRAME) (SUBST NIL NIL (CDR REASON)))))
+         (SETQ WHERE (WHERE-IS OTHER-BOX FRAME))
+         ;; No assumption unless the location of the other box is protected.
+         (COND ((OR (NULL (SETQ P (PROTECTED? (LIST 'INROOM OTHER-BOX (CAR WHERE)) FRAME)))
+                    (EQ (CADR P) 'PRECONDITION)))
+               ((PROTECTED-NEXTTO? OTHER-BOX)))
+         (HERE (LIST 'CONNECTS '?D (CAR WHERE) SOURCE) INITIAL)
+         (RETURN NIL))
+    ;; Otherwise the door can be pushed open with the appropriate LINKAID.
+    (SETQ ASSUMPTION-NAME (CGEN 'A))
+    (LINKAID '(INROOM HAIRRY-REASONER) (LIST 'STATE DOOR 'OPEN) (LIST DOOR) 'LOGIC FRAME ASSUMPTION-NAME)
+    (RETURN (LIST ASSUMPTION-NAME 'LOGIC FRAME))))
+
+;; ASSUMPTION-S-R, the LOGIC assumption for a door the robot itself must pass (6.4.2,
+;; not listed in the thesis): it can push the door open from the room it comes
+;; from exactly when the door opens into the room it goes to.
+(DEFUN ASSUMPTION-S-R (DOOR FRAME)
+  (COND ((HERE (LIST 'OPEN-INTO DOOR (FVAL '?RX FRAME)) INITIAL)
+         (LIST (CGEN 'A) 'LOGIC FRAME))))
+
+;; A-S-B: (STATE door OPEN) while a box is pushed through it (TO-IBR), Appendix III.
+(ADD '(IF-NEEDED A-S-B (STATE ?ADX OPEN)
+        (AND (EQ (GET FRAME 'OPERATOR) 'TO-IBR) (ASSUMPTION-S-B ?ADX FRAME)))
+     'ASSUMPTION)
+
+;; A-S-R: (STATE door OPEN) while the robot goes through it (TO-IRR).
+(ADD '(IF-NEEDED A-S-R (STATE ?ADX OPEN)
+        (AND (EQ (GET FRAME 'OPERATOR) 'TO-IRR) (ASSUMPTION-S-R ?ADX FRAME)))
+     'ASSUMPTION)
+
+;; A-LINK: where the robot must be for the first action of a plan is left to the
+;; LINKER (LINKAGE, 6.4.4); the domain names the predicate, lib/ does the rest.
+(ADD '(IF-NEEDED A-LINK (INROOM HAIRRY-REASONER ?ALR)
+        (LINKAGE-ASSUMPTION FRAME))
+     'ASSUMPTION)
+
+;; DOMINANCE (6.4.3) for every precondition, tried after the programs above (lib/assumptions.lisp).
+(FILE-DOMINANCE-ASSUMPTION)

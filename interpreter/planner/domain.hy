@@ -1,0 +1,89 @@
+;;; The domain as the planner sees it: operators filed under TO, ranks filed under
+;;; RANK, unknown theorems under UNKNOWN and assumption programs under ASSUMPTION.
+;;; All of them are CONNIVER methods written in Lisp in domains/ and lib/.
+
+(import interpreter.planner.lisp [car cdr cadr S lisp-items]
+        interpreter.data [Cons Symbol]
+        interpreter.conniver.matcher [pattern-vars match :as pmatch]
+        interpreter.errors [PlanningError])
+
+(defclass Operator []
+  "An operator of Appendix II: its pattern, action, ranked preconditions and effects."
+  (defn __init__ [self name pattern body]
+    (setv self.name name
+          self.pattern pattern
+          self.vars (lfor v (lisp-items (car body)) v)
+          self.action None
+          self.preconditions []
+          self.deletions []
+          self.additions [])
+    (for [clause (lisp-items (cdr body))]
+      (setv key (car clause) items (lisp-items (cdr clause)))
+      (cond
+        (= key "ACTION") (setv self.action (get items 0))
+        (= key "PRECONDITIONS") (setv self.preconditions (lfor p items #((car p) (cadr p))))
+        (= key "DELETION") (setv self.deletions (lfor p items #((car p) (cadr p))))
+        (= key "ADDITION") (setv self.additions (lfor p items #((car p) (cadr p)))))))
+  (defn __repr__ [self] f"<Operator {self.name}>"))
+
+(defclass Domain []
+  "The planner's view of the Lisp domain held in one interpreter's database."
+  (defn __init__ [self interp]
+    (setv self.interp interp
+          self.db interp.db
+          self.operators (lfor m (.methods self.db (S "TO"))
+                               (Operator m.name m.pattern m.body))
+          self.max-rank 5
+          self.-rank-cache {}))
+
+  (defn operators-for [self goal]
+    "Each operator whose pattern matches goal, with the operator-side bindings."
+    (setv out [])
+    (for [op self.operators]
+      (setv r (.match-method self op.pattern goal))
+      (when (is-not r None) (.append out #(op r))))
+    out)
+
+  (defn match-method [self pattern goal]
+    "Two-way match of a method pattern with a ground goal; the method's bindings or None."
+    (pmatch pattern goal {} self.interp))
+
+  (defn rank [self cond]
+    "The rank of a condition (Figure 6-1), from the RANK methods; 1 if none matches."
+    (setv key (hash cond))
+    (setv hit (.get self.-rank-cache key))
+    (when (and hit (= (get hit 0) cond)) (return (get hit 1)))
+    (setv r 1)
+    (for [m (.methods self.db (S "RANK"))]
+      (when (is-not (.match-method self m.pattern cond) None)
+        (setv r m.body)
+        (break)))
+    (setv (get self.-rank-cache key) #(cond r))
+    r)
+
+  (defn alterable? [self cond]
+    "True when some operator can change a condition of this predicate (rank below the maximum)."
+    (< (.rank self cond) self.max-rank))
+
+  (defn check-goal [self goal]
+    "Raise PlanningError unless goal is a condition some rank or operator knows."
+    (when (not (isinstance goal Cons))
+      (raise (PlanningError f"a goal must be a list such as (INROOM BOX1 R2), not {goal}"
+                            (getattr goal "pos" None))))
+    (setv pred (car goal))
+    (setv known (set (lfor op self.operators (car op.pattern))))
+    (for [m (.methods self.db (S "RANK"))] (.add known (car m.pattern)))
+    (when (not-in pred known)
+      (raise (PlanningError f"unknown predicate {pred} in goal" (getattr goal "pos" None))))
+    (for [x (lisp-items (cdr goal))]
+      (when (and (isinstance x Symbol) (.startswith x "?"))
+        (raise (PlanningError f"a main goal must be ground; {x} is a variable" (getattr goal "pos" None))))
+      (when (and (isinstance x Symbol) (not (.known-object? self x)))
+        (raise (PlanningError f"unknown object {x} in goal" (getattr goal "pos" None))))))
+
+  (defn known-object? [self x]
+    "True when x is mentioned by some fact of the initial model."
+    (setv initial (.named self.db "INITIAL"))
+    (for [f (.facts initial)]
+      (when (in x (lisp-items (cdr f))) (return True)))
+    (in x #("OPEN" "CLOSED"))))

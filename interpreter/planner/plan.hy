@@ -1,0 +1,110 @@
+;;; Plan trees (section 6.6): condition frames (MG, PC, LINK, SC), EXECUTE frames,
+;;; PCS frames and their entries, and their printing in the thesis's outline format.
+;;;
+;;; A plan is a tree: a condition node holds one EXECUTE node; the EXECUTE node holds
+;;; one PCS node (the chosen EXTENSION); the PCS node holds an ordered list of entries,
+;;; one per precondition of the operator.  An entry is still PENDING (printed
+;;; `(1. cond)` when its rank is below the threshold), or satisfied as a FACT in a
+;;; database, by an ASSUMPTION, or by a SUB plan (a PC node with its own EXECUTE).
+
+(require interpreter.planner.lisp [lq])
+(import interpreter.planner.lisp [S lisp-items]
+        interpreter.data [Symbol from-iter lisp-list])
+
+(setv PENDING "PENDING" FACT "FACT" ASSUMPTION "ASSUMPTION" SUB "SUB")
+
+(defclass Entry []
+  "One precondition of a PCS frame and how it is satisfied."
+  (defn __init__ [self kind rank cond #** kw]
+    (setv self.kind kind          ; PENDING, FACT, ASSUMPTION or SUB
+          self.rank rank          ; the precondition's rank in the operator
+          self.cond cond          ; the condition (a pattern while PENDING)
+          self.name (.get kw "name")        ; G / A frame name once satisfied
+          self.db (.get kw "db")            ; FACT: the model it held in
+          self.atype (.get kw "atype")      ; ASSUMPTION: LOGIC, DOMINANCE, ...
+          self.sub (.get kw "sub")          ; SUB: the PC condition node
+          self.linkaids (.get kw "linkaids" [])  ; ((assumption-name cond doors) ...)
+          self.missing (.get kw "missing")))     ; observation environment if unknown
+  (defn clone [self]
+    "A copy whose sub-plan is copied too."
+    (setv e (Entry self.kind self.rank self.cond))
+    (.update e.__dict__ self.__dict__)
+    (setv e.linkaids (list self.linkaids))
+    (when self.sub (setv e.sub (.clone self.sub)))
+    e))
+
+(defclass PcsNode []
+  "A PRECONDITIONS frame: the operator's preconditions, its alist, its entries."
+  (defn __init__ [self name op bindings entries]
+    (setv self.name name self.op op self.bindings bindings self.entries entries))
+  (defn clone [self]
+    "A copy with its entries copied."
+    (PcsNode self.name self.op (dict self.bindings)
+             (lfor e self.entries (.clone e)))))
+
+(defclass ExNode []
+  "An EXECUTE frame: applies one operator once its PCS is satisfied."
+  (defn __init__ [self name exec-name op pcs]
+    (setv self.name name self.exec-name exec-name self.op op self.pcs pcs))
+  (defn clone [self]
+    "A copy with its PCS copied."
+    (ExNode self.name self.exec-name self.op (.clone self.pcs)))
+  (defn action [self instantiate]
+    "The action form, instantiated with the PCS bindings."
+    (instantiate self.op.action self.pcs.bindings)))
+
+(defclass CondNode []
+  "A condition frame (MAINGOAL, PRECONDITION, LINKCONDITION, SHORTCUT)."
+  (defn __init__ [self kind name goal ex]
+    (setv self.kind kind self.name name self.goal goal self.ex ex))
+  (defn clone [self]
+    "A copy of the whole plan below this condition."
+    (CondNode self.kind self.name self.goal (.clone self.ex))))
+
+;;; ====================================================================
+;;; Walking a plan in execution order
+
+(defn walk-entries [node]
+  "Yield (pcs, index, entry) for every entry of the plan, in execution order."
+  (setv pcs node.ex.pcs)
+  (for [[i e] (enumerate pcs.entries)]
+    (when (= e.kind SUB)
+      (yield :from (walk-entries e.sub)))
+    (yield #(pcs i e))))
+
+(defn executes [node]
+  "The EXECUTE nodes of a plan in execution order (innermost first)."
+  (setv out [])
+  (for [e node.ex.pcs.entries]
+    (when (= e.kind SUB) (.extend out (executes e.sub))))
+  (.append out node.ex)
+  out)
+
+;;; ====================================================================
+;;; Printing in the thesis's format (Figures 6-4, 9-1)
+
+(defn entry-form [e instantiate bindings]
+  "The outline form of one entry: (G9 FACT c INITIAL), (A22 ASSUMPTION c LOGIC), ..."
+  (setv c (instantiate e.cond bindings))
+  (cond
+    (= e.kind FACT) (lq (~(S e.name) FACT ~c ~e.db))
+    (= e.kind ASSUMPTION) (lq (~(S e.name) ASSUMPTION ~c ~(S e.atype)))
+    (= e.kind SUB) (node-form e.sub instantiate)
+    True (lq (~e.rank ~c))))
+
+(defn ex-form [ex instantiate]
+  "The outline form of an EXECUTE node with its PCS."
+  (setv pcs ex.pcs
+        forms (lfor e pcs.entries (entry-form e instantiate pcs.bindings)))
+  (.append forms (lq (~(S ex.exec-name) ACTION ~(.action ex instantiate))))
+  (lq (~(S ex.name) PROG (~(S pcs.name) PROG ~@forms))))
+
+(defn node-form [node instantiate]
+  "The outline form of a condition node: (MG1 PROG (EX4 PROG ...))."
+  (lq (~(S node.name) PROG ~(ex-form node.ex instantiate))))
+
+(defn alternatives-form [name alts instantiate]
+  "The outline of a main goal planned as one or more subplans (OR)."
+  (if (= (len alts) 1)
+      (node-form (. (get alts 0) root) instantiate)
+      (lq (~(S name) PROG (OR ~@(lfor a alts (ex-form a.root.ex instantiate)))))))

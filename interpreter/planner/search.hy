@@ -1,0 +1,333 @@
+;;; The HIERARCHICAL-PLANNER (chapter 6): rank passes, APPROACH-LISTs, the
+;;; UNKNOWN-TESTER, the ASSUMPTION-MAKER, and the breadth-first search over
+;;; alternatives with backpoints (6.8).
+;;;
+;;; An alternative is one whole plan tree.  Every step, each live alternative
+;;; satisfies its next pending precondition (the first, in execution order, whose
+;;; rank is at or above its threshold).  When in one step some alternatives satisfy
+;;; their subgoal from a database or by assumption and others need an action, the
+;;; latter are set aside as a backpoint (6.8.2).  When an alternative has nothing
+;;; left at its threshold, the threshold is lowered, down to the phase's minimum.
+
+(require interpreter.planner.lisp [lq])
+(import interpreter.planner.lisp [car cdr cadr caddr S lisp-items]
+        interpreter.planner.plan [Entry PcsNode ExNode CondNode walk-entries executes
+                                  PENDING FACT ASSUMPTION SUB]
+        interpreter.conniver.matcher [match :as pmatch instantiate pattern-vars UNBOUND]
+        interpreter.data [Cons Symbol lisp-list from-iter equal]
+        interpreter.errors [PlanningError])
+
+(defclass Alternative []
+  "One candidate plan for a goal: its tree, its rank threshold and its unknown-failures."
+  (defn __init__ [self root threshold]
+    (setv self.root root self.threshold threshold self.failures [] self.steps 0))
+  (defn clone [self]
+    "A copy that can go its own way."
+    (setv a (Alternative (.clone self.root) self.threshold))
+    (setv a.failures (list self.failures) a.steps self.steps)
+    a))
+
+(defclass UnknownFailure []
+  "A path that failed only for missing information (6.7): kept for shortcuts."
+  (defn __init__ [self cond env pcs-name goal op]
+    (setv self.cond cond self.env env self.pcs-name pcs-name self.goal goal self.op op)))
+
+(defclass Planner []
+  "Plans a condition from a world model, hierarchically by rank."
+  (defn __init__ [self session #** kw]
+    (setv self.session session
+          self.interp session.interp
+          self.db session.interp.db
+          self.domain session.domain
+          self.min-rank (.get kw "min_rank" 2)
+          self.max-steps (.get kw "max_steps" 20000)
+          self.phase (.get kw "phase" "MAINGOAL")
+          self.current None          ; (alternative pcs index) being satisfied now
+          self.backpoints []))
+
+  ;; ------------------------------------------------------------------
+  ;; Entry point
+
+  (defn plan [self kind goal world]
+    "Plan goal from world (a context); return the completed alternatives, best first."
+    (setv self.world world)
+    (setv name (.cgen self kind))
+    (setv alts [])
+    (for [#(op mb) (.domain.operators-for self goal)]
+      (setv root (CondNode kind name goal (.make-ex self op mb)))
+      (.append alts (Alternative root self.domain.max-rank)))
+    (when (not alts)
+      (raise (PlanningError f"no operator can achieve {(.show self goal)}")))
+    (.search self alts))
+
+  (defn search [self live]
+    "Breadth-first search until some alternatives are complete; return those."
+    (setv done [] steps 0)
+    (while True
+      (when (not live)
+        (when done (break))
+        (when (not self.backpoints) (break))
+        (setv live (.pop self.backpoints)))
+      (setv results [])
+      (for [alt live]
+        (+= steps 1)
+        (when (> steps self.max-steps)
+          (raise (PlanningError f"search limit of {self.max-steps} steps reached")))
+        (.extend results (.step self alt)))
+      (setv db-like (lfor #(k a) results :if (in k #("db" "lowered")) a)
+            actions (lfor #(k a) results :if (= k "action") a))
+      (.extend done (lfor #(k a) results :if (= k "complete") a))
+      (cond
+        (and actions (or db-like done))
+        (do (.append self.backpoints actions) (setv live db-like))
+        True (setv live (+ db-like actions)))
+      ;; Alternatives of equal promise finish in the same step; later ones are longer.
+      (when (and done (not live)) (break)))
+    done)
+
+  ;; ------------------------------------------------------------------
+  ;; One step of one alternative
+
+  (defn step [self alt]
+    "Satisfy the alternative's next pending precondition; return [(kind alt) ...]."
+    (setv found (.next-pending self alt))
+    (when (is found None)
+      (if (> alt.threshold self.min-rank)
+          (do (-= alt.threshold 1) (return [#("lowered" alt)]))
+          (return [#("complete" alt)])))
+    (setv #(pcs i e) found)
+    (setv self.current #(alt pcs e))
+    (setv cond (instantiate e.cond pcs.bindings))
+    (setv world (.local-world self alt pcs i))
+    (setv approaches (.approach-list self cond e))
+    (setv missing None)
+    (for [approach approaches]
+      (cond
+        (= approach "FACT")
+        (do (setv hits (.find-facts self cond world))
+            (when hits (return (.use-facts self alt pcs i e hits)))
+            (setv missing (.unknown self cond pcs))
+            (when (= (get missing 0) "PROTECTED") (return []))
+            (when (get missing 0)
+              ;; 6.2: no ACTION when information is missing and no assumption applies
+              (setv approaches (lfor a approaches :if (!= a "ACTION") a))))
+        (= approach "ASSUMPTION")
+        (do (setv made (.assume self alt pcs i e cond missing))
+            (when made (return [#("db" alt)])))
+        (= approach "ACTION")
+        (when (not (.unbound-vars? self cond))
+          (return (.use-operators self alt pcs i e cond)))))
+    (when (and missing (get missing 0))
+      (.append alt.failures
+               (UnknownFailure cond (get missing 1) pcs.name
+                               (.pcs-goal self alt pcs) pcs.op)))
+    [])
+
+  (defn approach-list [self cond e]
+    "The APPROACH-LIST (6.2) of a condition in this phase."
+    (cond
+      (not (.domain.alterable? self cond)) ["FACT"]
+      (.unbound-vars? self cond) ["FACT" "ASSUMPTION"]
+      True ["FACT" "ASSUMPTION" "ACTION"]))
+
+  (defn next-pending [self alt]
+    "The first pending entry, in execution order, at or above the threshold."
+    (for [#(pcs i e) (walk-entries alt.root)]
+      (when (and (= e.kind PENDING) (>= e.rank alt.threshold))
+        (return #(pcs i e))))
+    None)
+
+  ;; ------------------------------------------------------------------
+  ;; FACT: the databases
+
+  (defn find-facts [self cond world]
+    "Every (fact bindings label) that satisfies cond in the local world."
+    (setv out [])
+    (setv #(ctx added) world)
+    (for [#(fact b) (.db.getall self cond ctx)]
+      (setv label (cond (in fact added) "PRESENT"
+                        (and (.unbound-vars? self cond) (.domain.alterable? self cond)) "REAL-PRESENT"
+                        True "INITIAL"))
+      (.append out #(fact b label)))
+    out)
+
+  (defn use-facts [self alt pcs i e hits]
+    "Satisfy entry i by the first hit; each further hit becomes an EXTENSION (6.6.3)."
+    (setv results [])
+    (for [#(k #(fact b label)) (enumerate hits)]
+      (if (= k 0)
+          (setv target alt tpcs pcs)
+          (setv target (.clone alt)
+                tpcs (.find-pcs self target pcs.name)
+                tpcs.name (.cgen self "PCS")))
+      (.update tpcs.bindings (.bare-bindings self b))
+      (setv te (get tpcs.entries i))
+      (setv te.kind FACT te.cond fact te.db (S label) te.name (.cgen self "G"))
+      (.append results #("db" target)))
+    results)
+
+  ;; ------------------------------------------------------------------
+  ;; The UNKNOWN-TESTER (6.3)
+
+  (defn unknown [self cond pcs]
+    "Run the UNKNOWN theorems: (NIL) known, (T env) missing, (PROTECTED x) a violation."
+    (for [#(m mb) (.db.matching-methods self (S "UNKNOWN") cond {})]
+      (setv r (.run-lisp-method self m mb pcs))
+      (cond
+        (is r None) (return [None None])
+        (and (isinstance r Cons) (in (car r) #("CONCLUSIVE" "INCONCLUSIVE")))
+        (return [True r])
+        True (return ["PROTECTED" r])))
+    [None None])
+
+  ;; ------------------------------------------------------------------
+  ;; The ASSUMPTION-MAKER (6.4, 6.5)
+
+  (defn assume [self alt pcs i e cond missing]
+    "Try the assumption programs on cond; record an ASSUMPTION entry if one applies."
+    (for [#(m mb) (.db.matching-methods self (S "ASSUMPTION") cond {})]
+      (setv r (.run-lisp-method self m mb pcs))
+      (when (is-not r None)
+        ;; An assumption program returns (name TYPE frame).
+        (setv te (get pcs.entries (.entry-index self pcs e)))
+        (setv te.kind ASSUMPTION te.cond cond
+              te.name (str (car r)) te.atype (str (cadr r))
+              te.missing (when missing (get missing 1)))
+        (return True)))
+    False)
+
+  (defn run-lisp-method [self m mb pcs]
+    "Run a Lisp method with its bindings and FRAME bound to the PCS frame's name."
+    (.sync-frame self pcs)
+    (setv #(alt _ e) self.current
+          i (.entry-index self pcs e)
+          #(world _) (.local-world self alt pcs i))
+    (with [_ (.interp.bindings self {(S "FRAME") (S pcs.name)
+                                     (S "PRESENT") world
+                                     (S "CONDITION") (instantiate e.cond pcs.bindings)})]
+      (.db.run-method self m mb)))
+
+  (defn entry-index [self pcs e]
+    "Where entry e stands now in pcs (LINKAID may have moved entries)."
+    (for [#(k x) (enumerate pcs.entries)]
+      (when (is x e) (return k)))
+    (raise (PlanningError "internal: entry lost from its PCS frame")))
+
+  ;; ------------------------------------------------------------------
+  ;; ACTION: operators
+
+  (defn use-operators [self alt pcs i e cond]
+    "Satisfy entry i by a sub-plan for each relevant operator (one alternative each)."
+    (when (.ancestor-goal? self alt pcs cond) (return []))
+    (setv results [] ops (.domain.operators-for self cond))
+    (for [#(k #(op mb)) (enumerate ops)]
+      (setv target (if (= k 0) alt (.clone alt)))
+      (setv tpcs (.find-pcs self target pcs.name))
+      (setv te (get tpcs.entries i))
+      (setv te.kind SUB te.cond cond
+            te.sub (CondNode "PC" (.cgen self "PC") cond (.make-ex self op mb)))
+      (.append results #("action" target)))
+    results)
+
+  (defn make-ex [self op mb]
+    "A new EXECUTE frame with its PCS frame, every precondition pending."
+    (setv entries (lfor #(rank c) op.preconditions (Entry PENDING rank c)))
+    (ExNode (.cgen self "EX") (.cgen self "EXECUTE") op
+            (PcsNode (.cgen self "PCS") op (.bare-bindings self mb) entries)))
+
+  (defn ancestor-goal? [self alt pcs cond]
+    "True when cond is already a goal above pcs (planning it again would loop)."
+    (for [g (.goal-chain self alt pcs)]
+      (when (equal g cond) (return True)))
+    False)
+
+  ;; ------------------------------------------------------------------
+  ;; World models (6.9.2): the local world at a point of a plan
+
+  (defn local-world [self alt pcs i]
+    "The world just before entry i of pcs: (context, facts-added-by-the-plan)."
+    (setv ctx (.push self.world) added (set))
+    (.replay self alt.root ctx added pcs i)
+    #(ctx added))
+
+  (defn replay [self node ctx added stop-pcs stop-i]
+    "Apply the effects of everything before the stop point; True once it is reached."
+    (setv p node.ex.pcs)
+    (for [#(k e) (enumerate p.entries)]
+      (when (and (is p stop-pcs) (= k stop-i)) (return True))
+      (cond
+        (= e.kind SUB)
+        (when (.replay self e.sub ctx added stop-pcs stop-i) (return True))
+        (= e.kind ASSUMPTION)
+        (do (setv c (instantiate e.cond p.bindings))
+            (when (.ground? self c) (.add ctx c) (.add added c)))))
+    (.apply-effects self node.ex ctx added)
+    False)
+
+  (defn apply-effects [self ex ctx added]
+    "Apply an operator's DELETION and ADDITION lists to a context."
+    (setv b ex.pcs.bindings)
+    (for [#(_ d) ex.op.deletions]
+      (for [#(fact _) (.db.getall self (instantiate d b) ctx)]
+        (.remove ctx fact) (.discard added fact)))
+    (for [#(_ a) ex.op.additions]
+      (setv c (instantiate a b))
+      (when (.ground? self c) (.add ctx c) (.add added c))))
+
+  ;; ------------------------------------------------------------------
+  ;; Helpers
+
+  (defn cgen [self prefix]
+    "A new frame name from the shared counter (MG1, EX4, PCS5, ...)."
+    (str (. (.db.frames.cgen self prefix) name)))
+
+  (defn find-pcs [self alt name]
+    "The PCS node called name in alt's tree."
+    (for [#(p _ _) (walk-entries alt.root)]
+      (when (= p.name name) (return p)))
+    (setv p alt.root.ex.pcs)
+    (when (= p.name name) (return p))
+    (raise (PlanningError f"internal: no PCS frame {name}")))
+
+  (defn goal-chain [self alt pcs]
+    "The goals from pcs's own condition up to the main goal."
+    (setv chain [])
+    (defn visit [node]
+      (when (is node.ex.pcs pcs) (.append chain node.goal) (return True))
+      (for [e node.ex.pcs.entries]
+        (when (and (= e.kind SUB) (visit e.sub))
+          (.append chain node.goal)
+          (return True)))
+      False)
+    (visit alt.root)
+    chain)
+
+  (defn pcs-goal [self alt pcs]
+    "The condition that pcs's operator is applied to achieve."
+    (setv chain (.goal-chain self alt pcs))
+    (if chain (get chain 0) None))
+
+  (defn sync-frame [self pcs]
+    "Give the PCS frame the properties Lisp programs read: ALIST, GOAL-LIST, OPERATOR."
+    (setv #(alt _ _) self.current)
+    (setv f (get self.db.frames (S pcs.name)))
+    (setv f.alist (dict pcs.bindings))
+    (.putprop self.db.frames f (from-iter (.goal-chain self alt pcs)) (S "GOAL-LIST"))
+    (.putprop self.db.frames f (S pcs.op.name) (S "OPERATOR")))
+
+  (defn bare-bindings [self b]
+    "Bindings with values only (links and unbound markers dropped)."
+    (dict (lfor #(k v) (.items b) :if (and (is-not v UNBOUND) (not (hasattr v "root"))) #(k v))))
+
+  (defn unbound-vars? [self c]
+    "True when condition c still has a ?variable."
+    (bool (pattern-vars c)))
+
+  (defn ground? [self c]
+    "True when condition c has no variables and no wildcard."
+    (not (.unbound-vars? self c)))
+
+  (defn show [self x]
+    "The printed form of a datum."
+    (import interpreter.printer [to-string])
+    (to-string x)))
