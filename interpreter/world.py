@@ -16,6 +16,7 @@ INROOM, NEXTTO), because that is what "contradicts the floor plan" means.
 
 from dataclasses import dataclass
 from pathlib import Path
+from types import MappingProxyType
 from typing import Any, Dict, Iterable, Iterator, List, NamedTuple, Optional, Tuple
 
 from .data import Cons, Symbol, lisp_list
@@ -41,12 +42,10 @@ class ActionRefused(HairryError):
 
 @dataclass(frozen=True)
 class Operator:
-    """One operator: its method name, goal pattern, local variables and clauses.
+    """One operator: method name, goal pattern, local variables, ACTION form and ranked clauses."""
 
-    `vars` are bare names ("RX" for ?RX); preconditions, deletions and additions
-    are tuples of (rank, form) in the order printed.
-    """
-
+    # `vars` are bare names ("RX" for ?RX); preconditions, deletions and additions
+    # are tuples of (rank, form) in the order the method prints them.
     name: Symbol
     pattern: Any
     vars: Tuple[str, ...]
@@ -56,8 +55,8 @@ class Operator:
     additions: Tuple[Tuple[int, Any], ...]
 
 
-# The clause of a method body that fills each Operator field.
-_CLAUSES = {"PRECONDITIONS": "preconditions", "DELETION": "deletions", "ADDITION": "additions"}
+# The clause of a method body that fills each Operator field (read-only).
+_CLAUSES = MappingProxyType({"PRECONDITIONS": "preconditions", "DELETION": "deletions", "ADDITION": "additions"})
 
 
 def operators_from_forms(forms: Iterable[Any], cls: str = "TO") -> List[Operator]:
@@ -190,12 +189,10 @@ class World:
     # -- acting --------------------------------------------------------------
 
     def execute(self, action: Any, operators: Iterable[Operator], interp: Any = None) -> Applied:
-        """Carry out `action`, e.g. (GOTHRUDR D4-7 R7), by the first operator whose ACTION form it
-        instantiates and whose preconditions all hold; else raise ActionRefused and change nothing.
-
-        With `interp` (an Interpreter holding the domain), the operator's pattern restrictions
-        such as (!R ?BX BOX?) are also checked on the bound goal.
-        """
+        """Carry out `action` by the first operator it instantiates whose preconditions hold, else refuse it."""
+        # E.g. (GOTHRUDR D4-7 R7) by TO-IRR.  With `interp` (an Interpreter holding the
+        # domain) the goal pattern's restrictions, such as (!R ?BX BOX?), are checked too;
+        # without it only the preconditions guard an action.
         pos = getattr(action, "pos", None)
         candidates = [(op, b) for op in operators
                       if (b := _bind_action(op, action, interp)) is not None]
@@ -219,6 +216,7 @@ class World:
         deepest: List[Any] = [-1, None]
 
         def solve(i: int, b: dict) -> Optional[dict]:
+            """Bindings satisfying conds[i:] as well, trying each matching fact in turn."""
             if i == len(conds):
                 return b
             rank, cond = conds[i]
@@ -310,6 +308,7 @@ class _FloorPlan:
             pos = fact.pos
 
             def refuse(why: str) -> None:
+                """Raise the WorldError for this fact."""
                 raise WorldError(f"{_show(fact)} contradicts the floor plan: {why}", pos)
 
             if head in _FIXED:
@@ -375,12 +374,9 @@ def _instantiate(form: Any, bindings: dict) -> Any:
 
 
 def _bind_action(op: Operator, action: Any, interp: Any) -> Optional[dict]:
-    """Bindings of op's variables that make its ACTION form `action`, or None.
-
-    An unbound =?X binds like ?X here: the action supplies the values the planner
-    would have bound from the goal.  With `interp`, the goal pattern's
-    restrictions must also hold of those values.
-    """
+    """The bindings that make op's ACTION form `action` (checking restrictions with `interp`), or None."""
+    # An unbound =?X binds like ?X in the matcher: the action supplies the values
+    # that the planner would have bound from the goal.
     bindings = _match(op.action, action, {})
     if bindings is None or interp is None:
         return bindings

@@ -180,6 +180,13 @@ def test_ranks_are_figure_6_1s(operators):
                    ("TO-AB", "deletions", 4, "(NEXTTO ? =?BX)")]
 
 
+def test_no_operator_alters_a_rank_5_fact(operators):
+    # Figure 6-1's rank 5 is "cannot be altered by an operator".
+    for op in operators:
+        for _, form in op.deletions + op.additions:
+            assert figure_6_1_rank(form) < 5, (op.name, to_string(form))
+
+
 def symbols(x):
     """Every symbol inside x."""
     if type(x) is Symbol:
