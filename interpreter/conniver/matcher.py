@@ -338,6 +338,10 @@ class _TwoWay:
             kb, vb = self.term(b, sb) if sb else ("const", b)
             if ka == "any" or kb == "any":
                 return True
+            if ka == "const" and va is not a:
+                a, sa = va, None      # a =?X read from the environment: ground data
+            if kb == "const" and vb is not b:
+                b, sb = vb, None
             if ka == "var":
                 self.seen[va] = None
                 ra, xa = self.deref(va)

@@ -1,0 +1,144 @@
+"""The CONNIVER pattern matcher: one-way, two-way, restrictions, instantiation, errors."""
+
+import pytest
+
+from interpreter.conniver.matcher import (Link, MatchEnv, instantiate, match, match_two_way,
+                                          pattern_vars)
+from interpreter.data import Symbol
+from interpreter.errors import LispRuntimeError
+from interpreter.reader import read_all
+
+
+def R(text):
+    """Read one datum."""
+    return read_all(text)[0]
+
+
+def syms(d):
+    """Bindings as {str: printed value} for easy comparison."""
+    from interpreter.printer import to_string
+    return None if d is None else {str(k): (v if type(v) is Link else to_string(v)) for k, v in d.items()}
+
+
+ENV = MatchEnv(
+    lookup=lambda name: {"CUR": Symbol("D1"), "N": 3}.get(name, __import__(
+        "interpreter.conniver.matcher", fromlist=["UNBOUND"]).UNBOUND),
+    preds={"BOX?": lambda x: x if str(x).startswith("BOX") else None,
+           "ROOM?": lambda x: x if str(x).startswith("R") else None,
+           "DOOR?": lambda x: x if str(x).startswith("D") else None})
+
+ONE_WAY = [
+    # pattern, datum, initial bindings, expected bindings (None = no match)
+    ("(JOHN IS AT ?W)", "(JOHN IS AT HOME)", {}, {"W": "HOME"}),
+    ("(JOHN IS AT ?W)", "(JOHN IS AT HOME NOW)", {}, None),
+    ("(JOHN IS ? ?)", "(JOHN IS AT HOME)", {}, {}),
+    ("(?X ?X)", "(A A)", {}, {"X": "A"}),
+    ("(?X ?X)", "(A B)", {}, None),
+    ("(?X B)", "(A B)", {"X": Symbol("A")}, {"X": "A"}),
+    ("(?X B)", "(A B)", {"X": Symbol("C")}, None),
+    ("(STATE =?UDX ?US)", "(STATE D1 OPEN)", {"UDX": Symbol("D1")}, {"UDX": "D1", "US": "OPEN"}),
+    ("(STATE =?UDX ?US)", "(STATE D2 OPEN)", {"UDX": Symbol("D1")}, None),
+    ("(STATE =?CUR ?S)", "(STATE D1 OPEN)", {}, {"S": "OPEN"}),        # =? reads the env
+    ("(STATE =?CUR ?S)", "(STATE D2 OPEN)", {}, None),
+    ("(STATE =?NEW ?S)", "(STATE D2 OPEN)", {}, {"NEW": "D2", "S": "OPEN"}),  # unbound =? binds
+    ("(RANK =?N)", "(RANK 3)", {}, {}),
+    ("(RANK 3)", "(RANK 3.0)", {}, None),                              # data.equal: 3 is not 3.0
+    ("(NAME FOO)", '(NAME "FOO")', {}, None),                          # symbol is not string
+    ("(INROOM (!R ?BX BOX?) ?R)", "(INROOM BOX1 R1)", {}, {"BX": "BOX1", "R": "R1"}),
+    ("(INROOM (!R ?BX BOX?) ?R)", "(INROOM HAIRRY-REASONER R1)", {}, None),
+    ("(P (A ?X) ?Y)", "(P (A 1) (2 3))", {}, {"X": "1", "Y": "(2 3)"}),
+    ("(P (A ?X))", "(P (B 1))", {}, None),
+    ("(P . ?REST)", "(P 1 2)", {}, {"REST": "(1 2)"}),
+    ("(P ?X)", "(P)", {}, None),
+    ("?", "(ANYTHING AT ALL)", {}, {}),
+]
+
+
+@pytest.mark.parametrize("pattern,datum,initial,expected", ONE_WAY)
+def test_one_way(pattern, datum, initial, expected):
+    assert syms(match(R(pattern), R(datum), initial, ENV)) == expected
+
+
+def test_match_does_not_mutate_bindings():
+    b = {Symbol("X"): Symbol("A")}
+    match(R("(?X ?Y)"), R("(A B)"), b, ENV)
+    assert b == {"X": "A"}
+
+
+@pytest.mark.parametrize("bad", ["(A (!R))", "(A (!R 3 BOX?))", "(A (!R ?X))", "(A (!R ?X BOX? EXTRA))",
+                                 "(A (!R FOO BOX?))", "(A (!R ?X 7))"])
+def test_malformed_restriction_is_positioned_error(bad):
+    pat = read_all(bad, "pat.lisp")[0]
+    with pytest.raises(LispRuntimeError) as e:
+        match(pat, R("(A BOX1)"), None, ENV)
+    assert e.value.pos is not None and e.value.pos.file == "pat.lisp" and e.value.pos.col == 4
+
+
+INST = [
+    ("(CONCLUSIVE (=?URX =?URY))", {"URX": "R1", "URY": "R2"}, "(CONCLUSIVE (R1 R2))"),
+    ("(CONCLUSIVE (=?URX =?URY))", {"URX": "R1"}, "(CONCLUSIVE (R1 =?URY))"),
+    ("(INROOM ?BX (!R ?RX ROOM?))", {"BX": "BOX1", "RX": "R2"}, "(INROOM BOX1 R2)"),
+    ("(STATE =?CUR ?)", {}, "(STATE D1 ?)"),     # from the env; a lone ? stays
+]
+
+
+@pytest.mark.parametrize("pattern,bindings,expected", INST)
+def test_instantiate(pattern, bindings, expected):
+    from interpreter.printer import to_string
+    b = {Symbol(k): Symbol(v) for k, v in bindings.items()}
+    assert to_string(instantiate(R(pattern), b, ENV)) == expected
+
+
+def test_instantiate_shares_unchanged_structure():
+    p = R("(A (B C) ?X)")
+    out = instantiate(p, {Symbol("X"): 1})
+    assert out.cdr.car is p.cdr.car
+
+
+def test_pattern_vars():
+    assert list(pattern_vars(R("(NEXTTO (!R ?BX BOX?) ((?RX) (INROOM =?BX ?RX) ?))"))) == ["BX", "RX"]
+
+
+TWO_WAY = [
+    # method pattern, goal, goal bindings, expected method side, expected goal side
+    ("(INROOM (!R ?BX BOX?) (!R ?RX ROOM?))", "(INROOM BOX3 R5)", {}, {"BX": "BOX3", "RX": "R5"}, {}),
+    ("(INROOM (!R ?BX BOX?) (!R ?RX ROOM?))", "(INROOM =?BY ?RX)", {"BY": "BOX3"},
+     {"BX": "BOX3", "RX": Link("goal", "RX")}, {"BY": "BOX3", "RX": Link("method", "RX")}),
+    ("(INROOM (!R ?BX BOX?) (!R ?RX ROOM?))", "(INROOM ?B R5)", {}, {"RX": "R5", "BX": Link("goal", "B")},
+     {"B": Link("method", "BX")}),
+    ("(INROOM (!R ?BX BOX?) (!R ?RX ROOM?))", "(INROOM D1 R5)", {}, None, None),   # D1 is no box
+    ("(STATE (!R ?DX DOOR?) OPEN)", "(STATE D1 ?S)", {}, {"DX": "D1"}, {"S": "OPEN"}),
+    ("(STATE (!R ?DX DOOR?) OPEN)", "(STATE D1 CLOSED)", {}, None, None),
+    ("(STATE (!R ?DX DOOR?) OPEN)", "(STATE =?CUR OPEN)", {}, {"DX": "D1"}, {}),  # =? from env
+    ("(NEXTTO ?X ?X)", "(NEXTTO A ?Y)", {}, {"X": "A"}, {"Y": "A"}),
+    ("(NEXTTO ?X ?X)", "(NEXTTO A B)", {}, None, None),
+    ("(NEXTTO ?X A)", "(NEXTTO ?Y ?Y)", {}, {"X": "A"}, {"Y": "A"}),
+    ("(AT HAIRRY-REASONER ?X ?Y)", "(AT HAIRRY-REASONER 3 ?)", {}, {"X": "3"}, {}),
+]
+
+
+def _norm(d):
+    if d is None:
+        return None
+    from interpreter.printer import to_string
+    return {str(k): (v if type(v) is Link else to_string(v) if not isinstance(v, str) or type(v) is Symbol
+                     else v) for k, v in d.items()}
+
+
+@pytest.mark.parametrize("mpat,goal,gb,em,eg", TWO_WAY)
+def test_two_way(mpat, goal, gb, em, eg):
+    gb = {Symbol(k): Symbol(v) for k, v in gb.items()}
+    r = match_two_way(R(mpat), R(goal), {}, gb, ENV)
+    if em is None:
+        assert r is None
+        return
+    mb, gout = r
+    assert _norm(mb) == em
+    assert _norm(gout) == eg
+
+
+def test_two_way_keeps_sides_apart():
+    # Both sides use ?RX: the method's RX must not capture the goal's RX.
+    mb, gb = match_two_way(R("(INROOM ?BX ?RX)"), R("(INROOM ?RX BOX1)"), {}, {}, ENV)
+    assert _norm(mb) == {"RX": "BOX1", "BX": Link("goal", "RX")}
+    assert _norm(gb) == {"RX": Link("method", "BX")}
