@@ -18,6 +18,9 @@
 ;;; (DELETION (rank. pat) ...) (ADDITION (rank. fact) ...)).  `?X` binds X, `=?X`
 ;;; uses its value, a lone `?` matches anything, (!R ?X PRED) binds X if (PRED X).
 
+;; The domain-independent assumption programs (LINKAGE, DOMINANCE) this file files.
+(LOAD "../lib/assumptions.lisp")
+
 ;;; ==================================================================
 ;;; Type predicates (the restrictions in Appendix II's patterns)
 ;;; ==================================================================

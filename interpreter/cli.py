@@ -123,6 +123,8 @@ def default_command(args: argparse.Namespace) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with one subparser per registered command."""
+    from . import plan_command  # noqa: F401  -- registers `plan` (the planner's commands)
+
     parser = argparse.ArgumentParser(
         prog="hairry",
         description="Weissman's 1976 planner (HAIRRY-REASONER) and its CONNIVER-style Lisp.",

@@ -31,7 +31,9 @@
   (defn __init__ [self interp]
     (setv self.interp interp
           self.db interp.db
-          self.operators (lfor m (.methods self.db (S "TO"))
+          ;; Last filed, first tried: CONNIVER pushes new items on the front of its
+          ;; lists, and Figures 9-1 and 9-2 list TO-NBB-2's subplan before TO-NBB-1's.
+          self.operators (lfor m (reversed (.methods self.db (S "TO")))
                                (Operator m.name m.pattern m.body))
           self.max-rank 5
           self.-rank-cache {}))

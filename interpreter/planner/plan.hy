@@ -108,3 +108,22 @@
   (if (= (len alts) 1)
       (node-form (. (get alts 0) root) instantiate)
       (lq (~(S name) PROG (OR ~@(lfor a alts (ex-form a.root.ex instantiate)))))))
+
+;;; ====================================================================
+;;; Reading a plan back: its actions, link conditions and assumptions (for --json)
+
+(defn plan-actions [node instantiate]
+  "The plan's actions in execution order, each as a printed string."
+  (lfor ex (executes node) (.action ex instantiate)))
+
+(defn plan-assumptions [node instantiate]
+  "Every ASSUMPTION entry of a plan: (name cond type entry)."
+  (lfor #(pcs _ e) (walk-entries node) :if (= e.kind ASSUMPTION)
+        #(e.name (instantiate e.cond pcs.bindings) e.atype e)))
+
+(defn outline-text [datum to-text]
+  "Print an outline as the thesis does, ranks with MACLISP's decimal point: (1. cond)."
+  (import re)
+  ;; The only numbers in an outline are the ranks of unplanned preconditions, and
+  ;; each stands first in its list, so a number right after "(" is a rank.
+  (re.sub r"\((\d+) " r"(\1. " (to-text datum)))

@@ -6,13 +6,12 @@
         interpreter.planner.lisp [car cdr cadr S lisp-items]
         interpreter.planner.domain [Domain]
         interpreter.planner.search [Planner]
-        interpreter.planner.plan [walk-entries alternatives-form SUB PENDING executes]
+        interpreter.planner.plan [walk-entries alternatives-form outline-text SUB PENDING executes]
         interpreter.conniver.matcher [match :as pmatch instantiate]
         interpreter.data [Cons Symbol from-iter lisp-list equal]
         interpreter.evaluator [Interpreter]
         interpreter.paths [repo-root])
 
-(setv LIB-FILES ["lib/facts.lisp" "lib/assumptions.lisp"])
 (setv DEFAULT-DOMAIN ["domains/boxes-and-rooms.lisp" "domains/thesis-floor-plan.lisp"])
 
 (defclass Session []
@@ -20,7 +19,7 @@
   (defn __init__ [self [domain-files None] [interp None]]
     (setv self.interp (or interp (Interpreter)))
     (setv root (repo-root))
-    (for [f LIB-FILES] (.load self.interp (os.path.join root f)))
+    ;; Each domain file LOADs the lib/ files it needs, relative to itself.
     (for [f (or domain-files (lfor f DEFAULT-DOMAIN (os.path.join root f)))]
       (.load self.interp f))
     (setv self.domain (Domain self.interp)
@@ -45,6 +44,11 @@
   (defn outline [self alts]
     "The thesis-format outline (a Lisp datum) of a planned goal's alternatives."
     (alternatives-form (. (get alts 0) root name) alts instantiate))
+
+  (defn outline-text [self alts [one-line False]]
+    "The outline as text: one line as the thesis prints it, or indented for people."
+    (import interpreter.printer [pretty to-string])
+    (outline-text (.outline self alts) (if one-line to-string pretty)))
 
   ;; ------------------------------------------------------------------
   ;; Lisp primitives the thesis's programs call (Figure 6-2, Appendix III)

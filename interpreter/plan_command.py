@@ -1,0 +1,76 @@
+"""`hairry plan`: plan main goals from the initial world and print their outlines."""
+
+import argparse
+import json
+
+from .cli import command
+from .errors import PlanningError
+from .printer import pretty, to_string
+from .reader import read_all
+
+
+def _configure(p: argparse.ArgumentParser) -> None:
+    p.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, e.g. '(INROOM BOX6 R16)'")
+    p.add_argument("--domain", action="append", metavar="FILE",
+                   help="a domain file to load (repeatable; replaces the default "
+                        "domains/boxes-and-rooms.lisp + domains/thesis-floor-plan.lisp)")
+    p.add_argument("--reasons", action="store_true", help="also print each plan's reasons")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--one-line", action="store_true", help="print each outline on one line, as the thesis does")
+    p.add_argument("--max-steps", type=int, default=20000, metavar="N",
+                   help="the planner's search limit in steps (default 20000)")
+
+
+def parse_goals(texts):
+    """Read each goal text as one Lisp datum (positioned errors on bad input)."""
+    goals = []
+    for n, text in enumerate(texts, 1):
+        data = read_all(text, f"<goal {n}>")
+        if len(data) != 1:
+            raise PlanningError(f"goal {n} must be exactly one list, such as (INROOM BOX6 R16); got {text!r}")
+        goals.append(data[0])
+    return goals
+
+
+def _plan_json(session, alts):
+    """The JSON object of one planned goal (issue 4's shape)."""
+    from .planner.plan import plan_actions, plan_assumptions
+    from .conniver.matcher import instantiate
+
+    def one(alt):
+        node = alt.root
+        assumptions = plan_assumptions(node, instantiate)
+        return {
+            "frame": node.name,
+            "goal": to_string(node.goal),
+            "outline": session.outline_text([alt], one_line=True),
+            "actions": [to_string(a)[1:-1] for a in plan_actions(node, instantiate)],
+            "linkconditions": [to_string(c) for (_, c, t, _) in assumptions if t == "LINKAGE"],
+            "assumptions": [{"frame": n, "fact": to_string(c), "type": t} for (n, c, t, _) in assumptions],
+            "shortcuts": [],
+        }
+    if len(alts) == 1:
+        return one(alts[0])
+    first = alts[0].root
+    return {"frame": first.name, "goal": to_string(first.goal),
+            "outline": session.outline_text(alts, one_line=True),
+            "subplans": [one(a) for a in alts]}
+
+
+@command("plan", "plan main goals from the initial world and print their outlines", _configure)
+def plan_command(args: argparse.Namespace) -> int:
+    """Plan each goal, print the outlines (or JSON)."""
+    from .planner.session import Session
+    goals = parse_goals(args.goals)
+    session = Session(args.domain)
+    plans = []
+    for g in goals:
+        alts = session.plan_goal(g, max_steps=args.max_steps)
+        plans.append(alts)
+        if not args.json:
+            print(session.outline_text(alts, one_line=args.one_line))
+            if args.reasons:
+                print("reasons are not recorded yet")
+    if args.json:
+        print(json.dumps({"plans": [_plan_json(session, a) for a in plans]}, indent=1))
+    return 0
