@@ -69,8 +69,9 @@ class Layer:
         for item in absent:
             self.remove(item)
 
-    def _mark(self, item: Any, value: Any) -> None:
-        key = item_key(item)
+    def _mark(self, item: Any, value: Any, key: Any = NOKEY) -> None:
+        if key is NOKEY:
+            key = item_key(item)
         self.entries[key] = value
         pred, a1 = index_keys(item)
         if pred is not NOKEY:
@@ -160,7 +161,10 @@ class Context:
 
     def contains(self, item: Any) -> bool:
         """True when `item` is visible (present) in this context."""
-        key = item_key(item)
+        return self.contains_key(item_key(item))
+
+    def contains_key(self, key: Any) -> bool:
+        """True when the item with item_key `key` is visible in this context."""
         for layer in self.layers:
             v = layer.entries.get(key, NOKEY)
             if v is not NOKEY:

@@ -10,7 +10,7 @@ from typing import Any, List, Optional, Tuple
 
 from ..data import Cons, Symbol, from_iter, lisp_list, to_str
 from ..errors import LispRuntimeError
-from .contexts import NOKEY, Context, Layer, atom_key
+from .contexts import ABSENT, NOKEY, Context, Layer, atom_key, item_key
 from .frames import Frames, alist_to_dict, dict_to_alist
 from .matcher import UNBOUND, Link, MatchEnv, _m, check_pattern, instantiate, interp_env, match, \
     match_two_way
@@ -83,21 +83,25 @@ class Database:
             self.file_method(item, where)
             return item
         ctx = self.context(where, item)
-        if ctx.contains(item):
+        key = item_key(item)
+        if ctx.contains_key(key):
             return item
-        ctx.add(item)
-        self._run_demons("IF-ADDED", item)
+        ctx.top()._mark(item, item, key)
+        if self.table.has_kind("IF-ADDED"):
+            self._run_demons("IF-ADDED", item)
         return item
 
     def remove(self, item: Any, where: Any = None) -> Any:
         """REMOVE: mark `item` absent in `where`'s front layer; run IF-REMOVED if it was visible."""
         ctx = self.context(where, item)
-        was = ctx.contains(item)
-        ctx.remove(item)
-        if was:
+        key = item_key(item)
+        was = ctx.contains_key(key)
+        ctx.top()._mark(item, ABSENT, key)
+        if not was:
+            return None
+        if self.table.has_kind("IF-REMOVED"):
             self._run_demons("IF-REMOVED", item)
-            return item
-        return None
+        return item
 
     def _run_demons(self, kind: str, item: Any) -> None:
         pk = atom_key(item.car) if type(item) is Cons else NOKEY
@@ -134,17 +138,33 @@ class Database:
     def search(self, pattern: Any, ctx: Any, bindings: Optional[dict] = None,
                first: bool = False) -> List[Tuple[Any, dict]]:
         """(item, bindings) for every visible item matching `pattern` (only the first if `first`)."""
-        ctx = self.context(ctx, pattern)
+        if type(ctx) is not Context:
+            ctx = self.context(ctx, pattern)
         pk, ak = self._keys(pattern, bindings)
         env = self.env
         b0 = bindings or {}
         out = []
-        for item in ctx.candidates(pk, ak):
-            b = dict(b0)
-            if _m(pattern, item, b, env):
-                out.append((item, b))
-                if first:
-                    break
+        layers = ctx.layers
+        # Inline of Context.candidates: this loop is the planner's hot path.
+        seen = set() if len(layers) > 1 else None
+        mode = 0 if pk is NOKEY else 1 if ak is NOKEY else 2
+        k2 = (pk, ak)
+        for layer in layers:
+            bucket = layer.by_arg.get(k2) if mode == 2 else layer.by_pred.get(pk) if mode else layer.entries
+            if not bucket:
+                continue
+            for k, item in bucket.items():
+                if seen is not None:
+                    if k in seen:
+                        continue
+                    seen.add(k)
+                if item is ABSENT:
+                    continue
+                b = dict(b0) if b0 else {}
+                if _m(pattern, item, b, env):
+                    out.append((item, b))
+                    if first:
+                        return out
         if not out:
             # A successful match has visited every !R; a failed search checks the pattern here.
             check_pattern(pattern)

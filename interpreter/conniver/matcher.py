@@ -11,7 +11,7 @@ Bindings are dicts keyed by the bare variable name as a Symbol ("X" for ?X).
 
 from typing import Any, Callable, Dict, Optional
 
-from ..data import Cons, Symbol
+from ..data import Cons, Symbol, equal, to_str
 from ..errors import LispRuntimeError
 
 BANG_R = "!R"
@@ -38,6 +38,7 @@ class MatchEnv:
         self._lookup = lookup
         self.preds = preds if preds is not None else {}
         self._apply = apply
+        self.names: Dict[str, Symbol] = {}   # ?X / =?X -> X, so matching makes no new Symbols
 
     def lookup(self, name: Symbol) -> Any:
         """The dynamic value of `name`, or UNBOUND."""
@@ -59,7 +60,7 @@ class MatchEnv:
         return self._apply(pred, [value]) is not None
 
 
-NO_ENV = MatchEnv()
+NO_ENV = MatchEnv()   # read-only uses only (instantiate, two-way): it never caches names
 
 
 def var_name(x: Any) -> Optional[Symbol]:
@@ -92,7 +93,6 @@ def restriction(p: Cons):
 
 
 def _show(x: Any) -> str:
-    from ..data import to_str
     return to_str(x)
 
 
@@ -105,7 +105,7 @@ def match(pattern: Any, datum: Any, bindings: Optional[dict] = None, env: Any = 
     """Match `pattern` against ground `datum`; return the extended bindings (a new dict) or None."""
     b = dict(bindings) if bindings else {}
     if env is None:
-        env = NO_ENV
+        env = MatchEnv()
     elif not isinstance(env, MatchEnv):
         env = env_for(env)
     return b if _m(pattern, datum, b, env) else None
@@ -136,49 +136,59 @@ def interp_env(interp: Any) -> MatchEnv:
 
 
 def _m(p: Any, d: Any, b: dict, env: MatchEnv) -> bool:
-    """Match loop; mutates `b`; walks lists iteratively along the cdr."""
+    """Match loop; mutates `b`; walks lists along the cdr, recursing only into sublists."""
     while True:
         tp = type(p)
-        if tp is Symbol:
-            c = p[:1]
-            if c == "?":
-                if len(p) == 1:
-                    return True
-                name = p[1:]
-                old = b.get(name, UNBOUND)
-                if old is UNBOUND:
-                    b[Symbol(name)] = d
-                    return True
-                return old is d or _eq(old, d)
-            if c == "=" and p[1:2] == "?":
-                name = p[2:]
-                old = b.get(name, UNBOUND)
-                if old is UNBOUND:
-                    old = env.lookup(Symbol(name))
-                    if old is UNBOUND:
-                        b[Symbol(name)] = d
-                        return True
-                return old is d or _eq(old, d)
-            return p is d or (type(d) is Symbol and p == d)
         if tp is Cons:
             car = p.car
-            if type(car) is Symbol and car == BANG_R:
-                v, pred = restriction(p)
-                if not _m(v, d, b, env):
+            tc = type(car)
+            if tc is Symbol:
+                c = car[:1]
+                if c == "!" and car == BANG_R:
+                    v, pred = restriction(p)
+                    return _var(v, d, b, env) and env.test(pred, d)
+                if type(d) is not Cons:
                     return False
-                return env.test(pred, d)
-            if type(d) is not Cons:
-                return False
-            if not _m(car, d.car, b, env):
-                return False
+                dc = d.car
+                if c == "?" or (c == "=" and car[1:2] == "?"):
+                    if not _var(car, dc, b, env):
+                        return False
+                elif not (car is dc or (type(dc) is Symbol and car == dc)):
+                    return False
+            else:
+                if type(d) is not Cons:
+                    return False
+                dc = d.car
+                if tc is Cons:
+                    if not _m(car, dc, b, env):
+                        return False
+                elif not (car is dc or (type(dc) is tc and car == dc)):
+                    return False
             p, d = p.cdr, d.cdr
             continue
+        if tp is Symbol:
+            c = p[:1]
+            if c == "?" or (c == "=" and p[1:2] == "?"):
+                return _var(p, d, b, env)
+            return p is d or (type(d) is Symbol and p == d)
         return p is d or (type(p) is type(d) and p == d)
 
 
-def _eq(a: Any, b: Any) -> bool:
-    from ..data import equal
-    return equal(a, b)
+def _var(v: Symbol, d: Any, b: dict, env: MatchEnv) -> bool:
+    """Match variable symbol v (?X, =?X or a lone ?) against datum d."""
+    name = env.names.get(v)
+    if name is None:
+        if v == "?":
+            return True
+        name = env.names[v] = Symbol(v[1:] if v[:1] == "?" else v[2:])
+    old = b.get(name, UNBOUND)
+    if old is UNBOUND:
+        if v[:1] == "=":
+            old = env.lookup(name)
+        if old is UNBOUND:
+            b[name] = d
+            return True
+    return old is d or equal(old, d)
 
 
 def instantiate(pattern: Any, bindings: Optional[dict] = None, env: Any = None) -> Any:
@@ -363,7 +373,7 @@ class _TwoWay:
                 if rb is not None:
                     self.store[rb] = xa
                     return True
-                return _eq(xa, xb)
+                return equal(xa, xb)
             if ka == "var":
                 if ra is not None:
                     self.store[ra] = self.ground(b, sb)

@@ -106,6 +106,10 @@ class MethodTable:
         self.index[m.kind].setdefault(cls, {}).setdefault(m.pred_key, []).append(m)
         return m
 
+    def has_kind(self, kind: str) -> bool:
+        """True when any method of `kind` is filed (ADD skips IF-ADDED matching otherwise)."""
+        return any(any(t.values()) for t in self.index[kind].values())
+
     def unfile(self, m: Method) -> None:
         """Remove method `m`."""
         self.by_name.pop(m.name, None)
