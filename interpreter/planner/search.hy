@@ -42,7 +42,8 @@
           self.min-rank (.get kw "min_rank" 2)
           self.max-steps (.get kw "max_steps" 20000)
           self.phase (.get kw "phase" "MAINGOAL")
-          self.current None          ; (alternative pcs index) being satisfied now
+          self.current None          ; (alternative pcs entry) being satisfied now
+          self.failures []           ; every unknown-failure met, for shortcuts and messages
           self.backpoints []))
 
   ;; ------------------------------------------------------------------
@@ -58,7 +59,15 @@
       (.append alts (Alternative root self.domain.max-rank)))
     (when (not alts)
       (raise (PlanningError f"no operator can achieve {(.show self goal)}")))
-    (.search self alts))
+    (setv done (.search self alts))
+    (when (not done)
+      (setv unknown (sorted (set (lfor f self.failures (.show self f.cond)))))
+      (raise (PlanningError
+               (+ f"no plan found for {(.show self goal)}"
+                  (if unknown
+                      (+ "; it depends on facts not yet known: " (.join ", " unknown))
+                      "")))))
+    done)
 
   (defn search [self live]
     "Breadth-first search until some alternatives are complete; return those."
@@ -101,7 +110,8 @@
     (setv world (.local-world self alt pcs i))
     (setv approaches (.approach-list self cond e))
     (setv missing None)
-    (for [approach approaches]
+    (while approaches
+      (setv approach (.pop approaches 0))
       (cond
         (= approach "FACT")
         (do (setv hits (.find-facts self cond world))
@@ -118,9 +128,10 @@
         (when (not (.unbound-vars? self cond))
           (return (.use-operators self alt pcs i e cond)))))
     (when (and missing (get missing 0))
-      (.append alt.failures
-               (UnknownFailure cond (get missing 1) pcs.name
-                               (.pcs-goal self alt pcs) pcs.op)))
+      (setv failure (UnknownFailure cond (get missing 1) pcs.name
+                                    (.pcs-goal self alt pcs) pcs.op))
+      (.append alt.failures failure)
+      (.append self.failures failure))
     [])
 
   (defn approach-list [self cond e]

@@ -1,0 +1,68 @@
+"""Main-goal planning reproduces the thesis's plan figures (frame numbers aside)."""
+
+import re
+from pathlib import Path
+
+import pytest
+
+from interpreter.data import Cons, Symbol, from_iter
+from interpreter.reader import read_all
+
+GOLDEN = Path(__file__).parent / "golden" / "figures"
+FRAME = re.compile(r"^(MG|EX|PCS|PC|G|A|SC|EXECUTE|LINK)\d+$")
+
+
+def shape(x):
+    """The outline with every frame name replaced by its prefix (numbers may differ)."""
+    if type(x) is Cons:
+        return from_iter(shape(e) for e in x)
+    if type(x) is Symbol:
+        m = FRAME.match(x)
+        return Symbol(m.group(1)) if m else x
+    return x
+
+
+def figure(name):
+    """The cleaned figure's outline, read as one datum."""
+    (datum,) = read_all((GOLDEN / name).read_text(), name)
+    return datum
+
+
+@pytest.fixture(scope="module")
+def session():
+    from interpreter.planner.session import Session
+    return Session()
+
+
+def plan(session, goal):
+    alts = session.plan_goal(read_all(goal)[0])
+    return session.outline(alts)
+
+
+@pytest.mark.parametrize("goal, fig", [
+    ("(INROOM BOX6 R16)", "figure-6-4.lisp"),
+    ("(NEXTTO BOX6 BOX1)", "figure-9-1.lisp"),
+])
+def test_outline_matches_figure(session, goal, fig):
+    assert shape(plan(session, goal)) == shape(figure(fig))
+
+
+def test_figure_6_4_linkcondition_and_linkaid(session):
+    """(INROOM HAIRRY-REASONER R11) is the LINKCONDITION, to be entered through D11-12 (7-2)."""
+    from interpreter.planner.plan import plan_assumptions
+    from interpreter.conniver.matcher import instantiate
+    alts = session.plan_goal(read_all("(INROOM BOX6 R16)")[0])
+    (alt,) = alts
+    links = [(c, e) for (_, c, t, e) in plan_assumptions(alt.root, instantiate) if t == "LINKAGE"]
+    from interpreter.printer import to_string
+    assert [to_string(c) for c, _ in links] == ["(INROOM HAIRRY-REASONER R11)"]
+    (_, entry), = links
+    doors = [ld.cdr.cdr.car for ld in entry.linkaids]
+    assert any(d is not None and d.car == "D11-12" for d in doors)
+
+
+def test_thesis_text_prints_ranks_with_point(session):
+    alts = session.plan_goal(read_all("(INROOM BOX6 R16)")[0])
+    text = session.outline_text(alts, one_line=True)
+    assert "(1. (NEXTTO HAIRRY-REASONER BOX6))" in text
+    assert text.startswith("(MG")
