@@ -425,8 +425,18 @@ class Interpreter:
                 return self.eval(self.call_lambda(fn, [x]))  # MACRO: evaluate the expansion
             args = []
             cell = x.cdr
+            values = self.values
             while type(cell) is Cons:
-                args.append(self.eval(cell.car))
+                a = cell.car
+                ta = type(a)
+                # Atoms inline: most arguments are variables or constants, and a call costs.
+                if ta is Symbol:
+                    v = values.get(a, UNBOUND)
+                    args.append(self._eval_odd_symbol(a) if v is UNBOUND else v)
+                elif ta is Cons:
+                    args.append(self.eval(a))
+                else:
+                    args.append(a)
                 cell = cell.cdr
             if tf is Builtin:
                 n = len(args)

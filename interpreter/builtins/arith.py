@@ -1,10 +1,12 @@
 """Arithmetic and comparison in MACLISP's names (PLUS, GREATERP, ...) and signs (+, <, 1+, ...)."""
 
 import math
+import operator
 from typing import Any
 
 from ..errors import LispRuntimeError
 from .predicates import is_number
+from ..data import T
 from .registry import Registry, truth
 
 registry = Registry()
@@ -39,6 +41,10 @@ def _nums(name: str, xs: tuple) -> tuple:
 @primitive("PLUS", "+", nargs=(0, None))
 def plus(interp, *xs):
     """The sum (0 for none)."""
+    if len(xs) == 2:
+        a, b = xs
+        if (type(a) is int or type(a) is float) and (type(b) is int or type(b) is float):
+            return a + b
     return sum(_nums("PLUS", xs))
 
 
@@ -115,6 +121,8 @@ def sub1(interp, x):
 def _chain(name: str, xs: tuple, holds) -> Any:
     """T if `holds` is true of every adjacent pair of the numbers."""
     _nums(name, xs)
+    if len(xs) == 2:  # the common case, without the generator
+        return T if holds(xs[0], xs[1]) else None
     return truth(all(holds(a, b) for a, b in zip(xs, xs[1:])))
 
 
@@ -122,34 +130,34 @@ def _chain(name: str, xs: tuple, holds) -> Any:
 @primitive("GREATERP", ">", nargs=(1, None))
 def greaterp(interp, *xs):
     """T if the numbers strictly decrease."""
-    return _chain("GREATERP", xs, lambda a, b: a > b)
+    return _chain("GREATERP", xs, operator.gt)
 
 
 # (LESSP a b ...) / (< a b ...)
 @primitive("LESSP", "<", nargs=(1, None))
 def lessp(interp, *xs):
     """T if the numbers strictly increase."""
-    return _chain("LESSP", xs, lambda a, b: a < b)
+    return _chain("LESSP", xs, operator.lt)
 
 
 # (= a b ...)
 @primitive("=", nargs=(1, None))
 def num_equal(interp, *xs):
     """T if the numbers are all equal."""
-    return _chain("=", xs, lambda a, b: a == b)
+    return _chain("=", xs, operator.eq)
 
 
 # (>= a b ...) / (<= a b ...)
 @primitive(">=", nargs=(1, None))
 def num_ge(interp, *xs):
     """T if the numbers never increase."""
-    return _chain(">=", xs, lambda a, b: a >= b)
+    return _chain(">=", xs, operator.ge)
 
 
 @primitive("<=", nargs=(1, None))
 def num_le(interp, *xs):
     """T if the numbers never decrease."""
-    return _chain("<=", xs, lambda a, b: a <= b)
+    return _chain("<=", xs, operator.le)
 
 
 # (ZEROP n)
@@ -235,4 +243,6 @@ def expt(interp, a, b):
     num("EXPT", a), num("EXPT", b)
     if a == 0 and b < 0:
         raise _fail("division by zero")
+    if type(b) is int and abs(b) > 100000 and type(a) is int and abs(a) > 1:
+        raise _fail(f"EXPT result too large ({a} to the {b})")
     return a ** b
