@@ -11,7 +11,7 @@ import sys
 from contextlib import contextmanager
 from typing import Any, Callable, Dict, Iterator, List, Optional, Tuple
 
-from .data import Cons, Pos, Symbol, T
+from .data import Cons, Symbol, T
 from .errors import HairryError, LispRuntimeError, LispThrow, SourceTable
 
 # ============================================================ values and signals
@@ -181,6 +181,7 @@ def _runtime_error(message: str, form: Any = None) -> LispRuntimeError:
 def arity_message(name: str, lo: int, hi: Optional[int], given: int) -> str:
     """'CAR takes 1 argument, given 2' and its variants."""
     def plural(n: int) -> str:
+        """'1 argument', '2 arguments'."""
         return f"{n} argument" + ("" if n == 1 else "s")
 
     if hi == lo:

@@ -26,6 +26,7 @@ def special(name: str, shape: str, nargs: Tuple[int, Optional[int]] = (0, None))
     """Register the decorated function as the handler of special form `name`."""
 
     def register(fn):
+        """Record the handler; return it unchanged."""
         _REGISTRY.append((name, fn, nargs, shape))
         return fn
 

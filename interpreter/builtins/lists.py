@@ -305,6 +305,7 @@ def subst(interp, new, old, tree):
     """A copy of tree with every subtree EQUAL to old replaced by new ((SUBST NIL NIL x) copies x)."""
 
     def walk(x):
+        """x with the replacements made."""
         if equal(x, old):
             return new
         if type(x) is Cons:
