@@ -1,4 +1,16 @@
-"""CONNIVER-like primitives (thesis §2.1, §6.9): contexts, items, pattern-invoked methods, frames."""
+"""CONNIVER-like primitives (thesis §2.1, §6.9): contexts, items, pattern-invoked methods, frames.
+
+Choices the thesis leaves open (see each module for details):
+- A possibilities list is an ordinary Lisp list, (POSSIBILITIES entry ...), each entry
+  (FACT item ((?X . v) ...)) or (METHOD name method-alist goal-alist); TRY-NEXT pops it.
+- Every ?var of a method is bound to NIL for an invocation, then its match bindings.
+- =?X with X unbound everywhere matches like ?X.  In two-way matching an unbound variable
+  tied to the other side's unbound variable holds a `Link`; (!R ?X P) is tested only when
+  X ends with a value.
+- A layer keeps an absent marker for every REMOVE, even of an item not visible, so layers
+  inserted behind it later stay hidden.  ADD of a visible item changes nothing.
+- HERE / GETALL / FETCH / REMOVE take an optional context: the value of PRESENT.
+"""
 
 from .contexts import Context, Layer, item_key
 from .database import Database

@@ -129,7 +129,7 @@ class Database:
                 v = bindings.get(x[2:], UNBOUND) if bindings else UNBOUND
                 if v is UNBOUND:
                     v = self.env.lookup(Symbol(x[2:]))
-                return NOKEY if v is UNBOUND else atom_key(v)
+                return NOKEY if v is UNBOUND or type(v) is Link else atom_key(v)
             return x
         if type(x) is Cons:
             return NOKEY

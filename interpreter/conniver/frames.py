@@ -72,6 +72,10 @@ class Frame:
         if parent is not None:
             parent.parts.append(self)
 
+    def lisp_repr(self) -> tuple:
+        """How the printer shows a Frame object (Lisp code normally holds its name symbol)."""
+        return ("FRAME", str.__str__(self.name))
+
     def __str__(self) -> str:
         return str.__str__(self.name)
 

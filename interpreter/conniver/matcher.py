@@ -182,10 +182,10 @@ def _var(v: Symbol, d: Any, b: dict, env: MatchEnv) -> bool:
             return True
         name = env.names[v] = Symbol(v[1:] if v[:1] == "?" else v[2:])
     old = b.get(name, UNBOUND)
-    if old is UNBOUND:
-        if v[:1] == "=":
+    if old is UNBOUND or type(old) is Link:      # a Link (from two-way matching) is unbound
+        if v[:1] == "=" and old is UNBOUND:
             old = env.lookup(name)
-        if old is UNBOUND:
+        if old is UNBOUND or type(old) is Link:
             b[name] = d
             return True
     return old is d or equal(old, d)
