@@ -42,6 +42,7 @@ def plan(session, goal):
 @pytest.mark.parametrize("goal, fig", [
     ("(INROOM BOX6 R16)", "figure-6-4.lisp"),
     ("(NEXTTO BOX6 BOX1)", "figure-9-1.lisp"),
+    ("(NEXTTO BOX4 BOX2)", "figure-9-2.lisp"),
 ])
 def test_outline_matches_figure(session, goal, fig):
     assert shape(plan(session, goal)) == shape(figure(fig))
