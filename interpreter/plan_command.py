@@ -57,6 +57,20 @@ def _plan_json(session, alts):
             "subplans": [one(a) for a in alts]}
 
 
+def _plan_one(session, goal, max_steps):
+    """Plan one goal; a fault inside the planner is reported as a message, not a traceback."""
+    from .errors import HairryError
+    try:
+        return session.plan_goal(goal, max_steps=max_steps)
+    except HairryError:
+        raise
+    except RecursionError:
+        raise PlanningError(f"planning {to_string(goal)} went too deep", getattr(goal, "pos", None))
+    except Exception as exc:  # a planner bug or a domain the planner cannot read
+        raise PlanningError(f"internal error while planning {to_string(goal)}: "
+                            f"{type(exc).__name__}: {exc}", getattr(goal, "pos", None))
+
+
 @command("plan", "plan main goals from the initial world and print their outlines", _configure)
 def plan_command(args: argparse.Namespace) -> int:
     """Plan each goal, print the outlines (or JSON)."""
@@ -65,7 +79,7 @@ def plan_command(args: argparse.Namespace) -> int:
     session = Session(args.domain)
     plans = []
     for g in goals:
-        alts = session.plan_goal(g, max_steps=args.max_steps)
+        alts = _plan_one(session, g, args.max_steps)
         plans.append(alts)
         if not args.json:
             print(session.outline_text(alts, one_line=args.one_line))
