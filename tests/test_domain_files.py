@@ -1,6 +1,7 @@
 """The domain files: Appendix I's floor plan and Appendix II's operators, as read and as loaded."""
 
 import re
+from thesis_paths import THESIS_DIR
 from pathlib import Path
 
 import pytest
@@ -14,7 +15,7 @@ ROOT = Path(__file__).resolve().parent.parent
 FLOOR_PLAN = ROOT / "domains" / "thesis-floor-plan.lisp"
 OPERATORS = ROOT / "domains" / "boxes-and-rooms.lisp"
 FACTS_LIB = ROOT / "lib" / "facts.lisp"
-APPENDIX_1 = Path("/work/shared/thesis/appendix-1.lisp")
+APPENDIX_1 = THESIS_DIR / "appendix-1.lisp"
 
 ROBOT = "HAIRRY-REASONER"
 

@@ -1,6 +1,7 @@
 """Tests of the Lisp printer (interpreter/printer.py): PRIN1, PRINC, pretty."""
 
 import glob
+from thesis_paths import THESIS_DIR
 import re
 
 import pytest
@@ -11,7 +12,7 @@ from interpreter.data import T, Cons, Symbol, equal, from_iter, lisp_list, sym
 from interpreter.printer import pretty, to_display, to_string
 from interpreter.reader import read_all
 
-THESIS = "/work/shared/thesis"
+THESIS = str(THESIS_DIR)
 
 # ---------------------------------------------------------------------------
 # to_string (PRIN1): (datum, printed form)

@@ -1,6 +1,7 @@
 """Tests of the Lisp reader (interpreter/reader.py and grammar.lark)."""
 
 import glob
+from thesis_paths import THESIS_DIR
 import time
 
 import pytest
@@ -12,7 +13,7 @@ from interpreter.errors import IncompleteInput, LispSyntaxError
 from interpreter.printer import to_string
 from interpreter.reader import atom_value, read_all, read_forms_with_pos, read_one
 
-THESIS = "/work/shared/thesis"
+THESIS = str(THESIS_DIR)
 
 # ---------------------------------------------------------------------------
 # What reads as what: (source, the printed form of the data read)

@@ -1,6 +1,7 @@
 """The simulated real world: replaying the thesis's two runs, refusing illegal actions and bad worlds."""
 
 import re
+from thesis_paths import THESIS_DIR
 from pathlib import Path
 
 import pytest
@@ -13,7 +14,7 @@ from interpreter.world import (ActionRefused, World, WorldError, initial_facts_f
 
 ROOT = Path(__file__).resolve().parent.parent
 DOMAINS = ROOT / "domains"
-THESIS = Path("/work/shared/thesis")
+THESIS = THESIS_DIR
 
 GOALS = ["(NEXTTO BOX5 BOX2)", "(NEXTTO BOX4 BOX2)", "(NEXTTO BOX6 BOX1)",
          "(STATE D6-7 CLOSED)", "(INROOM BOX3 R5)"]
