@@ -61,7 +61,7 @@ _CLAUSES = MappingProxyType({"PRECONDITIONS": "preconditions", "DELETION": "dele
 
 def operators_from_forms(forms: Iterable[Any], cls: str = "TO") -> List[Operator]:
     """The operators of every (ADD '(IF-NEEDED name pattern body) 'cls) form; other forms are skipped."""
-    return [_operator(item) for item in (_filed_method(f, cls) for f in forms) if item is not None]
+    return [operator_from_method(item) for item in (_filed_method(f, cls) for f in forms) if item is not None]
 
 
 def _filed_method(form: Any, cls: str) -> Optional[Cons]:
@@ -76,7 +76,7 @@ def _filed_method(form: Any, cls: str) -> Optional[Cons]:
     return item
 
 
-def _operator(item: Cons) -> Operator:
+def operator_from_method(item: Cons) -> Operator:
     """Parse (IF-NEEDED name pattern ((vars) (ACTION a) (PRECONDITIONS ...) ...)) into an Operator."""
     parts = _elements(item)
     if len(parts) != 4 or type(parts[1]) is not Symbol or _elements(parts[3]) is None:

@@ -1,30 +1,13 @@
-;;; The domain as the planner sees it: operators filed under TO, ranks filed under
+;;; The domain as the planner sees it: operators filed under TO (parsed, with their
+;;; clauses checked, by interpreter.world's operator-from-method), ranks filed under
 ;;; RANK, unknown theorems under UNKNOWN and assumption programs under ASSUMPTION.
 ;;; All of them are CONNIVER methods written in Lisp in domains/ and lib/.
 
-(import interpreter.planner.lisp [car cdr cadr S lisp-items]
+(import interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.data [Cons Symbol]
-        interpreter.conniver.matcher [pattern-vars match :as pmatch]
-        interpreter.errors [PlanningError])
-
-(defclass Operator []
-  "An operator of Appendix II: its pattern, action, ranked preconditions and effects."
-  (defn __init__ [self name pattern body]
-    (setv self.name name
-          self.pattern pattern
-          self.vars (lfor v (lisp-items (car body)) v)
-          self.action None
-          self.preconditions []
-          self.deletions []
-          self.additions [])
-    (for [clause (lisp-items (cdr body))]
-      (setv key (car clause) items (lisp-items (cdr clause)))
-      (cond
-        (= key "ACTION") (setv self.action (get items 0))
-        (= key "PRECONDITIONS") (setv self.preconditions (lfor p items #((car p) (cadr p))))
-        (= key "DELETION") (setv self.deletions (lfor p items #((car p) (cadr p))))
-        (= key "ADDITION") (setv self.additions (lfor p items #((car p) (cadr p)))))))
-  (defn __repr__ [self] f"<Operator {self.name}>"))
+        interpreter.conniver.matcher [match :as pmatch]
+        interpreter.errors [PlanningError]
+        interpreter.world [operator-from-method])
 
 (defclass Domain []
   "The planner's view of the Lisp domain held in one interpreter's database."
@@ -34,7 +17,7 @@
           ;; Last filed, first tried: CONNIVER pushes new items on the front of its
           ;; lists, and Figures 9-1 and 9-2 list TO-NBB-2's subplan before TO-NBB-1's.
           self.operators (lfor m (reversed (.methods self.db (S "TO")))
-                               (Operator m.name m.pattern m.body))
+                               (operator-from-method m.form))
           self.max-rank 5
           self.-rank-cache {}))
 

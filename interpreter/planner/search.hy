@@ -20,11 +20,11 @@
 (defclass Alternative []
   "One candidate plan for a goal: its tree, its rank threshold and its unknown-failures."
   (defn __init__ [self root threshold]
-    (setv self.root root self.threshold threshold self.failures [] self.steps 0))
+    (setv self.root root self.threshold threshold self.failures []))
   (defn clone [self]
     "A copy that can go its own way."
     (setv a (Alternative (.clone self.root) self.threshold))
-    (setv a.failures (list self.failures) a.steps self.steps)
+    (setv a.failures (list self.failures))
     a))
 
 (defclass UnknownFailure []
@@ -42,7 +42,7 @@
           self.min-rank (.get kw "min_rank" 2)
           self.max-steps (.get kw "max_steps" 20000)
           self.phase (.get kw "phase" "MAINGOAL")
-          self.current None          ; (alternative pcs entry) being satisfied now
+          self.current None          ; (alternative pcs entry world) being satisfied now
           self.failures []           ; every unknown-failure met, for shortcuts and messages
           self.backpoints []))
 
@@ -105,9 +105,11 @@
           (do (-= alt.threshold 1) (return [#("lowered" alt)]))
           (return [#("complete" alt)])))
     (setv #(pcs i e) found)
-    (setv self.current #(alt pcs e))
     (setv cond (instantiate e.cond pcs.bindings))
     (setv world (.local-world self alt pcs i))
+    ;; The Lisp programs run below see this entry and this world (LINKAID only moves
+    ;; pending entries, which change no world, so the world stays valid).
+    (setv self.current #(alt pcs e (get world 0)))
     (setv approaches (.approach-list self cond e))
     (setv missing None)
     (while approaches
@@ -210,9 +212,7 @@
   (defn run-lisp-method [self m mb pcs]
     "Run a Lisp method with its bindings and FRAME bound to the PCS frame's name."
     (.sync-frame self pcs)
-    (setv #(alt _ e) self.current
-          i (.entry-index self pcs e)
-          #(world _) (.local-world self alt pcs i))
+    (setv #(_ _ e world) self.current)
     (with [_ (.interp.bindings self {(S "FRAME") (S pcs.name)
                                      (S "PRESENT") world
                                      (S "CONDITION") (instantiate e.cond pcs.bindings)})]
@@ -320,7 +320,7 @@
 
   (defn sync-frame [self pcs]
     "Give the PCS frame the properties Lisp programs read: ALIST, GOAL-LIST, OPERATOR."
-    (setv #(alt _ _) self.current)
+    (setv alt (get self.current 0))
     (setv f (get self.db.frames (S pcs.name)))
     (setv f.alist (dict pcs.bindings))
     (.putprop self.db.frames f (from-iter (.goal-chain self alt pcs)) (S "GOAL-LIST"))

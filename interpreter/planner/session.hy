@@ -95,7 +95,7 @@
 
   (defn linkaid [self prefix c doors atype frame aname]
     "Move the pending preconditions that start with prefix before the assumption, noting the LINKAID."
-    (setv #(alt pcs here) self.planner.current)
+    (setv #(alt pcs here _) self.planner.current)
     (setv prefix (lisp-items prefix) moved [])
     (for [e pcs.entries]
       (when (and (= e.kind PENDING) (is-not e here))
@@ -112,7 +112,7 @@
 
   (defn first-action? [self]
     "T when no action of the plan comes before the precondition being satisfied."
-    (setv #(alt pcs here) self.planner.current)
+    (setv #(alt pcs here _) self.planner.current)
     (for [#(p k e) (walk-entries alt.root)]
       (when (is e here) (return (S "T")))
       (when (= e.kind SUB) (return None)))
@@ -120,7 +120,7 @@
 
   (defn dominated? [self c]
     "T when the current operator dominates some operator that achieves c (6.4.3)."
-    (setv #(alt pcs here) self.planner.current)
+    (setv #(alt pcs here _) self.planner.current)
     (setv own (lfor e pcs.entries :if (is-not e here)
                     (instantiate e.cond pcs.bindings)))
     (for [#(op2 mb) (.domain.operators-for self c)]
