@@ -317,6 +317,9 @@
 ;; such a room, whether it is next to the door is missing, observable in that room.
 (ADD '(IF-NEEDED U-NBD (NEXTTO (!R ?UBX BOX?) (!R ?UDX DOOR?))
         (PROG ()
+          ;; Not in the thesis: a "no" to IS (NEXTTO box door) ? is remembered as
+          ;; (NOT (NEXTTO box door)) in the real-world model, and is then known.
+          (AND (HERE '(NOT (NEXTTO =?UBX =?UDX)) INITIAL) (RETURN NIL))
           (COND ((OR (HERE '(INROOM =?UBX ?UR) PRESENT)
                      (HERE '(INROOM =?UBX ?UR) INITIAL))
                  (COND ((HERE '(CONNECTS =?UDX =?UR ?) INITIAL)
@@ -335,6 +338,27 @@
 (DEFUN ALL-ROOMS ()
   (MAPCAR (FUNCTION (LAMBDA (E) (CDR (ASSQ '?R (CADDR E)))))
           (CDR (GETALL '(TYPE ?R ROOM) INITIAL))))
+
+;;; ==================================================================
+;;; Answers (chapter 5: observing is asking)
+;;; ==================================================================
+;;; A "yes" to IS fact ? makes the fact true in the real-world model.  A "no" makes
+;;; it false, and a DENIED method, filed under DENIED, gives the facts a "no"
+;;; implies: a door that is not open is closed, and one not closed is open.
+
+(ADD '(IF-NEEDED DENIED-OPEN (STATE ?D OPEN) (LIST (LIST 'STATE ?D 'CLOSED))) 'DENIED)
+(ADD '(IF-NEEDED DENIED-CLOSED (STATE ?D CLOSED) (LIST (LIST 'STATE ?D 'OPEN))) 'DENIED)
+
+;;; ==================================================================
+;;; Goal classes (chapter 8)
+;;; ==================================================================
+;;; The CONTROLLER plans, links and executes the main goals one class at a time,
+;;; lowest class first; a GOAL-CLASS method's body is the class of the goals its
+;;; pattern matches, and a goal no method matches is in class 1.  In Example I the
+;;; boxes' goals form the first class and the door's state the second: it is
+;;; planned only after the boxes have been moved (9.1, 6:48:58).
+
+(ADD '(IF-NEEDED CLASS-STATE (STATE ? ?) 2) 'GOAL-CLASS)
 
 ;;; ==================================================================
 ;;; Assumption programs (section 6.4; Appendix III's ASSUMPTION-S-B etc.)

@@ -24,8 +24,14 @@
 ;; A precondition of an operator that dominates an operator achieving it is assumed:
 ;; DOMINATED? compares the operators' own preconditions, no table is written.
 (DEFUN DOMINANCE-ASSUMPTION (FRAME)
-  (AND (DOMINATED? CONDITION FRAME)
-       (LIST (CGEN 'A) 'DOMINANCE FRAME)))
+  (PROG (COVER NAME)
+    (OR (SETQ COVER (DOMINATED? CONDITION FRAME)) (RETURN NIL))
+    (SETQ NAME (CGEN 'A))
+    ;; 6.5, (6-19): the conditions the assumption rests on that are still to be
+    ;; planned (DOMINATED? lists them after its T) are planned before it: tag M2.
+    (MAPC (FUNCTION (LAMBDA (C) (LINKAID C CONDITION NIL 'DOMINANCE FRAME NAME)))
+          (CDR COVER))
+    (RETURN (LIST NAME 'DOMINANCE FRAME))))
 
 ;; File the DOMINANCE program for every condition; a domain calls this after its own
 ;; assumption programs, so that those are tried first.

@@ -39,13 +39,37 @@ def plan(session, goal):
     return session.outline(alts)
 
 
+def without_shortcuts(x):
+    """The outline with its (SCn IF ...) entries taken out: the plan before 6.7.2 ran."""
+    if type(x) is not Cons:
+        return x
+    return from_iter(without_shortcuts(e) for e in x
+                     if not (type(e) is Cons and type(e.car) is Symbol and e.car.startswith("SC")
+                             and type(e.cdr) is Cons and e.cdr.car == "IF"))
+
+
 @pytest.mark.parametrize("goal, fig", [
-    ("(INROOM BOX6 R16)", "figure-6-4.lisp"),
+    ("(INROOM BOX6 R16)", "figure-6-6.lisp"),
     ("(NEXTTO BOX6 BOX1)", "figure-9-1.lisp"),
     ("(NEXTTO BOX4 BOX2)", "figure-9-2.lisp"),
 ])
 def test_outline_matches_figure(session, goal, fig):
     assert shape(plan(session, goal)) == shape(figure(fig))
+
+
+def test_figure_6_4_is_figure_6_6_before_its_shortcut(session):
+    """Figure 6-4 is the plan as first made; 6.7.2 then adds SC79 and nothing else."""
+    outline = plan(session, "(INROOM BOX6 R16)")
+    assert shape(without_shortcuts(outline)) == shape(figure("figure-6-4.lisp"))
+    assert shape(outline) != shape(without_shortcuts(outline))
+
+
+def test_no_shortcut_through_d15_16(session):
+    """(STATE D15-16 OPEN) cannot be observed before the goal is reached (6.7.2, (6-23))."""
+    from interpreter.printer import to_string
+    text = to_string(plan(session, "(INROOM BOX6 R16)"))
+    assert "IF (STATE D12-16 OPEN)" in text
+    assert "IF (STATE D15-16 OPEN)" not in text
 
 
 def test_figure_6_4_linkcondition_and_linkaid(session):

@@ -46,6 +46,20 @@
     (setv (get self.-rank-cache key) #(cond r))
     r)
 
+  (defn goal-class [self goal]
+    "The class of a main goal (chapter 8), from the GOAL-CLASS methods; 1 if none matches."
+    (for [m (.methods self.db (S "GOAL-CLASS"))]
+      (when (is-not (.match-method self m.pattern goal) None)
+        (return m.body)))
+    1)
+
+  (defn denied [self fact]
+    "The facts that a no to IS fact ? implies, from the DENIED methods."
+    (setv out [])
+    (for [#(m mb) (.db.matching-methods self (S "DENIED") fact {})]
+      (.extend out (lisp-items (.db.run-method self m mb))))
+    out)
+
   (defn alterable? [self cond]
     "True when some operator can change a condition of this predicate (rank below the maximum)."
     (< (.rank self cond) self.max-rank))

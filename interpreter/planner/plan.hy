@@ -11,7 +11,7 @@
 (import interpreter.planner.lisp [S lisp-items]
         interpreter.data [Symbol from-iter lisp-list])
 
-(setv PENDING "PENDING" FACT "FACT" ASSUMPTION "ASSUMPTION" SUB "SUB")
+(setv PENDING "PENDING" FACT "FACT" ASSUMPTION "ASSUMPTION" SUB "SUB" SHORTCUT "SHORTCUT")
 
 (defclass Entry []
   "One precondition of a PCS frame and how it is satisfied."
@@ -22,7 +22,8 @@
           self.name (.get kw "name")        ; G / A frame name once satisfied
           self.db (.get kw "db")            ; FACT: the model it held in
           self.atype (.get kw "atype")      ; ASSUMPTION: LOGIC, DOMINANCE, ...
-          self.sub (.get kw "sub")          ; SUB: the PC condition node
+          self.sub (.get kw "sub")          ; SUB: the PC condition node; SHORTCUT: the EX node
+          self.replace (.get kw "replace")  ; SHORTCUT: the name of the node it replaces
           self.linkaids (.get kw "linkaids" [])  ; ((assumption-name cond doors) ...)
           self.missing (.get kw "missing")))     ; observation environment if unknown
   (defn clone [self]
@@ -74,11 +75,7 @@
 
 (defn executes [node]
   "The EXECUTE nodes of a plan in execution order (innermost first)."
-  (setv out [])
-  (for [e node.ex.pcs.entries]
-    (when (= e.kind SUB) (.extend out (executes e.sub))))
-  (.append out node.ex)
-  out)
+  (executes-ex node.ex))
 
 ;;; ====================================================================
 ;;; Printing in the thesis's format (Figures 6-4, 9-1)
@@ -90,6 +87,7 @@
     (= e.kind FACT) (lq (~(S e.name) FACT ~c ~e.db))
     (= e.kind ASSUMPTION) (lq (~(S e.name) ASSUMPTION ~c ~(S e.atype)))
     (= e.kind SUB) (node-form e.sub instantiate)
+    (= e.kind SHORTCUT) (lq (~(S e.name) IF ~e.cond (REPLACE ~(S e.replace) ~(ex-form e.sub instantiate))))
     True (lq (~e.rank ~c))))
 
 (defn ex-form [ex instantiate]
@@ -115,6 +113,19 @@
 (defn plan-actions [node instantiate]
   "The plan's actions in execution order, each as a printed string."
   (lfor ex (executes node) (.action ex instantiate)))
+
+(defn plan-shortcuts [node instantiate]
+  "Every SHORTCUT entry of a plan: (name cond replaces actions)."
+  (lfor #(pcs _ e) (walk-entries node) :if (= e.kind SHORTCUT)
+        #(e.name e.cond e.replace (lfor ex (executes-ex e.sub) (.action ex instantiate)))))
+
+(defn executes-ex [ex]
+  "The EXECUTE nodes of an EXECUTE frame's plan in execution order (its own last)."
+  (setv out [])
+  (for [e ex.pcs.entries]
+    (when (= e.kind SUB) (.extend out (executes e.sub))))
+  (.append out ex)
+  out)
 
 (defn plan-assumptions [node instantiate]
   "Every ASSUMPTION entry of a plan: (name cond type entry)."

@@ -29,8 +29,9 @@
 
 (defclass UnknownFailure []
   "A path that failed only for missing information (6.7): kept for shortcuts."
-  (defn __init__ [self cond env pcs-name goal op]
-    (setv self.cond cond self.env env self.pcs-name pcs-name self.goal goal self.op op)))
+  (defn __init__ [self cond env pcs-name goal op bindings]
+    (setv self.cond cond self.env env self.pcs-name pcs-name self.goal goal self.op op
+          self.bindings bindings)))
 
 (defclass Planner []
   "Plans a condition from a world model, hierarchically by rank."
@@ -42,6 +43,18 @@
           self.min-rank (.get kw "min_rank" 2)
           self.max-steps (.get kw "max_steps" 20000)
           self.phase (.get kw "phase" "MAINGOAL")
+          ;; observe: called with (cond env) on a missing fact; True when it has just
+          ;; been observed (during link and execution planning the robot looks, 5.).
+          self.observe (.get kw "observe")
+          ;; labels: facts of an intermediate model (6.9.1) -> their tag, (MG132 PCS136)
+          self.labels (.get kw "labels" {})
+          ;; protect: ((cond LEVEL) ...) held for this planning only, beside the
+          ;; session's satisfied main goals: the goals planned before this one.
+          self.protect (.get kw "protect" [])
+          ;; forbid: conditions not to be assumed (a replan around a broken LINKAID, 7.3)
+          self.forbid (.get kw "forbid" [])
+          ;; observed: conditions a shortcut plan takes as seen true (6.7.2)
+          self.observed (.get kw "observed" [])
           self.current None          ; (alternative pcs entry world) being satisfied now
           self.failures []           ; every unknown-failure met, for shortcuts and messages
           self.backpoints []))
@@ -49,17 +62,18 @@
   ;; ------------------------------------------------------------------
   ;; Entry point
 
-  (defn plan [self kind goal world]
+  (defn plan [self kind goal world [name None]]
     "Plan goal from world (a context); return the completed alternatives, best first."
     (setv self.world world)
-    (setv name (.cgen self kind))
-    (setv alts [])
-    (for [#(op mb) (.domain.operators-for self goal)]
-      (setv root (CondNode kind name goal (.make-ex self op mb)))
-      (.append alts (Alternative root self.domain.max-rank)))
-    (when (not alts)
+    (setv name (or name (.cgen self kind)))
+    (setv roots (lfor #(op mb) (.operators-for self goal)
+                      (CondNode kind name goal (.make-ex self op mb))))
+    (when (not roots)
       (raise (PlanningError f"no operator can achieve {(.show self goal)}")))
-    (setv done (.search self alts))
+    (setv done (.search-roots self roots))
+    (when (and done (in self.phase #("MAINGOAL" "LINK")))
+      (import interpreter.planner.shortcuts [add-shortcuts])
+      (for [alt done] (add-shortcuts self alt)))
     (when (not done)
       (setv unknown (sorted (set (lfor f self.failures (.show self f.cond)))))
       (raise (PlanningError
@@ -68,6 +82,15 @@
                       (+ "; it depends on facts not yet known: " (.join ", " unknown))
                       "")))))
     done)
+
+  (defn search-roots [self roots]
+    "Search from these plan roots; the completed alternatives."
+    (setv alts (lfor r roots (Alternative r self.domain.max-rank)))
+    ;; The session's Lisp primitives (LINKAID, FIRST-ACTION?, ...) work on the
+    ;; planner that is running.
+    (setv outer self.session.planner self.session.planner self)
+    (try (.search self alts)
+         (finally (setv self.session.planner outer))))
 
   (defn search [self live]
     "Breadth-first search until some alternatives are complete; return those."
@@ -110,6 +133,10 @@
     ;; The Lisp programs run below see this entry and this world (LINKAID only moves
     ;; pending entries, which change no world, so the world stays valid).
     (setv self.current #(alt pcs e (get world 0)))
+    (when (any (gfor o self.observed (equal o cond)))
+      ;; A shortcut's condition: it will have been seen true when the plan runs.
+      (setv e.kind ASSUMPTION e.cond cond e.name (.cgen self "A") e.atype "OBSERVATION")
+      (return [#("db" alt)]))
     (setv approaches (.approach-list self cond e))
     (setv missing None)
     (while approaches
@@ -119,6 +146,12 @@
         (do (setv hits (.find-facts self cond world))
             (when hits (return (.use-facts self alt pcs i e hits)))
             (setv missing (.unknown self cond pcs))
+            (when (and (get missing 0) (!= (get missing 0) "PROTECTED") self.observe
+                       (self.observe cond (get missing 1)))
+              ;; Just observed: the answer is in the real-world model now.
+              (setv hits (.find-facts self cond world))
+              (when hits (return (.use-facts self alt pcs i e hits)))
+              (setv missing (.unknown self cond pcs)))
             (when (= (get missing 0) "PROTECTED") (return []))
             (when (get missing 0)
               ;; 6.2: no ACTION when information is missing and no assumption applies
@@ -131,7 +164,7 @@
           (return (.use-operators self alt pcs i e cond)))))
     (when (and missing (get missing 0))
       (setv failure (UnknownFailure cond (get missing 1) pcs.name
-                                    (.pcs-goal self alt pcs) pcs.op))
+                                    (.pcs-goal self alt pcs) pcs.op (dict pcs.bindings)))
       (.append alt.failures failure)
       (.append self.failures failure))
     [])
@@ -159,6 +192,7 @@
     (setv #(ctx added) world)
     (for [#(fact b) (.db.getall self cond ctx)]
       (setv label (cond (in fact added) "PRESENT"
+                        (in fact self.labels) (get self.labels fact)
                         (and (.unbound-vars? self cond) (.domain.alterable? self cond)) "REAL-PRESENT"
                         True "INITIAL"))
       (.append out #(fact b label)))
@@ -175,7 +209,8 @@
                 tpcs.name (.cgen self "PCS")))
       (.update tpcs.bindings (.bare-bindings self b))
       (setv te (get tpcs.entries i))
-      (setv te.kind FACT te.cond fact te.db (S label) te.name (.cgen self "G"))
+      (setv te.kind FACT te.cond fact te.db (if (isinstance label str) (S label) label)
+            te.name (.cgen self "G"))
       (.append results #("db" target)))
     results)
 
@@ -198,6 +233,7 @@
 
   (defn assume [self alt pcs i e cond missing]
     "Try the assumption programs on cond; record an ASSUMPTION entry if one applies."
+    (when (any (gfor f self.forbid (equal f cond))) (return False))
     (for [#(m mb) (.db.matching-methods self (S "ASSUMPTION") cond {})]
       (setv r (.run-lisp-method self m mb pcs))
       (when (is-not r None)
@@ -230,7 +266,7 @@
   (defn use-operators [self alt pcs i e cond]
     "Satisfy entry i by a sub-plan for each relevant operator (one alternative each)."
     (when (.ancestor-goal? self alt pcs cond) (return []))
-    (setv results [] ops (.domain.operators-for self cond))
+    (setv results [] ops (.operators-for self cond))
     (for [#(k #(op mb)) (enumerate ops)]
       (setv target (if (= k 0) alt (.clone alt)))
       (setv tpcs (.find-pcs self target pcs.name))
@@ -239,6 +275,26 @@
             te.sub (CondNode "PC" (.cgen self "PC") cond (.make-ex self op mb)))
       (.append results #("action" target)))
     results)
+
+  (defn operators-for [self cond]
+    "The operators that achieve cond without undoing a protected condition."
+    (lfor #(op mb) (.domain.operators-for self cond) :if (not (.violates? self op mb)) #(op mb)))
+
+  (defn violates? [self op mb]
+    "True when op (bound by mb) deletes a protected condition it does not add back."
+    (setv adds (lfor #(_ a) op.additions (instantiate a mb)))
+    (for [#(_ d) op.deletions]
+      (setv pattern (instantiate d mb))
+      ;; A deletion about no particular object could match anything; only one
+      ;; naming an object is held against the protections.
+      (when (any (gfor x (lisp-items (cdr pattern))
+                       (and (isinstance x Symbol) (not (.startswith x "?")))))
+        (for [p (+ self.session.protected self.protect)]
+          (setv c (car p))
+          (when (and (is-not (pmatch pattern c {} self.interp) None)
+                     (not (any (gfor a adds (equal a c)))))
+            (return True)))))
+    False)
 
   (defn make-ex [self op mb]
     "A new EXECUTE frame with its PCS frame, every precondition pending."
@@ -289,8 +345,8 @@
   ;; Helpers
 
   (defn cgen [self prefix]
-    "A new frame name from the shared counter (MG1, EX4, PCS5, ...)."
-    (str (. (.db.frames.cgen self prefix) name)))
+    "A new frame name from the session's shared counter."
+    (.session.cgen self prefix))
 
   (defn find-pcs [self alt name]
     "The PCS node called name in alt's tree."

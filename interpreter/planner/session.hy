@@ -41,6 +41,61 @@
     (.append self.plans #(goal alts))
     alts)
 
+  ;; ------------------------------------------------------------------
+  ;; The model of the real world (INITIAL): what the robot knows now
+
+  (defn known [self c]
+    "TRUE, FALSE or UNKNOWN: what the real-world model says of condition c."
+    (setv initial (.initial self))
+    (when (.interp.db.here-item self c initial) (return "TRUE"))
+    (when (.interp.db.here-item self (lisp-list (S "NOT") c) initial) (return "FALSE"))
+    (if (get (.unknown-env self c) 0) "UNKNOWN" "FALSE"))
+
+  (defn unknown-env [self c [present None]]
+    "Run the UNKNOWN theorems on c in the real-world model: [missing? env-or-result]."
+    (setv present (or present (.initial self)))
+    (for [#(m mb) (.interp.db.matching-methods self (S "UNKNOWN") c {})]
+      (with [_ (.interp.bindings self {(S "FRAME") None (S "PRESENT") present
+                                       (S "CONDITION") c})]
+        (setv r (.interp.db.run-method self m mb)))
+      (cond
+        (is r None) (return [False None])
+        (and (isinstance r Cons) (in (car r) #("CONCLUSIVE" "INCONCLUSIVE"))) (return [True r])
+        True (return [False r])))
+    [False None])
+
+  (defn learn [self fact]
+    "Make fact true in the real-world model (and forget that it was false)."
+    (setv initial (.initial self))
+    (.remove initial (lisp-list (S "NOT") fact))
+    (.add initial fact))
+
+  (defn unlearn [self fact]
+    "Make fact false in the real-world model."
+    (setv initial (.initial self))
+    (.remove initial fact)
+    (.add initial (lisp-list (S "NOT") fact)))
+
+  (defn robot-room [self]
+    "The room HAIRRY-REASONER is in, by the real-world model."
+    (setv hits (.interp.db.getall self (lisp-list (S "INROOM") (S "HAIRRY-REASONER") (S "?R"))
+                                  (.initial self)))
+    (when hits (get (get (get hits 0) 1) (S "R"))))
+
+  (defn robot-at? [self c rooms]
+    "True when condition c puts the robot in one of rooms (names as strings)."
+    (setv items (lisp-items c))
+    (and (= (len items) 3) (= (get items 0) "INROOM") (= (get items 1) "HAIRRY-REASONER")
+         (in (str (get items 2)) rooms)))
+
+  (defn cgen [self prefix]
+    "A new frame name from the shared counter (MG1, EX4, LINK357, ...)."
+    (str (. (.interp.db.frames.cgen self prefix) name)))
+
+  (defn protect [self c level]
+    "Protect condition c at level (a satisfied main goal: MAINGOAL)."
+    (.append self.protected (lisp-list c (S level))))
+
   (defn outline [self alts]
     "The thesis-format outline (a Lisp datum) of a planned goal's alternatives."
     (alternatives-form (. (get alts 0) root name) alts instantiate))
@@ -89,7 +144,7 @@
     (for [#(f b) (.interp.db.getall self (lisp-list (S "CONNECTS") (S "?D") room (S "?")) (.initial self))]
       (setv d (get b (S "D")))
       (when (and (!= d door)
-                 (.interp.db.here self (lisp-list (S "STATE") d (S "OPEN")) (.initial self)))
+                 (.interp.db.here-item self (lisp-list (S "STATE") d (S "OPEN")) (.initial self)))
         (return d)))
     None)
 
@@ -97,8 +152,11 @@
     "Move the pending preconditions that start with prefix before the assumption, noting the LINKAID."
     (setv #(alt pcs here _) self.planner.current)
     (setv prefix (lisp-items prefix) moved [])
-    (for [e pcs.entries]
-      (when (and (= e.kind PENDING) (is-not e here))
+    ;; Only entries after the assumption move: an earlier tag already put them
+    ;; before it, and "this system finds the first tag" (6.5).
+    (setv after (cut pcs.entries (+ (.index pcs.entries here) 1) None))
+    (for [e after]
+      (when (= e.kind PENDING)
         (setv ec (instantiate e.cond pcs.bindings) items (lisp-items ec))
         (when (and (>= (len items) (len prefix))
                    (all (gfor #(a b) (zip prefix items) (equal a b))))
@@ -119,23 +177,32 @@
     (S "T"))
 
   (defn dominated? [self c]
-    "T when the current operator dominates some operator that achieves c (6.4.3)."
+    "(T pending...) when the current operator dominates one that achieves c (6.4.3), else NIL."
+    ;; The pending conditions listed are those of the cover still to be planned:
+    ;; the assumption rests on them, so they are planned before it (6.5, tag M2).
     (setv #(alt pcs here _) self.planner.current)
     (setv own (lfor e pcs.entries :if (is-not e here)
-                    (instantiate e.cond pcs.bindings)))
+                    #((instantiate e.cond pcs.bindings) e)))
     (for [#(op2 mb) (.domain.operators-for self c)]
       (setv needed (lfor #(rank p) op2.preconditions :if (> rank 1) p))
-      (when (.cover self needed mb own) (return (S "T"))))
+      (setv used (.cover self needed mb own))
+      (when (is-not used None)
+        (return (from-iter (+ [(S "T")]
+                              (lfor #(oc e) used :if (= e.kind PENDING) oc))))))
     None)
 
   (defn cover [self needed b own]
-    "True when each condition in needed is among own (or an unalterable fact), consistently."
-    (when (not needed) (return True))
+    "The (cond entry) pairs of own that meet each condition in needed consistently, or None."
+    ;; An unalterable fact of the initial model meets a condition as well.
+    (when (not needed) (return []))
     (setv p (instantiate (get needed 0) b) rest (cut needed 1 None))
-    (for [o own]
-      (setv b2 (pmatch p o b self.interp))
-      (when (and (is-not b2 None) (.cover self rest b2 own)) (return True)))
+    (for [#(oc e) own]
+      (setv b2 (pmatch p oc b self.interp))
+      (when (is-not b2 None)
+        (setv more (.cover self rest b2 own))
+        (when (is-not more None) (return (+ [#(oc e)] more)))))
     (when (not (.domain.alterable? self p))
       (for [#(f b2) (.interp.db.getall self p (.initial self) b)]
-        (when (.cover self rest b2 own) (return True))))
-    False))
+        (setv more (.cover self rest b2 own))
+        (when (is-not more None) (return more))))
+    None))

@@ -1,0 +1,234 @@
+;;; The CONTROLLER (chapter 8): divides the main goals into classes, and for each
+;;; class plans every goal (in the intermediate models of the goals planned
+;;; before it, 6.9.1), then links and executes the plans one at a time, until
+;;; every goal holds; it ends with the REVIEW OF PLAN EXECUTED and the statistics.
+
+(require interpreter.planner.lisp [lq])
+(import time
+        interpreter.planner.lisp [car cdr S lisp-items]
+        interpreter.planner.plan [plan-actions]
+        interpreter.planner.search [Planner]
+        interpreter.planner.observer [Observer]
+        interpreter.planner.executor [Executor ExecutionError]
+        interpreter.planner.linker [Linker Choice]
+        interpreter.conniver.matcher [instantiate]
+        interpreter.data [Symbol lisp-list]
+        interpreter.errors [PlanningError]
+        interpreter.printer [to-string])
+
+(setv ROBOT "HAIRRY-REASONER")
+
+(defclass MainGoal []
+  "One main goal of a run: its MG frame name, its plan's subplans and its state."
+  (defn __init__ [self name goal alts]
+    (setv self.name name self.goal goal self.alts alts
+          self.deps []             ; main goals whose plans must be executed first (6-34)
+          self.executed False self.failed False self.replanned False)
+    None))
+
+(defclass Stats []
+  "The counts the REVIEW ends with."
+  (defn __init__ [self]
+    (setv self.database 0 self.planned 0 self.shortcuts 0)
+    None))
+
+(defclass Run []
+  "One run: plan, link and execute a list of main goals against the real world."
+  (defn __init__ [self session answers transcript [world None] [max-steps 20000]]
+    (setv self.session session
+          self.transcript transcript
+          self.world world           ; a simulated real world to act in, or None
+          self.max-steps max-steps
+          self.stats (Stats)
+          self.review []             ; the actions executed, in order
+          self.mgs []                ; every MainGoal planned
+          self.link-roots []         ; the link plans made (for observation)
+          self.unmet [])             ; goals left unsatisfied, with why
+    (setv self.observer (Observer session answers transcript)
+          self.executor (Executor self)
+          self.linker (Linker self))
+    None)
+
+  (defn say [self text]
+    "One line of the transcript."
+    (.transcript.say self text))
+
+  (defn show [self x]
+    "The printed form of a datum."
+    (to-string x))
+
+  (defn open-plans [self]
+    "The plans whose facts matter now: those executing, unexecuted main goals', links'."
+    (+ (list self.executor.open)
+       (lfor mg self.mgs :if (not (or mg.executed mg.failed)) alt mg.alts alt.root)
+       self.link-roots))
+
+  ;; ------------------------------------------------------------------
+  ;; The run
+
+  (defn solve [self goals]
+    "Plan, link and execute goals (ground conditions); True when all hold at the end."
+    (setv start (time.process-time))
+    (for [g goals] (.session.domain.check-goal self g))
+    (for [#(klass members) (.classes self goals)]
+      (setv planned [])
+      (for [goal members]
+        (if (= (.session.known self goal) "TRUE")
+            (do (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")
+                (.session.protect self goal "MAINGOAL"))
+            (do (setv mg (.plan-main-goal self goal planned))
+                (when mg (.append planned mg)))))
+      (.execute-class self planned))
+    (for [g goals]
+      (when (and (!= (.session.known self g) "TRUE")
+                 (not-in (.show self g) (lfor #(u _) self.unmet (.show self u))))
+        (.append self.unmet #(g "it does not hold at the end"))))
+    (.review-lines self (- (time.process-time) start))
+    (not self.unmet))
+
+  (defn classes [self goals]
+    "The goals grouped by class, lowest first; in a class, highest rank first, last typed first."
+    (setv d self.session.domain groups {})
+    (for [#(i g) (enumerate goals)]
+      (.append (.setdefault groups (.goal-class d g) []) #(i g)))
+    (lfor k (sorted groups)
+          #(k (lfor #(i g) (sorted (get groups k) :key (fn [ig] #((- (.rank d (get ig 1))) (- (get ig 0)))))
+                    g))))
+
+  ;; ------------------------------------------------------------------
+  ;; Planning main goals, in the intermediate models of earlier plans (6.9.1)
+
+  (defn plan-main-goal [self goal earlier]
+    "Plan goal as a main goal; None (and the reason noted) when no plan is found."
+    (setv name (.session.cgen self "MG"))
+    (.say self f"INITIATING PLANNING {name} {(.show self goal)}")
+    (setv prior (.prior-plan self goal earlier))
+    (try
+      (if prior
+          (setv #(alt alts) (.plan-after self name goal prior earlier))
+          (setv alt None alts (.plan self name goal (.session.initial self) {} earlier)))
+      (except [err PlanningError]
+        (.say self f"NO PLAN FOUND FOR {name} {(.show self goal)}")
+        (.append self.unmet #(goal err.message))
+        (return None)))
+    (setv mg (MainGoal name goal alts))
+    (when prior
+      ;; The plan uses the other plan's output: that one goes first, and its other
+      ;; subplans are pruned (9.1, 6:38:42).
+      (.append mg.deps prior)
+      (setv prior.alts [alt]))
+    (.append self.mgs mg)
+    (.say self f"FINISHED PLANNING {name} {(.show self goal)}")
+    mg)
+
+  (defn plan [self name goal world labels [earlier []]]
+    "The subplans of goal planned as main goal name from world, earlier plans' goals protected."
+    (setv protect (lfor mg earlier (lisp-list mg.goal (S "MAINGOAL"))))
+    (setv planner (Planner self.session :max_steps self.max-steps :labels labels :protect protect))
+    (try (.plan planner "MG" goal world name)
+         (except [err PlanningError]
+           (when (not protect) (raise))
+           ;; The goals may conflict: plan this one on its own, as if alone.
+           (setv planner (Planner self.session :max_steps self.max-steps :labels labels))
+           (.plan planner "MG" goal world name))))
+
+  (defn objects [self goal]
+    "The objects a goal is about, other than the robot."
+    (lfor x (lisp-items (cdr goal)) :if (and (isinstance x Symbol) (!= x ROBOT)) x))
+
+  (defn prior-plan [self goal earlier]
+    "The last earlier plan that changes a fact about goal's objects, or None."
+    (setv objs (.objects self goal))
+    (for [mg (reversed earlier)]
+      (when (any (gfor alt mg.alts (get (.output-model self mg alt objs) 1)))
+        (return mg)))
+    None)
+
+  (defn output-model [self mg alt objs]
+    "The initial model with the facts about objs as alt leaves them: (context labels)."
+    (setv initial (.session.initial self))
+    (setv planner (Planner self.session))
+    (setv final (.push initial) added (set))
+    (.replay planner alt.root final added None None)
+    (setv about (fn [f] (any (gfor x (lisp-items (cdr f)) (in x objs)))))
+    (setv model (.push initial) labels {}
+          tag (lisp-list (S mg.name) (S alt.root.ex.pcs.name)))
+    (for [f (list (.facts initial))]
+      (when (and (about f) (not (.contains final f))) (.remove model f) (setv (get labels f) tag)))
+    (for [f added]
+      (when (and (about f) (not (.contains initial f)))
+        (.add model f) (setv (get labels f) tag)))
+    #(model labels))
+
+  (defn plan-after [self name goal prior earlier]
+    "Plan goal once after each subplan of prior; keep the best: (prior-subplan alts)."
+    (setv best None objs (.objects self goal) err None)
+    (for [alt prior.alts]
+      (setv #(model labels) (.output-model self prior alt objs))
+      (try (setv alts (.plan self name goal model labels earlier))
+           (except [e PlanningError] (setv err e) (continue)))
+      (setv cost (len (plan-actions (. (get alts 0) root) instantiate)))
+      (when (or (is best None) (< cost (get best 0)))
+        (setv best #(cost alt alts))))
+    (when (is best None) (raise err))
+    #((get best 1) (get best 2)))
+
+  ;; ------------------------------------------------------------------
+  ;; Linking and executing a class
+
+  (defn execute-class [self mgs]
+    "Link and execute the class's plans one at a time (chapter 8)."
+    (setv source "INITIAL")
+    (while True
+      (setv pending (lfor mg mgs :if (not (or mg.executed mg.failed)) mg))
+      (when (not pending) (break))
+      (setv avail (lfor mg pending :if (all (gfor d mg.deps (or d.executed d.failed))) mg))
+      (setv choice (.linker.choose self avail source))
+      (when (isinstance choice list)
+        (for [#(mg broken) choice] (.replan self mg broken))
+        (continue))
+      (when (is choice None)
+        ;; No link could be planned into any plan: these goals cannot be reached.
+        (for [mg avail]
+          (.say self f"NO LINK FOUND FOR {mg.name} {(.show self mg.goal)}")
+          (.append self.unmet #(mg.goal "no link into its plan could be planned"))
+          (setv mg.failed True))
+        (continue))
+      (setv mg choice.mg)
+      (setv mg.alts [choice.alt] self.link-roots [])
+      (try
+        (when choice.link (.executor.execute self choice.link))
+        (.executor.execute self choice.alt.root)
+        (when (!= (.session.known self mg.goal) "TRUE")
+          ;; The plan ran but its goal does not hold: plan it afresh from here.
+          (.executor.achieve self mg.goal 0))
+        (setv mg.executed True)
+        (.session.protect self mg.goal "MAINGOAL")
+        (setv source mg.name)
+        (except [err ExecutionError]
+          (.say self f"EXECUTION OF {mg.name} {(.show self mg.goal)} FAILED: {err.message}")
+          (.append self.unmet #(mg.goal err.message))
+          (setv mg.failed True)))))
+
+  (defn replan [self mg broken]
+    "Replan a main goal from the present world without the assumptions the link broke (7.3)."
+    (setv mg.replanned True)
+    (.say self f"INITIATING REPLAN {mg.name} {(.show self mg.goal)}")
+    (setv planner (Planner self.session :max_steps self.max-steps :forbid broken))
+    (try (setv mg.alts (.plan planner "MG" mg.goal (.session.initial self) mg.name))
+         (except [PlanningError] None))
+    (.say self f"FINISHED REPLAN {mg.name} {(.show self mg.goal)}"))
+
+  ;; ------------------------------------------------------------------
+  ;; The end
+
+  (defn review-lines [self seconds]
+    "The REVIEW OF PLAN EXECUTED and the statistics lines."
+    (.say self "REVIEW OF PLAN EXECUTED")
+    (for [#(i a) (enumerate self.review 1)]
+      (.say self f"({i}) {(.join " " (map str (lisp-items a)))}"))
+    (.say self f"PRECONDITIONS SATISFIED IN THE DATABASE: {self.stats.database}")
+    (.say self f"PRECONDITION SATISFIED BY PLANNING DURING EXECUTION: {self.stats.planned}")
+    (.say self f"SHORTCUTS TAKEN: {self.stats.shortcuts}")
+    (setv self.seconds seconds)
+    (.say self f"TOTAL RUNTIME: {seconds :.3f} seconds")))

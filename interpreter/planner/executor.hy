@@ -1,0 +1,151 @@
+;;; The EXECUTOR (chapter 8): carries out a plan tree in order, checking each
+;;; condition against the real-world model, planning in detail from the present
+;;; world for every condition that was assumed and does not hold ("EXECUTION
+;;; PLANNING BEGINNING"), and checking an operator's preconditions before its action.
+
+(import interpreter.planner.lisp [car cdr S lisp-items]
+        interpreter.planner.plan [SUB]
+        interpreter.planner.search [Planner]
+        interpreter.conniver.matcher [instantiate pattern-vars]
+        interpreter.data [lisp-list]
+        interpreter.errors [HairryError PlanningError]
+        interpreter.world [ActionRefused]
+        interpreter.printer [to-string])
+
+(defclass ExecutionError [HairryError]
+  "An action that cannot be carried out, or a condition that cannot be planned for.")
+
+(defclass Executor []
+  "Executes plans against the real world (simulated or asked), planning as it goes."
+  (defn __init__ [self run]
+    (setv self.run run
+          self.session run.session
+          self.transcript run.transcript
+          self.observer run.observer
+          self.stats run.stats
+          self.open []              ; the plans being executed, outermost first
+          self.max-depth 8          ; execution planning nested deeper than this fails
+          self.max-rounds 8)        ; attempts to meet an action's preconditions
+    None)
+
+  (defn known [self c]
+    "TRUE, FALSE or UNKNOWN in the real-world model."
+    (.session.known self c))
+
+  ;; ------------------------------------------------------------------
+  ;; PROG, FACT, ASSUMPTION and ACTION (chapter 8)
+
+  (defn execute [self root]
+    "Execute one plan (a link or a main goal), its goal first checked in the real world."
+    (.append self.open root)
+    (try (.execute-node self root 0)
+         (finally (.remove self.open root))))
+
+  (defn execute-node [self node depth]
+    "A condition PROG: dropped when its goal already holds, else its EXECUTE frame is run."
+    (if (= (.known self node.goal) "TRUE")
+        (+= self.stats.database 1)
+        (.execute-ex self node.ex depth)))
+
+  (defn execute-ex [self ex depth]
+    "Run an EXECUTE frame: its preconditions in order, then its action."
+    (setv pcs ex.pcs deferred [])
+    (for [e (list pcs.entries)]
+      (.settle self deferred depth)
+      (if (= e.kind SUB)
+          (.execute-node self e.sub depth)
+          (.check-entry self (instantiate e.cond pcs.bindings) deferred depth)))
+    (.settle self deferred depth)
+    (.perform self ex depth))
+
+  (defn check-entry [self c deferred depth]
+    "A FACT or ASSUMPTION: go on if c holds, plan for it if not, wait if it is unknown."
+    ;; A pattern (an unbound variable) is left to the action's own check.
+    (when (pattern-vars c) (return))
+    (setv k (.known self c))
+    (when (and (= k "UNKNOWN") (.observer.observe-if-possible self c))
+      (setv k (.known self c)))
+    (cond (= k "TRUE") (+= self.stats.database 1)
+          (= k "FALSE") (.achieve self c depth)
+          ;; Unknown and not visible here: decide once it is seen, or at the action.
+          True (.append deferred c)))
+
+  (defn settle [self deferred depth]
+    "Deal with each deferred condition whose truth has become known since."
+    (for [c (list deferred)]
+      (setv k (.known self c))
+      (when (!= k "UNKNOWN")
+        (.remove deferred c)
+        (if (= k "TRUE") (+= self.stats.database 1) (.achieve self c depth)))))
+
+  (defn perform [self ex depth]
+    "Check the operator's preconditions in the real world, meet the unmet, then act."
+    (setv action (.action ex instantiate) op ex.op)
+    (for [_ (range self.max-rounds)]
+      (setv #(unmet b) (.first-unmet self op (dict ex.pcs.bindings)))
+      (when (is unmet None)
+        (.act self action op b)
+        (return))
+      (when (pattern-vars unmet)
+        (raise (ExecutionError f"cannot execute {(.show self action)}: nothing satisfies {(.show self unmet)}")))
+      (.achieve self unmet depth))
+    (raise (ExecutionError f"cannot execute {(.show self action)}: its preconditions cannot all be met")))
+
+  (defn first-unmet [self op b]
+    "The first precondition of op (highest rank first) not true in the real world, and the bindings."
+    (setv initial (.session.initial self))
+    (for [#(rank p) (sorted op.preconditions :key (fn [rp] (- (get rp 0))))]
+      (setv c (instantiate p b))
+      (if (pattern-vars c)
+          (do (setv hits (.session.interp.db.getall self c initial b))
+              (if hits
+                  (setv b (dict (get (get hits 0) 1)))
+                  (return #(c b))))
+          (do (setv k (.known self c))
+              (when (and (= k "UNKNOWN") (.observer.observe-if-possible self c))
+                (setv k (.known self c)))
+              (when (!= k "TRUE") (return #(c b))))))
+    #(None b))
+
+  (defn act [self action op b]
+    "Execute one action: announce it, change the world and the model, then look around."
+    (setv room (.session.robot-room self))
+    (.say self.transcript (+ "*****EXECUTE ACTION: " (.join " " (map str (lisp-items action)))))
+    (when self.run.world
+      (try (.run.world.execute self action self.session.domain.operators self.session.interp)
+           (except [err ActionRefused]
+             (raise (ExecutionError (+ "the real world refused the action: " err.message))))))
+    (setv initial (.session.initial self) db self.session.interp.db)
+    (for [#(_ d) op.deletions]
+      (for [#(fact _) (.getall db (instantiate d b) initial)]
+        (.session.unlearn self fact)))
+    (for [#(_ a) op.additions]
+      (.session.learn self (instantiate a b)))
+    (.append self.run.review action)
+    (when (!= room (.session.robot-room self))
+      (.observer.look-around self (.run.open-plans self))))
+
+  ;; ------------------------------------------------------------------
+  ;; Planning during execution
+
+  (defn achieve [self c depth]
+    "Plan c in detail from the present world (EXECUTION PLANNING) and execute the plan."
+    (when (>= depth self.max-depth)
+      (raise (ExecutionError f"cannot satisfy {(.show self c)}: execution planning nested too deep")))
+    (+= self.stats.planned 1)
+    (.say self.transcript f"EXECUTION PLANNING BEGINNING {(.show self c)}")
+    (setv planner (Planner self.session :phase "EXECUTION" :min_rank 1
+                           :observe self.observer.observe-missing
+                           :max_steps self.run.max-steps))
+    (try (setv alts (.plan planner "MG" c (.session.initial self)))
+         (except [err PlanningError]
+           (raise (ExecutionError (+ f"cannot satisfy {(.show self c)}: " err.message)))))
+    (setv root (. (get alts 0) root))
+    (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self c)}")
+    (.append self.open root)
+    (try (.execute-node self root (+ depth 1))
+         (finally (.remove self.open root))))
+
+  (defn show [self x]
+    "The printed form of a datum."
+    (to-string x)))

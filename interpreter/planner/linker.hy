@@ -1,0 +1,153 @@
+;;; The LINKER (chapter 7): plans links from where the robot is to the
+;;; LINKCONDITIONs of the main-goal plans that may go next, checks each link
+;;; against the plan's LINKAIDs, and chooses one plan to link (shortest link,
+;;; then the one-in-one-out rule).
+
+(require interpreter.planner.lisp [lq])
+(import interpreter.planner.lisp [car cdr S lisp-items]
+        interpreter.planner.plan [walk-entries plan-actions ASSUMPTION]
+        interpreter.planner.search [Planner]
+        interpreter.conniver.matcher [instantiate]
+        interpreter.data [Cons Symbol from-iter lisp-list]
+        interpreter.errors [PlanningError]
+        interpreter.printer [to-string])
+
+(defclass Choice []
+  "The main goal linked next: its chosen subplan and the link plan to run first (or None)."
+  (defn __init__ [self mg alt link]
+    (setv self.mg mg self.alt alt self.link link)
+    None))
+
+(defclass Linker []
+  "Chooses the next main-goal plan to execute and plans the link into it."
+  (defn __init__ [self run]
+    (setv self.run run
+          self.session run.session
+          self.transcript run.transcript
+          self.saved {})            ; (from, to) -> link alternatives planned before (7.2)
+    None)
+
+  (defn linkconditions [self alt]
+    "The LINKAGE assumptions of a plan: [(assumption-name cond linkaids) ...]."
+    (lfor #(pcs _ e) (walk-entries alt.root)
+          :if (and (= e.kind ASSUMPTION) (= e.atype "LINKAGE"))
+          #(e.name (instantiate e.cond pcs.bindings) e.linkaids)))
+
+  (defn output-linkage [self lc]
+    "The fact of the real-world model that lc's link starts from: (INROOM HAIRRY-REASONER R4)."
+    (setv items (lisp-items lc))
+    (setv pattern (from-iter (+ (cut items 2) (lfor _ (cut items 2 None) (S "?")))))
+    (setv hits (.session.interp.db.getall self pattern (.session.initial self)))
+    (if hits (get (get hits 0) 0) pattern))
+
+  (defn choose [self mgs source [strict True]]
+    "Link one of mgs: a Choice, [(mg broken-conds) ...] to replan (7.3), or None."
+    (setv free [] pairs [])
+    (for [mg mgs]
+      (for [alt mg.alts]
+        (setv lcs (.linkconditions self alt))
+        (if (or (not lcs) (= (.session.known self (get (get lcs 0) 1)) "TRUE"))
+            (.append free #(mg alt))
+            (.append pairs #(mg alt (get lcs 0))))))
+    (when free
+      ;; Already linked: the LINKCONDITION holds where the robot is (9.1, 6:42:34).
+      (setv #(mg alt) (.one-in-one-out self free))
+      (return (Choice mg alt None)))
+    (when (not pairs) (return None))
+    (setv links (.plan-links self pairs source))
+    ;; (cost mg alt link-alternative link-name keeps-linkaids?) for every planned link
+    (setv candidates [])
+    (for [#(mg alt #(aname lc aids)) pairs]
+      (setv #(name alts) (get links (.pair-key self lc)))
+      (for [la alts]
+        (.append candidates #((len (plan-actions la.root instantiate)) mg alt la name
+                              (.broken-linkaids self la aids)))))
+    (when (not candidates) (return None))
+    ;; Only the shortest links are considered (7.2); when none of them keeps its
+    ;; plan's LINKAIDs, that plan is replanned to accept the link (7.3).
+    (setv shortest (min (gfor c candidates (get c 0))))
+    (setv best-ones (lfor c candidates :if (= (get c 0) shortest) c))
+    (setv ok (lfor c best-ones :if (not (get c 5)) c))
+    (when (not ok)
+      ;; [(mg broken-assumption-conds) ...] for the caller to replan
+      (setv replan [] seen [])
+      (for [c best-ones]
+        (when (and (not (. (get c 1) replanned)) (not-in (get c 1) seen))
+          (.append seen (get c 1))
+          (.append replan #((get c 1) (get c 5)))))
+      (when (and replan strict) (return replan))
+      ;; Replanned already: the shortest link that keeps its LINKAIDs, else the shortest.
+      (setv kept (lfor c candidates :if (not (get c 5)) c))
+      (setv ok (if kept
+                   (lfor c kept :if (= (get c 0) (min (gfor k kept (get k 0)))) c)
+                   best-ones)))
+    (setv #(_ mg alt la name _) (get (.one-in-one-out self (lfor c ok #((get c 1) c))) 1))
+    (.say self.transcript f"LINKS SUCCESSFULLY PLANNED ({name})")
+    (Choice mg alt la.root))
+
+  (defn one-in-one-out [self options]
+    "Among (mg x) options, the first whose main goal has a single subplan, else the first."
+    (for [o options]
+      (when (= (len (. (get o 0) alts)) 1) (return o)))
+    (get options 0))
+
+  (defn pair-key [self lc]
+    "The key of a link pair: from the robot's present position to lc."
+    #((to-string (.output-linkage self lc)) (to-string lc)))
+
+  (defn plan-links [self pairs source]
+    "Announce the link pairs and plan each distinct one from the present world."
+    (setv links {} shown [])
+    (for [#(mg alt #(aname lc aids)) pairs]
+      (setv key (.pair-key self lc))
+      (when (not-in key links)
+        (setv (get links key) [(.session.cgen self "LINK") []]))
+      (setv link-name (get (get links key) 0))
+      (.append shown (lq (~(S link-name) (~(.output-linkage self lc) ~lc)
+                          (~(S source) ~None ~(S mg.name) ~(S aname) ~(S alt.root.ex.pcs.name))))))
+    ;; CONNIVER lists grow at the front: the thesis prints the last pair first.
+    (.say self.transcript (+ "INITIATE LINK PLANNING "
+                             (.join " " (gfor f (reversed shown) (to-string f)))))
+    (for [#(key entry) (.items links)]
+      (setv #(from to) key)
+      (setv lc (get (lfor #(mg alt #(a c d)) pairs :if (= (to-string c) to) c) 0))
+      (setv (get entry 1) (.plan-link self key lc (get entry 0))))
+    (dfor #(k v) (.items links) k (tuple v)))
+
+  (defn plan-link [self key lc name]
+    "The link alternatives into lc, from the saved links when still valid."
+    (setv saved (.get self.saved key))
+    (when (and saved (all (gfor la saved (.still-valid? self la))))
+      (return saved))
+    (setv planner (Planner self.session :phase "LINK" :min_rank 2
+                           :observe self.run.observer.observe-missing
+                           :max_steps self.run.max-steps))
+    (try (setv alts (.plan planner "LINK" lc (.session.initial self) name))
+         (except [PlanningError] (setv alts [])))
+    (setv (get self.saved key) alts)
+    (setv self.run.link-roots (+ self.run.link-roots (lfor a alts a.root)))
+    alts)
+
+  (defn still-valid? [self la]
+    "True when no assumption of a saved link is now known false."
+    (for [#(pcs _ e) (walk-entries la.root)]
+      (when (and (= e.kind ASSUMPTION)
+                 (= (.session.known self (instantiate e.cond pcs.bindings)) "FALSE"))
+        (return False)))
+    True)
+
+  (defn broken-linkaids [self la aids]
+    "The assumed conditions whose LINKAIDs link la breaks (7.2): it passes none of their doors."
+    (setv actions (plan-actions la.root instantiate))
+    (setv mentioned (set (gfor a actions x (lisp-items a) (str x))))
+    (setv broken [])
+    (for [aid aids]
+      (setv #(aname c doors) (lisp-items aid))
+      (when (and doors (!= (.session.known self c) "TRUE")
+                 (not (any (gfor d (lisp-items doors) (in (str d) mentioned)))))
+        (.append broken c)))
+    broken)
+
+  (defn say [self text]
+    "One line of the transcript."
+    (.transcript.say self text)))

@@ -1,0 +1,73 @@
+;;; Observation (chapter 5, section 6.3): the robot learns a fact only by asking
+;;; about it, only while it is in one of the fact's CONCLUSIVE rooms, only when
+;;; the fact matters to a plan still open, and never twice.
+
+(import interpreter.planner.lisp [car cdr cadr S lisp-items]
+        interpreter.planner.plan [walk-entries FACT ASSUMPTION PENDING]
+        interpreter.conniver.matcher [instantiate pattern-vars]
+        interpreter.data [Cons lisp-list]
+        interpreter.printer [to-string])
+
+(defclass Observer []
+  "Asks the answer source about facts, and puts each answer into the real-world model."
+  (defn __init__ [self session answers transcript]
+    (setv self.session session
+          self.answers answers       ; WorldAnswers, ScriptAnswers or TerminalAnswers
+          self.transcript transcript
+          self.asked (set)           ; every fact asked about (as printed)
+          self.questions [])         ; (room fact answer) in order, for --json
+    None)
+
+  (defn conclusive-here? [self env]
+    "True when the robot's room is among the CONCLUSIVE rooms of an environment."
+    (setv room (.session.robot-room self))
+    (setv items (lisp-items env))
+    (and (>= (len items) 2) (= (get items 0) "CONCLUSIVE")
+         (in room (lisp-items (get items 1)))))
+
+  (defn observe-missing [self c env]
+    "The planner's hook: ask about c now if the robot can see it; True when asked."
+    (when (and (not (pattern-vars c)) (not-in (to-string c) self.asked)
+               (.conclusive-here? self env))
+      (.ask self c)
+      (return True))
+    False)
+
+  (defn observe-if-possible [self c]
+    "Ask about c if it is unknown, observable here and not yet asked; True if asked."
+    (when (or (pattern-vars c) (in (to-string c) self.asked)) (return False))
+    (setv #(missing env) (.session.unknown-env self c))
+    (and missing (.observe-missing self c env)))
+
+  (defn look-around [self plans]
+    "On entering a room: ask about each fact the open plans rest on that is visible here."
+    (for [c (.relevant-facts self plans)]
+      (.observe-if-possible self c)))
+
+  (defn relevant-facts [self plans]
+    "The ground conditions the plans assume or leave unplanned, in plan order, once each."
+    (setv seen (set) out [])
+    (for [root plans]
+      (for [#(pcs _ e) (walk-entries root)]
+        (when (in e.kind #(ASSUMPTION PENDING))
+          (setv c (instantiate e.cond pcs.bindings) key (to-string c))
+          (when (and (not (pattern-vars c)) (not-in key seen))
+            (.add seen key) (.append out c)))))
+    out)
+
+  (defn ask [self c]
+    "Ask IS c ? in the thesis's words, and incorporate the answer."
+    (setv room (.session.robot-room self) key (to-string c))
+    (.add self.asked key)
+    (.say self.transcript f"HAIRRY-REASONER IN ROOM {room}")
+    (.say self.transcript f"IS {key} ?")
+    (setv yes (.answers.answer self c self.transcript.say))
+    (.append self.questions #(room c yes))
+    (if yes
+        (do (.session.learn self c)
+            (.say self.transcript key))
+        (do (.session.unlearn self c)
+            (for [d (.session.domain.denied self c)]
+              (.session.learn self d)
+              (.say self.transcript (to-string d)))))
+    yes))

@@ -1,0 +1,83 @@
+;;; The SHORTCUT-GENERATOR (6.7.2): after a plan is complete, each unknown-failure
+;;; met while making it is tested against three conditions; when all hold, the
+;;; failed operator's plan segment is inserted as (SCn IF cond (REPLACE tag plan))
+;;; just after the point where cond can be observed.
+;;;
+;;;  1. Relevance: some node of the final plan still has the failed operator's goal.
+;;;  2. Observability: before that node's action, the plan brings the robot into a
+;;;     room of the fact's CONCLUSIVE observation environment.
+;;;  3. Improvement: with the fact assumed seen there, the failed operator plans
+;;;     from the world of that point with fewer actions than the node has left.
+
+(import interpreter.planner.lisp [car cdr cadr S lisp-items]
+        interpreter.planner.plan [Entry CondNode walk-entries executes SUB FACT ASSUMPTION SHORTCUT]
+        interpreter.conniver.matcher [instantiate]
+        interpreter.data [equal]
+        interpreter.errors [PlanningError]
+        interpreter.printer [to-string])
+
+(defn add-shortcuts [planner alt]
+  "Insert into alt every shortcut its planner's unknown-failures allow."
+  (setv seen (set))
+  (for [f planner.failures]
+    (setv key #((to-string f.cond) (to-string f.goal) (str f.op.name)
+                (to-string (instantiate f.op.action f.bindings))))
+    (when (and f.goal (not-in key seen))
+      (.add seen key)
+      (try-shortcut planner alt f))))
+
+(defn find-node [root goal]
+  "The condition node of the plan whose goal is goal, outermost first; None if none."
+  (when (equal root.goal goal) (return root))
+  (for [#(pcs _ e) (walk-entries root)]
+    (when (and (= e.kind SUB) (equal e.sub.goal goal)) (return e.sub)))
+  None)
+
+(defn events [node]
+  "The plan under node in execution order: (\"entry\" pcs i e) and (\"action\" ex) events."
+  (setv out [] pcs node.ex.pcs)
+  (for [#(i e) (enumerate pcs.entries)]
+    (if (= e.kind SUB)
+        (.extend out (events e.sub))
+        (.append out #("entry" pcs i e))))
+  (.append out #("action" node.ex))
+  out)
+
+(defn observation-point [planner node env]
+  "The first entry under node after which the robot is in env's CONCLUSIVE rooms: (index events)."
+  (setv items (lisp-items env))
+  (when (or (< (len items) 2) (!= (get items 0) "CONCLUSIVE")) (return None))
+  (setv rooms (lfor r (lisp-items (get items 1)) (str r)))
+  (setv evs (events node))
+  ;; Any point before the node's own action (the last event) will do.
+  (for [#(k ev) (enumerate (cut evs -1))]
+    (when (= (get ev 0) "action") (continue))
+    (setv #(_ pcs i e) ev)
+    (when (in e.kind #(FACT ASSUMPTION))
+      (setv c (instantiate e.cond pcs.bindings))
+      (when (.session.robot-at? planner c rooms)
+        (return #(k evs)))))
+  None)
+
+(defn try-shortcut [planner alt f]
+  "Test one unknown-failure against the three conditions; insert its shortcut if all hold."
+  (setv node (find-node alt.root f.goal))
+  (when (is node None) (return))                                  ; 1. relevance
+  (setv point (observation-point planner node f.env))
+  (when (is point None) (return))                                 ; 2. observability
+  (setv #(k evs) point #(_ pcs i e) (get evs k))
+  (setv left (len (lfor ev (cut evs (+ k 1) None) :if (= (get ev 0) "action") ev)))
+  (setv #(ctx added) (.local-world planner alt pcs (+ i 1)))
+  (import interpreter.planner.search [Planner])
+  (setv sub (Planner planner.session :phase "SHORTCUT" :observed [f.cond]
+                     :labels (dfor a added a "PRESENT") :protect planner.protect
+                     :max_steps planner.max-steps))
+  (setv sub.world ctx)
+  (setv root (CondNode "SC" (.cgen planner "SC") f.goal (.make-ex sub f.op f.bindings)))
+  (try (setv done (.search-roots sub [root]))
+       (except [PlanningError] (return)))
+  (when (not done) (return))
+  (setv best (get done 0))
+  (when (>= (len (executes best.root)) left) (return))            ; 3. improvement
+  (.insert pcs.entries (+ i 1)
+           (Entry SHORTCUT 0 f.cond :name best.root.name :replace node.name :sub best.root.ex)))
