@@ -4,7 +4,7 @@
 ;;; PLANNING BEGINNING"), and checking an operator's preconditions before its action.
 
 (import interpreter.planner.lisp [car cdr S lisp-items]
-        interpreter.planner.plan [SUB]
+        interpreter.planner.plan [SUB SHORTCUT]
         interpreter.planner.search [Planner]
         interpreter.conniver.matcher [instantiate pattern-vars]
         interpreter.data [lisp-list]
@@ -14,6 +14,13 @@
 
 (defclass ExecutionError [HairryError]
   "An action that cannot be carried out, or a condition that cannot be planned for.")
+
+(defclass TakeShortcut [Exception]
+  "Unwinds execution to the node a shortcut replaces (chapter 8: the IF element)."
+  (defn __init__ [self tag ex]
+    (.__init__ (super) tag)
+    (setv self.tag tag self.ex ex)
+    None))
 
 (defclass Executor []
   "Executes plans against the real world (simulated or asked), planning as it goes."
@@ -43,18 +50,24 @@
 
   (defn execute-node [self node depth]
     "A condition PROG: dropped when its goal already holds, else its EXECUTE frame is run."
-    (if (= (.known self node.goal) "TRUE")
-        (+= self.stats.database 1)
-        (.execute-ex self node.ex depth)))
+    (when (= (.known self node.goal) "TRUE")
+      (+= self.stats.database 1)
+      (return))
+    (try (.execute-ex self node.ex depth)
+         (except [sc TakeShortcut]
+           ;; Everything down to the tagged node is dropped; the replacement runs.
+           (when (!= sc.tag node.name) (raise))
+           (+= self.stats.shortcuts 1)
+           (.execute-ex self sc.ex depth))))
 
   (defn execute-ex [self ex depth]
     "Run an EXECUTE frame: its preconditions in order, then its action."
     (setv pcs ex.pcs deferred [])
     (for [e (list pcs.entries)]
       (.settle self deferred depth)
-      (if (= e.kind SUB)
-          (.execute-node self e.sub depth)
-          (.check-entry self (instantiate e.cond pcs.bindings) deferred depth)))
+      (cond (= e.kind SUB) (.execute-node self e.sub depth)
+            (= e.kind SHORTCUT) (.consider-shortcut self e)
+            True (.check-entry self (instantiate e.cond pcs.bindings) deferred depth)))
     (.settle self deferred depth)
     (.perform self ex depth))
 
@@ -69,6 +82,14 @@
           (= k "FALSE") (.achieve self c depth)
           ;; Unknown and not visible here: decide once it is seen, or at the action.
           True (.append deferred c)))
+
+  (defn consider-shortcut [self e]
+    "An IF element: take the shortcut when its condition is seen true."
+    (setv k (.known self e.cond))
+    (when (and (= k "UNKNOWN") (.observer.observe-if-possible self e.cond))
+      (setv k (.known self e.cond)))
+    (when (= k "TRUE")
+      (raise (TakeShortcut e.replace e.sub))))
 
   (defn settle [self deferred depth]
     "Deal with each deferred condition whose truth has become known since."

@@ -5,7 +5,7 @@
 
 (require interpreter.planner.lisp [lq])
 (import interpreter.planner.lisp [car cdr S lisp-items]
-        interpreter.planner.plan [walk-entries plan-actions ASSUMPTION]
+        interpreter.planner.plan [walk-entries plan-actions SUB ASSUMPTION SHORTCUT]
         interpreter.planner.search [Planner]
         interpreter.conniver.matcher [instantiate]
         interpreter.data [Cons Symbol from-iter lisp-list]
@@ -86,10 +86,39 @@
     (Choice mg alt la.root))
 
   (defn one-in-one-out [self options]
-    "Among (mg x) options, the first whose main goal has a single subplan, else the first."
-    (for [o options]
-      (when (= (len (. (get o 0) alts)) 1) (return o)))
-    (get options 0))
+    "Among (mg x) options, one whose main goal has a single subplan, else any; the likeliest."
+    (setv single (lfor o options :if (= (len (. (get o 0) alts)) 1) o))
+    ;; Ties left are broken by what is known now (our reading, docs/fidelity.md):
+    ;; the subplan expected to need the fewest actions.
+    (min (or single options)
+         :key (fn [o] (.expected-cost self (if (isinstance (get o 1) tuple)
+                                               (get (get o 1) 2) (get o 1))))))
+
+  (defn expected-cost [self alt]
+    "The actions the subplan is expected to take, as far as the real world is known now."
+    (get (.estimate-node self alt.root) 0))
+
+  (defn estimate-node [self node]
+    "(actions jump) for a condition node; jump is (tag replacement-actions) still unwinding."
+    (setv #(n jump) (.estimate-ex self node.ex))
+    (if (and jump (= (get jump 0) node.name))
+        #((+ n (get jump 1)) None)
+        #(n jump)))
+
+  (defn estimate-ex [self ex]
+    "(actions jump) for an EXECUTE frame: a shortcut seen open is taken, a false assumption costs one more."
+    (setv n 0 pcs ex.pcs)
+    (for [e pcs.entries]
+      (cond (= e.kind SUB)
+            (do (setv #(m jump) (.estimate-node self e.sub))
+                (+= n m)
+                (when jump (return #(n jump))))
+            (and (= e.kind SHORTCUT) (= (.session.known self e.cond) "TRUE"))
+            (return #(n #(e.replace (get (.estimate-ex self e.sub) 0))))
+            (and (= e.kind ASSUMPTION)
+                 (= (.session.known self (instantiate e.cond pcs.bindings)) "FALSE"))
+            (+= n 1)))
+    #((+ n 1) None))
 
   (defn pair-key [self lc]
     "The key of a link pair: from the robot's present position to lc."

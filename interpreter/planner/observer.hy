@@ -3,7 +3,7 @@
 ;;; the fact matters to a plan still open, and never twice.
 
 (import interpreter.planner.lisp [car cdr cadr S lisp-items]
-        interpreter.planner.plan [walk-entries FACT ASSUMPTION PENDING]
+        interpreter.planner.plan [walk-entries FACT ASSUMPTION PENDING SHORTCUT]
         interpreter.conniver.matcher [instantiate pattern-vars]
         interpreter.data [Cons lisp-list]
         interpreter.printer [to-string])
@@ -45,11 +45,11 @@
       (.observe-if-possible self c)))
 
   (defn relevant-facts [self plans]
-    "The ground conditions the plans assume or leave unplanned, in plan order, once each."
+    "The ground conditions the plans assume, leave unplanned or take shortcuts on, once each."
     (setv seen (set) out [])
     (for [root plans]
       (for [#(pcs _ e) (walk-entries root)]
-        (when (in e.kind #(ASSUMPTION PENDING))
+        (when (in e.kind #(ASSUMPTION PENDING SHORTCUT))
           (setv c (instantiate e.cond pcs.bindings) key (to-string c))
           (when (and (not (pattern-vars c)) (not-in key seen))
             (.add seen key) (.append out c)))))

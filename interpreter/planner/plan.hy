@@ -24,6 +24,7 @@
           self.atype (.get kw "atype")      ; ASSUMPTION: LOGIC, DOMINANCE, ...
           self.sub (.get kw "sub")          ; SUB: the PC condition node; SHORTCUT: the EX node
           self.replace (.get kw "replace")  ; SHORTCUT: the name of the node it replaces
+          self.saving (.get kw "saving" 0)  ; SHORTCUT: the actions it saves when taken
           self.linkaids (.get kw "linkaids" [])  ; ((assumption-name cond doors) ...)
           self.missing (.get kw "missing")))     ; observation environment if unknown
   (defn clone [self]

@@ -78,6 +78,8 @@
        (except [PlanningError] (return)))
   (when (not done) (return))
   (setv best (get done 0))
-  (when (>= (len (executes best.root)) left) (return))            ; 3. improvement
+  (setv n (len (executes best.root)))
+  (when (>= n left) (return))                                     ; 3. improvement
   (.insert pcs.entries (+ i 1)
-           (Entry SHORTCUT 0 f.cond :name best.root.name :replace node.name :sub best.root.ex)))
+           (Entry SHORTCUT 0 f.cond :name best.root.name :replace node.name :sub best.root.ex
+                  :saving (- left n))))
