@@ -349,6 +349,11 @@
 (ADD '(IF-NEEDED DENIED-OPEN (STATE ?D OPEN) (LIST (LIST 'STATE ?D 'CLOSED))) 'DENIED)
 (ADD '(IF-NEEDED DENIED-CLOSED (STATE ?D CLOSED) (LIST (LIST 'STATE ?D 'OPEN))) 'DENIED)
 
+;; A QUESTION method gives the fact the robot asks about to learn the one its
+;; pattern matches: it looks whether a door is open (9.2: IS (STATE D6-7 OPEN) ?
+;; settles the goal (STATE D6-7 CLOSED)).
+(ADD '(IF-NEEDED QUESTION-CLOSED (STATE ?D CLOSED) (LIST 'STATE ?D 'OPEN)) 'QUESTION)
+
 ;;; ==================================================================
 ;;; Goal classes (chapter 8)
 ;;; ==================================================================

@@ -43,6 +43,7 @@
           self.review []             ; the actions executed, in order
           self.mgs []                ; every MainGoal planned
           self.link-roots []         ; the link plans made (for observation)
+          self.goals []              ; the main goals of the run, as typed
           self.unmet [])             ; goals left unsatisfied, with why
     (setv self.observer (Observer session answers transcript)
           self.executor (Executor self)
@@ -63,6 +64,10 @@
        (lfor mg self.mgs :if (not (or mg.executed mg.failed)) alt mg.alts alt.root)
        self.link-roots))
 
+  (defn open-goals [self]
+    "The main goals not yet known to hold: the robot looks at them too."
+    (lfor g self.goals :if (!= (.session.known self g) "TRUE") g))
+
   ;; ------------------------------------------------------------------
   ;; The run
 
@@ -70,6 +75,7 @@
     "Plan, link and execute goals (ground conditions); True when all hold at the end."
     (setv start (time.process-time))
     (for [g goals] (.session.domain.check-goal self g))
+    (setv self.goals (list goals))
     (for [#(klass members) (.classes self goals)]
       (setv planned [])
       (for [goal members]

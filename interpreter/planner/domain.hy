@@ -53,6 +53,12 @@
         (return m.body)))
     1)
 
+  (defn question [self fact]
+    "The fact the robot asks about to learn fact, from the QUESTION methods; fact itself if none."
+    (for [#(m mb) (.db.matching-methods self (S "QUESTION") fact {})]
+      (return (.db.run-method self m mb)))
+    fact)
+
   (defn denied [self fact]
     "The facts that a no to IS fact ? implies, from the DENIED methods."
     (setv out [])

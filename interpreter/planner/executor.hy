@@ -144,7 +144,7 @@
       (.session.learn self (instantiate a b)))
     (.append self.run.review action)
     (when (!= room (.session.robot-room self))
-      (.observer.look-around self (.run.open-plans self))))
+      (.observer.look-around self (.run.open-plans self) (.run.open-goals self))))
 
   ;; ------------------------------------------------------------------
   ;; Planning during execution

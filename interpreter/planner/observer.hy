@@ -27,21 +27,22 @@
 
   (defn observe-missing [self c env]
     "The planner's hook: ask about c now if the robot can see it; True when asked."
-    (when (and (not (pattern-vars c)) (not-in (to-string c) self.asked)
-               (.conclusive-here? self env))
-      (.ask self c)
+    (when (pattern-vars c) (return False))
+    (setv q (.session.domain.question self c))
+    (when (and (not-in (to-string q) self.asked) (.conclusive-here? self env))
+      (.ask self q)
       (return True))
     False)
 
   (defn observe-if-possible [self c]
     "Ask about c if it is unknown, observable here and not yet asked; True if asked."
-    (when (or (pattern-vars c) (in (to-string c) self.asked)) (return False))
+    (when (pattern-vars c) (return False))
     (setv #(missing env) (.session.unknown-env self c))
     (and missing (.observe-missing self c env)))
 
-  (defn look-around [self plans]
-    "On entering a room: ask about each fact the open plans rest on that is visible here."
-    (for [c (.relevant-facts self plans)]
+  (defn look-around [self plans [goals []]]
+    "On entering a room: ask about each fact the open plans rest on, then the goals, if visible here."
+    (for [c (+ (.relevant-facts self plans) (list goals))]
       (.observe-if-possible self c)))
 
   (defn relevant-facts [self plans]
