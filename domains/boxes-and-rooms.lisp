@@ -317,9 +317,9 @@
 ;; such a room, whether it is next to the door is missing, observable in that room.
 (ADD '(IF-NEEDED U-NBD (NEXTTO (!R ?UBX BOX?) (!R ?UDX DOOR?))
         (PROG ()
-          ;; Not in the thesis: a "no" to IS (NEXTTO box door) ? is remembered as
-          ;; (NOT (NEXTTO box door)) in the real-world model, and is then known.
-          (AND (HERE '(NOT (NEXTTO =?UBX =?UDX)) INITIAL) (RETURN NIL))
+          ;; Not in the thesis: what the robot knows to be false is known too -- a
+          ;; "no" to IS (NEXTTO box door) ?, or a box it has itself moved away.
+          (AND (KNOWN-FALSE? (LIST 'NEXTTO ?UBX ?UDX)) (RETURN NIL))
           (COND ((OR (HERE '(INROOM =?UBX ?UR) PRESENT)
                      (HERE '(INROOM =?UBX ?UR) INITIAL))
                  (COND ((HERE '(CONNECTS =?UDX =?UR ?) INITIAL)

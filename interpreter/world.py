@@ -414,22 +414,14 @@ def _is_sym(x: Any, name: str) -> bool:
 
 def _is_variable(x: Any) -> bool:
     """True for a pattern variable ?X or =?X, or the lone ?."""
-    return type(x) is Symbol and (x[:1] == "?" or x[:2] == "=?")
+    from .conniver.matcher import is_var
+    return is_var(x)
 
 
 def _is_ground(x: Any) -> bool:
     """True if `x` holds no pattern variable and no (!R ...) restriction."""
-    stack = [x]
-    while stack:
-        y = stack.pop()
-        if type(y) is Cons:
-            if _is_sym(y.car, "!R"):
-                return False
-            stack.append(y.car)
-            stack.append(y.cdr)
-        elif _is_variable(y):
-            return False
-    return True
+    from .conniver.matcher import is_ground
+    return is_ground(x)
 
 
 def _head(fact: Any) -> Any:

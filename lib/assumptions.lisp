@@ -25,6 +25,8 @@
 ;; DOMINATED? compares the operators' own preconditions, no table is written.
 (DEFUN DOMINANCE-ASSUMPTION (FRAME)
   (PROG (COVER NAME)
+    ;; Planning during execution is detailed: nothing is assumed by dominance there.
+    (AND (EQ (PLANNING-PHASE) 'EXECUTION) (RETURN NIL))
     (OR (SETQ COVER (DOMINATED? CONDITION FRAME)) (RETURN NIL))
     (SETQ NAME (CGEN 'A))
     ;; 6.5, (6-19): the conditions the assumption rests on that are still to be

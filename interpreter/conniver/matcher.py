@@ -78,6 +78,21 @@ def is_var(x: Any) -> bool:
     return type(x) is Symbol and (x[:1] == "?" or x[:2] == "=?")
 
 
+def is_ground(x: Any) -> bool:
+    """True if `x` holds no pattern variable (?X, =?X, a lone ?) and no (!R ...) restriction."""
+    stack = [x]
+    while stack:
+        y = stack.pop()
+        if type(y) is Cons:
+            if type(y.car) is Symbol and y.car == "!R":
+                return False
+            stack.append(y.car)
+            stack.append(y.cdr)
+        elif is_var(y):
+            return False
+    return True
+
+
 def restriction(p: Cons):
     """Check a (!R ?X PRED) form and return (var_symbol, pred); raise if malformed."""
     rest = p.cdr

@@ -59,9 +59,12 @@
     (to-string x))
 
   (defn open-plans [self]
-    "The plans whose facts matter now: those executing, unexecuted main goals', links'."
-    (+ (list self.executor.open)
-       (lfor mg self.mgs :if (not (or mg.executed mg.failed)) alt mg.alts alt.root)
+    "The plans whose facts matter now: the main goals' still to run, those running, the links."
+    ;; This order puts the questions of 9.1 in the thesis's order in R2 and R12.
+    (setv running (set (map id self.executor.open)))
+    (+ (lfor mg self.mgs :if (not (or mg.executed mg.failed))
+             alt mg.alts :if (not-in (id alt.root) running) alt.root)
+       (list self.executor.open)
        self.link-roots))
 
   (defn open-goals [self]
@@ -190,9 +193,13 @@
       (when (not pending) (break))
       (setv avail (lfor mg pending :if (all (gfor d mg.deps (or d.executed d.failed))) mg))
       (setv choice (.linker.choose self avail source))
-      (when (isinstance choice list)
-        (for [#(mg broken) choice] (.replan self mg broken))
-        (continue))
+      (when (and choice choice.broken)
+        ;; Replan the goal to accept the link; if the new plan does not, link again.
+        (.replan self choice.mg choice.broken)
+        (setv fits (lfor alt choice.mg.alts
+                         :if (.linker.accepts? self alt choice.link choice.goal) alt))
+        (when (not fits) (continue))
+        (setv choice.alt (get fits 0)))
       (when (is choice None)
         ;; No link could be planned into any plan: these goals cannot be reached.
         (for [mg avail]

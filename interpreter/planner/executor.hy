@@ -6,7 +6,7 @@
 (import interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [SUB SHORTCUT]
         interpreter.planner.search [Planner]
-        interpreter.conniver.matcher [instantiate pattern-vars]
+        interpreter.conniver.matcher [instantiate pattern-vars is-ground]
         interpreter.data [lisp-list]
         interpreter.errors [HairryError PlanningError]
         interpreter.world [ActionRefused]
@@ -50,9 +50,7 @@
 
   (defn execute-node [self node depth]
     "A condition PROG: dropped when its goal already holds, else its EXECUTE frame is run."
-    (when (= (.known self node.goal) "TRUE")
-      (+= self.stats.database 1)
-      (return))
+    (when (= (.known self node.goal) "TRUE") (return))
     (try (.execute-ex self node.ex depth)
          (except [sc TakeShortcut]
            ;; Everything down to the tagged node is dropped; the replacement runs.
@@ -78,7 +76,7 @@
     (setv k (.known self c))
     (when (and (= k "UNKNOWN") (.observer.observe-if-possible self c))
       (setv k (.known self c)))
-    (cond (= k "TRUE") (+= self.stats.database 1)
+    (cond (= k "TRUE") (.count-satisfied self depth)
           (= k "FALSE") (.achieve self c depth)
           ;; Unknown and not visible here: decide once it is seen, or at the action.
           True (.append deferred c)))
@@ -97,7 +95,13 @@
       (setv k (.known self c))
       (when (!= k "UNKNOWN")
         (.remove deferred c)
-        (if (= k "TRUE") (+= self.stats.database 1) (.achieve self c depth)))))
+        (if (= k "TRUE") (.count-satisfied self depth) (.achieve self c depth)))))
+
+  (defn count-satisfied [self depth]
+    "Count a precondition of a main-goal or link plan found true when it came to be executed."
+    ;; Those of the plans made during execution are not counted: they were just
+    ;; planned from the present world (our reading of the REVIEW's first figure).
+    (when (= depth 0) (+= self.stats.database 1)))
 
   (defn perform [self ex depth]
     "Check the operator's preconditions in the real world, meet the unmet, then act."
@@ -138,8 +142,10 @@
              (raise (ExecutionError (+ "the real world refused the action: " err.message))))))
     (setv initial (.session.initial self) db self.session.interp.db)
     (for [#(_ d) op.deletions]
-      (for [#(fact _) (.getall db (instantiate d b) initial)]
-        (.session.unlearn self fact)))
+      (setv pattern (instantiate d b))
+      (if (is-ground pattern)
+          (.session.unlearn self pattern)
+          (.session.unlearn-pattern self pattern)))
     (for [#(_ a) op.additions]
       (.session.learn self (instantiate a b)))
     (.append self.run.review action)

@@ -8,15 +8,21 @@
         interpreter.planner.plan [walk-entries plan-actions SUB ASSUMPTION SHORTCUT]
         interpreter.planner.search [Planner]
         interpreter.conniver.matcher [instantiate]
-        interpreter.data [Cons Symbol from-iter lisp-list]
+        interpreter.data [Cons Symbol from-iter lisp-list equal]
         interpreter.errors [PlanningError]
         interpreter.printer [to-string])
 
 (defclass Choice []
   "The main goal linked next: its chosen subplan and the link plan to run first (or None)."
-  (defn __init__ [self mg alt link]
-    (setv self.mg mg self.alt alt self.link link)
+  (defn __init__ [self mg alt link [broken []] [goal None]]
+    (setv self.mg mg self.alt alt self.link link
+          self.broken broken        ; assumptions whose LINKAIDs the link breaks: replan (7.3)
+          self.goal goal)           ; the link's goal, the LINKCONDITION a replan must keep
     None))
+
+(defclass Wrap []
+  "A bare plan root in the place of an alternative."
+  (defn __init__ [self root] (setv self.root root) None))
 
 (defclass Linker []
   "Chooses the next main-goal plan to execute and plans the link into it."
@@ -41,7 +47,7 @@
     (if hits (get (get hits 0) 0) pattern))
 
   (defn choose [self mgs source [strict True]]
-    "Link one of mgs: a Choice, [(mg broken-conds) ...] to replan (7.3), or None."
+    "Link one of mgs: a Choice (its broken LINKAIDs, if any, call for a replan, 7.3), or None."
     (setv free [] pairs [])
     (for [mg mgs]
       (for [alt mg.alts]
@@ -69,21 +75,24 @@
     (setv best-ones (lfor c candidates :if (= (get c 0) shortest) c))
     (setv ok (lfor c best-ones :if (not (get c 5)) c))
     (when (not ok)
-      ;; [(mg broken-assumption-conds) ...] for the caller to replan
-      (setv replan [] seen [])
-      (for [c best-ones]
-        (when (and (not (. (get c 1) replanned)) (not-in (get c 1) seen))
-          (.append seen (get c 1))
-          (.append replan #((get c 1) (get c 5)))))
-      (when (and replan strict) (return replan))
-      ;; Replanned already: the shortest link that keeps its LINKAIDs, else the shortest.
-      (setv kept (lfor c candidates :if (not (get c 5)) c))
-      (setv ok (if kept
-                   (lfor c kept :if (= (get c 0) (min (gfor k kept (get k 0)))) c)
-                   best-ones)))
-    (setv #(_ mg alt la name _) (get (.one-in-one-out self (lfor c ok #((get c 1) c))) 1))
+      ;; No shortest link keeps its plan's LINKAIDs: the link is chosen all the same
+      ;; and the plan is replanned to accept it (7.3), unless that was tried.
+      (setv fresh (lfor c best-ones :if (not (. (get c 1) replanned)) c))
+      (if (and fresh strict)
+          (setv ok [(get fresh 0)])
+          (setv kept (lfor c candidates :if (not (get c 5)) c)
+                ok (if kept
+                       (lfor c kept :if (= (get c 0) (min (gfor k kept (get k 0)))) c)
+                       best-ones))))
+    (setv #(_ mg alt la name broken) (get (.one-in-one-out self (lfor c ok #((get c 1) c))) 1))
     (.say self.transcript f"LINKS SUCCESSFULLY PLANNED ({name})")
-    (Choice mg alt la.root))
+    (Choice mg alt la.root (if strict broken []) la.root.goal))
+
+  (defn accepts? [self alt link goal]
+    "True when a (replanned) subplan's LINKCONDITION is goal and link keeps its LINKAIDs."
+    (setv lcs (.linkconditions self alt))
+    (and lcs (equal (get (get lcs 0) 1) goal)
+         (not (.broken-linkaids self (Wrap link) (get (get lcs 0) 2)))))
 
   (defn one-in-one-out [self options]
     "Among (mg x) options, one whose main goal has a single subplan, else any; the likeliest."
@@ -126,36 +135,41 @@
 
   (defn plan-links [self pairs source]
     "Announce the link pairs and plan each distinct one from the present world."
-    (setv links {} shown [])
-    (for [#(mg alt #(aname lc aids)) pairs]
+    ;; CONNIVER lists grow at the front: each main goal's pairs are pushed as a
+    ;; block, so the last goal's come first, and names are given from the end
+    ;; (9.1, 6:38:43: LINK372 for MG132 is printed before LINK357 for MG1).
+    (setv blocks {})
+    (for [p pairs] (.append (.setdefault blocks (. (get p 0) name) []) p))
+    (setv ordered (lfor b (reversed (list (.values blocks))) p b p))
+    (setv links {})
+    (for [#(mg alt #(aname lc aids)) (reversed ordered)]
       (setv key (.pair-key self lc))
       (when (not-in key links)
-        (setv (get links key) [(.session.cgen self "LINK") []]))
-      (setv link-name (get (get links key) 0))
-      (.append shown (lq (~(S link-name) (~(.output-linkage self lc) ~lc)
-                          (~(S source) ~None ~(S mg.name) ~(S aname) ~(S alt.root.ex.pcs.name))))))
-    ;; CONNIVER lists grow at the front: the thesis prints the last pair first.
-    (.say self.transcript (+ "INITIATE LINK PLANNING "
-                             (.join " " (gfor f (reversed shown) (to-string f)))))
+        (setv (get links key) [(.session.cgen self "LINK") []])))
+    (setv shown (lfor #(mg alt #(aname lc aids)) ordered
+                      (lq (~(S (get (get links (.pair-key self lc)) 0)) (~(.output-linkage self lc) ~lc)
+                           (~(S source) ~None ~(S mg.name) ~(S aname) ~(S alt.root.ex.pcs.name))))))
+    (.say self.transcript (+ "INITIATE LINK PLANNING " (.join " " (gfor f shown (to-string f)))))
+    (setv todo [])
     (for [#(key entry) (.items links)]
-      (setv #(from to) key)
-      (setv lc (get (lfor #(mg alt #(a c d)) pairs :if (= (to-string c) to) c) 0))
-      (setv (get entry 1) (.plan-link self key lc (get entry 0))))
+      (setv saved (.get self.saved key))
+      (if (and saved (all (gfor la saved (.still-valid? self la))))
+          (setv (get entry 1) saved)
+          (.append todo #(key entry))))
+    (when todo
+      ;; Every link is planned at once, breadth first in "parallel" (7.1).
+      (setv planner (Planner self.session :phase "LINK" :min_rank 2
+                             :observe self.run.observer.observe-missing
+                             :max_steps self.run.max-steps))
+      (setv goals (lfor #(key entry) todo
+                        #((get entry 0) (get (lfor #(mg alt #(a c d)) pairs
+                                                   :if (= (to-string c) (get key 1)) c) 0))))
+      (try (setv dones (.plan-many planner "LINK" goals (.session.initial self)))
+           (except [PlanningError] (setv dones (lfor _ todo []))))
+      (for [#(#(key entry) alts) (zip todo dones)]
+        (setv (get entry 1) alts (get self.saved key) alts)
+        (setv self.run.link-roots (+ self.run.link-roots (lfor a alts a.root)))))
     (dfor #(k v) (.items links) k (tuple v)))
-
-  (defn plan-link [self key lc name]
-    "The link alternatives into lc, from the saved links when still valid."
-    (setv saved (.get self.saved key))
-    (when (and saved (all (gfor la saved (.still-valid? self la))))
-      (return saved))
-    (setv planner (Planner self.session :phase "LINK" :min_rank 2
-                           :observe self.run.observer.observe-missing
-                           :max_steps self.run.max-steps))
-    (try (setv alts (.plan planner "LINK" lc (.session.initial self) name))
-         (except [PlanningError] (setv alts [])))
-    (setv (get self.saved key) alts)
-    (setv self.run.link-roots (+ self.run.link-roots (lfor a alts a.root)))
-    alts)
 
   (defn still-valid? [self la]
     "True when no assumption of a saved link is now known false."

@@ -33,6 +33,12 @@
     (setv self.cond cond self.env env self.pcs-name pcs-name self.goal goal self.op op
           self.bindings bindings)))
 
+(defclass SearchGroup []
+  "The search for one goal: its live alternatives, its backpoints, its completions."
+  (defn __init__ [self live]
+    (setv self.live live self.backpoints [] self.done [] self.finished False)
+    None))
+
 (defclass Planner []
   "Plans a condition from a world model, hierarchically by rank."
   (defn __init__ [self session #** kw]
@@ -57,7 +63,7 @@
           self.observed (.get kw "observed" [])
           self.current None          ; (alternative pcs entry world) being satisfied now
           self.failures []           ; every unknown-failure met, for shortcuts and messages
-          self.backpoints []))
+          self.steps 0))             ; steps taken, against max-steps
 
   ;; ------------------------------------------------------------------
   ;; Entry point
@@ -66,14 +72,11 @@
     "Plan goal from world (a context); return the completed alternatives, best first."
     (setv self.world world)
     (setv name (or name (.cgen self kind)))
-    (setv roots (lfor #(op mb) (.operators-for self goal)
-                      (CondNode kind name goal (.make-ex self op mb))))
+    (setv roots (.roots self kind name goal))
     (when (not roots)
       (raise (PlanningError f"no operator can achieve {(.show self goal)}")))
     (setv done (.search-roots self roots))
-    (when (and done (in self.phase #("MAINGOAL" "LINK")))
-      (import interpreter.planner.shortcuts [add-shortcuts])
-      (for [alt done] (add-shortcuts self alt)))
+    (.shortcuts self done)
     (when (not done)
       (setv unknown (sorted (set (lfor f self.failures (.show self f.cond)))))
       (raise (PlanningError
@@ -83,39 +86,72 @@
                       "")))))
     done)
 
+  (defn plan-many [self kind named-goals world]
+    "Plan several goals from world at once, breadth first in parallel: their completions, in order."
+    (setv self.world world)
+    (setv dones (.search-goals self (lfor #(name goal) named-goals (.roots self kind name goal))))
+    (for [done dones] (.shortcuts self done))
+    dones)
+
+  (defn roots [self kind name goal]
+    "One plan root per operator that achieves goal."
+    (lfor #(op mb) (.operators-for self goal) (CondNode kind name goal (.make-ex self op mb))))
+
+  (defn shortcuts [self done]
+    "Give completed plans their shortcuts (6.7.2), in the phases that make them."
+    (when (and done (in self.phase #("MAINGOAL" "LINK")))
+      (import interpreter.planner.shortcuts [add-shortcuts])
+      (for [alt done] (add-shortcuts self alt))))
+
   (defn search-roots [self roots]
     "Search from these plan roots; the completed alternatives."
-    (setv alts (lfor r roots (Alternative r self.domain.max-rank)))
+    (get (.search-goals self [roots]) 0))
+
+  (defn search-goals [self root-lists]
+    "Search for several goals at once, in lockstep (links, 7.1); each goal's completions."
+    (setv groups (lfor roots root-lists
+                       (SearchGroup (lfor r roots (Alternative r self.domain.max-rank)))))
     ;; The session's Lisp primitives (LINKAID, FIRST-ACTION?, ...) work on the
     ;; planner that is running.
     (setv outer self.session.planner self.session.planner self)
-    (try (.search self alts)
-         (finally (setv self.session.planner outer))))
+    (try
+      ;; Breadth first and "parallel": one round of every unfinished goal in turn,
+      ;; so the robot meets the unknowns of all of them nearest first.
+      (while (not (all (gfor g groups g.finished)))
+        (for [g groups]
+          (when (not g.finished) (.search-round self g))))
+      (finally (setv self.session.planner outer)))
+    (lfor g groups g.done))
 
   (defn search [self live]
     "Breadth-first search until some alternatives are complete; return those."
-    (setv done [] steps 0)
-    (while True
-      (when (not live)
-        (when done (break))
-        (when (not self.backpoints) (break))
-        (setv live (.pop self.backpoints)))
-      (setv results [])
-      (for [alt live]
-        (+= steps 1)
-        (when (> steps self.max-steps)
-          (raise (PlanningError f"search limit of {self.max-steps} steps reached")))
-        (.extend results (.step self alt)))
-      (setv db-like (lfor #(k a) results :if (in k #("db" "lowered")) a)
-            actions (lfor #(k a) results :if (= k "action") a))
-      (.extend done (lfor #(k a) results :if (= k "complete") a))
-      (cond
-        (and actions (or db-like done))
-        (do (.append self.backpoints actions) (setv live db-like))
-        True (setv live (+ db-like actions)))
-      ;; Alternatives of equal promise finish in the same step; later ones are longer.
-      (when (and done (not live)) (break)))
-    done)
+    (setv g (SearchGroup live))
+    (while (not g.finished) (.search-round self g))
+    g.done)
+
+  (defn search-round [self g]
+    "One breadth-first round of a goal's search; marks the group finished when it is over."
+    (when (not g.live)
+      (when (or g.done (not g.backpoints))
+        (setv g.finished True)
+        (return))
+      (setv g.live (.pop g.backpoints)))
+    (setv results [])
+    (for [alt g.live]
+      (+= self.steps 1)
+      (when (> self.steps self.max-steps)
+        (raise (PlanningError f"search limit of {self.max-steps} steps reached")))
+      (.extend results (.step self alt)))
+    (setv db-like (lfor #(k a) results :if (in k #("db" "lowered")) a)
+          actions (lfor #(k a) results :if (= k "action") a))
+    (.extend g.done (lfor #(k a) results :if (= k "complete") a))
+    ;; Paths that need an action while others go on from a database or by
+    ;; assumption are set aside as a backpoint (6.8.2).
+    (if (and actions (or db-like g.done))
+        (do (.append g.backpoints actions) (setv g.live db-like))
+        (setv g.live (+ db-like actions)))
+    ;; Alternatives of equal promise finish in the same round; later ones are longer.
+    (when (and g.done (not g.live)) (setv g.finished True)))
 
   ;; ------------------------------------------------------------------
   ;; One step of one alternative

@@ -48,8 +48,14 @@
     "TRUE, FALSE or UNKNOWN: what the real-world model says of condition c."
     (setv initial (.initial self))
     (when (.interp.db.here-item self c initial) (return "TRUE"))
-    (when (.interp.db.here-item self (lisp-list (S "NOT") c) initial) (return "FALSE"))
+    (when (.known-false? self c) (return "FALSE"))
     (if (get (.unknown-env self c) 0) "UNKNOWN" "FALSE"))
+
+  (defn known-false? [self c]
+    "True when the real-world model holds (NOT p) for a pattern p that c matches."
+    (for [#(f _) (.interp.db.getall self (lisp-list (S "NOT") (S "?")) (.initial self))]
+      (when (is-not (pmatch (cadr f) c {} self.interp) None) (return True)))
+    False)
 
   (defn unknown-env [self c [present None]]
     "Run the UNKNOWN theorems on c in the real-world model: [missing? env-or-result]."
@@ -75,6 +81,13 @@
     (setv initial (.initial self))
     (.remove initial fact)
     (.add initial (lisp-list (S "NOT") fact)))
+
+  (defn unlearn-pattern [self pattern]
+    "Make every fact matching pattern false: the robot's own action deleted them all."
+    (setv initial (.initial self))
+    (for [#(f _) (.interp.db.getall self pattern initial)]
+      (.remove initial f))
+    (.add initial (lisp-list (S "NOT") pattern)))
 
   (defn robot-room [self]
     "The room HAIRRY-REASONER is in, by the real-world model."
@@ -119,6 +132,7 @@
     (d "PROTECTED-NEXTTO?" (fn [i box] (.protected-nextto? self box)) #(1 1))
     (d "DOMINATED?" (fn [i c frame] (.dominated? self c)) #(2 2))
     (d "FIRST-ACTION?" (fn [i frame] (.first-action? self)) #(1 1))
+    (d "KNOWN-FALSE?" (fn [i c] (if (.known-false? self c) (S "T") None)) #(1 1))
     (d "PLANNING-PHASE" (fn [i] (S (if self.planner self.planner.phase "MAINGOAL"))) #(0 0)))
 
   (defn protected? [self c]
