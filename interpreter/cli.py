@@ -123,7 +123,7 @@ def default_command(args: argparse.Namespace) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with one subparser per registered command."""
-    from . import plan_command  # noqa: F401  -- registers `plan` (the planner's commands)
+    from . import plan_command, run_command  # noqa: F401  -- register plan, solve, example
 
     parser = argparse.ArgumentParser(
         prog="hairry",
