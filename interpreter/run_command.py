@@ -71,7 +71,7 @@ class RunResult:
             "stats": {"preconditions_satisfied_in_database": r.stats.database,
                       "preconditions_satisfied_by_planning_during_execution": r.stats.planned,
                       "shortcuts_taken": r.stats.shortcuts,
-                      "planning_seconds": round(r.seconds, 3),
+                      "planning_seconds": round(r.session.planning_seconds, 3),
                       "total_seconds": round(self.seconds, 3)},
         }
 
@@ -98,7 +98,14 @@ def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file:
     for g in goals:
         transcript.say(">>> " + to_string(g).lower())
     run = Run(session, answers, transcript, world, max_steps)
-    ok = run.solve(goals)
+    try:
+        ok = run.solve(goals)
+    except (HairryError, KeyboardInterrupt):
+        raise
+    except RecursionError:
+        raise PlanningError("the run went too deep (a planning or execution loop)")
+    except Exception as exc:  # a bug in the planning system: a message, not a traceback
+        raise PlanningError(f"internal error during the run: {type(exc).__name__}: {exc}")
     return RunResult(run, goals, world, ok, time.perf_counter() - start)
 
 

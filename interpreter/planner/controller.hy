@@ -85,7 +85,7 @@
         (if (= (.session.known self goal) "TRUE")
             (do (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")
                 (.session.protect self goal "MAINGOAL"))
-            (do (setv mg (.plan-main-goal self goal planned))
+            (do (setv mg (.plan-or-look self goal planned))
                 (when mg (.append planned mg)))))
       (.execute-class self planned))
     (for [g goals]
@@ -107,8 +107,33 @@
   ;; ------------------------------------------------------------------
   ;; Planning main goals, in the intermediate models of earlier plans (6.9.1)
 
-  (defn plan-main-goal [self goal earlier]
-    "Plan goal as a main goal; None (and the reason noted) when no plan is found."
+  (defn plan-or-look [self goal earlier]
+    "Plan goal; if that fails for want of its own truth, go where it can be seen and look."
+    (setv unknown (= (.session.known self goal) "UNKNOWN"))
+    (setv mg (.plan-main-goal self goal earlier :report (not unknown)))
+    (when (or mg (not unknown)) (return mg))
+    ;; Not in the thesis: a goal whose truth is unknown, and which cannot be planned
+    ;; without it, is looked at first (chapter 5: observing is asking).
+    (.look-at self goal)
+    (if (= (.session.known self goal) "TRUE")
+        (do (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")
+            (.session.protect self goal "MAINGOAL")
+            None)
+        (.plan-main-goal self goal earlier)))
+
+  (defn look-at [self goal]
+    "Take the robot into a room from which goal can be observed, and observe it."
+    (setv #(missing env) (.session.unknown-env self goal))
+    (setv items (if missing (lisp-items env) []))
+    (when (or (< (len items) 2) (!= (get items 0) "CONCLUSIVE")) (return))
+    (for [room (lisp-items (get items 1))]
+      (when (.observer.observe-if-possible self goal) (return))
+      (try (.executor.achieve self (.session.robot-in self room) 0)
+           (except [ExecutionError] (continue)))
+      (when (!= (.session.known self goal) "UNKNOWN") (return))))
+
+  (defn plan-main-goal [self goal earlier [report True]]
+    "Plan goal as a main goal; None (and, if report, the reason noted) when no plan is found."
     (setv name (.session.cgen self "MG"))
     (.say self f"INITIATING PLANNING {name} {(.show self goal)}")
     (setv prior (.prior-plan self goal earlier))
@@ -117,8 +142,9 @@
           (setv #(alt alts) (.plan-after self name goal prior earlier))
           (setv alt None alts (.plan self name goal (.session.initial self) {} earlier)))
       (except [err PlanningError]
-        (.say self f"NO PLAN FOUND FOR {name} {(.show self goal)}")
-        (.append self.unmet #(goal err.message))
+        (when report
+          (.say self f"NO PLAN FOUND FOR {name} {(.show self goal)}")
+          (.append self.unmet #(goal err.message)))
         (return None)))
     (setv mg (MainGoal name goal alts))
     (when prior

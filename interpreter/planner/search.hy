@@ -10,7 +10,8 @@
 ;;; left at its threshold, the threshold is lowered, down to the phase's minimum.
 
 (require interpreter.planner.lisp [lq])
-(import interpreter.planner.lisp [car cdr cadr caddr S lisp-items]
+(import time
+        interpreter.planner.lisp [car cdr cadr caddr S lisp-items]
         interpreter.planner.plan [Entry PcsNode ExNode CondNode walk-entries executes
                                   PENDING FACT ASSUMPTION SUB]
         interpreter.conniver.matcher [match :as pmatch instantiate pattern-vars UNBOUND]
@@ -87,9 +88,10 @@
     done)
 
   (defn plan-many [self kind named-goals world]
-    "Plan several goals from world at once, breadth first in parallel: their completions, in order."
+    "Plan several goals from world at once, breadth first in parallel, until some are done."
     (setv self.world world)
-    (setv dones (.search-goals self (lfor #(name goal) named-goals (.roots self kind name goal))))
+    (setv dones (.search-goals self (lfor #(name goal) named-goals (.roots self kind name goal))
+                               :first-only True))
     (for [done dones] (.shortcuts self done))
     dones)
 
@@ -107,20 +109,26 @@
     "Search from these plan roots; the completed alternatives."
     (get (.search-goals self [roots]) 0))
 
-  (defn search-goals [self root-lists]
+  (defn search-goals [self root-lists [first-only False]]
     "Search for several goals at once, in lockstep (links, 7.1); each goal's completions."
+    ;; With first-only the search ends with the round in which some goal is done:
+    ;; "all of these linkages have the same number of planned operators" (7.1).
     (setv groups (lfor roots root-lists
                        (SearchGroup (lfor r roots (Alternative r self.domain.max-rank)))))
     ;; The session's Lisp primitives (LINKAID, FIRST-ACTION?, ...) work on the
     ;; planner that is running.
-    (setv outer self.session.planner self.session.planner self)
+    (setv outer self.session.planner self.session.planner self
+          start (time.process-time))
     (try
       ;; Breadth first and "parallel": one round of every unfinished goal in turn,
       ;; so the robot meets the unknowns of all of them nearest first.
       (while (not (all (gfor g groups g.finished)))
         (for [g groups]
-          (when (not g.finished) (.search-round self g))))
-      (finally (setv self.session.planner outer)))
+          (when (not g.finished) (.search-round self g)))
+        (when (and first-only (any (gfor g groups (and g.finished g.done))))
+          (break)))
+      (finally (setv self.session.planner outer)
+               (+= self.session.planning-seconds (- (time.process-time) start))))
     (lfor g groups g.done))
 
   (defn search [self live]

@@ -24,6 +24,7 @@
       (.load self.interp f))
     (setv self.domain (Domain self.interp)
           self.planner None
+          self.planning-seconds 0.0  ; CPU time spent searching for plans
           self.protected []          ; ((cond LEVEL) ...): satisfied main goals
           self.plans [])
     (.install-primitives self)
@@ -91,9 +92,12 @@
 
   (defn robot-room [self]
     "The room HAIRRY-REASONER is in, by the real-world model."
-    (setv hits (.interp.db.getall self (lisp-list (S "INROOM") (S "HAIRRY-REASONER") (S "?R"))
-                                  (.initial self)))
+    (setv hits (.interp.db.getall self (.robot-in self (S "?R")) (.initial self)))
     (when hits (get (get (get hits 0) 1) (S "R"))))
+
+  (defn robot-in [self room]
+    "The condition that puts the robot in room: (INROOM HAIRRY-REASONER room)."
+    (lisp-list (S "INROOM") (S "HAIRRY-REASONER") room))
 
   (defn robot-at? [self c rooms]
     "True when condition c puts the robot in one of rooms (names as strings)."
