@@ -140,8 +140,11 @@ def test_repl_open_form_at_eof():
     assert "<stdin>:" in p.stderr and "Traceback" not in p.stderr
 
 
-def test_default_command_is_the_repl():
-    """`hairry` alone starts the REPL (until the planner layer replaces the default)."""
-    p = hairry(stdin="(LIST 'X)\n")
+def test_default_command_is_the_planning_repl():
+    """`hairry` alone starts the planning REPL; `hairry lisp` is the bare Lisp."""
+    p = hairry(stdin="")
+    assert p.returncode == 0
+    assert p.stdout.startswith("INITIAL SPECIFICATIONS -D TO EXIT")
+    p = hairry("lisp", stdin="(LIST 'X)\n")
     assert p.returncode == 0
     assert "(X)" in p.stdout
