@@ -11,6 +11,7 @@
         interpreter.planner.observer [Observer]
         interpreter.planner.executor [Executor ExecutionError]
         interpreter.planner.linker [Linker Choice]
+        interpreter.planner.replan [replan-alternative]
         interpreter.conniver.matcher [instantiate]
         interpreter.data [Symbol lisp-list]
         interpreter.errors [PlanningError]
@@ -44,6 +45,7 @@
           self.mgs []                ; every MainGoal planned
           self.link-roots []         ; the link plans made (for observation)
           self.goals []              ; the main goals of the run, as typed
+          self.replans []            ; (MG-name outline) of each replanned plan (7.3)
           self.unmet [])             ; goals left unsatisfied, with why
     (setv self.observer (Observer session answers transcript)
           self.executor (Executor self)
@@ -221,7 +223,7 @@
       (setv choice (.linker.choose self avail source))
       (when (and choice choice.broken)
         ;; Replan the goal to accept the link; if the new plan does not, link again.
-        (.replan self choice.mg choice.broken)
+        (.replan self choice.mg choice.alt choice.broken)
         (setv fits (lfor alt choice.mg.alts
                          :if (.linker.accepts? self alt choice.link choice.goal) alt))
         (when (not fits) (continue))
@@ -249,13 +251,15 @@
           (.append self.unmet #(mg.goal err.message))
           (setv mg.failed True)))))
 
-  (defn replan [self mg broken]
-    "Replan a main goal from the present world without the assumptions the link broke (7.3)."
+  (defn replan [self mg alt broken]
+    "Replan the part of the linked subplan that rests on the assumptions the link broke (7.3)."
     (setv mg.replanned True)
     (.say self f"INITIATING REPLAN {mg.name} {(.show self mg.goal)}")
-    (setv planner (Planner self.session :max_steps self.max-steps :forbid broken))
-    (try (setv mg.alts (.plan planner "MG" mg.goal (.session.initial self) mg.name))
-         (except [PlanningError] None))
+    (setv alts (replan-alternative self.session alt broken self.max-steps))
+    (when alts
+      ;; The other subplans are pruned (9.1, 6:45:57: "Subplan PCS30 has been pruned").
+      (setv mg.alts alts))
+    (.append self.replans #(mg.name (.session.outline self mg.alts)))
     (.say self f"FINISHED REPLAN {mg.name} {(.show self mg.goal)}"))
 
   ;; ------------------------------------------------------------------

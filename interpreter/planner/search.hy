@@ -237,6 +237,7 @@
     (for [#(fact b) (.db.getall self cond ctx)]
       (setv label (cond (in fact added) "PRESENT"
                         (in fact self.labels) (get self.labels fact)
+                        (in fact self.session.learned) "REAL-PRESENT"
                         (and (.unbound-vars? self cond) (.domain.alterable? self cond)) "REAL-PRESENT"
                         True "INITIAL"))
       (.append out #(fact b label)))

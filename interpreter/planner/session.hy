@@ -25,6 +25,7 @@
     (setv self.domain (Domain self.interp)
           self.planner None
           self.planning-seconds 0.0  ; CPU time spent searching for plans
+          self.learned (set)         ; facts learned by looking or acting: REAL-PRESENT
           self.protected []          ; ((cond LEVEL) ...): satisfied main goals
           self.plans [])
     (.install-primitives self)
@@ -75,6 +76,7 @@
     "Make fact true in the real-world model (and forget that it was false)."
     (setv initial (.initial self))
     (.remove initial (lisp-list (S "NOT") fact))
+    (.add self.learned fact)
     (.add initial fact))
 
   (defn unlearn [self fact]

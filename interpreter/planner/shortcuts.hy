@@ -63,6 +63,9 @@
   "Test one unknown-failure against the three conditions; insert its shortcut if all hold."
   (setv node (find-node alt.root f.goal))
   (when (is node None) (return))                                  ; 1. relevance
+  (for [#(_ _ e) (walk-entries alt.root)]
+    (when (and (= e.kind SHORTCUT) (= e.replace node.name) (equal e.cond f.cond))
+      (return)))                                                  ; made already
   (setv point (observation-point planner node f.env))
   (when (is point None) (return))                                 ; 2. observability
   (setv #(k evs) point #(_ pcs i e) (get evs k))

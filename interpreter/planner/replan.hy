@@ -1,0 +1,79 @@
+;;; Replanning (7.3): when no shortest link keeps a plan's LINKAIDs, only the part
+;;; of the plan that rests on the broken assumption is planned again -- the
+;;; condition node whose PRECONDITIONS frame holds the assumption -- from the
+;;; world at that point of the plan, without that assumption.  The rest of the
+;;; plan stays as it was (Figure 9-4), and an assumption that is still unknown
+;;; comes back as a shortcut (Figure 7-1's SC592).
+
+(import interpreter.planner.lisp [car cdr S lisp-items]
+        interpreter.planner.plan [walk-entries ASSUMPTION SUB PENDING SHORTCUT]
+        interpreter.planner.search [Planner]
+        interpreter.planner.shortcuts [add-shortcuts]
+        interpreter.conniver.matcher [instantiate]
+        interpreter.data [equal]
+        interpreter.errors [PlanningError])
+
+(defn broken-entry [alt broken]
+  "(pcs entry) of the first ASSUMPTION of alt whose condition is among broken, or None."
+  (for [#(pcs _ e) (walk-entries alt.root)]
+    (when (and (= e.kind ASSUMPTION)
+               (any (gfor b broken (equal b (instantiate e.cond pcs.bindings)))))
+      (return #(pcs e))))
+  None)
+
+(defn holder [root pcs]
+  "(parent-pcs index node) for the condition node whose PCS is pcs; parent None at the root."
+  (when (is root.ex.pcs pcs) (return #(None None root)))
+  (for [#(p i e) (walk-entries root)]
+    (when (and (= e.kind SUB) (is e.sub.ex.pcs pcs)) (return #(p i e.sub))))
+  None)
+
+(defn replan-alternative [session alt broken max-steps]
+  "New alternatives for alt with the part resting on broken planned again; None if none."
+  (setv found (broken-entry alt broken))
+  (when (is found None) (return None))
+  (setv #(pcs e) found)
+  (setv #(parent i node) (holder alt.root pcs))
+  (setv planner (Planner session :forbid broken :max_steps max-steps))
+  ;; The world the part starts in: the real world now, with the plan's earlier steps.
+  (setv planner.world (.initial session))
+  (setv world (if parent (get (.local-world planner alt parent i) 0) (.initial session)))
+  (try (setv parts (.plan planner "PC" node.goal world node.name))
+       (except [PlanningError] (return None)))
+  (for [part parts] (restore-old-plan session part node broken))
+  ;; One new alternative per way found for the part, the rest of the plan shared;
+  ;; the part's unknown-failures may give shortcuts for the whole plan too (7.3:
+  ;; "one shortcut (D15-16) was a direct consequence of the new planning").
+  (lfor part parts
+        (do (setv new (.clone alt))
+            (setv (. (named-node new.root node.name) ex) part.root.ex)
+            (add-shortcuts planner new)
+            new)))
+
+(defn restore-old-plan [session part node broken]
+  "Make a shortcut on a broken assumption run the old plan of the part (7.3, Figure 9-5)."
+  ;; "Taking this shortcut would be equivalent to executing the original plan":
+  ;; its LINKCONDITION is where the observation is made, and its unplanned
+  ;; low-rank conditions become CRITICALITY assumptions (Figures 7-1, 9-5).
+  (for [#(pcs _ e) (walk-entries part.root)]
+    (when (and (= e.kind SHORTCUT) (= e.replace node.name)
+               (any (gfor b broken (equal b e.cond))))
+      (setv old (.clone node.ex) entries old.pcs.entries)
+      (for [x entries]
+        (cond (and (= x.kind ASSUMPTION) (= x.atype "LINKAGE"))
+              (setv x.atype "OBSERVATION")
+              (= x.kind PENDING)
+              (setv x.kind ASSUMPTION x.atype "CRITICALITY" x.name (.cgen session "A"))))
+      ;; The figures print the CRITICALITY assumption before the DOMINANCE one.
+      (setv crit (lfor x entries :if (= x.atype "CRITICALITY") x))
+      (for [x crit] (.remove entries x))
+      (setv at (next (gfor #(k x) (enumerate entries) :if (= x.atype "DOMINANCE") k) (len entries)))
+      (setv (cut entries at at) crit)
+      (setv e.sub old))))
+
+(defn named-node [root name]
+  "The condition node of a plan called name."
+  (when (= root.name name) (return root))
+  (for [#(_ _ e) (walk-entries root)]
+    (when (and (= e.kind SUB) (= e.sub.name name)) (return e.sub)))
+  (raise (PlanningError f"internal: no node {name} in the plan")))
