@@ -80,8 +80,9 @@
     "Plan, link and execute goals (ground conditions); True when all hold at the end."
     (setv start (time.process-time))
     (for [g goals] (.session.domain.check-goal self g))
-    (setv self.goals (list goals))
+    (setv self.goals (list goals) seen [])
     (for [#(klass members) (.classes self goals)]
+      (.extend seen members)
       (setv planned [])
       (for [goal members]
         (if (= (.session.known self goal) "TRUE")
@@ -89,13 +90,30 @@
                 (.session.protect self goal "MAINGOAL"))
             (do (setv mg (.plan-or-look self goal planned))
                 (when mg (.append planned mg)))))
-      (.execute-class self planned))
+      (.execute-class self planned)
+      (.restore-goals self seen))
     (for [g goals]
       (when (and (!= (.session.known self g) "TRUE")
                  (not-in (.show self g) (lfor #(u _) self.unmet (.show self u))))
         (.append self.unmet #(g "it does not hold at the end"))))
     (.review-lines self (- (time.process-time) start))
     (not self.unmet))
+
+  (defn restore-goals [self goals]
+    "Plan again from the present world for each goal so far that does not hold now."
+    ;; Not in the thesis: a later plan may undo an earlier goal (its protection only
+    ;; covers what was planned together), or a goal's plan may have failed.
+    (setv tried (set))
+    (for [_ (range 3)]
+      (setv broken (lfor g goals :if (and (!= (.session.known self g) "TRUE")
+                                          (not-in (.show self g) tried)) g))
+      (when (not broken) (return))
+      (for [g broken]
+        (try (.executor.achieve self g 0)
+             (except [err ExecutionError]
+               ;; Tried once and failed: not again in this class.
+               (.say self f"CANNOT SATISFY {(.show self g)}: {err.message}")
+               (.add tried (.show self g)))))))
 
   (defn classes [self goals]
     "The goals grouped by class, lowest first; in a class, highest rank first, last typed first."
