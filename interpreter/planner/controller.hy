@@ -256,7 +256,8 @@
       (setv mg choice.mg)
       (setv mg.alts [choice.alt] self.link-roots [])
       (try
-        (when choice.link (.executor.execute self choice.link))
+        (when choice.link
+          (.executor.execute self choice.link (.linker.caveats self choice.alt)))
         (.executor.execute self choice.alt.root)
         (when (!= (.session.known self mg.goal) "TRUE")
           ;; The plan ran but its goal does not hold: plan it afresh from here.

@@ -4,7 +4,7 @@
 ;;; PLANNING BEGINNING"), and checking an operator's preconditions before its action.
 
 (import interpreter.planner.lisp [car cdr S lisp-items]
-        interpreter.planner.plan [SUB SHORTCUT]
+        interpreter.planner.plan [SUB SHORTCUT executes-ex]
         interpreter.planner.search [Planner]
         interpreter.conniver.matcher [instantiate pattern-vars is-ground]
         interpreter.data [lisp-list]
@@ -31,6 +31,8 @@
           self.observer run.observer
           self.stats run.stats
           self.open []              ; the plans being executed, outermost first
+          self.caveats []           ; (cond doors) of the LINKAIDs the running link must keep
+          self.started 0            ; where the running plan's actions begin in the review
           self.max-depth 8          ; execution planning nested deeper than this fails
           self.max-rounds 8)        ; attempts to meet an action's preconditions
     None)
@@ -42,11 +44,25 @@
   ;; ------------------------------------------------------------------
   ;; PROG, FACT, ASSUMPTION and ACTION (chapter 8)
 
-  (defn execute [self root]
-    "Execute one plan (a link or a main goal), its goal first checked in the real world."
+  (defn execute [self root [caveats []]]
+    "Execute one plan (a link, with the caveats of the plan it links, or a main goal)."
     (.append self.open root)
+    (setv self.caveats caveats self.started (len self.run.review))
     (try (.execute-node self root 0)
-         (finally (.remove self.open root))))
+         (finally (.remove self.open root)
+                  (setv self.caveats []))))
+
+  (defn forbidden? [self e]
+    "True when a caveat forbids the shortcut e (7.2): taking it would break a LINKAID."
+    ;; A caveat is in force while its condition is not seen true and the link has not
+    ;; yet passed one of its doors; the shortcut may go when its own plan passes one.
+    (setv passed (set (gfor a (cut self.run.review self.started None) x (lisp-items a) (str x))))
+    (setv ahead (set (gfor ex (executes-ex e.sub) x (lisp-items (.action ex instantiate)) (str x))))
+    (for [#(c doors) self.caveats]
+      (when (and (!= (.known self c) "TRUE")
+                 (not (any (gfor d doors (or (in d passed) (in d ahead))))))
+        (return True)))
+    False)
 
   (defn execute-node [self node depth]
     "A condition PROG: dropped when its goal already holds, else its EXECUTE frame is run."
@@ -86,7 +102,7 @@
     (setv k (.known self e.cond))
     (when (and (= k "UNKNOWN") (.observer.observe-if-possible self e.cond))
       (setv k (.known self e.cond)))
-    (when (= k "TRUE")
+    (when (and (= k "TRUE") (not (.forbidden? self e)))
       (raise (TakeShortcut e.replace e.sub))))
 
   (defn settle [self deferred depth]

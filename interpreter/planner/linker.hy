@@ -88,6 +88,16 @@
     (.say self.transcript f"LINKS SUCCESSFULLY PLANNED ({name})")
     (Choice mg alt la.root (if strict broken []) la.root.goal))
 
+  (defn caveats [self alt]
+    "The caveats of a link into alt (7.2): (cond doors) of each LINKAID with doors."
+    (setv lcs (.linkconditions self alt))
+    (if lcs
+        (lfor aid (get (get lcs 0) 2)
+              :setv #(aname c doors) (lisp-items aid)
+              :if doors
+              #(c (lfor d (lisp-items doors) (str d))))
+        []))
+
   (defn accepts? [self alt link goal]
     "True when a (replanned) subplan's LINKCONDITION is goal and link keeps its LINKAIDs."
     (setv lcs (.linkconditions self alt))

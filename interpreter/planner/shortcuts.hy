@@ -37,14 +37,14 @@
   "The plan under node in execution order: (\"entry\" pcs i e) and (\"action\" ex) events."
   (setv out [] pcs node.ex.pcs)
   (for [#(i e) (enumerate pcs.entries)]
-    (if (= e.kind SUB)
-        (.extend out (events e.sub))
-        (.append out #("entry" pcs i e))))
+    ;; A sub-plan's entry comes after its events: its goal holds from there on.
+    (when (= e.kind SUB) (.extend out (events e.sub)))
+    (.append out #("entry" pcs i e)))
   (.append out #("action" node.ex))
   out)
 
 (defn observation-point [planner node env]
-  "The first entry under node after which the robot is in env's CONCLUSIVE rooms: (index events)."
+  "The first entry under node (a fact, an assumption or a sub-plan's goal) after which the robot is in env's rooms."
   (setv items (lisp-items env))
   (when (or (< (len items) 2) (!= (get items 0) "CONCLUSIVE")) (return None))
   (setv rooms (lfor r (lisp-items (get items 1)) (str r)))
@@ -53,7 +53,7 @@
   (for [#(k ev) (enumerate (cut evs -1))]
     (when (= (get ev 0) "action") (continue))
     (setv #(_ pcs i e) ev)
-    (when (in e.kind #(FACT ASSUMPTION))
+    (when (in e.kind #(FACT ASSUMPTION SUB))
       (setv c (instantiate e.cond pcs.bindings))
       (when (.session.robot-at? planner c rooms)
         (return #(k evs)))))

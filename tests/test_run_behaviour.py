@@ -1,0 +1,109 @@
+"""Whole runs (chapters 7 and 8): linking, caveats, execution, observation, the CLI's shape."""
+
+import json
+import os
+
+import pytest
+
+from interpreter.cli import main
+from interpreter.errors import HairryError, PlanningError
+from interpreter.paths import repo_root
+from interpreter.printer import to_string
+from interpreter.run_command import example_spec, solve
+
+ROOT = repo_root()
+
+
+def world(name):
+    return os.path.join(ROOT, "domains", "worlds", name)
+
+
+def actions(result):
+    return [to_string(a) for a in result.run.review]
+
+
+def test_caveat_keeps_the_link_on_its_linkaid():
+    """7.2: D2-3 is seen open in R3, but taking the link's shortcut through it would bring
+    the robot into R2 other than through D2-12, which the plan's assumption needs."""
+    r = solve(["(inroom box1 r12)"], None, world("section-7-2.lisp"))
+    acts = actions(r)
+    assert "(GOTHRUDR D3-12 R12)" in acts and "(GOTHRUDR D2-12 R2)" in acts
+    assert "(GOTHRUDR D2-3 R2)" not in acts
+    assert r.run.stats.shortcuts == 0
+    assert any(to_string(f) == "(STATE D2-3 OPEN)" and ans for _, f, ans in r.run.observer.questions)
+    assert r.satisfied()
+
+
+def test_goals_already_true_are_reported_and_not_planned():
+    r = solve(["(inroom box3 r6)", "(inroom box2 r5)"], None, world("example-1.lisp"))
+    lines = r.run.transcript.lines
+    assert sum("SATISFIED IN PRESENT" in l for l in lines) == 2
+    assert not any(l.startswith("INITIATING PLANNING") for l in lines)
+    assert r.run.review == [] and r.satisfied()
+
+
+def test_a_goal_whose_truth_is_unknown_is_looked_at():
+    """(STATE D6-7 CLOSED) cannot be planned unknown; the robot goes where it can see D6-7."""
+    r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
+    assert r.satisfied()
+    rooms = [str(room) for room, f, _ in r.run.observer.questions if to_string(f) == "(STATE D6-7 OPEN)"]
+    assert rooms and rooms[0] in ("R6", "R7")
+
+
+def test_every_question_is_asked_once_and_in_its_room():
+    goals, w = example_spec("1")
+    r = solve(goals, None, w)
+    facts = [to_string(f) for _, f, _ in r.run.observer.questions]
+    assert len(facts) == len(set(facts))
+    for room, fact, _ in r.run.observer.questions:
+        if fact.car == "STATE":
+            door = str(fact.cdr.car)
+            assert str(room) in ["R" + x for x in door[1:].split("-")], (room, to_string(fact))
+
+
+def test_json_of_example_1(capsys):
+    assert main(["example", "1", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["satisfied"] is True and len(out["actions"]) == 42
+    assert out["actions"][0] == "GOTOD D4-7" and out["actions"][-1] == "CLOSE D6-7"
+    assert out["questions"][0] == {"room": "R4", "fact": "(STATE D4-11 OPEN)", "answer": False}
+    assert out["stats"]["shortcuts_taken"] == 1
+    assert out["stats"]["preconditions_satisfied_by_planning_during_execution"] == 17
+    assert out["goals"][0] == "(NEXTTO BOX5 BOX2)"
+
+
+def test_bad_goal_is_a_message_not_a_traceback(capsys):
+    assert main(["solve", "(inroom box99 r5)", "--world", world("example-1.lisp")]) == 70
+    err = capsys.readouterr().err
+    assert "unknown object BOX99" in err and "Traceback" not in err
+
+
+def test_answer_script_that_runs_out(tmp_path, capsys):
+    script = tmp_path / "few.answers"
+    script.write_text("no\n")
+    status = main(["solve", "(inroom box3 r5)", "--answers", str(script)])
+    assert status != 0
+    assert "ran out at question 2" in capsys.readouterr().err
+
+
+def test_answer_script_rejects_a_word_that_is_not_yes_or_no(tmp_path, capsys):
+    script = tmp_path / "bad.answers"
+    script.write_text("yes\nmaybe\n")
+    assert main(["solve", "(inroom box3 r5)", "--answers", str(script)]) != 0
+    err = capsys.readouterr().err
+    assert "bad.answers:2:1" in err and "maybe" in err
+
+
+def test_world_that_contradicts_the_floor_plan(tmp_path, capsys):
+    bad = tmp_path / "bad.lisp"
+    bad.write_text("(INROOM BOX3 R99)\n")
+    assert main(["solve", "(inroom box3 r5)", "--world", str(bad)]) != 0
+    err = capsys.readouterr().err
+    assert "bad.lisp" in err and "Traceback" not in err
+
+
+def test_clock_stamps_lines(capsys):
+    assert main(["solve", "(inroom box3 r6)", "--world", world("example-1.lisp"), "--clock"]) == 0
+    first = capsys.readouterr().out.splitlines()[0]
+    import re
+    assert re.match(r"^\d+:\d+:\d+\tINITIAL SPECIFICATIONS -D TO EXIT$", first)
