@@ -44,4 +44,12 @@
   (for [_ (range n)] (setv x (cdr x)))
   (car x))
 (defn predicate [cond] "The predicate symbol of a condition." (car cond))
-(defn S [name] "The symbol of this name (upper-cased)." (Symbol (.upper name)))
+(setv -symbols {})
+(defn S [name]
+  "The symbol of this name (upper-cased)."
+  ;; Symbols are immutable, so one per name serves every caller (the planner makes
+  ;; thousands of the same few).
+  (setv s (.get -symbols name))
+  (when (is s None)
+    (setv s (Symbol (.upper name)) (get -symbols name) s))
+  s)

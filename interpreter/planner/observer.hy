@@ -14,7 +14,7 @@
     (setv self.session session
           self.answers answers       ; WorldAnswers, ScriptAnswers or TerminalAnswers
           self.transcript transcript
-          self.asked (set)           ; every fact asked about (as printed)
+          self.asked (set)           ; every fact asked about
           self.questions [])         ; (room fact answer) in order, for --json
     None)
 
@@ -29,7 +29,7 @@
     "The planner's hook: ask about c now if the robot can see it; True when asked."
     (when (pattern-vars c) (return False))
     (setv q (.session.domain.question self c))
-    (when (and (not-in (to-string q) self.asked) (.conclusive-here? self env))
+    (when (and (not-in q self.asked) (.conclusive-here? self env))
       (.ask self q)
       (return True))
     False)
@@ -51,15 +51,15 @@
     (for [root plans]
       (for [#(pcs _ e) (walk-entries root)]
         (when (in e.kind #(ASSUMPTION PENDING SHORTCUT))
-          (setv c (instantiate e.cond pcs.bindings) key (to-string c))
-          (when (and (not (pattern-vars c)) (not-in key seen))
-            (.add seen key) (.append out c)))))
+          (setv c (instantiate e.cond pcs.bindings))
+          (when (and (not (pattern-vars c)) (not-in c seen))
+            (.add seen c) (.append out c)))))
     out)
 
   (defn ask [self c]
     "Ask IS c ? in the thesis's words, and incorporate the answer."
     (setv room (.session.robot-room self) key (to-string c))
-    (.add self.asked key)
+    (.add self.asked c)
     (.say self.transcript f"HAIRRY-REASONER IN ROOM {room}")
     (.say self.transcript f"IS {key} ?")
     (setv yes (.answers.answer self c self.transcript.say))
