@@ -365,6 +365,13 @@
 
 (ADD '(IF-NEEDED CLASS-STATE (STATE ? ?) 2) 'GOAL-CLASS)
 
+;;; Among goals of one rank, GOAL-ORDER methods say which go first (6.8.3; the body is
+;;; the place, lower first, 1 for a goal no method matches): a box next to a door
+;;; before boxes next to each other, so that (6-28) (NEXTTO BOX2 DOOR1) is planned
+;;; before (6-27) (NEXTTO BOX1 BOX2), and BOX2 is not moved away from BOX1 later.
+
+(ADD '(IF-NEEDED ORDER-NBD (NEXTTO (!R ?OB BOX?) (!R ?OD DOOR?)) 0) 'GOAL-ORDER)
+
 ;;; ==================================================================
 ;;; Assumption programs (section 6.4; Appendix III's ASSUMPTION-S-B etc.)
 ;;; ==================================================================

@@ -107,3 +107,12 @@ def test_clock_stamps_lines(capsys):
     first = capsys.readouterr().out.splitlines()[0]
     import re
     assert re.match(r"^\d+:\d+:\d+\tINITIAL SPECIFICATIONS -D TO EXIT$", first)
+
+
+def test_box_by_a_door_is_planned_before_boxes_together():
+    """6.8.3: (6-28) (NEXTTO BOX2 DOOR) goes before (6-27) (NEXTTO BOX1 BOX2), whatever the
+    order typed, and both hold at the end."""
+    r = solve(["(nextto box1 box2)", "(nextto box2 d2-5)"], None, world("example-1.lisp"))
+    planned = [l.split(" ", 3)[3] for l in r.run.transcript.lines if l.startswith("INITIATING PLANNING")]
+    assert planned == ["(NEXTTO BOX2 D2-5)", "(NEXTTO BOX1 BOX2)"]
+    assert r.satisfied()

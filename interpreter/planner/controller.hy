@@ -116,13 +116,15 @@
                (.add tried (.show self g)))))))
 
   (defn classes [self goals]
-    "The goals grouped by class, lowest first; in a class, highest rank first, last typed first."
+    "The goals grouped by class, lowest first; in a class, by rank, GOAL-ORDER, last typed first."
     (setv d self.session.domain groups {})
     (for [#(i g) (enumerate goals)]
       (.append (.setdefault groups (.goal-class d g) []) #(i g)))
+    (defn key [ig]
+      (setv #(i g) ig)
+      #((- (.rank d g)) (.goal-order d g) (- i)))
     (lfor k (sorted groups)
-          #(k (lfor #(i g) (sorted (get groups k) :key (fn [ig] #((- (.rank d (get ig 1))) (- (get ig 0)))))
-                    g))))
+          #(k (lfor #(i g) (sorted (get groups k) :key key) g))))
 
   ;; ------------------------------------------------------------------
   ;; Planning main goals, in the intermediate models of earlier plans (6.9.1)

@@ -48,10 +48,18 @@
 
   (defn goal-class [self goal]
     "The class of a main goal (chapter 8), from the GOAL-CLASS methods; 1 if none matches."
-    (for [m (.methods self.db (S "GOAL-CLASS"))]
+    (.first-body self "GOAL-CLASS" goal 1))
+
+  (defn goal-order [self goal]
+    "Where a main goal goes among goals of its rank (6.8.3), from GOAL-ORDER methods; 1 if none."
+    (.first-body self "GOAL-ORDER" goal 1))
+
+  (defn first-body [self cls goal default]
+    "The body of the first method of class cls whose pattern matches goal, else default."
+    (for [m (.methods self.db (S cls))]
       (when (is-not (.match-method self m.pattern goal) None)
         (return m.body)))
-    1)
+    default)
 
   (defn question [self fact]
     "The fact the robot asks about to learn fact, from the QUESTION methods; fact itself if none."
