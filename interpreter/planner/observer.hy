@@ -3,7 +3,7 @@
 ;;; the fact matters to a plan still open, and never twice.
 
 (import interpreter.planner.lisp [car cdr cadr S lisp-items]
-        interpreter.planner.plan [walk-entries FACT ASSUMPTION PENDING SHORTCUT]
+        interpreter.planner.plan [walk-entries CondNode FACT ASSUMPTION PENDING SHORTCUT]
         interpreter.conniver.matcher [instantiate pattern-vars]
         interpreter.data [Cons lisp-list]
         interpreter.printer [to-string])
@@ -48,12 +48,16 @@
   (defn relevant-facts [self plans]
     "The ground conditions the plans assume, leave unplanned or take shortcuts on, once each."
     (setv seen (set) out [])
-    (for [root plans]
+    (defn visit [root]
       (for [#(pcs _ e) (walk-entries root)]
         (when (in e.kind #(ASSUMPTION PENDING SHORTCUT))
           (setv c (instantiate e.cond pcs.bindings))
           (when (and (not (pattern-vars c)) (not-in c seen))
-            (.add seen c) (.append out c)))))
+            (.add seen c) (.append out c)))
+        ;; A shortcut's own plan matters as much as the shortcut (9.2, R11).
+        (when (= e.kind SHORTCUT)
+          (visit (CondNode "SC" e.name e.cond e.sub)))))
+    (for [root plans] (visit root))
     out)
 
   (defn ask [self c]
