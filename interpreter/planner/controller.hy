@@ -24,6 +24,7 @@
   (defn __init__ [self name goal alts]
     (setv self.name name self.goal goal self.alts alts
           self.deps []             ; main goals whose plans must be executed first (6-34)
+          self.set-aside []        ; alternatives pruned or left on backpoints
           self.executed False self.failed False self.replanned False)
     None))
 
@@ -46,6 +47,7 @@
           self.link-roots []         ; the link plans made (for observation)
           self.goals []              ; the main goals of the run, as typed
           self.replans []            ; (MG-name outline) of each replanned plan (7.3)
+          self.set-aside []          ; the last main-goal planning's backpoint alternatives
           self.unmet [])             ; goals left unsatisfied, with why
     (setv self.observer (Observer session answers transcript)
           self.executor (Executor self)
@@ -67,7 +69,13 @@
     (+ (lfor mg self.mgs :if (not (or mg.executed mg.failed))
              alt mg.alts :if (not-in (id alt.root) running) alt.root)
        (list self.executor.open)
-       self.link-roots))
+       self.link-roots
+       (lfor mg self.mgs :if (not mg.failed) :if (not (and mg.executed (not-in mg.name (.running-names self))))
+             alt mg.set-aside alt.root)))
+
+  (defn running-names [self]
+    "The names of the main goals whose plans are being executed now."
+    (lfor r self.executor.open r.name))
 
   (defn open-goals [self]
     "The main goals not yet known to hold: the robot looks at them too."
@@ -169,10 +177,12 @@
           (.append self.unmet #(goal err.message)))
         (return None)))
     (setv mg (MainGoal name goal alts))
+    (setv mg.set-aside self.set-aside)
     (when prior
       ;; The plan uses the other plan's output: that one goes first, and its other
       ;; subplans are pruned (9.1, 6:38:42).
       (.append mg.deps prior)
+      (.extend prior.set-aside (lfor a prior.alts :if (is-not a alt) a))
       (setv prior.alts [alt]))
     (.append self.mgs mg)
     (.say self f"FINISHED PLANNING {name} {(.show self goal)}")
@@ -182,12 +192,14 @@
     "The subplans of goal planned as main goal name from world, earlier plans' goals protected."
     (setv protect (lfor mg earlier (lisp-list mg.goal (S "MAINGOAL"))))
     (setv planner (Planner self.session :max_steps self.max-steps :labels labels :protect protect))
-    (try (.plan planner "MG" goal world name)
+    (try (setv done (.plan planner "MG" goal world name))
          (except [err PlanningError]
            (when (not protect) (raise))
            ;; The goals may conflict: plan this one on its own, as if alone.
            (setv planner (Planner self.session :max_steps self.max-steps :labels labels))
-           (.plan planner "MG" goal world name))))
+           (setv done (.plan planner "MG" goal world name))))
+    (setv self.set-aside planner.set-aside)
+    done)
 
   (defn objects [self goal]
     "The objects a goal is about, other than the robot."

@@ -64,6 +64,7 @@
           self.observed (.get kw "observed" [])
           self.current None          ; (alternative pcs entry world) being satisfied now
           self.failures []           ; every unknown-failure met, for shortcuts and messages
+          self.set-aside []          ; the alternatives left on backpoints by the last search
           self.steps 0))             ; steps taken, against max-steps
 
   ;; ------------------------------------------------------------------
@@ -129,6 +130,9 @@
           (break)))
       (finally (setv self.session.planner outer)
                (+= self.session.planning-seconds (- (time.process-time) start))))
+    ;; The paths set aside are kept: a replan may resume them, and what they rest on
+    ;; may still be worth seeing.
+    (setv self.set-aside (lfor g groups bp g.backpoints a bp a))
     (lfor g groups g.done))
 
   (defn search [self live]
