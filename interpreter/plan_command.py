@@ -32,23 +32,47 @@ def parse_goals(texts):
     return goals
 
 
-def _plan_json(session, alts):
-    """The JSON object of one planned goal (issue 4's shape)."""
-    from .planner.plan import plan_actions, plan_assumptions
+def _reasons(session, alt):
+    """The reasons (6.7.1, Figure 6-5) of one subplan, as Lisp forms."""
+    from .planner.reasons import plan_reasons
     from .conniver.matcher import instantiate
+    return plan_reasons(alt.root, instantiate, session)
+
+
+def _print_reasons(session, alts):
+    """Print each subplan's reasons after its outline, one reason a line (as Figure 6-5 lists them)."""
+    for alt in alts:
+        if len(alts) > 1:
+            print(f";; reasons of {alt.root.ex.name}")
+        for r in _reasons(session, alt):
+            print(to_string(r))
+
+
+def _plan_json(session, alts, reasons=False):
+    """The JSON object of one planned goal (issue 4's shape); its reasons if asked."""
+    from .planner.plan import plan_actions, plan_assumptions, plan_shortcuts
+    from .conniver.matcher import instantiate
+
+    def action_text(a):
+        return to_string(a)[1:-1]
 
     def one(alt):
         node = alt.root
         assumptions = plan_assumptions(node, instantiate)
-        return {
+        obj = {
             "frame": node.name,
             "goal": to_string(node.goal),
             "outline": session.outline_text([alt], one_line=True),
-            "actions": [to_string(a)[1:-1] for a in plan_actions(node, instantiate)],
+            "actions": [action_text(a) for a in plan_actions(node, instantiate)],
             "linkconditions": [to_string(c) for (_, c, t, _) in assumptions if t == "LINKAGE"],
             "assumptions": [{"frame": n, "fact": to_string(c), "type": t} for (n, c, t, _) in assumptions],
-            "shortcuts": [],
+            "shortcuts": [{"frame": n, "if": to_string(c), "replaces": r,
+                           "actions": [action_text(a) for a in acts]}
+                          for (n, c, r, acts) in plan_shortcuts(node, instantiate)],
         }
+        if reasons:
+            obj["reasons"] = [to_string(r) for r in _reasons(session, alt)]
+        return obj
     if len(alts) == 1:
         return one(alts[0])
     first = alts[0].root
@@ -84,7 +108,7 @@ def plan_command(args: argparse.Namespace) -> int:
         if not args.json:
             print(session.outline_text(alts, one_line=args.one_line))
             if args.reasons:
-                print("reasons are not recorded yet")
+                _print_reasons(session, alts)
     if args.json:
-        print(json.dumps({"plans": [_plan_json(session, a) for a in plans]}, indent=1))
+        print(json.dumps({"plans": [_plan_json(session, a, args.reasons) for a in plans]}, indent=1))
     return 0
