@@ -36,7 +36,7 @@ def _reasons(session, alt):
     """The reasons (6.7.1, Figure 6-5) of one subplan, as Lisp forms."""
     from .planner.reasons import plan_reasons
     from .conniver.matcher import instantiate
-    return plan_reasons(alt.root, instantiate, session)
+    return plan_reasons(alt.root, instantiate)
 
 
 def _print_reasons(session, alts):

@@ -88,7 +88,7 @@ def planned():
 def reasons(planned):
     from interpreter.planner.reasons import plan_reasons
     s, alt = planned
-    return plan_reasons(alt.root, instantiate, s)
+    return plan_reasons(alt.root, instantiate)
 
 
 def without_shortcuts(root):
@@ -112,7 +112,7 @@ def test_figure_6_5_form_for_form_in_order(planned):
     """Figure 6-4's plan gives Figure 6-5 exactly, in order, besides the LINKAID reason."""
     from interpreter.planner.reasons import plan_reasons
     s, alt = planned
-    got = [shape(r) for r in plan_reasons(without_shortcuts(alt.root), instantiate, s)
+    got = [shape(r) for r in plan_reasons(without_shortcuts(alt.root), instantiate)
            if "LINKAID" not in to_string(r)]
     assert [to_string(r) for r in got] == [to_string(shape(f)) for f in read_all(FIGURE_6_5)]
 
@@ -166,18 +166,15 @@ def test_shortcut_reasons(reasons):
     assert len(fetch_reasons(reasons, pattern)) == 1
 
 
-def test_without_the_session_dominance_rests_only_on_moved_entries(planned, reasons):
-    """No session: only the DOMINANCE tags LINKAID noted (on entries it moved) are given.
-
-    G72 was moved before the LOGIC assumption A32 first, so A62's tag on it is found
-    only with the session; the shortcut's G88 was moved by A84's own LINKAID."""
+def test_without_the_session_the_dominance_tags_are_the_same(planned, reasons):
+    """LINKAID notes its tag on every matching pending entry, moved or not ((6-19): M2 beside
+    M1), so the reasons need no session to find what a DOMINANCE assumption rests on."""
     from interpreter.planner.reasons import plan_reasons
     s, alt = planned
     bare = [to_string(r) for r in plan_reasons(alt.root, instantiate)]
     full = [to_string(r) for r in reasons]
-    assert set(bare) <= set(full)
-    extra = [r for r in full if r not in bare]
-    assert len(extra) == 3 and all(" SATISFY DOMINANCE (INROOM HAIRRY-REASONER " in r for r in extra)
+    assert bare == full
+    assert sum(" SATISFY DOMINANCE (INROOM HAIRRY-REASONER " in r for r in bare) >= 3
     assert any(" SATISFY DOMINANCE (INROOM HAIRRY-REASONER R12) (NEXTTO BOX6 D12-16)" in r for r in bare)
 
 

@@ -32,49 +32,41 @@
 ;;; Unplanned preconditions (the `1.` entries) have no frame and no reason yet.
 ;;;
 ;;; Where the tags come from.  A LINKAID call notes (assumption-name cond doors) on
-;;; each entry it moves before the assumption (Entry.linkaids); the assumption's type
-;;; is on its own entry.  The DOMINANCE tag (M2, (6-19)) also belongs on an entry the
-;;; assumption rests on that an earlier tag had already moved before it, which LINKAID
-;;; then leaves without a note: G72 is moved by the LOGIC assumption A32 first.  Given
-;;; the session, the DOMINANCE tags are found again as DOMINATED? found them: the
-;;; cover of the dominated operator's preconditions among the PCS's entries, keeping
-;;; those satisfied after the assumption was made (a later frame number from the
-;;; shared counter: they were still pending then).
+;;; each pending entry whose condition it names, moved or already before the
+;;; assumption (Entry.linkaids, (6-19)); the assumption's type is on its own entry.
 ;;;
 ;;; Figure 6-5 prints EX4's action as (PUSHTHRUDR BOX6 R16) and EX37's as (PUSHTHRUDR
 ;;; BOX6 R12), the door left out, but EX27's in full; we print every action in full.
 ;;; It names EX4's PCS both PCS5 and PCS7; we use the PCS frame's one name.
 
 (require interpreter.planner.lisp [lq])
-(import re
-        interpreter.planner.lisp [S lisp-items]
+(import interpreter.planner.lisp [S lisp-items]
         interpreter.planner.plan [walk-entries FACT ASSUMPTION SUB SHORTCUT PENDING]
         interpreter.conniver.matcher [match :as pmatch]
         interpreter.data [Symbol from-iter equal])
 
 (setv KIND-WORDS {"MG" "MAINGOAL" "PC" "PRECONDITION" "LINK" "LINKCONDITION" "SC" "SHORTCUT"})
 
-(defn plan-reasons [root instantiate [session None]]
+(defn plan-reasons [root instantiate]
   "The reasons (Lisp forms) of one plan tree, in the order of Figure 6-5."
   (setv out [(lq (GOAL ~(S root.name) SATISFY ~(S (.get KIND-WORDS root.kind root.kind))
                        ~root.goal))])
-  (ex-reasons root.ex root.goal root.name root instantiate session out)
+  (ex-reasons root.ex root.goal root.name root instantiate out)
   out)
 
-(defn ex-reasons [ex goal owner root instantiate session out]
+(defn ex-reasons [ex goal owner root instantiate out]
   "Append the reasons of an EXECUTE frame, its PCS and all below, serving frame owner."
   (setv pcs ex.pcs
         action (.action ex instantiate)
         exn (S ex.name) pcsn (S pcs.name))
   (.append out (lq (EXECUTE ~exn ~action TO ~goal ~(S owner))))
   (.append out (lq (GOAL ~pcsn SATISFY PRECONDITIONS ~exn TO ~goal)))
-  (setv tags (dominance-tags pcs instantiate session))
   (for [e pcs.entries]
     (when (in e.kind #(PENDING)) (continue))
     (when (= e.kind SHORTCUT)
       (.append out (lq (SHORTCUT ~(S e.name) IF ~e.cond REPLACE ~(S e.replace))))
       (setv replaced (find-goal root e.replace))
-      (ex-reasons e.sub (if (is replaced None) goal replaced) e.name root instantiate session out)
+      (ex-reasons e.sub (if (is replaced None) goal replaced) e.name root instantiate out)
       (continue))
     (setv c (instantiate e.cond pcs.bindings)
           name (S (if (= e.kind SUB) e.sub.name e.name))
@@ -88,14 +80,13 @@
         (.append out (lq (~head ~name SATISFY PRECONDITION ~c ~exn IN ~pcsn))))
     ;; The tags: what each assumption of this PCS that rests on the entry is.
     (setv seen (set))
-    (for [#(aname acond) (+ (lfor la e.linkaids (cut (lisp-items la) 2))
-                            (.get tags (id e) []))]
+    (for [#(aname acond) (lfor la e.linkaids (cut (lisp-items la) 2))]
       (setv a (find-entry pcs (str aname)))
       (when (or (is a None) (in (str aname) seen)) (continue))
       (.add seen (str aname))
       (.append out (lq (~head ~name SATISFY ~(S a.atype) ~c ~acond))))
     (when (= e.kind SUB)
-      (ex-reasons e.sub.ex e.sub.goal e.sub.name root instantiate session out)))
+      (ex-reasons e.sub.ex e.sub.goal e.sub.name root instantiate out)))
   (.append out (lq (ACTION ~(S ex.exec-name) ~action TO ~goal ~pcsn ~exn)))
   None)
 
@@ -111,36 +102,6 @@
   (for [#(_ _ e) (walk-entries root)]
     (when (and (= e.kind SUB) (= e.sub.name name)) (return e.sub.goal)))
   None)
-
-(defn frame-number [name]
-  "The counter value in a frame name (G136 -> 136), or None."
-  (setv m (re.search r"(\d+)$" (str name)))
-  (when m (int (.group m 1))))
-
-(defn dominance-tags [pcs instantiate session]
-  "{id(entry): [(assumption-name cond) ...]} for the DOMINANCE assumptions of pcs."
-  ;; 6.5 (6-19): what a DOMINANCE assumption rests on is the cover, among the PCS's
-  ;; entries, of the preconditions of an operator the PCS's operator dominates; the
-  ;; tag goes on the entries of the cover still pending when it was made.
-  (setv out {})
-  (when (is session None) (return out))
-  (for [a pcs.entries]
-    (when (not (and (= a.kind ASSUMPTION) (= a.atype "DOMINANCE"))) (continue))
-    (setv c (instantiate a.cond pcs.bindings)
-          n (frame-number a.name)
-          own (lfor e pcs.entries
-                    :if (and (is-not e a) (in e.kind #(FACT ASSUMPTION SUB PENDING)))
-                    #((instantiate e.cond pcs.bindings) e)))
-    (for [#(op2 mb) (.domain.operators-for session c)]
-      (setv needed (lfor #(rank p) op2.preconditions :if (> rank 1) p))
-      (setv used (.cover session needed mb own))
-      (when (is-not used None)
-        (for [#(_ e) used]
-          (setv en (frame-number (if (= e.kind SUB) e.sub.name e.name)))
-          (when (and (is-not n None) (is-not en None) (> en n))
-            (.append (.setdefault out (id e) []) #((S a.name) c))))
-        (break))))
-  out)
 
 (defn fetch-reasons [reasons pattern [interp None]]
   "Every (reason bindings) whose reason matches the CONNIVER pattern, in order."

@@ -174,16 +174,17 @@
     (setv prefix (lisp-items prefix) moved [])
     ;; Only entries after the assumption move: an earlier tag already put them
     ;; before it, and "this system finds the first tag" (6.5).
-    (setv after (cut pcs.entries (+ (.index pcs.entries here) 1) None))
-    (for [e after]
-      (when (= e.kind PENDING)
+    (setv at (.index pcs.entries here))
+    (for [#(k e) (enumerate pcs.entries)]
+      (when (and (= e.kind PENDING) (!= k at))
         (setv ec (instantiate e.cond pcs.bindings) items (lisp-items ec))
         (when (and (>= (len items) (len prefix))
                    (all (gfor #(a b) (zip prefix items) (equal a b))))
-          (.append moved e))))
+          ;; Every such entry carries the tag, as (6-19) shows M2 beside M1.
+          (.append e.linkaids (lisp-list aname c doors))
+          (when (> k at) (.append moved e)))))
     (for [e moved]
-      (.remove pcs.entries e)
-      (.append e.linkaids (lisp-list aname c doors)))
+      (.remove pcs.entries e))
     (setv at (.index pcs.entries here))
     (setv (cut pcs.entries at at) moved)
     (from-iter (lfor e moved (instantiate e.cond pcs.bindings))))
