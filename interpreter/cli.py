@@ -114,8 +114,10 @@ def run_command(args: argparse.Namespace) -> int:
 
 
 def default_command(args: argparse.Namespace) -> int:
-    """What `hairry` with no subcommand does (for now: the REPL; the planner layer replaces it)."""
-    return lisp_command(args)
+    """What `hairry` with no subcommand does: the planning REPL on the default domain."""
+    from .planning_repl import repl_command
+
+    return repl_command(args)
 
 
 # ============================================================ main
@@ -123,7 +125,7 @@ def default_command(args: argparse.Namespace) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with one subparser per registered command."""
-    from . import plan_command, run_command  # noqa: F401  -- register plan, solve, example
+    from . import draw_command, pddl_command, plan_command, planning_repl, run_command  # noqa: F401  -- they register commands
 
     parser = argparse.ArgumentParser(
         prog="hairry",
