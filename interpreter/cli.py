@@ -9,7 +9,7 @@ import argparse
 import sys
 from typing import Callable, Dict, List, NamedTuple, Optional
 
-from .errors import HairryError, LispRuntimeError, LispSyntaxError, PlanningError
+from .errors import HairryError, InputFileError, LispRuntimeError, LispSyntaxError, PlanningError
 
 EX_OK = 0
 EX_USAGE = 64
@@ -43,6 +43,8 @@ def command(name: str, help: str, configure: Callable[[argparse.ArgumentParser],
 
 def exit_status(err: HairryError) -> int:
     """The exit status for an error a user caused."""
+    if isinstance(err, InputFileError):
+        return EX_NOINPUT
     if isinstance(err, LispSyntaxError):
         return EX_DATAERR
     if isinstance(err, (LispRuntimeError, PlanningError)):
@@ -132,6 +134,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Weissman's 1976 planner (HAIRRY-REASONER) and its CONNIVER-style Lisp.",
     )
     _add_depth_option(parser)
+    # `hairry` alone is the planning REPL, so it takes the REPL's options too.
+    planning_repl.configure(parser)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name, cmd in COMMANDS.items():
         p = sub.add_parser(name, help=cmd.help, description=cmd.help)

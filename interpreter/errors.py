@@ -67,3 +67,7 @@ class LispThrow(LispRuntimeError):
 
 class PlanningError(HairryError):
     """A goal or run the planner cannot accept or finish (bad goal, search limit)."""
+
+
+class InputFileError(HairryError):
+    """A file named on the command line that cannot be read."""

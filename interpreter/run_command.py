@@ -15,7 +15,7 @@ from typing import List, Optional
 
 from .answers import ScriptAnswers, TerminalAnswers, WorldAnswers
 from .cli import command
-from .errors import HairryError, PlanningError
+from .errors import HairryError, InputFileError, PlanningError
 from .paths import repo_root
 from .plan_command import parse_goals
 from .printer import to_string
@@ -87,10 +87,10 @@ def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file:
 
     start = time.perf_counter()
     goals = parse_goals(goal_texts)
-    session = Session(domain)
+    session = Session([_readable(f) for f in domain] if domain else None)
     world = None
     if world_file is not None:
-        world = World.from_file(world_file, list(session.initial().facts()))
+        world = World.from_file(_readable(world_file), list(session.initial().facts()))
     if answers is None:
         answers = WorldAnswers(world) if world is not None else _terminal()
     transcript = Transcript(out, clock)
@@ -146,9 +146,19 @@ def _items(x):
     return out
 
 
+def _readable(path: str) -> str:
+    """path, if it names a readable file; else an InputFileError (exit 66)."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            f.read(1)
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputFileError(f"cannot read {path}: {getattr(exc, 'strerror', None) or exc}") from None
+    return path
+
+
 def _answers_from(path: str) -> ScriptAnswers:
     """A script of answers read from a file."""
-    with open(path, encoding="utf-8") as f:
+    with open(_readable(path), encoding="utf-8") as f:
         return ScriptAnswers.from_text(f.read(), path)
 
 

@@ -148,3 +148,16 @@ def test_default_command_is_the_planning_repl():
     p = hairry("lisp", stdin="(LIST 'X)\n")
     assert p.returncode == 0
     assert "(X)" in p.stdout
+
+
+def test_bare_hairry_takes_the_planning_repls_options():
+    p = hairry("--world", "domains/worlds/example-1.lisp", stdin="(inroom box3 r5)\ngo\nreview\n")
+    assert p.returncode == 0, p.stderr
+    assert "*****EXECUTE ACTION: PUSHTHRUDR BOX3 D5-6 R5" in p.stdout
+
+
+def test_missing_world_or_domain_file_exits_66():
+    for args in (["--world", "nope.lisp"], ["--domain", "nope.lisp"]):
+        p = hairry("solve", "(inroom box3 r5)", *args)
+        assert p.returncode == 66, (args, p.stderr)
+        assert "cannot read nope.lisp" in p.stderr and "Traceback" not in p.stderr

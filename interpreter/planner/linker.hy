@@ -109,9 +109,13 @@
     (setv single (lfor o options :if (= (len (. (get o 0) alts)) 1) o))
     ;; Ties left are broken by what is known now (our reading, docs/fidelity.md):
     ;; the subplan expected to need the fewest actions.
-    (min (or single options)
-         :key (fn [o] (.expected-cost self (if (isinstance (get o 1) tuple)
-                                               (get (get o 1) 2) (get o 1))))))
+    (min (or single options) :key (fn [o] (.option-cost self (get o 1)))))
+
+  (defn option-cost [self x]
+    "The expected actions of a subplan, or of a (cost mg subplan link ...) candidate's link and subplan."
+    (if (isinstance x tuple)
+        (+ (.expected-cost self (get x 3)) (.expected-cost self (get x 2)))
+        (.expected-cost self x)))
 
   (defn expected-cost [self alt]
     "The actions the subplan is expected to take, as far as the real world is known now."
