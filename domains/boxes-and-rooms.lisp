@@ -320,6 +320,11 @@
           ;; Not in the thesis: what the robot knows to be false is known too -- a
           ;; "no" to IS (NEXTTO box door) ?, or a box it has itself moved away.
           (AND (KNOWN-FALSE? (LIST 'NEXTTO ?UBX ?UDX)) (RETURN NIL))
+          ;; Nor is anything missing about a box the plan itself has moved: pushed through
+          ;; a door, it stands next to none (TO-IBR deletes its NEXTTO facts).
+          (AND (HERE '(INROOM =?UBX ?UR) PRESENT)
+               (NOT (HERE '(INROOM =?UBX =?UR) INITIAL))
+               (RETURN NIL))
           (COND ((OR (HERE '(INROOM =?UBX ?UR) PRESENT)
                      (HERE '(INROOM =?UBX ?UR) INITIAL))
                  (COND ((HERE '(CONNECTS =?UDX =?UR ?) INITIAL)

@@ -94,10 +94,7 @@ ASK_OUTSIDE = ("IS (NEXTTO box door) ? is asked in a room the box is not in: the
                "environment comes from the planner's hypothetical world (U-NBD reads INROOM from "
                "PRESENT), not from the real-world model")
 KNOWN_FAILURES: Dict[str, str] = {
-    "seed2": LOOP, "seed16": LOOP, "tiny-loop": LOOP,
-    "seed4": NO_LOOK, "seed15": NO_LOOK, "seed28": NO_LOOK, "seed36": NO_LOOK, "tiny-no-look": NO_LOOK,
-    "seed39": NO_LOOK + " (here it says \"no operator can achieve (INROOM BOX3 R5)\", though TO-IBR can)",
-    "tiny-ask-outside": ASK_OUTSIDE,
+    "seed2": LOOP, "seed15": NO_LOOK,
 }
 
 

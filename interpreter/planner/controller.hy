@@ -247,11 +247,20 @@
 
   (defn execute-class [self mgs]
     "Link and execute the class's plans one at a time (chapter 8)."
-    (setv source "INITIAL")
+    (setv source "INITIAL" rounds 0)
     (while True
       (setv pending (lfor mg mgs :if (not (or mg.executed mg.failed)) mg))
       (when (not pending) (break))
       (setv avail (lfor mg pending :if (all (gfor d mg.deps (or d.executed d.failed))) mg))
+      ;; Each round links or gives up on a goal, or replans one (once); more rounds
+      ;; than that would be a loop.
+      (+= rounds 1)
+      (when (or (not avail) (> rounds (* 3 (len mgs))))
+        (for [mg pending]
+          (.say self f"NO LINK FOUND FOR {mg.name} {(.show self mg.goal)}")
+          (.append self.unmet #(mg.goal "no link into its plan could be found"))
+          (setv mg.failed True))
+        (break))
       (setv choice (.linker.choose self avail source))
       (when (and choice choice.broken)
         ;; Replan the goal to accept the link; if the new plan does not, link again.

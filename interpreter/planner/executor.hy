@@ -34,7 +34,9 @@
           self.caveats []           ; (cond doors) of the LINKAIDs the running link must keep
           self.started 0            ; where the running plan's actions begin in the review
           self.max-depth 8          ; execution planning nested deeper than this fails
-          self.max-rounds 8)        ; attempts to meet an action's preconditions
+          self.max-rounds 8         ; attempts to meet an action's preconditions
+          self.max-looks 4          ; times planning may go and look for missing facts
+          self.looking False)       ; going to look: no looking within that
     None)
 
   (defn known [self c]
@@ -177,17 +179,53 @@
       (raise (ExecutionError f"cannot satisfy {(.show self c)}: execution planning nested too deep")))
     (+= self.stats.planned 1)
     (.say self.transcript f"EXECUTION PLANNING BEGINNING {(.show self c)}")
-    (setv planner (Planner self.session :phase "EXECUTION" :min_rank 1
-                           :observe self.observer.observe-missing
-                           :max_steps self.run.max-steps))
-    (try (setv alts (.plan planner "MG" c (.session.initial self)))
-         (except [err PlanningError]
-           (raise (ExecutionError (+ f"cannot satisfy {(.show self c)}: " err.message)))))
+    (setv alts (.plan-or-look self c depth))
     (setv root (. (get alts 0) root))
     (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self c)}")
     (.append self.open root)
     (try (.execute-node self root (+ depth 1))
          (finally (.remove self.open root))))
+
+  (defn plan-for [self c [ignore-protection False]]
+    "Plan c in detail from the present world: the plan, or the planner that failed and why."
+    (setv planner (Planner self.session :phase "EXECUTION" :min_rank 1
+                           :observe self.observer.observe-missing
+                           :max_steps self.run.max-steps :ignore-protection ignore-protection))
+    (try #((.plan planner "MG" c (.session.initial self)) planner None)
+         (except [err PlanningError] #(None planner err))))
+
+  (defn plan-or-look [self c depth]
+    "Plan c; when that fails for want of facts, look for them and try again (not in the thesis)."
+    (for [_ (range self.max-looks)]
+      (setv #(alts planner err) (.plan-for self c))
+      (when alts (return alts))
+      ;; What the satisfied goals protect may be what stands in the way; they are
+      ;; restored afterwards (the CONTROLLER plans again for a goal undone).
+      (when self.session.protected
+        (setv #(alts _ _) (.plan-for self c :ignore-protection True))
+        (when alts (return alts)))
+      (when (or self.looking (not (.look-for self (lfor f planner.failures f.cond) depth)))
+        (break)))
+    (raise (ExecutionError (+ f"cannot satisfy {(.show self c)}: " err.message))))
+
+  (defn look-for [self facts depth]
+    "Learn one of the facts planning wanted: ask if it is visible here, else go where it is."
+    (setv facts (lfor #(k f) (enumerate facts) :if (not-in f (cut facts 0 k)) f))
+    (for [f facts]
+      (when (.observer.observe-if-possible self f) (return True)))
+    (setv self.looking True)
+    (try
+      (for [f facts]
+        (setv #(missing env) (.session.unknown-env self f))
+        (setv items (if missing (lisp-items env) []))
+        (when (or (< (len items) 2) (!= (get items 0) "CONCLUSIVE")) (continue))
+        (for [room (lisp-items (get items 1))]
+          (try (.achieve self (.session.robot-in self room) (+ depth 1))
+               (except [ExecutionError] (continue)))
+          (when (!= (.session.known self f) "UNKNOWN") (return True))
+          (when (.observer.observe-if-possible self f) (return True))))
+      (finally (setv self.looking False)))
+    False)
 
   (defn show [self x]
     "The printed form of a datum."

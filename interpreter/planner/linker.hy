@@ -86,7 +86,8 @@
                        best-ones))))
     (setv #(_ mg alt la name broken) (get (.one-in-one-out self (lfor c ok #((get c 1) c))) 1))
     (.say self.transcript f"LINKS SUCCESSFULLY PLANNED ({name})")
-    (Choice mg alt la.root (if strict broken []) la.root.goal))
+    ;; A goal is replanned once; after that its link is taken as it is.
+    (Choice mg alt la.root (if (and strict (not mg.replanned)) broken []) la.root.goal))
 
   (defn caveats [self alt]
     "The caveats of a link into alt (7.2): (cond doors) of each LINKAID with doors."

@@ -28,6 +28,10 @@
   (defn observe-missing [self c env]
     "The planner's hook: ask about c now if the robot can see it; True when asked."
     (when (pattern-vars c) (return False))
+    ;; The planner's environment comes from its hypothetical world (a box it plans to
+    ;; move is where the plan puts it); what the robot can see is decided by the real one.
+    (setv #(missing env) (.session.unknown-env self c))
+    (when (not missing) (return False))
     (setv q (.session.domain.question self c))
     (when (and (not-in q self.asked) (.conclusive-here? self env))
       (.ask self q)

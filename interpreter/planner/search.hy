@@ -58,6 +58,8 @@
           ;; protect: ((cond LEVEL) ...) held for this planning only, beside the
           ;; session's satisfied main goals: the goals planned before this one.
           self.protect (.get kw "protect" [])
+          ;; ignore-protection: plan as if the satisfied main goals were not protected
+          self.ignore-protection (.get kw "ignore_protection" False)
           ;; forbid: conditions not to be assumed (a replan around a broken LINKAID, 7.3)
           self.forbid (.get kw "forbid" [])
           ;; observed: conditions a shortcut plan takes as seen true (6.7.2)
@@ -76,7 +78,10 @@
     (setv name (or name (.cgen self kind)))
     (setv roots (.roots self kind name goal))
     (when (not roots)
-      (raise (PlanningError f"no operator can achieve {(.show self goal)}")))
+      (raise (PlanningError
+               (if (.domain.operators-for self goal)
+                   f"every operator that achieves {(.show self goal)} would undo a protected goal"
+                   f"no operator can achieve {(.show self goal)}"))))
     (setv done (.search-roots self roots))
     (.shortcuts self done)
     (when (not done)
@@ -338,7 +343,7 @@
       ;; naming an object is held against the protections.
       (when (any (gfor x (lisp-items (cdr pattern))
                        (and (isinstance x Symbol) (not (.startswith x "?")))))
-        (for [p (+ self.session.protected self.protect)]
+        (for [p (if self.ignore-protection self.protect (+ self.session.protected self.protect))]
           (setv c (car p))
           (when (and (is-not (pmatch pattern c {} self.interp) None)
                      (not (any (gfor a adds (equal a c)))))
