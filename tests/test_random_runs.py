@@ -93,8 +93,11 @@ NO_LOOK = ("the goals can be met in the true world, but the run gives up: a plan
 ASK_OUTSIDE = ("IS (NEXTTO box door) ? is asked in a room the box is not in: the observation "
                "environment comes from the planner's hypothetical world (U-NBD reads INROOM from "
                "PRESENT), not from the real-world model")
+TRAPPED = ("the robot shuts itself in: it closes D1-6 from R6 (a goal of the second class, taken "
+           "first), and both doors of R6 open into R6, so it cannot open them from inside to go "
+           "and close D1-3; the thesis's CONTROLLER does not look ahead for this, nor do we")
 KNOWN_FAILURES: Dict[str, str] = {
-    "seed2": LOOP, "seed15": NO_LOOK,
+    "seed15": TRAPPED,
 }
 
 

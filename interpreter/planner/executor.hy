@@ -36,7 +36,8 @@
           self.max-depth 8          ; execution planning nested deeper than this fails
           self.max-rounds 8         ; attempts to meet an action's preconditions
           self.max-looks 4          ; times planning may go and look for missing facts
-          self.looking False)       ; going to look: no looking within that
+          self.looking 0            ; how deep in going to look we are
+          self.max-look-depth 2)    ; looking while going to look, this deep at most
     None)
 
   (defn known [self c]
@@ -204,7 +205,8 @@
       (when self.session.protected
         (setv #(alts _ _) (.plan-for self c :ignore-protection True))
         (when alts (return alts)))
-      (when (or self.looking (not (.look-for self (lfor f planner.failures f.cond) depth)))
+      (when (or (>= self.looking self.max-look-depth)
+                (not (.look-for self (lfor f planner.failures f.cond) depth)))
         (break)))
     (raise (ExecutionError (+ f"cannot satisfy {(.show self c)}: " err.message))))
 
@@ -213,7 +215,7 @@
     (setv facts (lfor #(k f) (enumerate facts) :if (not-in f (cut facts 0 k)) f))
     (for [f facts]
       (when (.observer.observe-if-possible self f) (return True)))
-    (setv self.looking True)
+    (+= self.looking 1)
     (try
       (for [f facts]
         (setv #(missing env) (.session.unknown-env self f))
@@ -224,7 +226,7 @@
                (except [ExecutionError] (continue)))
           (when (!= (.session.known self f) "UNKNOWN") (return True))
           (when (.observer.observe-if-possible self f) (return True))))
-      (finally (setv self.looking False)))
+      (finally (-= self.looking 1)))
     False)
 
   (defn show [self x]
