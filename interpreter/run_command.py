@@ -28,6 +28,8 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--clock", action="store_true", help="stamp each transcript line with the clock, as the thesis does")
     p.add_argument("--max-steps", type=int, default=20000, metavar="N",
                    help="the planner's search limit in steps, per planning (default 20000)")
+    p.add_argument("--max-seconds", type=float, default=60.0, metavar="S",
+                   help="the planner's limit in CPU seconds, per planning (default 60)")
 
 
 def _configure_solve(p: argparse.ArgumentParser) -> None:
@@ -77,7 +79,8 @@ class RunResult:
 
 
 def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file: Optional[str] = None,
-          answers=None, out=None, clock: bool = False, max_steps: int = 20000) -> RunResult:
+          answers=None, out=None, clock: bool = False, max_steps: int = 20000,
+          max_seconds: Optional[float] = 60.0) -> RunResult:
     """Run the goals on a fresh session; answers default to the world file's."""
     import hy  # noqa: F401  -- the planning system is written in Hy
     from .planner.session import Session
@@ -88,6 +91,7 @@ def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file:
     start = time.perf_counter()
     goals = parse_goals(goal_texts)
     session = Session([_readable(f) for f in domain] if domain else None)
+    session.max_seconds = max_seconds
     world = None
     if world_file is not None:
         world = World.from_file(_readable(world_file), list(session.initial().facts()))
@@ -174,7 +178,8 @@ def solve_command(args: argparse.Namespace) -> int:
     """Run the goals; exit 0 when all hold at the end."""
     answers = _answers_from(args.answers) if args.answers else None
     out = None if args.json else sys.stdout
-    result = solve(args.goals, args.domain, args.world, answers, out, args.clock, args.max_steps)
+    result = solve(args.goals, args.domain, args.world, answers, out, args.clock, args.max_steps,
+                   args.max_seconds)
     return _finish(result, args)
 
 
@@ -183,5 +188,5 @@ def example_command(args: argparse.Namespace) -> int:
     """Replay Example I or II."""
     goals, world = example_spec(args.number)
     out = None if args.json else sys.stdout
-    result = solve(goals, None, world, None, out, args.clock, args.max_steps)
+    result = solve(goals, None, world, None, out, args.clock, args.max_steps, args.max_seconds)
     return _finish(result, args)

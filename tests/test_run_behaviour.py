@@ -116,3 +116,17 @@ def test_box_by_a_door_is_planned_before_boxes_together():
     planned = [l.split(" ", 3)[3] for l in r.run.transcript.lines if l.startswith("INITIATING PLANNING")]
     assert planned == ["(NEXTTO BOX2 D2-5)", "(NEXTTO BOX1 BOX2)"]
     assert r.satisfied()
+
+
+def test_planning_stops_at_its_cpu_limit():
+    r = solve(["(nextto box5 box2)"], None, world("example-1.lisp"), max_seconds=0.0001)
+    assert not r.ok
+    (goal, why), = r.run.unmet
+    assert "search limit of 0.0001 CPU seconds reached" in why
+    assert "NO PLAN FOUND FOR MG1 (NEXTTO BOX5 BOX2)" in r.run.transcript.lines
+
+
+def test_planning_stops_at_its_step_limit(capsys):
+    assert main(["solve", "(nextto box5 box2)", "--world", world("example-1.lisp"), "--max-steps", "3"]) == 1
+    out = capsys.readouterr().out
+    assert "NO PLAN FOUND FOR MG1 (NEXTTO BOX5 BOX2)" in out

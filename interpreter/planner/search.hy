@@ -49,6 +49,8 @@
           self.domain session.domain
           self.min-rank (.get kw "min_rank" 2)
           self.max-steps (.get kw "max_steps" 20000)
+          ;; max_seconds: a limit on one planning's CPU time (None: no limit)
+          self.max-seconds (.get kw "max_seconds" session.max-seconds)
           self.phase (.get kw "phase" "MAINGOAL")
           ;; observe: called with (cond env) on a missing fact; True when it has just
           ;; been observed (during link and execution planning the robot looks, 5.).
@@ -67,6 +69,7 @@
           self.current None          ; (alternative pcs entry world) being satisfied now
           self.failures []           ; every unknown-failure met, for shortcuts and messages
           self.set-aside []          ; the alternatives left on backpoints by the last search
+          self.started None          ; when this planner began searching (CPU seconds)
           self.steps 0))             ; steps taken, against max-steps
 
   ;; ------------------------------------------------------------------
@@ -125,6 +128,7 @@
     ;; planner that is running.
     (setv outer self.session.planner self.session.planner self
           start (time.process-time))
+    (when (is self.started None) (setv self.started start))
     (try
       ;; Breadth first and "parallel": one round of every unfinished goal in turn,
       ;; so the robot meets the unknowns of all of them nearest first.
@@ -158,6 +162,8 @@
       (+= self.steps 1)
       (when (> self.steps self.max-steps)
         (raise (PlanningError f"search limit of {self.max-steps} steps reached")))
+      (when (and self.max-seconds (> (- (time.process-time) self.started) self.max-seconds))
+        (raise (PlanningError f"search limit of {self.max-seconds} CPU seconds reached")))
       (.extend results (.step self alt)))
     (setv db-like (lfor #(k a) results :if (in k #("db" "lowered")) a)
           actions (lfor #(k a) results :if (= k "action") a))

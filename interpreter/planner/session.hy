@@ -25,6 +25,7 @@
     (setv self.domain (Domain self.interp)
           self.planner None
           self.planning-seconds 0.0  ; CPU time spent searching for plans
+          self.max-seconds None      ; a CPU limit for each planning, if any (--max-seconds)
           self.learned (set)         ; facts learned by looking or acting: REAL-PRESENT
           self.protected []          ; ((cond LEVEL) ...): satisfied main goals
           self.plans [])
