@@ -1,0 +1,470 @@
+"""Export a hairry domain, floor plan and world as STRIPS PDDL, generated from the domain's operators.
+
+`hairry export-pddl` writes three files for a classical planner (pyperplan, Fast
+Downward): domain.pddl, problem.pddl (the true world: omniscient) and, given a
+world, problem-free-space.pddl (every door whose state the robot does not know
+initially assumed OPEN).  Nothing here is written for boxes and rooms: each
+operator filed under TO becomes one PDDL action, the same operators that
+interpreter/world.py's simulator executes, so a PDDL plan replays in `World`.
+
+The encoding (plain :strips, no :typing, no conditional effects, so that
+pyperplan reads it):
+
+* Objects.  Every atom the problem mentions (floor plan, world, goals, the
+  operators' constants) is a `(:constants ...)` of the domain: the domain is
+  written for one floor plan, and the wildcard deletions below name objects.
+  Symbols are lower-cased; other characters, numbers and clashes are renamed
+  (`Export.names` maps each PDDL name back to its Lisp atom).
+* Parameters.  The variables the simulator binds when it executes an action:
+  those of the ACTION form and of PRECONDITIONS (all ranks), in the order goal
+  pattern, local variables, ACTION, PRECONDITIONS.  A lone `?` in a precondition
+  matches anything, so it becomes a fresh parameter (an existential).
+* Restrictions.  `(!R ?BX BOX?)` in the goal pattern or a precondition becomes
+  the static precondition `(box-p ?bx)`; the problems' :init list `(box-p x)` for
+  every object x for which the domain's own predicate (BOX? here, a Lisp function
+  reading TYPE facts) is true, evaluated by the interpreter that loaded the
+  domain -- the same test the simulator makes.
+* Effects.  ADDITION facts are add effects, DELETION patterns delete effects.  A
+  deletion pattern with wildcards (a lone `?`, or a variable nothing binds), such
+  as (NEXTTO =?BX ?), deletes every matching fact in the simulator; STRIPS has no
+  such effect, so it is expanded into the finite set of its instances that could
+  ever be true: `(not (nextto ?bx o))` for each object o that can stand in that
+  argument place.  Those objects are found by a relaxed reachability fixpoint over
+  argument places (the values in the initial facts of every problem written, plus
+  the values the operators' additions can put there, a variable ranging over the
+  places of its preconditions and restrictions), which over-approximates every
+  reachable state, so the expansion deletes exactly what the simulator deletes.
+  PDDL applies deletes before adds, as the simulator does.
+* Problems.  :init is the world's facts (the floor plan, the world file, and the
+  closed-world defaults: a door whose STATE is not listed is CLOSED, a NEXTTO not
+  listed is false); without a world file, the floor plan with those defaults.  The
+  free-space problem differs only in the STATE of the doors that the floor plan
+  gives no state: they are OPEN.  :goal is the conjunction of the goals.
+
+The simulator checks a goal pattern's restrictions only when the ACTION binds
+all of the pattern's variables; the PDDL always checks them, so every PDDL plan
+is executable in the simulator (the converse holds for the domains in domains/).
+"""
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
+
+from .conniver.matcher import BANG_R, env_for, instantiate, restriction, var_name
+from .data import Cons, Symbol, lisp_list
+from .errors import HairryError, InputFileError
+from .printer import to_string
+
+# The door-state predicate and the open state: the free-space assumption names them (as world.py does).
+STATE, OPEN = "STATE", "OPEN"
+
+# Names a PDDL reader may take for syntax, never given to objects or predicates.
+_RESERVED = {"and", "not", "or", "imply", "forall", "exists", "when", "either", "object", "define",
+             "domain", "problem", "increase", "decrease", "assign", "total-cost"}
+
+
+class PddlError(HairryError):
+    """A domain, world or goal that cannot be written as STRIPS PDDL."""
+
+
+# ---------------------------------------------------------------------------
+# Names
+# ---------------------------------------------------------------------------
+
+
+class _Names:
+    """An injective map from Lisp atoms (or keys) to PDDL names, with the inverse."""
+
+    def __init__(self, reserved: Iterable[str] = ()) -> None:
+        self.of: Dict[Any, str] = {}
+        self.back: Dict[str, Any] = {}
+        self.taken = set(reserved)
+
+    def __call__(self, key: Any, base: Optional[str] = None) -> str:
+        """The PDDL name of `key`, made from `base` (default: the key's printed form) on first use."""
+        if key in self.of:
+            return self.of[key]
+        name = _sanitize(base if base is not None else _atom_text(key))
+        candidate, n = name, 1
+        while candidate in self.taken:
+            n += 1
+            candidate = f"{name}-{n}"
+        self.taken.add(candidate)
+        self.of[key], self.back[candidate] = candidate, key
+        return candidate
+
+
+def _atom_text(x: Any) -> str:
+    """The text a name is made from: a symbol's name, n5 for the number 5, else the printed form."""
+    if type(x) is Symbol:
+        return str(x)
+    if isinstance(x, (int, float)):
+        return f"n{x}"
+    return to_string(x)
+
+
+def _sanitize(text: str) -> str:
+    """A PDDL name: lower case, letters, digits, - and _, starting with a letter; FOO? becomes foo-p."""
+    text = text.lower()
+    if len(text) > 1 and text.endswith("?"):
+        text = text[:-1] + "-p"
+    text = re.sub(r"[^a-z0-9_-]", "_", text) or "x"
+    return text if text[0].isalpha() else "x" + text
+
+
+# ---------------------------------------------------------------------------
+# Lisp data
+# ---------------------------------------------------------------------------
+
+
+def _atom_list(form: Any, what: str) -> Tuple[Any, ...]:
+    """The elements of a flat list (predicate first), or PddlError."""
+    items, x = [], form
+    while type(x) is Cons:
+        items.append(x.car)
+        x = x.cdr
+    if x is not None or not items or type(items[0]) is not Symbol or any(type(i) is Cons and i.car != BANG_R
+                                                                          for i in items[1:]):
+        raise PddlError(f"cannot write {what} {to_string(form)} in STRIPS: want a flat list "
+                        "(predicate argument ...)", getattr(form, "pos", None))
+    return tuple(items)
+
+
+def _restriction(x: Any) -> Optional[Tuple[Symbol, Any]]:
+    """(variable name, predicate) of a (!R ?X PRED) form, else None."""
+    if type(x) is Cons and x.car == BANG_R:
+        v, pred = restriction(x)
+        return var_name(v), pred
+    return None
+
+
+def _variable(x: Any) -> Optional[Symbol]:
+    """The variable name of ?X, =?X or (!R ?X P); None for a constant or a lone ?."""
+    r = _restriction(x)
+    return r[0] if r else var_name(x)
+
+
+def _is_wild(x: Any) -> bool:
+    """True for the lone ? (matches anything, binds nothing)."""
+    return type(x) is Symbol and x == "?"
+
+
+# ---------------------------------------------------------------------------
+# Operators as PDDL actions
+# ---------------------------------------------------------------------------
+
+
+@dataclass
+class _Action:
+    """One operator ready to print: its name, parameters and atoms (argument tuples, variables as Symbols)."""
+
+    op: Any
+    name: str
+    params: List[Symbol]                        # variable names, and fresh names for lone ?s
+    restrictions: List[Tuple[Symbol, Any]]      # (variable, predicate)
+    pre: List[Tuple[Any, ...]]
+    add: List[Tuple[Any, ...]]
+    delete: List[Tuple[Any, ...]]               # may hold wildcards: a lone ? or an unbound variable
+    bound: set = field(default_factory=set)
+
+
+def _action(op: Any, names: _Names) -> _Action:
+    """Read one Operator into an _Action (PddlError for what STRIPS cannot say)."""
+    pattern = _atom_list(op.pattern, f"the goal pattern of {op.name}")
+    pre = [_atom_list(form, f"a precondition of {op.name}") for _, form in op.preconditions]
+    add = [_atom_list(form, f"an addition of {op.name}") for _, form in op.additions]
+    delete = [_atom_list(form, f"a deletion of {op.name}") for _, form in op.deletions]
+    action_vars = _vars_of(op.action)
+    # What the simulator binds: the ACTION form's variables, then the preconditions' (World._satisfy).
+    bound = set(action_vars) | {v for atom in pre for v in map(_variable, atom[1:]) if v}
+    order = [v for v in _vars_of(op.pattern) if v in bound]
+    order += [Symbol(v) for v in op.vars if v in bound]
+    order += action_vars + [v for atom in pre for v in map(_variable, atom[1:]) if v]
+    params = list(dict.fromkeys(order))
+    for atom in add:
+        for arg in atom[1:]:
+            v = _variable(arg)
+            if _is_wild(arg) or (v is not None and v not in bound):
+                raise PddlError(f"operator {op.name} adds {to_string(lisp_list(*atom))}, which nothing binds",
+                                getattr(op.name, "pos", None))
+    restrictions = [r for atom in [pattern] + pre for r in map(_restriction, atom[1:])
+                    if r is not None and r[0] in bound]
+    act = _Action(op, names(op.name), params, list(dict.fromkeys(restrictions)), [], add, delete, bound)
+    # Number the lone ?s of the preconditions as fresh parameters.
+    k = 0
+    for atom in pre:
+        args = []
+        for arg in atom[1:]:
+            if _is_wild(arg):
+                k += 1
+                name = Symbol(f"ANY{k}")
+                while name in bound:
+                    name = Symbol(name + "X")
+                act.params.append(name)
+                args.append(Symbol("?" + name))
+            else:
+                args.append(arg)
+        act.pre.append((atom[0], *args))
+    return act
+
+
+def _vars_of(form: Any) -> List[Symbol]:
+    """The variable names in `form`, in order of appearance."""
+    out: Dict[Symbol, None] = {}
+    stack = [form]
+    while stack:
+        x = stack.pop()
+        if type(x) is Cons:
+            r = _restriction(x)
+            if r is not None:
+                out.setdefault(r[0])
+                continue
+            stack.extend(reversed(list(x)))
+        else:
+            v = var_name(x)
+            if v is not None:
+                out.setdefault(v)
+    return list(out)
+
+
+# ---------------------------------------------------------------------------
+# Where objects can stand: the relaxed reachability of argument places
+# ---------------------------------------------------------------------------
+
+
+def _places(actions: List[_Action], facts: Iterable[Tuple[Any, ...]], holds: Dict[Any, set],
+            objects: Sequence[Any]) -> Dict[Tuple[Any, int], List[set]]:
+    """For each (predicate, arity), the set of objects that can ever stand in each argument place."""
+    places: Dict[Tuple[Any, int], List[set]] = {}
+
+    def slot(atom):
+        return places.setdefault((atom[0], len(atom) - 1), [set() for _ in atom[1:]])
+
+    for atom in facts:
+        for s, a in zip(slot(atom), atom[1:]):
+            s.add(a)
+    everything = set(objects)
+    changed = True
+    while changed:
+        changed = False
+        for act in actions:
+            rng: Dict[Symbol, set] = {v: set(everything) for v in act.bound}
+            for v, pred in act.restrictions:
+                rng[v] &= holds[pred]
+            for atom in act.pre:
+                for s, a in zip(slot(atom), atom[1:]):
+                    v = _variable(a)
+                    if v in rng:
+                        rng[v] &= s
+            for atom in act.add:
+                for s, a in zip(slot(atom), atom[1:]):
+                    v = _variable(a)
+                    new = rng[v] if v is not None else {a}
+                    if not new <= s:
+                        s |= new
+                        changed = True
+    return places
+
+
+# ---------------------------------------------------------------------------
+# The export
+# ---------------------------------------------------------------------------
+
+
+@dataclass
+class Export:
+    """The PDDL texts of one export, and the maps back from PDDL names to hairry's Lisp data."""
+
+    domain: str
+    problem: str
+    free_space: Optional[str]
+    names: Dict[str, Any]                 # PDDL object name -> Lisp atom
+    predicates: Dict[str, Any]            # PDDL predicate name -> Lisp predicate (None for a restriction)
+    actions: Dict[str, Tuple[Any, List[Symbol]]]  # PDDL action name -> (Operator, parameter variables)
+
+    def action(self, step: str) -> Any:
+        """The hairry action of a grounded PDDL step such as "(to-nbb-1 crate1 crate2 rb)"."""
+        name, *args = step.strip().strip("()").split()
+        op, params = self.actions[name]
+        bindings = {Symbol(v): self.names[a] for v, a in zip(params, args)}
+        return instantiate(op.action, bindings)
+
+    def fact(self, atom: str) -> Any:
+        """The Lisp fact of a ground PDDL atom such as "(nextto crate1 crate2)"."""
+        name, *args = atom.strip().strip("()").split()
+        return lisp_list(self.predicates[name], *(self.names[a] for a in args))
+
+    def write(self, outdir) -> List[Path]:
+        """Write domain.pddl, problem.pddl and (if any) problem-free-space.pddl into `outdir`."""
+        out = Path(outdir)
+        files = [("domain.pddl", self.domain), ("problem.pddl", self.problem),
+                 ("problem-free-space.pddl", self.free_space)]
+        written = []
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+            for name, text in files:
+                if text is not None:
+                    (out / name).write_text(text, encoding="utf-8")
+                    written.append(out / name)
+        except OSError as exc:
+            raise PddlError(f"cannot write the PDDL files into {outdir}: {exc.strerror or exc}") from None
+        return written
+
+
+def export(operators: Sequence[Any], floor_facts: Sequence[Any], world_facts: Sequence[Any],
+           goals: Sequence[Any], interp: Any, free_space: bool = True, name: str = "hairry",
+           comment: str = "") -> Export:
+    """The PDDL of the operators and of the world `world_facts` (floor plan included) with `goals`."""
+    if not goals:
+        raise PddlError("export-pddl needs at least one goal, such as (NEXTTO CRATE1 CRATE2)")
+    objs = _Names(_RESERVED)
+    preds = _Names(_RESERVED)
+    acts = _Names()
+    true_facts = [_atom_list(f, "the fact") for f in world_facts]
+    variants = [("problem", true_facts)]
+    if free_space:
+        floor = [_atom_list(f, "the fact") for f in floor_facts]
+        known = {a[1] for a in floor if a[0] == STATE and len(a) == 3}
+        assumed = [(a[0], a[1], Symbol(OPEN)) if a[0] == STATE and len(a) == 3 and a[1] not in known else a
+                   for a in true_facts]
+        variants.append(("problem-free-space", list(dict.fromkeys(assumed))))
+    goal_atoms = [_atom_list(g, "the goal") for g in goals]
+    for g in goals:
+        if _vars_of(g) or any(_is_wild(a) for a in _atom_list(g, "the goal")):
+            raise PddlError(f"a goal must be ground, not {to_string(g)}", getattr(g, "pos", None))
+    actions = [_action(op, acts) for op in operators]
+
+    # The objects, in order of first appearance: facts, goals, the operators' constants.
+    universe: Dict[Any, None] = {}
+    for _, facts in variants:
+        for atom in facts:
+            universe.update(dict.fromkeys(atom[1:]))
+    for atom in goal_atoms:
+        universe.update(dict.fromkeys(atom[1:]))
+    for act in actions:
+        for atom in act.pre + act.add + act.delete:
+            universe.update(dict.fromkeys(a for a in atom[1:] if _variable(a) is None and not _is_wild(a)))
+    objects = list(universe)
+    for o in objects:
+        objs(o)
+
+    # Restrictions: one static predicate each, true of the objects the domain's predicate accepts.
+    env = env_for(interp)
+    holds: Dict[Any, set] = {}
+    for act in actions:
+        for _, pred in act.restrictions:
+            if pred not in holds:
+                holds[pred] = {o for o in objects if env.test(pred, o)}
+                preds(("!R", pred), str(pred) if type(pred) is Symbol else "restriction")
+    places = _places(actions, [a for _, facts in variants for a in facts], holds, objects)
+
+    def arg(a: Any) -> str:
+        v = _variable(a)
+        return "?" + _sanitize(v) if v is not None else objs(a)
+
+    def atom_text(atom: Tuple[Any, ...]) -> str:
+        head = preds((atom[0], len(atom) - 1), str(atom[0]))
+        return "(" + " ".join([head] + [arg(a) for a in atom[1:]]) + ")"
+
+    # Every predicate, named in a fixed order: restrictions, facts, operators, goals.
+    for atom in [a for _, facts in variants for a in facts] + goal_atoms:
+        atom_text(atom)
+    body = []
+    for act in actions:
+        body.append(_action_text(act, atom_text, objects, places, holds, preds))
+    predicate_lines = []
+    for key, pname in preds.of.items():
+        arity = 1 if key[0] == "!R" else key[1]
+        predicate_lines.append("(" + " ".join([pname] + [f"?x{i}" for i in range(1, arity + 1)]) + ")")
+
+    header = f";; Generated by hairry export-pddl{(': ' + comment) if comment else ''}.\n"
+    domain = (header + f"(define (domain {_sanitize(name)})\n  (:requirements :strips)\n"
+              + _wrap("(:constants", [objs(o) for o in objects]) + "\n"
+              + _wrap("(:predicates", predicate_lines) + "\n" + "\n".join(body) + ")\n")
+    texts = {}
+    for pname, facts in variants:
+        init = [f"({preds.of[('!R', p)]} {objs(o)})" for p in holds for o in objects if o in holds[p]]
+        init += [atom_text(a) for a in facts]
+        goal = [atom_text(a) for a in goal_atoms]
+        texts[pname] = (header + f"(define (problem {_sanitize(name)}-{pname})\n"
+                        f"  (:domain {_sanitize(name)})\n  (:objects)\n"
+                        + _wrap("(:init", list(dict.fromkeys(init))) + "\n"
+                        + _wrap("(:goal (and", goal) + ")\n)\n")
+    action_map = {act.name: (act.op, [str(v) for v in act.params]) for act in actions}
+    pred_map = {n: (None if k[0] == "!R" else k[0]) for k, n in preds.of.items()}
+    return Export(domain, texts["problem"], texts.get("problem-free-space"), dict(objs.back), pred_map,
+                  action_map)
+
+
+def _action_text(act: _Action, atom_text, objects, places, holds, preds) -> str:
+    """One (:action ...) of the domain."""
+    pre = [f"({preds.of[('!R', p)]} ?{_sanitize(v)})" for v, p in act.restrictions]
+    pre += [atom_text(a) for a in act.pre]
+    effects = [atom_text(a) for a in act.add]
+    for atom in act.delete:
+        for inst in _instances(atom, act.bound, places):
+            effects.append(f"(not {atom_text(inst)})")
+    lines = [f"  ;; {act.op.name}: {to_string(act.op.action)}",
+             f"  (:action {act.name}",
+             "    :parameters (" + " ".join("?" + _sanitize(v) for v in act.params) + ")",
+             "    :precondition (and " + " ".join(dict.fromkeys(pre)) + ")",
+             "    :effect (and " + " ".join(dict.fromkeys(effects)) + "))"]
+    return "\n".join(lines) + "\n"
+
+
+def _instances(atom: Tuple[Any, ...], bound: set, places) -> List[Tuple[Any, ...]]:
+    """A deletion pattern's instances over the objects that can stand at its wildcards (itself if none)."""
+    sets = places.get((atom[0], len(atom) - 1))
+    out: List[Tuple[Tuple[Any, ...], Dict[Symbol, Any]]] = [((atom[0],), {})]
+    for i, a in enumerate(atom[1:]):
+        v = _variable(a)
+        if not (_is_wild(a) or (v is not None and v not in bound)):
+            out = [(p + (a,), b) for p, b in out]
+            continue
+        values = sorted(sets[i], key=_order) if sets else []
+        grown = []
+        for p, b in out:
+            if v is not None and v in b:   # an unbound variable met again takes the same value
+                if b[v] in values:
+                    grown.append((p + (b[v],), b))
+                continue
+            grown.extend((p + (o,), {**b, v: o} if v is not None else b) for o in values)
+        out = grown
+    return [p for p, _ in out]
+
+
+def _order(x: Any) -> Tuple[str, str]:
+    """A stable sort key for objects of mixed types."""
+    return type(x).__name__, str(x)
+
+
+def _wrap(opening: str, items: List[str]) -> str:
+    """`opening` and the items, eight to a line, closed."""
+    lines = [" ".join(items[i:i + 8]) for i in range(0, len(items), 8)] or [""]
+    return f"  {opening}\n" + "\n".join("    " + line for line in lines) + ")"
+
+
+# ---------------------------------------------------------------------------
+# From files (the command's work)
+# ---------------------------------------------------------------------------
+
+
+def export_session(session: Any, world_file: Optional[str], goals: Sequence[Any],
+                   name: str = "hairry") -> Export:
+    """The Export of a loaded Session's operators and floor plan, the world file (or none) and goals."""
+    from .world import World
+    for g in goals:
+        session.domain.check_goal(g)
+    floor = list(session.initial().facts())
+    if world_file is None:
+        world = World.from_facts([], floor)
+    else:
+        try:
+            world = World.from_file(world_file, floor)
+        except (OSError, UnicodeDecodeError) as exc:
+            raise InputFileError(f"cannot read the world file {world_file}: "
+                                 f"{getattr(exc, 'strerror', None) or exc}") from None
+    comment = f"world {world_file}" if world_file else "the floor plan, every door closed"
+    return export(session.domain.operators, floor, world.facts(), goals, session.interp,
+                  free_space=world_file is not None, name=name, comment=comment)

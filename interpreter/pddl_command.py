@@ -1,0 +1,52 @@
+"""`hairry export-pddl`: write the domain, floor plan and world as STRIPS PDDL for classical planners."""
+
+import argparse
+import os
+
+from .cli import command
+from .errors import InputFileError, PlanningError
+
+
+def _configure(p: argparse.ArgumentParser) -> None:
+    p.add_argument("outdir", nargs="?", metavar="OUTDIR",
+                   help="where to write domain.pddl, problem.pddl and problem-free-space.pddl")
+    p.add_argument("--domain", action="append", metavar="FILE",
+                   help="a domain file to load (repeatable; replaces the default "
+                        "domains/boxes-and-rooms.lisp + domains/thesis-floor-plan.lisp)")
+    p.add_argument("--world", metavar="FILE",
+                   help="the true world (a world file); also writes the free-space problem")
+    p.add_argument("--goals", nargs="+", metavar="GOAL",
+                   help="the goals, e.g. '(NEXTTO CRATE1 CRATE2)' (OUTDIR may follow them)")
+
+
+def _outdir_and_goals(args: argparse.Namespace):
+    """OUTDIR and the goal texts; an OUTDIR written after --goals GOAL... is the last of them."""
+    goals, outdir = list(args.goals or []), args.outdir
+    if outdir is None and goals and not goals[-1].lstrip().startswith("("):
+        outdir = goals.pop()
+    if outdir is None:
+        raise PlanningError("export-pddl needs an OUTDIR to write the PDDL files into")
+    if not goals:
+        raise PlanningError("export-pddl needs --goals GOAL..., such as --goals '(NEXTTO CRATE1 CRATE2)'")
+    return outdir, goals
+
+
+@command("export-pddl", "write the domain and a world as STRIPS PDDL (domain.pddl, problem.pddl)", _configure)
+def export_pddl_command(args: argparse.Namespace) -> int:
+    """Export, and print the paths of the files written."""
+    import hy  # noqa: F401  -- the planning system is written in Hy
+    from .pddl import export_session
+    from .plan_command import parse_goals
+    from .planner.session import Session
+
+    outdir, goal_texts = _outdir_and_goals(args)
+    goals = parse_goals(goal_texts)
+    for path in args.domain or []:
+        if not os.path.isfile(path) or not os.access(path, os.R_OK):
+            raise InputFileError(f"cannot read the domain file {path}")
+    session = Session(args.domain)
+    stem = os.path.splitext(os.path.basename(args.domain[-1]))[0] if args.domain else "thesis-floor-plan"
+    export = export_session(session, args.world, goals, name=stem)
+    for path in export.write(outdir):
+        print(path)
+    return 0

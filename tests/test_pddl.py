@@ -1,0 +1,169 @@
+"""hairry export-pddl: the PDDL is generated from the operators, pyperplan solves it, hairry's simulator replays it."""
+
+import re
+from pathlib import Path
+
+import hy  # noqa: F401  -- the planning system is written in Hy
+import pytest
+
+from interpreter.cli import main
+from interpreter.paths import repo_root
+from interpreter.pddl import export_session
+from interpreter.planner.session import Session
+from interpreter.reader import read_all
+from interpreter.world import ActionRefused, World
+
+pyperplan = pytest.importorskip("pyperplan")
+from pyperplan import grounding, search  # noqa: E402
+from pyperplan.heuristics.lm_cut import LmCutHeuristic  # noqa: E402
+from pyperplan.pddl.parser import Parser  # noqa: E402
+
+ROOT = Path(repo_root())
+SMALL = [str(ROOT / "domains" / "boxes-and-rooms.lisp"), str(ROOT / "domains" / "small-floor-plan.lisp")]
+WORLD = "(STATE DB-C OPEN)\n(NEXTTO CRATE2 DC-D)\n"  # every other door closed
+GOALS = "(NEXTTO CRATE1 CRATE2) (STATE DB-E CLOSED)"
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory):
+    """The small floor plan's session, world file, goals, and its export written to a directory."""
+    tmp = tmp_path_factory.mktemp("pddl")
+    world = tmp / "world.lisp"
+    world.write_text(WORLD)
+    session = Session(SMALL)
+    goals = read_all(GOALS)
+    export = export_session(session, str(world), goals)
+    export.write(tmp / "out")
+    return session, world, goals, export, tmp / "out"
+
+
+def ground(out: Path, problem: str):
+    """The pyperplan task of one exported problem, every effect kept (no relevance pruning)."""
+    parser = Parser(str(out / "domain.pddl"), str(out / problem))
+    return grounding.ground(parser.parse_problem(parser.parse_domain()), True, False)
+
+
+def solve(task):
+    """An optimal plan (A* with LM-cut), as pyperplan's grounded operators."""
+    plan = search.astar_search(task, LmCutHeuristic(task))
+    assert plan is not None
+    return plan
+
+
+def replay(plan, task, export, session, world):
+    """Execute each step in hairry's World; after each, the PDDL state and the world must agree."""
+    state = task.initial_state
+    for op in plan:
+        world.execute(export.action(op.name), session.domain.operators, session.interp)
+        state = op.apply(state)
+        differ = [f for f in task.facts if (f in state) != world.holds(export.fact(f))]
+        assert not differ, f"after {op.name} the PDDL and the simulator differ on {differ}"
+    return state
+
+
+def init_atoms(text: str):
+    """The atoms of a problem's :init."""
+    body = text.split("(:init", 1)[1].split("(:goal", 1)[0]
+    return set(re.findall(r"\([^()]*\)", body))
+
+
+def test_domain_has_one_action_per_operator(small):
+    session, _, _, export, out = small
+    domain = Parser(str(out / "domain.pddl")).parse_domain()
+    assert len(domain.actions) == len(session.domain.operators) == 11  # TO-NBB-1 and -2 both push
+    assert {op.name for op, _ in export.actions.values()} == {op.name for op in session.domain.operators}
+    # Restrictions are static predicates; wildcard deletions are expanded over objects.
+    text = export.domain
+    assert "(box-p ?bx)" in text and "(not (nextto ?bx crate2))" in text
+    assert "(forall" not in text and "(when" not in text
+
+
+def test_true_plan_replays_in_simulator(small):
+    session, world_file, goals, export, out = small
+    task = ground(out, "problem.pddl")
+    plan = solve(task)
+    world = World.from_file(world_file, list(session.initial().facts()))
+    state = replay(plan, task, export, session, world)
+    assert task.goal_reached(state)
+    assert all(world.holds(g) for g in goals)
+    assert len(plan) == 19  # the optimum: three doors to open, one to close
+
+
+def test_free_space_differs_only_in_door_states(small):
+    _, _, _, export, out = small
+    true, free = init_atoms(export.problem), init_atoms(export.free_space)
+    assert true - free == {"(state da-b closed)", "(state dc-d closed)", "(state db-e closed)"}
+    assert free - true == {"(state da-b open)", "(state dc-d open)", "(state db-e open)"}
+    assert (out / "problem-free-space.pddl").read_text() == export.free_space
+
+
+def test_free_space_plan_replays_under_its_assumption(small):
+    session, world_file, goals, export, out = small
+    task = ground(out, "problem-free-space.pddl")
+    plan = solve(task)
+    floor = list(session.initial().facts())
+    opened = read_all("(STATE DA-B OPEN) (STATE DC-D OPEN) (STATE DB-E OPEN) (STATE DB-C OPEN) (NEXTTO CRATE2 DC-D)")
+    replay(plan, task, export, session, World.from_facts(opened, floor))
+    assert len(plan) == 14
+    # In the true world DB-E is closed: the robot's first pass through it is refused.
+    world = World.from_file(world_file, floor)
+    with pytest.raises(ActionRefused):
+        for op in plan:
+            world.execute(export.action(op.name), session.domain.operators, session.interp)
+
+
+def test_wildcards_and_existentials_of_another_domain(tmp_path):
+    """A lone ? in a precondition is a parameter; a wildcard deletion removes every matching fact."""
+    (tmp_path / "sweep.lisp").write_text(f"""
+(LOAD "{ROOT / 'lib' / 'facts.lisp'}")
+(ADD-FACTS INITIAL '((PLACE P1) (PLACE P2) (ON A P1) (ON B P1) (ON C P2)))
+(ADD '(IF-NEEDED TO-SWEEP (CLEAR ?P)
+        (() (ACTION (SWEEP =?P))
+            (PRECONDITIONS (1. (PLACE =?P)) (1. (ON ? =?P)))
+            (DELETION (1. (ON ? =?P)))
+            (ADDITION (1. (CLEAR =?P)))))
+     'TO)
+(ADD '(IF-NEEDED RANK-ON (ON ? ?) 3) 'RANK)
+""")
+    session = Session([str(tmp_path / "sweep.lisp")])
+    goals = read_all("(CLEAR P1)")
+    export = export_session(session, None, goals)
+    export.write(tmp_path / "out")
+    assert export.free_space is None and not (tmp_path / "out" / "problem-free-space.pddl").exists()
+    assert "(not (on a ?p)) (not (on b ?p)) (not (on c ?p))" in export.domain
+    task = ground(tmp_path / "out", "problem.pddl")
+    plan = solve(task)
+    world = World.from_facts([], list(session.initial().facts()))
+    replay(plan, task, export, session, world)
+    assert len(plan) == 1 and plan[0].name in ("(to-sweep p1 a)", "(to-sweep p1 b)")
+    assert world.holds(goals[0]) and not world.holds(read_all("(ON ? P1)")[0]) and world.holds(read_all("(ON C P2)")[0])
+
+
+def test_cli_writes_the_files(tmp_path, capsys):
+    world = tmp_path / "world.lisp"
+    world.write_text(WORLD)
+    args = ["export-pddl", "--domain", SMALL[0], "--domain", SMALL[1], "--world", str(world)]
+    # OUTDIR may come first, or after the goals.
+    assert main(args + [str(tmp_path / "a"), "--goals", "(NEXTTO CRATE1 CRATE2)"]) == 0
+    assert main(args + ["--goals", "(NEXTTO CRATE1 CRATE2)", str(tmp_path / "b")]) == 0
+    for d in "ab":
+        names = sorted(p.name for p in (tmp_path / d).iterdir())
+        assert names == ["domain.pddl", "problem-free-space.pddl", "problem.pddl"]
+    assert (tmp_path / "a" / "domain.pddl").read_text() == (tmp_path / "b" / "domain.pddl").read_text()
+    assert "domain.pddl" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("extra, message, status", [
+    (["--goals", "(FLY CRATE1)"], "unknown predicate FLY", 70),
+    (["--goals", "(INROOM CRATE9 RA)"], "unknown object CRATE9", 70),
+    (["--goals", "(INROOM CRATE1"], "unclosed", 65),
+    (["--world", "no-such-world.lisp", "--goals", "(INROOM CRATE1 RA)"], "cannot read the world file", 66),
+    (["--domain", "no-such-domain.lisp", "--goals", "(INROOM CRATE1 RA)"], "cannot read the domain file", 66),
+    ([], "needs --goals", 70),
+])
+def test_cli_errors_are_messages(tmp_path, capsys, extra, message, status):
+    args = ["export-pddl", "--domain", SMALL[0], "--domain", SMALL[1], str(tmp_path / "out")] + extra
+    assert main(args) == status
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert not (tmp_path / "out").exists()
