@@ -15,6 +15,14 @@ def _configure(p: argparse.ArgumentParser) -> None:
                    help="a domain file to load (repeatable; replaces the default "
                         "domains/boxes-and-rooms.lisp + domains/thesis-floor-plan.lisp)")
     p.add_argument("--reasons", action="store_true", help="also print each plan's reasons")
+    p.add_argument("--why", action="append", metavar="FRAME", default=[],
+                   help="say which goal a step serves, up to the main goal; FRAME is a frame name "
+                        "(EXECUTE24, PC22, A43, ...) or an action, e.g. 'PUSHTHRUDR BOX6 D12-13 R13' "
+                        "(repeatable)")
+    p.add_argument("--rests-on", action="append", metavar="FRAME", default=[],
+                   help="list the assumptions a step depends on, with their types and LINKAIDs (repeatable)")
+    p.add_argument("--unknowns", action="store_true",
+                   help="list each unknown-failure of the planning and whether it became a shortcut")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--one-line", action="store_true", help="print each outline on one line, as the thesis does")
     p.add_argument("--max-steps", type=int, default=20000, metavar="N",
@@ -48,8 +56,53 @@ def _print_reasons(session, alts):
             print(to_string(r))
 
 
-def _plan_json(session, alts, reasons=False):
-    """The JSON object of one planned goal (issue 4's shape); its reasons if asked."""
+def _explain(what, alts, step):
+    """The lines of one explanation (--why or --rests-on) of step in a goal's plan; None if it has no such step."""
+    from .planner import explain
+    do = explain.explain_why if what == "why" else explain.explain_rests_on
+    try:
+        return do(alts, step)
+    except explain.UnknownStep:
+        return None
+
+
+def _explanations(args):
+    """The (what, step) pairs asked for, in the order of the options' names."""
+    return [("why", s) for s in args.why] + [("rests-on", s) for s in args.rests_on]
+
+
+def _print_explanations(session, alts, args, found):
+    """Print --why, --rests-on and --unknowns for one goal's plan; note in found the steps it has."""
+    from .planner.explain import explain_unknowns
+    several = len(args.goals) > 1
+    for what, step in _explanations(args):
+        lines = _explain(what, alts, step)
+        if lines is None:
+            if several:
+                print(f";; {what} {step}: no such step in the plan of {to_string(alts[0].root.goal)}")
+            continue
+        found.add((what, step))
+        print(f";; {what} {step}")
+        for line in lines:
+            print(line)
+    if args.unknowns:
+        print(";; unknowns")
+        for line in explain_unknowns(session.planner, alts):
+            print(line)
+
+
+def _check_found(plans, args, found):
+    """Raise an error naming a frame for each step that is in no goal's plan."""
+    from .planner.explain import valid_names
+    for what, step in _explanations(args):
+        if (what, step) not in found:
+            raise PlanningError(f"--{what} {step}: no such step in the plan of "
+                                + ", ".join(to_string(a[0].root.goal) for a in plans)
+                                + f"; give a frame name such as {valid_names(plans[0])}")
+
+
+def _plan_json(session, alts, reasons=False, args=None, found=None):
+    """The JSON object of one planned goal (issue 4's shape); its reasons and explanations if asked."""
     from .planner.plan import plan_actions, plan_assumptions, plan_shortcuts
     from .conniver.matcher import instantiate
 
@@ -72,6 +125,15 @@ def _plan_json(session, alts, reasons=False):
         }
         if reasons:
             obj["reasons"] = [to_string(r) for r in _reasons(session, alt)]
+        if args is not None:
+            for what, step in _explanations(args):
+                lines = _explain(what, [alt], step)
+                if lines is not None:
+                    found.add((what, step))
+                obj.setdefault(what.replace("-", "_"), {})[step] = lines or []
+            if args.unknowns:
+                from .planner.explain import explain_unknowns
+                obj["unknowns"] = explain_unknowns(session.planner, [alt])
         return obj
     if len(alts) == 1:
         return one(alts[0])
@@ -101,14 +163,19 @@ def plan_command(args: argparse.Namespace) -> int:
     from .planner.session import Session
     goals = parse_goals(args.goals)
     session = Session(args.domain)
-    plans = []
+    plans, objects, found = [], [], set()
     for g in goals:
         alts = _plan_one(session, g, args.max_steps)
         plans.append(alts)
-        if not args.json:
+        if args.json:
+            # Now, while session.planner is this goal's (its unknown-failures).
+            objects.append(_plan_json(session, alts, args.reasons, args, found))
+        else:
             print(session.outline_text(alts, one_line=args.one_line))
             if args.reasons:
                 _print_reasons(session, alts)
+            _print_explanations(session, alts, args, found)
+    _check_found(plans, args, found)
     if args.json:
-        print(json.dumps({"plans": [_plan_json(session, a, args.reasons) for a in plans]}, indent=1))
+        print(json.dumps({"plans": objects}, indent=1))
     return 0

@@ -36,6 +36,12 @@ Commands at hairry>:
   help            this list
   goals           type a new list of goals at >>> (each run starts from the initial world)
   plans           the outlines of the last run's main-goal plans
+  tree            the same plans as indented trees, one frame a line
+  why STEP        which goal a step serves, up to its main goal; STEP is a frame name
+                  (EXECUTE24, PC22, A43, SC138, ...) or an action (PUSHTHRUDR BOX6 D12-13 R13)
+  rests-on STEP   the assumptions a step depends on, with their types and LINKAIDs
+  unknowns [MG..] each unknown-failure of the main goals' planning, and whether it became a
+                  shortcut or which of the three conditions (6.7.2) it failed
   review          the actions the last run executed
   questions       the questions the robot asked in the last run, and the answers
   world [WORD..]  the real-world model: the facts the robot knows (those naming every WORD)
@@ -84,6 +90,46 @@ class _AfterHeader:
         self.out.flush()
 
 
+class _Plannings:
+    """The main-goal plannings of one run: each Planner that planned a main goal, and what it returned.
+
+    `unknowns` needs the unknown-failures of the Planner that made a main goal's plan, and the
+    run (controller.hy) keeps the plan but not its Planner; so while a run lasts, Planner.plan
+    is wrapped to note each main-goal planning (phase MAINGOAL), and put back after it.
+    """
+
+    def __init__(self) -> None:
+        self.made: List[Any] = []  # (planner, [alternative ...]) in the order planned
+
+    def __enter__(self) -> "_Plannings":
+        import hy  # noqa: F401  -- the planning system is written in Hy
+        from .planner.search import Planner
+
+        self._planner, self._plan = Planner, Planner.plan
+        made, plan = self.made, Planner.plan
+
+        def noting_plan(planner, kind, *args, **kw):
+            done = plan(planner, kind, *args, **kw)
+            if kind == "MG" and planner.phase == "MAINGOAL":
+                made.append((planner, list(done)))
+            return done
+
+        Planner.plan = noting_plan
+        return self
+
+    def __exit__(self, *exc: Any) -> bool:
+        self._planner.plan = self._plan
+        return False
+
+    def planner_of(self, alts: List[Any]) -> Any:
+        """The Planner whose planning returned one of alts, or None (a plan replanned since)."""
+        wanted = {id(a) for a in alts}
+        for planner, done in reversed(self.made):
+            if any(id(a) in wanted for a in done):
+                return planner
+        return None
+
+
 class PlanningRepl(Repl):
     """The planning REPL: goal lists at >>>, runs, and commands at hairry>."""
 
@@ -96,12 +142,14 @@ class PlanningRepl(Repl):
         self.own_output = stdout is not None  # Lisp output goes to the given stream too
         self.planning = None   # the Session looked at and evaluated in (the last run's, or fresh)
         self.last = None       # the RunResult of the last finished run
+        self.plannings = None  # the _Plannings of the last finished run
         self.script: Optional[ScriptAnswers] = None  # --answers, used up across runs
         self.history: List[str] = []  # every line typed, in order
         self.goals: List[Any] = []     # the goal list being typed
         self.hinted = False            # the "type help" hint has been shown
         self.commands: dict = {
-            "help": self.do_help, "goals": self.do_goals, "plans": self.do_plans,
+            "help": self.do_help, "goals": self.do_goals, "plans": self.do_plans, "tree": self.do_tree,
+            "why": self.do_why, "rests-on": self.do_rests_on, "unknowns": self.do_unknowns,
             "review": self.do_review, "questions": self.do_questions, "world": self.do_world,
             "history": self.do_history, "reset": self.do_reset, "quit": self.do_quit, "exit": self.do_quit,
         }
@@ -172,6 +220,7 @@ class PlanningRepl(Repl):
 
         self._adopt(Session(self.domain))
         self.last = None
+        self.plannings = None
         if self.script is not None:
             self.script.used = 0
 
@@ -279,8 +328,9 @@ class PlanningRepl(Repl):
             answers = TerminalAnswers(self._answer, lambda text: (self.stdout.write(text), self.stdout.flush()))
         out = _AfterHeader(self.stdout, 1 + len(goals))  # the header and goals are on the screen
         try:
-            result = solve([to_string(g) for g in goals], self.domain, self.world_file, answers,
-                           out, self.clock, self.max_steps)
+            with _Plannings() as plannings:
+                result = solve([to_string(g) for g in goals], self.domain, self.world_file, answers,
+                               out, self.clock, self.max_steps)
         except KeyboardInterrupt:
             self.stdout.write("\n")
             self.complain("interrupted: the run is abandoned; the world is as it was before it")
@@ -296,6 +346,7 @@ class PlanningRepl(Repl):
             self.complain(f"error: internal error during the run: {type(exc).__name__}: {exc}")
             return
         self.last = result
+        self.plannings = plannings
         self._adopt(result.run.session)
 
     # ---------------------------------------------------------- commands
@@ -348,6 +399,82 @@ class PlanningRepl(Repl):
                 self.say(self.planning.outline_text(mg.alts))
             except Exception as exc:  # an outline the printer cannot make: say so, go on
                 self.complain(f"error: cannot print the plan of {mg.name}: {type(exc).__name__}: {exc}")
+
+    def do_tree(self, words: List[str]) -> None:
+        """Every main goal's plan in the last run as an indented tree (as `hairry draw plan --text`)."""
+        from .draw.plantree import frame_goals, plan_tree_text
+        run = self._last_run()
+        if run is None:
+            return
+        if not run.mgs:
+            self.say("the last run planned no main goal (each held already, or none could be planned)")
+        for mg in run.mgs:
+            try:
+                self.say(plan_tree_text(self.planning.outline(mg.alts), frame_goals(mg.alts)).rstrip("\n"))
+            except Exception as exc:  # a tree the drawing code cannot make: say so, go on
+                self.complain(f"error: cannot draw the plan of {mg.name}: {type(exc).__name__}: {exc}")
+
+    def _explain(self, what: str, words: List[str]) -> None:
+        """why / rests-on: the explanation of a step in whichever main-goal plans of the last run hold it."""
+        from .planner import explain
+        run = self._last_run()
+        if run is None:
+            return
+        if not words:
+            self.complain(f"usage: {what} STEP -- a frame name (EXECUTE24, PC22, A43, ...) "
+                          "or an action (PUSHTHRUDR BOX6 D12-13 R13)")
+            return
+        if not run.mgs:
+            self.say("the last run planned no main goal")
+            return
+        step = " ".join(words)
+        do = explain.explain_why if what == "why" else explain.explain_rests_on
+        found = False
+        for mg in run.mgs:
+            try:
+                lines = do(mg.alts, step)
+            except explain.UnknownStep:
+                continue
+            found = True
+            for line in lines:
+                self.say(line)
+        if not found:
+            self.complain(f"no step {step} in the last run's main-goal plans; give a frame name such as "
+                          f"{explain.valid_names(run.mgs[0].alts)} (tree shows every plan's frames)")
+
+    def do_why(self, words: List[str]) -> None:
+        """Which goal a step serves, up to its main goal."""
+        self._explain("why", words)
+
+    def do_rests_on(self, words: List[str]) -> None:
+        """The assumptions a step depends on."""
+        self._explain("rests-on", words)
+
+    def do_unknowns(self, words: List[str]) -> None:
+        """Each unknown-failure of the main goals' planning (those named, or all) and its verdict."""
+        from .planner.explain import explain_unknowns
+        from .planner.plan import plan_shortcuts
+        from .conniver.matcher import instantiate
+        run = self._last_run()
+        if run is None:
+            return
+        wanted = {w.upper() for w in words}
+        mgs = [mg for mg in run.mgs if not wanted or mg.name in wanted]
+        if not mgs:
+            self.complain("no such main goal in the last run; its main goals are "
+                          + (", ".join(mg.name for mg in run.mgs) or "none"))
+            return
+        for mg in mgs:
+            planner = self.plannings.planner_of(mg.alts) if self.plannings else None
+            if planner is None:
+                self.say(f"{mg.name} {to_string(mg.goal)}: the unknown-failures of its planning were not kept "
+                         "(its plan was replanned during the run)")
+                for alt in mg.alts:
+                    for name, cond, replaces, _ in plan_shortcuts(alt.root, instantiate):
+                        self.say(f"  its plan has {name} IF {to_string(cond)} REPLACE {replaces}")
+                continue
+            for line in explain_unknowns(planner, mg.alts):
+                self.say(line)
 
     def do_review(self, words: List[str]) -> None:
         """The actions the last run executed, numbered as the REVIEW prints them."""
