@@ -90,46 +90,6 @@ class _AfterHeader:
         self.out.flush()
 
 
-class _Plannings:
-    """The main-goal plannings of one run: each Planner that planned a main goal, and what it returned.
-
-    `unknowns` needs the unknown-failures of the Planner that made a main goal's plan, and the
-    run (controller.hy) keeps the plan but not its Planner; so while a run lasts, Planner.plan
-    is wrapped to note each main-goal planning (phase MAINGOAL), and put back after it.
-    """
-
-    def __init__(self) -> None:
-        self.made: List[Any] = []  # (planner, [alternative ...]) in the order planned
-
-    def __enter__(self) -> "_Plannings":
-        import hy  # noqa: F401  -- the planning system is written in Hy
-        from .planner.search import Planner
-
-        self._planner, self._plan = Planner, Planner.plan
-        made, plan = self.made, Planner.plan
-
-        def noting_plan(planner, kind, *args, **kw):
-            done = plan(planner, kind, *args, **kw)
-            if kind == "MG" and planner.phase == "MAINGOAL":
-                made.append((planner, list(done)))
-            return done
-
-        Planner.plan = noting_plan
-        return self
-
-    def __exit__(self, *exc: Any) -> bool:
-        self._planner.plan = self._plan
-        return False
-
-    def planner_of(self, alts: List[Any]) -> Any:
-        """The Planner whose planning returned one of alts, or None (a plan replanned since)."""
-        wanted = {id(a) for a in alts}
-        for planner, done in reversed(self.made):
-            if any(id(a) in wanted for a in done):
-                return planner
-        return None
-
-
 class PlanningRepl(Repl):
     """The planning REPL: goal lists at >>>, runs, and commands at hairry>."""
 
@@ -142,7 +102,6 @@ class PlanningRepl(Repl):
         self.own_output = stdout is not None  # Lisp output goes to the given stream too
         self.planning = None   # the Session looked at and evaluated in (the last run's, or fresh)
         self.last = None       # the RunResult of the last finished run
-        self.plannings = None  # the _Plannings of the last finished run
         self.script: Optional[ScriptAnswers] = None  # --answers, used up across runs
         self.history: List[str] = []  # every line typed, in order
         self.goals: List[Any] = []     # the goal list being typed
@@ -220,7 +179,6 @@ class PlanningRepl(Repl):
 
         self._adopt(Session(self.domain))
         self.last = None
-        self.plannings = None
         if self.script is not None:
             self.script.used = 0
 
@@ -328,9 +286,8 @@ class PlanningRepl(Repl):
             answers = TerminalAnswers(self._answer, lambda text: (self.stdout.write(text), self.stdout.flush()))
         out = _AfterHeader(self.stdout, 1 + len(goals))  # the header and goals are on the screen
         try:
-            with _Plannings() as plannings:
-                result = solve([to_string(g) for g in goals], self.domain, self.world_file, answers,
-                               out, self.clock, self.max_steps)
+            result = solve([to_string(g) for g in goals], self.domain, self.world_file, answers,
+                           out, self.clock, self.max_steps)
         except KeyboardInterrupt:
             self.stdout.write("\n")
             self.complain("interrupted: the run is abandoned; the world is as it was before it")
@@ -346,7 +303,6 @@ class PlanningRepl(Repl):
             self.complain(f"error: internal error during the run: {type(exc).__name__}: {exc}")
             return
         self.last = result
-        self.plannings = plannings
         self._adopt(result.run.session)
 
     # ---------------------------------------------------------- commands
@@ -465,15 +421,8 @@ class PlanningRepl(Repl):
                           + (", ".join(mg.name for mg in run.mgs) or "none"))
             return
         for mg in mgs:
-            planner = self.plannings.planner_of(mg.alts) if self.plannings else None
-            if planner is None:
-                self.say(f"{mg.name} {to_string(mg.goal)}: the unknown-failures of its planning were not kept "
-                         "(its plan was replanned during the run)")
-                for alt in mg.alts:
-                    for name, cond, replaces, _ in plan_shortcuts(alt.root, instantiate):
-                        self.say(f"  its plan has {name} IF {to_string(cond)} REPLACE {replaces}")
-                continue
-            for line in explain_unknowns(planner, mg.alts):
+            # The CONTROLLER keeps the Planner that made (or last replanned) each plan.
+            for line in explain_unknowns(mg.planner, mg.alts):
                 self.say(line)
 
     def do_review(self, words: List[str]) -> None:

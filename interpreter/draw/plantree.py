@@ -163,7 +163,7 @@ def _entry(datum: Any, goals: Dict[str, str]) -> PlanNode:
     if len(items) >= 2 and isinstance(items[1], str):
         tag = items[1].upper()
         if tag == "FACT" and len(items) >= 3:
-            return PlanNode("G", str(head), _show(items[2]), db=str(items[3]) if len(items) > 3 else "")
+            return PlanNode("G", str(head), _show(items[2]), db=_show(items[3]) if len(items) > 3 else "")
         if tag == "ASSUMPTION" and len(items) >= 3:
             return PlanNode("A", str(head), _show(items[2]), atype=str(items[3]).upper() if len(items) > 3 else "")
         if tag == "PROG":

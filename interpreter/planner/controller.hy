@@ -25,6 +25,7 @@
     (setv self.name name self.goal goal self.alts alts
           self.deps []             ; main goals whose plans must be executed first (6-34)
           self.set-aside []        ; alternatives pruned or left on backpoints
+          self.planner None        ; the Planner that made (or last replanned) the plan
           self.executed False self.failed False self.replanned False)
     None))
 
@@ -48,6 +49,7 @@
           self.goals []              ; the main goals of the run, as typed
           self.replans []            ; (MG-name outline) of each replanned plan (7.3)
           self.set-aside []          ; the last main-goal planning's backpoint alternatives
+          self.planner None          ; the last main-goal planning's Planner
           self.unmet [])             ; goals left unsatisfied, with why
     (setv self.observer (Observer session answers transcript)
           self.executor (Executor self)
@@ -177,7 +179,7 @@
           (.append self.unmet #(goal err.message)))
         (return None)))
     (setv mg (MainGoal name goal alts))
-    (setv mg.set-aside self.set-aside)
+    (setv mg.set-aside self.set-aside mg.planner self.planner)
     (when prior
       ;; The plan uses the other plan's output: that one goes first, and its other
       ;; subplans are pruned (9.1, 6:38:42).
@@ -198,7 +200,7 @@
            ;; The goals may conflict: plan this one on its own, as if alone.
            (setv planner (Planner self.session :max_steps self.max-steps :labels labels))
            (setv done (.plan planner "MG" goal world name))))
-    (setv self.set-aside planner.set-aside)
+    (setv self.set-aside planner.set-aside self.planner planner)
     done)
 
   (defn objects [self goal]
@@ -297,10 +299,10 @@
     "Replan the part of the linked subplan that rests on the assumptions the link broke (7.3)."
     (setv mg.replanned True)
     (.say self f"INITIATING REPLAN {mg.name} {(.show self mg.goal)}")
-    (setv alts (replan-alternative self.session alt broken self.max-steps))
-    (when alts
+    (setv made (replan-alternative self.session alt broken self.max-steps))
+    (when (and made (get made 0))
       ;; The other subplans are pruned (9.1, 6:45:57: "Subplan PCS30 has been pruned").
-      (setv mg.alts alts))
+      (setv #(mg.alts mg.planner) made))
     (.append self.replans #(mg.name (.session.outline self mg.alts)))
     (.say self f"FINISHED REPLAN {mg.name} {(.show self mg.goal)}"))
 

@@ -29,7 +29,7 @@
   None)
 
 (defn replan-alternative [session alt broken max-steps]
-  "New alternatives for alt with the part resting on broken planned again; None if none."
+  "(new alternatives, the Planner that made them) for alt, the part resting on broken planned again; None if none."
   (setv found (broken-entry alt broken))
   (when (is found None) (return None))
   (setv #(pcs e) found)
@@ -44,11 +44,12 @@
   ;; One new alternative per way found for the part, the rest of the plan shared;
   ;; the part's unknown-failures may give shortcuts for the whole plan too (7.3:
   ;; "one shortcut (D15-16) was a direct consequence of the new planning").
-  (lfor part parts
-        (do (setv new (.clone alt))
-            (setv (. (named-node new.root node.name) ex) part.root.ex)
-            (add-shortcuts planner new)
-            new)))
+  #((lfor part parts
+          (do (setv new (.clone alt))
+              (setv (. (named-node new.root node.name) ex) part.root.ex)
+              (add-shortcuts planner new)
+              new))
+    planner))
 
 (defn restore-old-plan [session part node broken]
   "Make a shortcut on a broken assumption run the old plan of the part (7.3, Figure 9-5)."
