@@ -1,18 +1,16 @@
 """The plan's REASONS (6.7.1, Figure 6-5), their queries (6.7.2, (6-25)) and `hairry plan --reasons`."""
 
 import json
-import re
-import subprocess
-import sys
 
 import pytest
 
 from interpreter.conniver.matcher import instantiate
-from interpreter.data import Cons, Symbol, from_iter
+from interpreter.data import Symbol
 from interpreter.printer import to_string
 from interpreter.reader import read_all
+from tests.test_plan_command import hairry
+from tests.test_planner_figures import shape
 
-FRAME = re.compile(r"^(MG|EX|PCS|PC|G|A|SC|EXECUTE|LINK)\d+$")
 
 # Figure 6-5 (thesis lines 760-764), as printed but for three scan slips: COAL read
 # GOAL, "in" read IN, and the door restored in two EXECUTE actions that the figure
@@ -57,16 +55,6 @@ FIGURE_6_5 = """
 (PURPOSE A66 SATISFY PRECONDITION (NEXTTO BOX6 D13-16) EX4 IN PCS7)
 (ACTION EXECUTE77 (PUSHTHRUDR BOX6 D13-16 R16) TO (INROOM BOX6 R16) PCS7 EX4)
 """
-
-
-def shape(x):
-    """The datum with every frame name replaced by its prefix (numbers may differ)."""
-    if type(x) is Cons:
-        return from_iter(shape(e) for e in x)
-    if type(x) is Symbol:
-        m = FRAME.match(x)
-        return Symbol(m.group(1)) if m else x
-    return x
 
 
 def q(text):
@@ -176,12 +164,6 @@ def test_without_the_session_the_dominance_tags_are_the_same(planned, reasons):
     assert bare == full
     assert sum(" SATISFY DOMINANCE (INROOM HAIRRY-REASONER " in r for r in bare) >= 3
     assert any(" SATISFY DOMINANCE (INROOM HAIRRY-REASONER R12) (NEXTTO BOX6 D12-16)" in r for r in bare)
-
-
-def hairry(*args):
-    p = subprocess.run([sys.executable, "-m", "interpreter", *args],
-                       capture_output=True, text=True, timeout=180)
-    return p.returncode, p.stdout, p.stderr
 
 
 def test_plan_reasons_command():
