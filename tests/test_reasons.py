@@ -5,7 +5,7 @@ import json
 import pytest
 
 from interpreter.conniver.matcher import instantiate
-from interpreter.data import Symbol
+from interpreter.data import Symbol, from_iter
 from interpreter.printer import to_string
 from interpreter.reader import read_all
 from tests.test_plan_command import hairry
