@@ -71,7 +71,8 @@ def case(seed: int) -> Case:
     return Case(f"seed{seed}", seed, opts, rng.randint(1, 3))
 
 
-SEEDS = list(range(40))
+# HAIRRY_FUZZ_WORLDS=N runs seeds 0..N-1 (the README's reliability section gives the long run).
+SEEDS = list(range(int(os.environ.get("HAIRRY_FUZZ_WORLDS", "40"))))
 
 # Tiny plans found by running many seeds, each the smallest seen to show one of the
 # failures below; kept as their minimal reproductions.
