@@ -97,8 +97,11 @@ ASK_OUTSIDE = ("IS (NEXTTO box door) ? is asked in a room the box is not in: the
 TRAPPED = ("the robot shuts itself in: it closes D1-6 from R6 (a goal of the second class, taken "
            "first), and both doors of R6 open into R6, so it cannot open them from inside to go "
            "and close D1-3; the thesis's CONTROLLER does not look ahead for this, nor do we")
+CONFLICT = ("three goals that interact -- BOX3 in R5, BOX1 next to BOX3 and next to BOX2 -- can "
+            "only all hold with the three boxes in R5; the CONTROLLER meets the NEXTTO goals in R1 "
+            "first and then cannot move BOX3 without undoing them (no goal ordering of ours sees it)")
 KNOWN_FAILURES: Dict[str, str] = {
-    "seed15": TRAPPED,
+    "seed15": TRAPPED, "seed39": CONFLICT,
 }
 
 

@@ -50,6 +50,7 @@
           self.replans []            ; (MG-name outline) of each replanned plan (7.3)
           self.set-aside []          ; the last main-goal planning's backpoint alternatives
           self.planner None          ; the last main-goal planning's Planner
+          self.no-plan None          ; (MG-name error) of the last main goal that found no plan
           self.unmet [])             ; goals left unsatisfied, with why
     (setv self.observer (Observer session answers transcript)
           self.executor (Executor self)
@@ -140,18 +141,26 @@
   ;; Planning main goals, in the intermediate models of earlier plans (6.9.1)
 
   (defn plan-or-look [self goal earlier]
-    "Plan goal; if that fails for want of its own truth, go where it can be seen and look."
-    (setv unknown (= (.session.known self goal) "UNKNOWN"))
-    (setv mg (.plan-main-goal self goal earlier :report (not unknown)))
-    (when (or mg (not unknown)) (return mg))
-    ;; Not in the thesis: a goal whose truth is unknown, and which cannot be planned
-    ;; without it, is looked at first (chapter 5: observing is asking).
-    (.look-at self goal)
-    (if (= (.session.known self goal) "TRUE")
-        (do (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")
-            (.session.protect self goal "MAINGOAL")
-            None)
-        (.plan-main-goal self goal earlier)))
+    "Plan goal; if that fails for want of facts (its own truth among them), go and look, then again."
+    (setv mg (.plan-main-goal self goal earlier :report False))
+    (for [_ (range self.executor.max-looks)]
+      (when mg (return mg))
+      ;; Not in the thesis: what the planning lacked is looked for -- the goal itself
+      ;; if its truth is unknown, else the facts its unknown-failures name -- by going
+      ;; where they can be seen (chapter 5: observing is asking).
+      (setv wanted (+ (if (= (.session.known self goal) "UNKNOWN") [goal] [])
+                      (if self.planner (lfor f self.planner.failures f.cond) [])))
+      (when (not (.executor.look-for self wanted 0)) (break))
+      (when (= (.session.known self goal) "TRUE")
+        (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")
+        (.session.protect self goal "MAINGOAL")
+        (return None))
+      (setv mg (.plan-main-goal self goal earlier :report False)))
+    (when (not mg)
+      (setv #(name err) self.no-plan)
+      (.say self f"NO PLAN FOUND FOR {name} {(.show self goal)}")
+      (.append self.unmet #(goal err.message)))
+    mg)
 
   (defn look-at [self goal]
     "Take the robot into a room from which goal can be observed, and observe it."
@@ -174,6 +183,7 @@
           (setv #(alt alts) (.plan-after self name goal prior earlier))
           (setv alt None alts (.plan self name goal (.session.initial self) {} earlier)))
       (except [err PlanningError]
+        (setv self.no-plan #(name err))
         (when report
           (.say self f"NO PLAN FOUND FOR {name} {(.show self goal)}")
           (.append self.unmet #(goal err.message)))
@@ -193,12 +203,14 @@
   (defn plan [self name goal world labels [earlier []]]
     "The subplans of goal planned as main goal name from world, earlier plans' goals protected."
     (setv protect (lfor mg earlier (lisp-list mg.goal (S "MAINGOAL"))))
-    (setv planner (Planner self.session :max_steps self.max-steps :labels labels :protect protect))
+    (setv planner (Planner self.session :max_steps self.max-steps :labels labels :protect protect)
+          self.planner planner)
     (try (setv done (.plan planner "MG" goal world name))
          (except [err PlanningError]
            (when (not protect) (raise))
            ;; The goals may conflict: plan this one on its own, as if alone.
-           (setv planner (Planner self.session :max_steps self.max-steps :labels labels))
+           (setv planner (Planner self.session :max_steps self.max-steps :labels labels)
+                 self.planner planner)
            (setv done (.plan planner "MG" goal world name))))
     (setv self.set-aside planner.set-aside self.planner planner)
     done)
