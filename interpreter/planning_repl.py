@@ -342,14 +342,18 @@ class PlanningRepl(Repl):
             return None
         return self.last.run
 
-    def do_plans(self, words: List[str]) -> None:
-        """The indented outline of every main goal's plan in the last run."""
+    def _planned(self) -> List[Any]:
+        """The main goals the last run planned (saying so when there is no run or none)."""
         run = self._last_run()
         if run is None:
-            return
+            return []
         if not run.mgs:
             self.say("the last run planned no main goal (each held already, or none could be planned)")
-        for mg in run.mgs:
+        return list(run.mgs)
+
+    def do_plans(self, words: List[str]) -> None:
+        """The indented outline of every main goal's plan in the last run."""
+        for mg in self._planned():
             self.say(f"{mg.name} {to_string(mg.goal)}")
             try:
                 self.say(self.planning.outline_text(mg.alts))
@@ -359,12 +363,7 @@ class PlanningRepl(Repl):
     def do_tree(self, words: List[str]) -> None:
         """Every main goal's plan in the last run as an indented tree (as `hairry draw plan --text`)."""
         from .draw.plantree import frame_goals, plan_tree_text
-        run = self._last_run()
-        if run is None:
-            return
-        if not run.mgs:
-            self.say("the last run planned no main goal (each held already, or none could be planned)")
-        for mg in run.mgs:
+        for mg in self._planned():
             try:
                 self.say(plan_tree_text(self.planning.outline(mg.alts), frame_goals(mg.alts)).rstrip("\n"))
             except Exception as exc:  # a tree the drawing code cannot make: say so, go on

@@ -17,18 +17,13 @@ from interpreter.conniver.matcher import instantiate
 from interpreter.planning_repl import PlanningRepl
 from interpreter.printer import to_string
 from interpreter.reader import read_all
+from tests.test_reasons import q
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WORLD1 = os.path.join(REPO, "domains", "worlds", "example-1.lisp")
 GOAL = "(INROOM BOX6 R16)"
 FIRST_PUSH = "PUSHTHRUDR BOX6 D11-12 R12"
 SECOND_PUSH = "PUSHTHRUDR BOX6 D12-13 R13"
-
-
-def q(text):
-    """One Lisp datum read from text."""
-    (datum,) = read_all(text)
-    return datum
 
 
 @pytest.fixture(scope="module")

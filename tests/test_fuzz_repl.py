@@ -10,6 +10,7 @@ import os
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from interpreter.planning_repl import PlanningRepl
+from tests.test_planning_repl import Input
 
 EXAMPLES = int(os.environ.get("HAIRRY_FUZZ_EXAMPLES", "12"))
 
@@ -28,16 +29,6 @@ PIECES = [
     # Ctrl-C, as the piped test input signals it
     "^C",
 ]
-
-
-class Input(io.StringIO):
-    """Piped input whose line `^C` raises KeyboardInterrupt, as Ctrl-C would."""
-
-    def readline(self, *args):
-        line = super().readline(*args)
-        if line.strip() == "^C":
-            raise KeyboardInterrupt
-        return line
 
 
 @settings(max_examples=EXAMPLES, deadline=None, derandomize=True,
