@@ -16,7 +16,6 @@ from interpreter.cli import main
 from interpreter.conniver.matcher import instantiate
 from interpreter.planning_repl import PlanningRepl
 from interpreter.printer import to_string
-from interpreter.reader import read_all
 from tests.test_reasons import q
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
