@@ -22,12 +22,20 @@ OPTIONAL = Symbol("&OPTIONAL")
 REST = Symbol("&REST")
 
 DEFAULT_MAX_DEPTH = 10000
+# Evaluation steps (forms evaluated, plus list cells built by primitives) one
+# outermost evaluation may take: some seconds of work; the planner's evaluations take
+# under a hundred each.
+DEFAULT_MAX_STEPS = 10_000_000
 # Python frames used per level of Lisp nesting, with room to spare.
 _PY_FRAMES_PER_LEVEL = 6
 
 
 class ControlSignal(BaseException):
     """Non-local exits (GO, RETURN); BaseException so `except Exception` never eats them."""
+
+
+class LimitError(LispRuntimeError):
+    """The step limit was reached (or memory ran out): ERRSET does not catch it, the run stops."""
 
 
 class GoSignal(ControlSignal):
@@ -158,12 +166,59 @@ def _require_var(p: Any, fn: Lambda) -> None:
         raise LispRuntimeError(f"bad parameter {show(p)} in the lambda list of {fn.name}")
 
 
-def show(x: Any, limit: int = 70) -> str:
-    """Printed form of `x` for an error message, shortened if long."""
+def printed_within(x: Any, limit: Optional[int], readable: bool = True) -> Optional[str]:
+    """PRIN1's (or PRINC's) text of `x` if it has at most `limit` characters, else None.
+
+    The printer stops as soon as the text passes the limit, so a list sharing
+    structure exponentially (a DAG printed as a tree) costs no more than `limit`.
+    """
+    from . import printer
+
+    write = getattr(printer, "_write", None)
+    too_long = getattr(printer, "_TooLong", None)
+    if limit is None or write is None or too_long is None:
+        return printer.to_string(x) if readable else printer.to_display(x)
+    try:
+        text = write(x, readable, limit)
+    except too_long:
+        return None
+    return text if len(text) <= limit else None
+
+
+def printed_prefix(x: Any, limit: int) -> str:
+    """The start of to_string(x), at most `limit` characters, printing no further (a loop, a DAG)."""
     from .printer import to_string
 
+    out: List[str] = []
+    size = 0
+    todo: List[Tuple[str, Any]] = [("datum", x)]
+    while todo and size <= limit:
+        kind, v = todo.pop()
+        if kind == "datum" and type(v) is Cons:
+            piece = "("
+            todo.append(("tail", v.cdr))
+            todo.append(("datum", v.car))
+        elif kind == "datum":
+            piece = to_string(v)
+        elif v is None:
+            piece = ")"
+        elif type(v) is Cons:
+            piece = " "
+            todo.append(("tail", v.cdr))
+            todo.append(("datum", v.car))
+        else:
+            piece = " . " + to_string(v) + ")"
+        out.append(piece)
+        size += len(piece)
+    return "".join(out)[:limit]
+
+
+def show(x: Any, limit: int = 70) -> str:
+    """Printed form of `x` for an error message, shortened if long."""
     try:
-        text = to_string(x)
+        text = printed_within(x, limit)
+        if text is None:
+            text = printed_prefix(x, limit + 1)
     except Exception:  # the message must not fail because the printer did
         text = repr(x)
     return text if len(text) <= limit else text[: limit - 3] + "..."
@@ -201,7 +256,14 @@ def arity_message(name: str, lo: int, hi: Optional[int], given: int) -> str:
 class Interpreter:
     """One Lisp world: global values, functions, property lists, sources, gensym counter."""
 
-    def __init__(self, max_depth: int = DEFAULT_MAX_DEPTH, out: Any = None, install_conniver: bool = True) -> None:
+    def __init__(
+        self,
+        max_depth: int = DEFAULT_MAX_DEPTH,
+        out: Any = None,
+        install_conniver: bool = True,
+        max_steps: Optional[int] = DEFAULT_MAX_STEPS,
+        max_input: Optional[int] = None,
+    ) -> None:
         self.values: Dict[str, Any] = {"T": T, "NIL": None}
         self.functions: Dict[str, Any] = {}
         self.specials: Dict[str, Special] = {}
@@ -213,10 +275,21 @@ class Interpreter:
         self.out = out  # None means "sys.stdout at the time of writing", so capture works
         self.depth = 0
         self.prog_tags: List[dict] = []  # tag tables of the PROG / DO forms being run, innermost last
+        self.go_tags: List[dict] = []  # tag tables whose statements are running (GO's targets)
+        self.steps = 0  # steps taken by the outermost evaluation in progress
         self.form_cache: Dict[int, tuple] = {}  # per-form precomputed data (PROG bodies)
         self.load_dirs: List[str] = []  # directories of the files being loaded, innermost last
+        self.loading: List[str] = []  # real paths of the files being evaluated, innermost last
         self._lambda_cache: Dict[int, Tuple[Any, Lambda]] = {}
         self.max_depth = max_depth
+        self.max_steps = max_steps
+        from .reader import DEFAULT_MAX_INPUT
+
+        # Longest text (a file, a REPL entry) the reader accepts, in characters.
+        self.max_input: Optional[int] = DEFAULT_MAX_INPUT if max_input is None else max_input
+        # Directories Lisp's LOAD may read under, besides the loading file's own, lib/ and
+        # domains/ (see sandbox.py); callers add the directories of files they were given.
+        self.allowed_roots: List[str] = []
         from . import specials, builtins
 
         specials.install(self)
@@ -250,6 +323,42 @@ class Interpreter:
         need = n * _PY_FRAMES_PER_LEVEL + 2000
         if sys.getrecursionlimit() < need:
             sys.setrecursionlimit(need)
+
+    @property
+    def max_steps(self) -> Optional[int]:
+        """Most evaluation steps one outermost evaluation may take (None: no limit)."""
+        return None if self._max_steps == float("inf") else self._max_steps
+
+    @max_steps.setter
+    def max_steps(self, n: Optional[int]) -> None:
+        self._max_steps = float("inf") if n is None else n
+
+    def charge(self, n: int) -> None:
+        """Count `n` steps of work done by a primitive (cells built); error past the limit."""
+        self.steps += n
+        if self.steps > self._max_steps:
+            raise self._step_limit_error()
+
+    def _step_limit_error(self, form: Any = None) -> "LimitError":
+        """The error for reaching the step limit."""
+        err = LimitError(
+            f"evaluation step limit of {self._max_steps} reached: an endless loop? "
+            f"(Interpreter.max_steps sets the limit)",
+            getattr(form, "pos", None),
+        )
+        err.named = False
+        return err
+
+    def _depth_limit_error(self, form: Any = None, python_stack: bool = False) -> LispRuntimeError:
+        """The error for nesting deeper than max_depth (or than Python's own stack); ERRSET catches it."""
+        where = "Python stack; " if python_stack else ""
+        err = LispRuntimeError(
+            f"evaluation too deep ({where}limit {self._max_depth}): an endless recursion? "
+            f"(--max-depth N sets the limit)",
+            getattr(form, "pos", None),
+        )
+        err.named = False
+        return err
 
     @property
     def output(self) -> Any:
@@ -402,9 +511,12 @@ class Interpreter:
         if t is not Cons:
             return x  # NIL, numbers, strings and foreign objects evaluate to themselves
         self.depth += 1
+        self.steps += 1
         try:
+            if self.steps > self._max_steps:
+                raise self._step_limit_error(x)
             if self.depth > self._max_depth:
-                raise _runtime_error(f"evaluation too deep (limit {self._max_depth})", x)
+                raise self._depth_limit_error(x)
             head = x.car
             if type(head) is Symbol:
                 sp = self.specials.get(head)
@@ -423,7 +535,12 @@ class Interpreter:
             if tf is Lambda and fn.kind != "EXPR":
                 if fn.kind == "FEXPR":
                     return self.call_lambda(fn, [x.cdr])
-                return self.eval(self.call_lambda(fn, [x]))  # MACRO: evaluate the expansion
+                expansion = self.call_lambda(fn, [x])  # MACRO: evaluate the expansion
+                if type(expansion) is Cons:
+                    from .builtins.control import require_acyclic
+
+                    require_acyclic(fn.name, expansion, f"the expansion of the macro {fn.name} is a circular list")
+                return self.eval(expansion)
             args = []
             cell = x.cdr
             values = self.values
@@ -451,14 +568,20 @@ class Interpreter:
             _locate(e, x)
             raise
         except RecursionError:
-            e = _runtime_error(f"evaluation too deep (Python stack; limit {self._max_depth})", x)
+            raise self._depth_limit_error(x, python_stack=True) from None
+        except MemoryError:
+            e = LimitError("out of memory", getattr(x, "pos", None))
+            e.named = False
+            _locate(e, x)
             raise e from None
         except Exception as exc:
-            e = _runtime_error(f"internal error in {show(x.car)}: {type(exc).__name__}: {exc}", x)
+            e = _runtime_error(_python_error_message(show(x.car), exc), x)
             _locate(e, x)
             raise e from exc
         finally:
             self.depth -= 1
+            if not self.depth:
+                self.steps = 0  # the next outermost evaluation has the whole budget
 
     def _eval_odd_symbol(self, x: Symbol) -> Any:
         """A symbol with no value: a pattern variable `?X` / `=?X` reads X, else an error."""
@@ -488,6 +611,8 @@ class Interpreter:
 
     def apply(self, fn: Any, args: list) -> Any:
         """Apply a function designator (symbol, builtin, Lambda, LAMBDA list) to evaluated args."""
+        if not self.depth:
+            return self._outermost_apply(fn, args)
         t = type(fn)
         if t is Symbol:
             f = self.functions.get(fn)
@@ -508,9 +633,13 @@ class Interpreter:
             except HairryError:
                 raise
             except RecursionError:
-                raise _runtime_error(f"evaluation too deep (Python stack; limit {self._max_depth})") from None
+                raise self._depth_limit_error(python_stack=True) from None
+            except MemoryError:
+                err = LimitError("out of memory")
+                err.named = False
+                raise err from None
             except Exception as exc:
-                raise _runtime_error(f"internal error in {fn.name}: {type(exc).__name__}: {exc}") from exc
+                raise _runtime_error(_python_error_message(fn.name, exc)) from exc
         if t is Cons and fn.car == LAMBDA:
             fn, t = self.as_lambda(fn), Lambda
         if t is Lambda:
@@ -521,6 +650,16 @@ class Interpreter:
             return self.call_lambda(fn, args)
         raise _runtime_error(f"not a function: {show(fn)}")
 
+    def _outermost_apply(self, fn: Any, args: list) -> Any:
+        """A host's call of `apply` outside any evaluation: one evaluation, one step budget."""
+        self.steps = 0
+        self.depth = 1
+        try:
+            return self.apply(fn, args)
+        finally:
+            self.depth = 0
+            self.steps = 0
+
     def as_lambda(self, form: Cons) -> Lambda:
         """The Lambda for a (LAMBDA params . body) list, cached per cons."""
         hit = self._lambda_cache.get(id(form))
@@ -529,6 +668,9 @@ class Interpreter:
         rest = form.cdr
         if type(rest) is not Cons:
             raise _runtime_error(f"bad LAMBDA {show(form)}", form)
+        from .builtins.control import require_acyclic
+
+        require_acyclic("LAMBDA", form)  # a list built at run time may loop (once per cons: cached)
         fn = Lambda("LAMBDA", rest.car, rest.cdr, source=form)
         # The cache holds the cons too, so its id cannot be reused while cached.
         self._lambda_cache[id(form)] = (form, fn)
@@ -571,32 +713,47 @@ class Interpreter:
 
     # ---------------------------------------------------------- text and files
 
-    def eval_text(self, text: str, file: str = "<string>", on_value: Optional[Callable[[Any], None]] = None) -> Any:
+    def eval_text(
+        self,
+        text: str,
+        file: str = "<string>",
+        on_value: Optional[Callable[[Any], None]] = None,
+        first_line: int = 1,
+    ) -> Any:
         """Read and evaluate every form of `text`; return the last value.
 
         Every form is read before any is evaluated, so an open form raises
         IncompleteInput with nothing evaluated; `on_value` sees each form's value.
+        A text longer than `max_input` characters is a LispSyntaxError.  With
+        `first_line` > 1 the text is a piece of `file` starting on that line (a
+        REPL entry): positions count from there, and the caller keeps `sources`.
         """
         from .reader import read_all
 
-        self.sources.add(file, text)
-        forms = read_all(text, file)
+        if first_line == 1:
+            self.sources.add(file, text)
+        forms = read_all(text, file, self.max_input, first_line)
         pushed = not file.startswith("<")  # a real file: LOADs inside resolve against its directory
         if pushed:
             self.load_dirs.append(os.path.dirname(os.path.abspath(file)))
+            self.loading.append(os.path.realpath(file))
         try:
             result = None
             for form in forms:
-                result = self.eval(form)
+                try:
+                    result = self.eval(form)
+                except ControlSignal as sig:  # a GO or RETURN no PROG took: never a traceback
+                    raise _stray_signal(sig, form) from None
                 if on_value is not None:
                     on_value(result)
             return result
         finally:
             if pushed:
                 self.load_dirs.pop()
+                self.loading.pop()
 
     def resolve_load_path(self, path: str) -> str:
-        """Resolve a LOAD path: against the loading file's directory, else the cwd, else lib/."""
+        """Resolve a host's LOAD path: against the loading file's directory, else the cwd, else lib/."""
         path = os.path.expanduser(path)
         if os.path.isabs(path):
             return path
@@ -612,21 +769,61 @@ class Interpreter:
         return candidate
 
     def load(self, path: str) -> Any:
-        """LOAD a .lisp file (relative paths resolve against the file doing the loading)."""
+        """The host's LOAD of a .lisp file it was given (relative to the file doing the loading).
+
+        No sandbox rules: the path comes from the command line or the program,
+        not from Lisp code.  Lisp's own `(LOAD ...)` goes through `lisp_load`.
+        """
         path = str(path)
         if not path.endswith(".lisp"):
             raise _runtime_error(f"LOAD only loads .lisp files, not {path!r}")
-        full = self.resolve_load_path(path)
+        return self._load_file(path, self.resolve_load_path(path))
+
+    def lisp_load(self, path: str) -> Any:
+        """`(LOAD path)` from Lisp: only .lisp files under the allowed roots (see sandbox.py)."""
+        from .sandbox import resolve_lisp_load
+
+        return self._load_file(path, resolve_lisp_load(self, str(path)))
+
+    def _load_file(self, path: str, full: str) -> Any:
+        """Read and evaluate the file `full` (named `path` in messages); T."""
+        real = os.path.realpath(full)
+        if real in self.loading:  # it would LOAD itself again and again
+            raise _runtime_error(f"LOAD of {path!r} while that file is being loaded (a LOAD loop)")
+        limit = self.max_input
         try:
             with open(full, encoding="utf-8") as f:
-                text = f.read()
+                text = f.read() if limit is None else f.read(limit + 1)
         except OSError as exc:
             raise _runtime_error(f"LOAD cannot open {path!r}: {exc.strerror or exc}") from None
+        except UnicodeDecodeError as exc:
+            raise _runtime_error(f"LOAD cannot read {path!r}: not UTF-8 text ({exc.reason})") from None
+        except ValueError as exc:  # e.g. an embedded NUL in the name
+            raise _runtime_error(f"LOAD cannot open {path!r}: {exc}") from None
         self.eval_text(text, full)
         return T
 
 
 # ============================================================ helpers
+
+
+def _python_error_message(name: str, exc: Exception) -> str:
+    """The message for a Python exception out of a primitive: arithmetic, or a bug."""
+    if isinstance(exc, (OverflowError, ZeroDivisionError)):
+        return f"arithmetic error in {name}: {exc}"
+    return f"internal error in {name}: {type(exc).__name__}: {exc}"
+
+
+def _stray_signal(sig: "ControlSignal", form: Any) -> LispRuntimeError:
+    """The error for a GO or RETURN that left the top-level form without finding its PROG."""
+    if isinstance(sig, GoSignal):
+        message = f"GO to tag {show(sig.tag)} outside the statements of its PROG"
+    else:
+        message = "RETURN outside PROG"
+    err = LispRuntimeError(message, getattr(form, "pos", None))
+    err.named = False
+    _locate(err, form)
+    return err
 
 
 def _var_name(x: Any) -> Any:

@@ -27,7 +27,11 @@ from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedInput
 from .data import QUOTE, Cons, Pos, Symbol
 from .errors import IncompleteInput, LispSyntaxError
 
-__all__ = ["read_all", "read_forms_with_pos", "read_one", "atom_value", "symbol_reads_back"]
+__all__ = ["read_all", "read_forms_with_pos", "read_one", "atom_value", "symbol_reads_back", "DEFAULT_MAX_INPUT"]
+
+# The longest text one read accepts, in characters (a file, or one REPL entry):
+# domain files are a few kilobytes, so 4 MiB is far beyond any real input.
+DEFAULT_MAX_INPUT = 4 * 1024 * 1024
 
 # ---------------------------------------------------------------------------
 # Atoms: numbers and symbols
@@ -89,13 +93,15 @@ def _unescape(body: str) -> str:
 # ---------------------------------------------------------------------------
 
 
-# The file name the current read stamps on its positions (see _Builder).
-_FILE: ContextVar[str] = ContextVar("hairry_reader_file", default="<string>")
+# The file name the current read stamps on its positions, and the number of
+# lines before the text read (the REPL reads one entry of a session at a time).
+_WHERE: ContextVar[Tuple[str, int]] = ContextVar("hairry_reader_where", default=("<string>", 0))
 
 
 def _pos(tok) -> Pos:
     """The Pos of a lark token in the file being read."""
-    return Pos(_FILE.get(), tok.line, tok.column)
+    file, offset = _WHERE.get()
+    return Pos(file, tok.line + offset, tok.column)
 
 
 class _Builder:
@@ -201,9 +207,48 @@ def _parser() -> Lark:
 # ---------------------------------------------------------------------------
 
 
-def read_forms_with_pos(text: str, file: str = "<string>") -> List[Tuple[Any, Pos]]:
-    """Read every datum of `text`, each paired with the Pos where it starts."""
-    reset = _FILE.set(file)
+def check_input_size(text: str, file: str = "<string>", max_input: Optional[int] = DEFAULT_MAX_INPUT) -> None:
+    """Raise LispSyntaxError "input too long" if `text` holds more than `max_input` characters.
+
+    Leading newlines are not counted: the REPL pads each entry with them so that
+    positions count lines from the start of the session.
+    """
+    if max_input is None or len(text) <= max_input:
+        return
+    body = text.lstrip("\n")
+    if len(body) <= max_input:
+        return
+    line = len(text) - len(body) + 1
+    raise LispSyntaxError(
+        f"input too long: {len(body)} characters, the limit is {max_input}", Pos(file, line, 1)
+    )
+
+
+def read_forms_with_pos(
+    text: str, file: str = "<string>", max_input: Optional[int] = DEFAULT_MAX_INPUT, first_line: int = 1
+) -> List[Tuple[Any, Pos]]:
+    """Read every datum of `text`, each paired with the Pos where it starts.
+
+    Any failure is a LispSyntaxError (IncompleteInput when the text merely ended
+    too early), positioned in `file`; a text longer than `max_input` characters
+    is refused before it is read.  Positions count lines from `first_line` (the
+    line of `file` where `text` starts).
+    """
+    offset = first_line - 1
+    try:
+        return _read(text, file, max_input, offset)
+    except LispSyntaxError as exc:
+        if offset and exc.pos is not None:
+            exc.pos = exc.pos._replace(line=exc.pos.line + offset)
+        raise
+
+
+def _read(text: str, file: str, max_input: Optional[int], offset: int) -> List[Tuple[Any, Pos]]:
+    """read_forms_with_pos, data positioned `offset` lines down, errors not yet."""
+    if not isinstance(text, str):
+        raise LispSyntaxError(f"the reader reads text, not {type(text).__name__}", Pos(file, 1, 1))
+    check_input_size(text, file, max_input)
+    reset = _WHERE.set((file, offset))
     try:
         return _parser().parse(text)
     except LispSyntaxError as exc:
@@ -219,20 +264,23 @@ def read_forms_with_pos(text: str, file: str = "<string>") -> List[Tuple[Any, Po
         message = f"internal reader error: {type(exc).__name__}: {exc}"
         raise LispSyntaxError(message, Pos(file, 1, 1)) from exc
     finally:
-        _FILE.reset(reset)
+        _WHERE.reset(reset)
 
 
-def read_all(text: str, file: str = "<string>") -> list:
+def read_all(
+    text: str, file: str = "<string>", max_input: Optional[int] = DEFAULT_MAX_INPUT, first_line: int = 1
+) -> list:
     """Read every datum of `text` (a file's or the REPL's input)."""
-    return [datum for datum, _ in read_forms_with_pos(text, file)]
+    return [datum for datum, _ in read_forms_with_pos(text, file, max_input, first_line)]
 
 
-def read_one(text: str, file: str = "<string>") -> Tuple[Any, int]:
+def read_one(text: str, file: str = "<string>", max_input: Optional[int] = DEFAULT_MAX_INPUT) -> Tuple[Any, int]:
     """Read the first datum of `text`; return it and the offset just past it."""
+    check_input_size(text, file, max_input)
     end = _end_of_first_datum(text)
     if end is None:
         # No complete first datum: read the whole text for the precise error.
-        read_forms_with_pos(text, file)
+        read_forms_with_pos(text, file, max_input)
         pos = _end_pos(text, file)
         raise _with_line(IncompleteInput("end of input before any datum", pos), text)
     return read_forms_with_pos(text[:end], file)[0][0], end

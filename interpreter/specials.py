@@ -12,6 +12,7 @@ from .evaluator import (
     LAMBDA,
     GoSignal,
     Lambda,
+    LimitError,
     ReturnSignal,
     _runtime_error,
     show,
@@ -251,22 +252,32 @@ def _prog_body(interp, body: Any, form: Any):
 
 
 def _run_statements(interp, stmts: tuple, tags: dict) -> None:
-    """Run the statements once from the top, following GOs to this body's tags."""
+    """Run the statements once from the top, following GOs to this body's tags.
+
+    The tags are GO's targets only while the statements run (`interp.go_tags`):
+    a GO from a PROG's variable values or a DO's step forms is an error, not a
+    jump out of the loop that would leave the signal uncaught.
+    """
     i = 0
     n = len(stmts)
     ev = interp.eval
-    while True:
-        try:
-            while i < n:
-                s = stmts[i]
-                i += 1
-                ev(s)
-            return
-        except GoSignal as go:
-            j = tags.get(go.tag)
-            if j is None:
-                raise
-            i = j
+    active = interp.go_tags
+    active.append(tags)
+    try:
+        while True:
+            try:
+                while i < n:
+                    s = stmts[i]
+                    i += 1
+                    ev(s)
+                return
+            except GoSignal as go:
+                j = tags.get(go.tag)
+                if j is None:
+                    raise
+                i = j
+    finally:
+        active.pop()
 
 
 # (PROG (var ...) statement-or-tag ...)
@@ -304,9 +315,12 @@ def go_form(interp, form):
     tag = form.cdr.car
     if type(tag) is Cons:
         tag = interp.eval(tag)
-    for tags in reversed(interp.prog_tags):
+    for tags in reversed(interp.go_tags):
         if tag in tags:
             raise GoSignal(tag)
+    for tags in interp.prog_tags:
+        if tag in tags:
+            raise _runtime_error(f"GO to tag {show(tag)} outside the statements of its PROG", form)
     raise _runtime_error(f"GO to a missing tag {show(tag)}", form)
 
 
@@ -353,6 +367,7 @@ def do_form(interp, form):
             raise _runtime_error(f"bad DO end clause {show(end_clause)}", form)
         test, results = end_clause.car, end_clause.cdr
         while interp.eval(test) is None:
+            interp.charge(1)  # a round is a step even when nothing in it is a list: (DO () (NIL))
             _run_statements(interp, stmts, tags)
             new = [interp.eval(step) for _, step in steps]
             for (var, _), value in zip(steps, new):
@@ -379,6 +394,7 @@ def _old_do(interp, form):
     try:
         saved = interp.bind([(var, interp.eval(init))])
         while interp.eval(test) is None:
+            interp.charge(1)
             _run_statements(interp, stmts, tags)
             interp.values[var] = interp.eval(step)
         return None
@@ -437,9 +453,15 @@ def comment_form(interp, form):
 # (ERRSET form [print-flag])
 @special("ERRSET", "(ERRSET form [print-flag])", (1, 2))
 def errset_form(interp, form):
-    """(LIST value) if the form succeeds, NIL after a run-time error (printed unless the flag is NIL)."""
+    """(LIST value) if the form succeeds, NIL after a run-time error (printed unless the flag is NIL).
+
+    The step limit (and running out of memory) is not caught: it ends the
+    evaluation.  Too deep an evaluation is an ordinary error, caught.
+    """
     try:
         return Cons(interp.eval(form.cdr.car))
+    except LimitError:
+        raise  # a limit ends the whole evaluation: ERRSET must not turn it into a loop
     except LispRuntimeError as e:
         flag = form.cdr.cdr
         if flag is None or interp.eval(flag.car) is not None:

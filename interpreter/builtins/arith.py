@@ -12,6 +12,16 @@ from .registry import Registry, truth
 registry = Registry()
 primitive = registry.primitive
 
+# The largest integer arithmetic makes, in bits (about 315,000 decimal digits):
+# MACLISP's bignums have no bound, but squaring a number forty times in a loop
+# would take all memory long before any step limit stopped it.
+MAX_INT_BITS = 1 << 20
+
+
+def _big(name: str, bits: int) -> LispRuntimeError:
+    """The error for a result past MAX_INT_BITS."""
+    return _fail(f"{name} result too large (about {bits} bits; the limit is {MAX_INT_BITS})")
+
 
 def _fail(message: str) -> LispRuntimeError:
     """A run-time error whose form the evaluator names."""
@@ -67,6 +77,8 @@ def times(interp, *xs):
     """The product (1 for none)."""
     result = 1
     for x in _nums("TIMES", xs):
+        if type(result) is int and type(x) is int and result.bit_length() + x.bit_length() > MAX_INT_BITS + 1:
+            raise _big("TIMES", result.bit_length() + x.bit_length())
         result *= x
     return result
 
@@ -226,14 +238,20 @@ def minus(interp, x):
 @primitive("FLOAT", nargs=(1, 1))
 def float_(interp, x):
     """The number as a flonum."""
-    return float(num("FLOAT", x))
+    try:
+        return float(num("FLOAT", x))
+    except OverflowError:
+        raise _fail("FLOAT of an integer too large for a flonum") from None
 
 
 # (FIX n)
 @primitive("FIX", nargs=(1, 1))
 def fix(interp, x):
     """The largest integer not above n."""
-    return math.floor(num("FIX", x))
+    x = num("FIX", x)
+    if type(x) is float and not math.isfinite(x):
+        raise _fail(f"FIX of {x!r}, which has no integer part")
+    return math.floor(x)
 
 
 # (EXPT base power)
@@ -243,6 +261,16 @@ def expt(interp, a, b):
     num("EXPT", a), num("EXPT", b)
     if a == 0 and b < 0:
         raise _fail("division by zero")
-    if type(b) is int and abs(b) > 100000 and type(a) is int and abs(a) > 1:
-        raise _fail(f"EXPT result too large ({a} to the {b})")
-    return a ** b
+    if type(a) is int and type(b) is int and abs(a) > 1 and b > 0:
+        bits = (a.bit_length() - 1) * b
+        if bits > MAX_INT_BITS:
+            raise _big("EXPT", bits)
+    try:
+        result = a ** b
+    except OverflowError:
+        raise _fail("EXPT result too large for a flonum") from None
+    except ZeroDivisionError:
+        raise _fail("division by zero") from None
+    if type(result) is complex:  # a negative flonum to a fractional power
+        raise _fail("EXPT of a negative number to a fractional power has no real value")
+    return result

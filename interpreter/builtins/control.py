@@ -29,7 +29,9 @@ def apply_(interp, fn, args):
     """Call fn with the elements of the list args."""
     if args is not None and type(args) is not Cons:
         raise _fail(f"APPLY needs a list of arguments, not {_show(args)}")
-    return interp.apply(fn, list(args) if args is not None else [])
+    from .lists import _elements
+
+    return interp.apply(fn, _elements("APPLY", args))
 
 
 # (FUNCALL fn arg ...)
@@ -42,15 +44,66 @@ def funcall(interp, fn, *args):
 # (EVAL form)
 @primitive("EVAL", nargs=(1, 1))
 def eval_(interp, form):
-    """Evaluate the form (in the current dynamic environment)."""
+    """Evaluate the form (in the current dynamic environment).
+
+    A form built at run time may hold a list whose CDRs loop; the evaluator's
+    own walks of a form would then never end, so such a form is refused.
+    """
+    require_acyclic("EVAL", form)
     return interp.eval(form)
+
+
+def require_acyclic(name: str, form, message: str = "") -> None:
+    """Raise unless no CDR chain of `form` (at any depth) loops back on itself.
+
+    A CAR that points back up the form is allowed here: evaluating it recurses,
+    and the depth limit stops that.
+    """
+    if type(form) is not Cons:
+        return
+    done = set()
+    todo = [form]
+    while todo:
+        x = todo.pop()
+        if type(x) is not Cons or id(x) in done:
+            continue
+        chain = set()
+        cell = x
+        while type(cell) is Cons and id(cell) not in done:
+            if id(cell) in chain:
+                raise _fail(message or f"{name} of a circular list")
+            chain.add(id(cell))
+            if type(cell.car) is Cons:
+                todo.append(cell.car)
+            cell = cell.cdr
+        done |= chain
+
+
+def _ends(lst) -> bool:
+    """True if the CDR chain of `lst` ends (in NIL or any atom); False if it loops."""
+    from .lists import cells
+
+    try:
+        for _ in cells("", lst):
+            pass
+    except LispRuntimeError:
+        return False
+    return True
+
+
+def _check_lists(name: str, lists: tuple) -> None:
+    """Raise unless every argument is a list and at least one of them ends."""
+    for lst in lists:
+        if lst is not None and type(lst) is not Cons:
+            raise _fail(f"{name} needs lists, not {_show(lst)}")
+    # Mapping stops at the shortest list: one list that ends is enough.
+    if not any(_ends(lst) for lst in lists):
+        raise _fail(f"{name} of a circular list")
 
 
 def _columns(name: str, lists: tuple):
     """The argument tuples for mapping over several lists (stops at the shortest)."""
-    for lst in lists:
-        if lst is not None and type(lst) is not Cons:
-            raise _fail(f"{name} needs lists, not {_show(lst)}")
+    _check_lists(name, lists)
     cells = list(lists)
     while all(type(c) is Cons for c in cells):
         yield [c.car for c in cells]
@@ -58,7 +111,7 @@ def _columns(name: str, lists: tuple):
 
 
 def _tails(lists: tuple):
-    """The argument tuples of successive tails, for MAPLIST."""
+    """The argument tuples of successive tails, for MAPLIST (after _columns' checks)."""
     cells = list(lists)
     while all(type(c) is Cons for c in cells):
         yield list(cells)
@@ -69,7 +122,9 @@ def _tails(lists: tuple):
 @primitive("MAPCAR", nargs=(2, None))
 def mapcar(interp, fn, *lists):
     """The list of fn applied to successive elements."""
-    return from_iter([interp.apply(fn, args) for args in _columns("MAPCAR", lists)])
+    results = [interp.apply(fn, args) for args in _columns("MAPCAR", lists)]
+    interp.charge(len(results))
+    return from_iter(results)
 
 
 # (MAPC fn list ...)
@@ -94,7 +149,7 @@ def mapcan(interp, fn, *lists):
 @primitive("MAPLIST", nargs=(2, None))
 def maplist(interp, fn, *lists):
     """The list of fn applied to successive tails."""
-    list(_columns("MAPLIST", lists))  # type check only
+    _check_lists("MAPLIST", lists)
     return from_iter([interp.apply(fn, args) for args in _tails(lists)])
 
 

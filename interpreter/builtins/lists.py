@@ -1,11 +1,11 @@
 """List primitives: CAR, CDR and the C[AD]{2,4}R family, CONS, LIST, APPEND, MEMQ, ASSQ, ..."""
 
 from itertools import product
-from typing import Any
+from typing import Any, Iterator
 
-from ..data import Cons, equal, from_iter
+from ..data import Cons, from_iter
 from ..errors import LispRuntimeError
-from .predicates import eq
+from .predicates import eq, equal_checked
 from .registry import Registry, truth
 
 registry = Registry()
@@ -38,6 +38,34 @@ def require_list(name: str, x: Any) -> Any:
     if x is not None and type(x) is not Cons:
         raise _fail(f"{name} needs a list, not {_show(x)}")
     return x
+
+
+def circular(name: str) -> LispRuntimeError:
+    """The error for a list whose CDRs loop back on themselves."""
+    return _fail(f"{name} of a circular list")
+
+
+def cells(name: str, lst: Any) -> Iterator[Cons]:
+    """The cons cells of a list's CDR chain, in order; a circular list is an error.
+
+    Brent's cycle test: a mark is left at cells 1, 2, 4, 8, ... and the walk
+    fails when it comes back to the mark, so a loop is found within about twice
+    its length and a proper list costs one comparison a cell.
+    """
+    cell = lst
+    mark = lst
+    power = 1
+    lam = 0
+    while type(cell) is Cons:
+        yield cell
+        cell = cell.cdr
+        if cell is mark:
+            raise circular(name)
+        lam += 1
+        if lam == power:
+            mark = cell
+            power <<= 1
+            lam = 0
 
 
 def require_int(name: str, x: Any) -> int:
@@ -115,12 +143,22 @@ def list_star(interp, *xs):
 
 
 def _elements(name: str, lst: Any) -> list:
-    """The elements of a proper list, or an error naming the function."""
+    """The elements of a proper list, or an error naming the function (a circular list too)."""
     out = []
     cell = lst
+    mark = lst
+    power = 1
+    lam = 0
     while type(cell) is Cons:
         out.append(cell.car)
         cell = cell.cdr
+        if cell is mark:
+            raise circular(name)
+        lam += 1
+        if lam == power:
+            mark = cell
+            power <<= 1
+            lam = 0
     if cell is not None:
         raise _fail(f"{name} needs a list, not {_show(lst)}")
     return out
@@ -134,31 +172,40 @@ def append(interp, *lists):
         return None
     result = lists[-1]
     for lst in reversed(lists[:-1]):
-        result = from_iter(_elements("APPEND", lst), result)
+        elements = _elements("APPEND", lst)
+        interp.charge(len(elements))  # copying is work: doubling a list 40 times must stop
+        result = from_iter(elements, result)
     return result
 
 
 # (NCONC list ...)
 @primitive("NCONC", nargs=(0, None))
 def nconc(interp, *lists):
-    """Join the lists destructively, each last cell pointing to the next list."""
+    """Join the lists destructively, each last cell pointing to the next list.
+
+    Each list but the last is walked to its end before anything changes, and
+    the last is not walked at all, so (NCONC X X) makes X circular, as in MACLISP.
+    """
     result = None
     last = None
-    for lst in lists:
+    final = len(lists) - 1
+    for i, lst in enumerate(lists):
         if lst is None:
             continue
         if type(lst) is not Cons:
             if last is None:
-                return lst if lst is lists[-1] else None
+                return lst if i == final else None
             last.cdr = lst
             continue
+        end = None
+        if i < final:
+            for end in cells("NCONC", lst):
+                pass
         if last is None:
             result = lst
         else:
             last.cdr = lst
-        last = lst
-        while type(last.cdr) is Cons:
-            last = last.cdr
+        last = end
     return result
 
 
@@ -167,7 +214,9 @@ def nconc(interp, *lists):
 def reverse(interp, lst):
     """A new list of the elements in reverse order."""
     result = None
-    for x in _elements("REVERSE", lst):
+    elements = _elements("REVERSE", lst)
+    interp.charge(len(elements))
+    for x in elements:
         result = Cons(x, result)
     return result
 
@@ -216,17 +265,16 @@ def nthcdr(interp, n, lst):
 def last(interp, lst):
     """The last cons of the list (NIL for NIL)."""
     require_list("LAST", lst)
-    while type(lst) is Cons and type(lst.cdr) is Cons:
-        lst = lst.cdr
+    for lst in cells("LAST", lst):
+        pass
     return lst
 
 
-def _member(x: Any, lst: Any, same) -> Any:
+def _member(x: Any, lst: Any, same, name: str = "MEMBER") -> Any:
     """The tail of lst starting with an element `same` as x, else NIL."""
-    while type(lst) is Cons:
-        if same(x, lst.car):
-            return lst
-        lst = lst.cdr
+    for cell in cells(name, lst):
+        if same(x, cell.car):
+            return cell
     return None
 
 
@@ -234,23 +282,22 @@ def _member(x: Any, lst: Any, same) -> Any:
 @primitive("MEMQ", nargs=(2, 2))
 def memq(interp, x, lst):
     """The tail of the list whose CAR is EQ to x."""
-    return _member(x, require_list("MEMQ", lst), eq)
+    return _member(x, require_list("MEMQ", lst), eq, "MEMQ")
 
 
 # (MEMBER x list)
 @primitive("MEMBER", nargs=(2, 2))
 def member(interp, x, lst):
     """The tail of the list whose CAR is EQUAL to x."""
-    return _member(x, require_list("MEMBER", lst), equal)
+    return _member(x, require_list("MEMBER", lst), equal_checked, "MEMBER")
 
 
-def _assoc(x: Any, alist: Any, same) -> Any:
+def _assoc(x: Any, alist: Any, same, name: str = "ASSOC") -> Any:
     """The first pair of alist whose CAR is `same` as x (non-pairs are skipped)."""
-    while type(alist) is Cons:
-        pair = alist.car
+    for cell in cells(name, alist):
+        pair = cell.car
         if type(pair) is Cons and same(x, pair.car):
             return pair
-        alist = alist.cdr
     return None
 
 
@@ -258,14 +305,14 @@ def _assoc(x: Any, alist: Any, same) -> Any:
 @primitive("ASSQ", nargs=(2, 2))
 def assq(interp, x, alist):
     """The pair of the alist whose key is EQ to x."""
-    return _assoc(x, require_list("ASSQ", alist), eq)
+    return _assoc(x, require_list("ASSQ", alist), eq, "ASSQ")
 
 
 # (ASSOC key alist)
 @primitive("ASSOC", nargs=(2, 2))
 def assoc(interp, x, alist):
     """The pair of the alist whose key is EQUAL to x."""
-    return _assoc(x, require_list("ASSOC", alist), equal)
+    return _assoc(x, require_list("ASSOC", alist), equal_checked, "ASSOC")
 
 
 def _delete(name: str, x: Any, lst: Any, count: Any, same) -> Any:
@@ -274,15 +321,25 @@ def _delete(name: str, x: Any, lst: Any, count: Any, same) -> Any:
     if count is not None:
         require_int(name, count)
     left = -1 if count is None else count
-    head = Cons(None, lst)
-    prev = head
-    while type(prev.cdr) is Cons and left != 0:
-        if same(x, prev.cdr.car):
-            prev.cdr = prev.cdr.cdr
+    kept = []
+    rest = None
+    cell = None
+    for cell in cells(name, lst):  # find the cells to keep first: a loop is found before any change
+        if left == 0:
+            rest = cell
+            break
+        if same(x, cell.car):
             left -= 1
         else:
-            prev = prev.cdr
-    return head.cdr
+            kept.append(cell)
+    else:
+        rest = cell.cdr if cell is not None else lst  # the list's own end: NIL or a dotted tail
+    # Relink the kept cells (the same cells, as a destructive delete keeps them).
+    result = rest
+    for cell in reversed(kept):
+        cell.cdr = result
+        result = cell
+    return result
 
 
 # (DELQ x list [count])
@@ -296,7 +353,7 @@ def delq(interp, x, lst, count=None):
 @primitive("DELETE", nargs=(2, 3))
 def delete(interp, x, lst, count=None):
     """The list without the elements EQUAL to x (destructive)."""
-    return _delete("DELETE", x, lst, count, equal)
+    return _delete("DELETE", x, lst, count, equal_checked)
 
 
 # (SUBST new old tree)
@@ -305,12 +362,25 @@ def subst(interp, new, old, tree):
     """A copy of tree with every subtree EQUAL to old replaced by new ((SUBST NIL NIL x) copies x)."""
 
     def walk(x):
-        """x with the replacements made."""
-        if equal(x, old):
+        """x with the replacements made (recursive on CARs, a loop along CDRs)."""
+        if equal_checked(x, old):
             return new
-        if type(x) is Cons:
-            return Cons(walk(x.car), walk(x.cdr))
-        return x
+        if type(x) is not Cons:
+            return x
+        head = tail = None
+        for cell in cells("SUBST", x):
+            if head is not None and equal_checked(cell, old):
+                tail.cdr = new
+                return head
+            piece = Cons(walk(cell.car))
+            if head is None:
+                head = piece
+            else:
+                tail.cdr = piece
+            tail = piece
+            interp.charge(1)
+        tail.cdr = walk(cell.cdr)  # the end: NIL or a dotted tail, replaced too if EQUAL to old
+        return head
 
     return walk(tree)
 
@@ -341,12 +411,14 @@ def copy(interp, x):
     """A copy of the list structure (atoms are shared)."""
     if type(x) is not Cons:
         return x
-    head = Cons(copy(interp, x.car))
-    tail = head
-    x = x.cdr
-    while type(x) is Cons:
-        tail.cdr = Cons(copy(interp, x.car))
-        tail = tail.cdr
-        x = x.cdr
-    tail.cdr = x
+    head = tail = None
+    for cell in cells("COPY", x):
+        piece = Cons(copy(interp, cell.car))
+        if head is None:
+            head = piece
+        else:
+            tail.cdr = piece
+        tail = piece
+        interp.charge(1)
+    tail.cdr = cell.cdr
     return head

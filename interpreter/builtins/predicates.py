@@ -2,7 +2,7 @@
 
 from typing import Any
 
-from ..data import Cons, Symbol, equal
+from ..data import Cons, Symbol
 from .registry import Registry, truth
 
 registry = Registry()
@@ -23,6 +23,47 @@ def eq(a: Any, b: Any) -> bool:
     return False
 
 
+def equal_checked(a: Any, b: Any) -> bool:
+    """data.equal for the Lisp's EQUAL, MEMBER, ASSOC, ...: a circular list is an error.
+
+    The same answers as data.equal (same structure, symbols and strings kept
+    apart, 1 not EQUAL 1.0), but two distinct lists whose CDRs loop would make
+    data.equal run for ever: here the loop is found (Brent's test, along `a`).
+    """
+    mark = a
+    power = 1
+    lam = 0
+    while True:
+        if a is b:
+            return True
+        ta, tb = type(a), type(b)
+        if ta is Cons:
+            if tb is not Cons:
+                return False
+            car = a.car
+            if type(car) is Cons:
+                if not equal_checked(car, b.car):
+                    return False
+            elif not (car is b.car or (type(car) is type(b.car) and car == b.car)):
+                return False
+            a, b = a.cdr, b.cdr
+            if a is mark and type(a) is Cons:
+                from ..errors import LispRuntimeError
+
+                err = LispRuntimeError("EQUAL of a circular list")
+                err.named = False
+                raise err
+            lam += 1
+            if lam == power:
+                mark = a
+                power <<= 1
+                lam = 0
+            continue
+        if tb is Cons:
+            return False
+        return ta is tb and a == b
+
+
 def is_number(x: Any) -> bool:
     """An int or a float (never a bool: those are not Lisp data)."""
     t = type(x)
@@ -40,7 +81,7 @@ def eq_(interp, a, b):
 @primitive("EQUAL", nargs=(2, 2))
 def equal_(interp, a, b):
     """T if a and b have the same structure."""
-    return truth(equal(a, b))
+    return truth(equal_checked(a, b))
 
 
 # (NULL x) / (NOT x)
@@ -102,7 +143,9 @@ def stringp(interp, x):
 # (BOUNDP symbol)
 @primitive("BOUNDP", nargs=(1, 1))
 def boundp(interp, x):
-    """T if the variable has a value."""
+    """T if the variable has a value (NIL for anything but a symbol)."""
+    if x is not None and type(x) is not Symbol:
+        return None
     return truth(interp.boundp(x))
 
 
