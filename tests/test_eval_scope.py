@@ -178,6 +178,9 @@ def to_s(x):
 def test_load_errors_point_into_the_loaded_file(interp, tmp_path):
     """A run-time error in a loaded file shows that file's position and line."""
     (tmp_path / "bad.lisp").write_text(";; a comment\n(SETQ A 1)\n(CAR A)\n")
+    # The sandbox lets LOAD reach a directory outside the project only when allowed,
+    # as the command line allows the directories of the files it names.
+    interp.allowed_roots.append(str(tmp_path))
     err = error_of(interp, f'(LOAD "{tmp_path / "bad.lisp"}")')
     assert err.pos.file.endswith("bad.lisp") and (err.pos.line, err.pos.col) == (3, 1)
     assert "  (CAR A)\n  ^" in err.format(interp.sources)
