@@ -1,0 +1,543 @@
+"""Baselines for bench/run: Fast Downward (from PyPI's up-fast-downward) on hairry's PDDL export.
+
+No planner is written here.  Fast Downward does the planning; this module only
+writes the PDDL (interpreter/pddl.py's `export`, from the domain's own
+operators), runs Fast Downward's driver in a subprocess, reads its plans back as
+hairry actions (`Export.action`) and executes them in hairry's World simulator.
+
+Two baselines:
+
+* `omniscient(task, true_facts)`: the shortest plan in the true world.  A* with
+  LM-cut under a CPU limit; if it does not finish, LAMA (anytime,
+  seq-sat-lama-2011) under a CPU limit gives the best plan found, and the
+  A* search's last completed f-layer (or LM-cut's value of the initial state)
+  is a lower bound on the optimum.
+
+* `free_space_replanner(...)`: the robot knows what hairry knows at the start
+  (the floor plan: rooms, doors, CONNECTS, OPEN-INTO, where the boxes and the
+  robot are).  It assumes every door whose state it does not know is OPEN and
+  that no box stands next to anything (a NEXTTO it has not seen is false).  It
+  plans (Fast Downward, lama-first by default), executes the plan action by
+  action in the true World, and each time it is in a room it has not just been
+  in (and at the start) it looks around: the STATE of every door of the room and
+  every NEXTTO between a box in the room and a door of the room or another box in
+  it are copied from the true world into its belief.  When a look changes the
+  belief, the rest of the plan is replayed on the belief (hairry's simulator); if
+  it no longer executes or no longer reaches the goals, the robot replans from
+  the belief.  A discovery that only helps (a box found next to its door) leaves
+  a still valid plan alone.
+
+Grounding.  Fast Downward's translator grounds the exported task once per
+(floor plan, goals): `Task` translates the free-space problem (every unknown door
+open, goal doors included: build it from `free_space_belief(floor)`) and keeps the SAS
+file; each later planning (the replanner's replans from its current belief, the
+omniscient planner from the true world) writes the same SAS task with another
+initial state.  The free-space initial state relaxedly reaches every atom the
+true world or a belief can hold (all doors open: every room, every door state,
+every NEXTTO can be reached), so no variable is missing; every plan is still
+replayed in the simulator before it is used, and if a patched task ever gives a
+plan that does not replay, the task is translated again from that state.
+
+CPU seconds are measured with getrusage(RUSAGE_CHILDREN) around each Fast
+Downward call (driver, translator and search processes together), plus the
+export's own CPU in this process.
+"""
+
+import importlib.resources
+import os
+import re
+import resource
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
+
+from interpreter.data import Cons, Symbol, lisp_list
+from interpreter.pddl import export
+from interpreter.world import ActionRefused, World
+
+ROBOT = Symbol("HAIRRY-REASONER")
+S_STATE, S_OPEN, S_CLOSED = Symbol("STATE"), Symbol("OPEN"), Symbol("CLOSED")
+S_INROOM, S_NEXTTO, S_CONNECTS, S_TYPE = Symbol("INROOM"), Symbol("NEXTTO"), Symbol("CONNECTS"), Symbol("TYPE")
+S_DOOR, S_OBJECT = Symbol("DOOR"), Symbol("OBJECT")
+
+OPTIMAL = "astar(lmcut())"
+SATISFICING = "lama-first"          # an alias: LAMA's first iteration (lazy greedy, FF + landmarks)
+ANYTIME = "seq-sat-lama-2011"       # an alias: LAMA, improving its plan until the limit
+
+
+class BaselineError(RuntimeError):
+    """Fast Downward is missing or failed in a way that is not "no plan"."""
+
+
+# ---------------------------------------------------------------------------
+# Fast Downward
+# ---------------------------------------------------------------------------
+
+
+def fd_driver() -> Optional[str]:
+    """The path of Fast Downward's driver script shipped in up-fast-downward, or None if not installed."""
+    try:
+        res = importlib.resources.files("up_fast_downward").joinpath("downward/fast-downward.py")
+    except ModuleNotFoundError:
+        return None
+    path = str(res)
+    return path if os.path.exists(path) else None
+
+
+def _children_cpu() -> float:
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def run_fd(args: Sequence[str], cwd: str, timeout: Optional[float] = None) -> Tuple[int, str, float]:
+    """Run Fast Downward's driver with `args` in `cwd`: (exit code, output, CPU seconds of its processes)."""
+    driver = fd_driver()
+    if driver is None:
+        raise BaselineError("Fast Downward is not installed: pip install -e '.[bench]' (up-fast-downward)")
+    before = _children_cpu()
+    try:
+        p = subprocess.run([sys.executable, driver, *args], cwd=cwd, capture_output=True, text=True,
+                           timeout=timeout)
+        rc, out = p.returncode, p.stdout + p.stderr
+    except subprocess.TimeoutExpired as exc:
+        rc, out = 23, (exc.stdout or b"").decode(errors="replace") if isinstance(exc.stdout, bytes) else (exc.stdout or "")
+    return rc, out, _children_cpu() - before
+
+
+# Fast Downward's exit codes (https://www.fast-downward.org/ExitCodes).
+_SOLVED = {0, 1, 2, 3}
+_UNSOLVABLE = {10, 11}
+_INCOMPLETE = {12}
+_OUT_OF_TIME = {21, 23, 24}
+_OUT_OF_MEMORY = {20, 22}
+
+
+@dataclass
+class Search:
+    """One Fast Downward search: its plan (hairry actions), status and cost."""
+
+    status: str                    # solved | unsolvable | timeout | memout | error
+    plan: Optional[List[Any]]      # hairry actions, None without a plan
+    steps: Optional[List[str]]     # the PDDL steps
+    cpu: float                     # CPU seconds of the Fast Downward processes
+    config: str
+    lower_bound: Optional[int] = None
+    log: str = ""
+
+
+def _status(rc: int, have_plan: bool) -> str:
+    if have_plan or rc in _SOLVED:
+        return "solved" if have_plan else "error"
+    if rc in _UNSOLVABLE or rc in _INCOMPLETE:
+        return "unsolvable"
+    if rc in _OUT_OF_TIME:
+        return "timeout"
+    if rc in _OUT_OF_MEMORY:
+        return "memout"
+    return "error"
+
+
+def _read_plan(path: Path) -> List[str]:
+    return [line.strip() for line in path.read_text().splitlines() if line.strip() and not line.startswith(";")]
+
+
+def _lower_bound(log: str) -> Optional[int]:
+    """The best lower bound an A* log proves: its last completed f-layer or the initial h value."""
+    bounds = [int(m) for m in re.findall(r"\bf = (\d+)", log)]
+    bounds += [int(m) for m in re.findall(r"Initial heuristic value for \w+: (\d+)", log)]
+    return max(bounds) if bounds else None
+
+
+# ---------------------------------------------------------------------------
+# A task grounded once, planned from many initial states
+# ---------------------------------------------------------------------------
+
+
+class Task:
+    """The export of one floor plan and goal list, translated once by Fast Downward."""
+
+    def __init__(self, session: Any, goals: Sequence[Any], facts: Iterable[Any], workdir: str) -> None:
+        self.session, self.goals = session, list(goals)
+        self.operators, self.interp = session.domain.operators, session.interp
+        self.floor = list(session.initial().facts())
+        self.dir = Path(workdir)
+        self.dir.mkdir(parents=True, exist_ok=True)
+        self.translate_cpu = 0.0
+        self.export_cpu = 0.0
+        self.translations = 0
+        self.why_translated: List[str] = []     # why each later grounding was needed
+        self._searches = 0
+        self.translate(facts)
+
+    # -- grounding -------------------------------------------------------------
+
+    def translate(self, facts: Iterable[Any]) -> None:
+        """Export the problem with initial state `facts` and translate it; later searches patch its init."""
+        facts = list(facts)
+        t = time.process_time()
+        self._translated_from = frozenset(facts)
+        self.export = export(self.operators, self.floor, list(facts), self.goals, self.interp,
+                             free_space=False, name="bench")
+        (self.dir / "domain.pddl").write_text(self.export.domain)
+        (self.dir / "problem.pddl").write_text(self.export.problem)
+        self.export_cpu += time.process_time() - t
+        rc, out, cpu = run_fd(["--translate", "--sas-file", "task.sas", "domain.pddl", "problem.pddl"], str(self.dir))
+        self.translate_cpu += cpu
+        self.translations += 1
+        if rc != 0:
+            raise BaselineError(f"Fast Downward's translator failed (exit {rc}):\n{out[-2000:]}")
+        self._read_sas((self.dir / "task.sas").read_text())
+        # The Lisp atom -> PDDL name maps, for writing an initial state.
+        self._obj = {v: k for k, v in self.export.names.items()}
+        self._pred: Dict[Tuple[Any, int], str] = {}
+        for pname, lisp in self.export.predicates.items():
+            if lisp is not None:
+                self._pred[lisp] = pname    # arity is not part of the key: the boxes domain has none overloaded
+
+    def _read_sas(self, text: str) -> None:
+        """Keep the SAS text around its initial state, and each variable's values as atom strings."""
+        lines = text.split("\n")
+        self._variables: List[List[str]] = []
+        i = 0
+        while i < len(lines):
+            if lines[i] == "begin_variable":
+                n = int(lines[i + 3])
+                self._variables.append(lines[i + 4:i + 4 + n])
+                i += 4 + n
+            elif lines[i] == "begin_state":
+                self._head = "\n".join(lines[:i + 1])
+                j = lines.index("end_state", i)
+                self._init_values = lines[i + 1:j]
+                self._tail = "\n".join(lines[j:])
+                break
+            else:
+                i += 1
+        # For each variable, its values that are atoms: "Atom nextto(a, b)" -> index; and the "none" value.
+        self._atom_values: List[Dict[str, int]] = []
+        self._none_value: List[Optional[int]] = []
+        for values in self._variables:
+            atoms, none = {}, None
+            for k, v in enumerate(values):
+                if v.startswith("Atom "):
+                    atoms[v[5:]] = k
+                else:
+                    none = k
+            self._atom_values.append(atoms)
+            self._none_value.append(none)
+
+    def _atom(self, fact: Any) -> Optional[str]:
+        """A Lisp fact as Fast Downward names the atom: pred(a, b); None if the export knows no such predicate."""
+        items = []
+        x = fact
+        while type(x) is Cons:
+            items.append(x.car)
+            x = x.cdr
+        pred = self._pred.get(items[0])
+        if pred is None or any(a not in self._obj for a in items[1:]):
+            return None
+        return f"{pred}({', '.join(self._obj[a] for a in items[1:])})"
+
+    def sas_with(self, facts: Iterable[Any]) -> Optional[str]:
+        """The SAS task with initial state `facts`; None if a variable would get two values."""
+        true = {a for a in map(self._atom, facts) if a is not None}
+        values = []
+        for atoms, none, init in zip(self._atom_values, self._none_value, self._init_values):
+            if any(a.startswith("dummy(") for a in atoms):
+                values.append(init)      # the translator's stand-in task for a goal it proved unreachable
+                continue
+            hit = [k for a, k in atoms.items() if a in true]
+            if len(hit) > 1:
+                return None
+            if hit:
+                values.append(hit[0])
+            elif none is not None:
+                values.append(none)
+            else:
+                return None              # a variable with no "none of those" value and no true atom
+        return self._head + "\n" + "\n".join(map(str, values)) + "\n" + self._tail
+
+    # -- searching -------------------------------------------------------------
+
+    def search(self, facts: Sequence[Any], config: str, cpu_limit: Optional[float] = None) -> Search:
+        """Plan from the state `facts` with a search configuration (an --alias name or a --search string)."""
+        facts = list(facts)
+        text = self.sas_with(facts)
+        if text is None:                 # the grounded task cannot hold this state: ground again from it
+            self.why_translated.append("state not representable")
+            self.translate(facts)
+            text = self.sas_with(facts)
+            if text is None:
+                raise BaselineError("the translated task cannot represent the state it was translated from")
+        self._searches += 1
+        tag = f"s{self._searches}"
+        sas = self.dir / f"{tag}.sas"
+        sas.write_text(text)
+        plan_file = self.dir / f"{tag}.plan"
+        args = ["--plan-file", str(plan_file.name)]
+        if cpu_limit is not None:
+            args += ["--search-time-limit", f"{max(1, int(round(cpu_limit)))}s"]
+        if config.startswith(("lama", "seq-")):
+            args = ["--alias", config] + args + [sas.name]
+        else:
+            args += [sas.name, "--search", config]
+        wall_limit = None if cpu_limit is None else 3 * cpu_limit + 120
+        rc, out, cpu = run_fd(args, str(self.dir), timeout=wall_limit)
+        plans = sorted(self.dir.glob(f"{tag}.plan*"), key=lambda p: (len(p.name), p.name))
+        steps = _read_plan(plans[-1]) if plans else None
+        for p in plans:
+            p.unlink()
+        sas.unlink()
+        status = _status(rc, steps is not None)
+        plan = [self.export.action(s) for s in steps] if steps is not None else None
+        lb = _lower_bound(out) if "lmcut" in config or "astar" in config else None
+        return Search(status, plan, steps, cpu, config, lb, out[-4000:])
+
+    def replays(self, facts: Sequence[Any], plan: Sequence[Any]) -> bool:
+        """True if `plan` executes from `facts` in hairry's simulator and ends with the goals holding."""
+        world = World(list(facts))
+        try:
+            for a in plan:
+                world.execute(a, self.operators, self.interp)
+        except ActionRefused:
+            return False
+        return all(world.holds(g) for g in self.goals)
+
+    def plan_checked(self, facts: Sequence[Any], config: str, cpu_limit: Optional[float] = None) -> Search:
+        """`search`, its plan replayed in the simulator; if it does not replay, ground again from `facts`."""
+        r = self.search(facts, config, cpu_limit)
+        if r.status == "unsolvable" and frozenset(facts) != self._translated_from:
+            # The task grounded from another state may lack what this one needs: ground it from this one.
+            cpu = r.cpu
+            self.why_translated.append(f"{config}: no plan from a patched state")
+            self.translate(facts)
+            r = self.search(facts, config, cpu_limit)
+            r.cpu += cpu
+        if r.plan is not None and not self.replays(facts, r.plan):
+            cpu = r.cpu
+            self.why_translated.append(f"{config}: plan from a patched state does not replay")
+            self.translate(facts)
+            r = self.search(facts, config, cpu_limit)
+            r.cpu += cpu
+            if r.plan is not None and not self.replays(facts, r.plan):
+                raise BaselineError(f"Fast Downward's plan does not replay in the simulator: {r.steps}")
+        return r
+
+
+# ---------------------------------------------------------------------------
+# What the robot knows, and sees
+# ---------------------------------------------------------------------------
+
+
+def _items(x: Any) -> List[Any]:
+    out = []
+    while type(x) is Cons:
+        out.append(x.car)
+        x = x.cdr
+    return out
+
+
+class FloorInfo:
+    """The floor plan's doors, rooms and boxes, read from its facts."""
+
+    def __init__(self, floor: Sequence[Any]) -> None:
+        self.doors_of: Dict[Any, List[Any]] = {}
+        self.doors: List[Any] = []
+        self.boxes: List[Any] = []
+        self.known_state: Dict[Any, Any] = {}
+        for f in floor:
+            it = _items(f)
+            if len(it) == 4 and it[0] == S_CONNECTS:
+                lst = self.doors_of.setdefault(it[2], [])
+                if it[1] not in lst:
+                    lst.append(it[1])
+            elif len(it) == 3 and it[0] == S_TYPE and it[2] == S_DOOR:
+                self.doors.append(it[1])
+            elif len(it) == 3 and it[0] == S_TYPE and it[2] == S_OBJECT:
+                self.boxes.append(it[1])
+            elif len(it) == 3 and it[0] == S_STATE:
+                self.known_state[it[1]] = it[2]
+
+
+def free_space_belief(floor: Sequence[Any], goals: Sequence[Any] = ()) -> List[Any]:
+    """What the robot believes at the start: the floor plan, every door of unknown state OPEN, no NEXTTO.
+
+    Except a door that a goal wants OPEN: it is assumed CLOSED, so that the plan goes
+    there (and looks) rather than take the goal as met on an assumption.
+    """
+    info = FloorInfo(floor)
+    want_open = {_items(g)[1] for g in goals
+                 if len(_items(g)) == 3 and _items(g)[0] == S_STATE and _items(g)[2] == S_OPEN}
+    return list(floor) + [lisp_list(S_STATE, d, S_CLOSED if d in want_open else S_OPEN)
+                          for d in info.doors if d not in info.known_state]
+
+
+def robot_room(world: World) -> Any:
+    for f in world.facts():
+        it = _items(f)
+        if len(it) == 3 and it[0] == S_INROOM and it[1] == ROBOT:
+            return it[2]
+    return None
+
+
+def look(truth: World, belief: List[Any], room: Any, info: FloorInfo) -> Tuple[List[Any], int]:
+    """The belief after looking around `room` in the true world, and how many facts it corrected."""
+    doors = info.doors_of.get(room, [])
+    boxes = [b for b in info.boxes if truth.holds(lisp_list(S_INROOM, b, room))]
+    seen = set(doors) | set(boxes)
+
+    def about(f: Any) -> bool:
+        it = _items(f)
+        if len(it) == 3 and it[0] == S_STATE and it[1] in doors:
+            return True
+        return len(it) == 3 and it[0] == S_NEXTTO and it[1] in boxes and it[2] in seen
+
+    old = {f for f in belief if about(f)}
+    new = set()
+    for d in doors:
+        new.add(lisp_list(S_STATE, d, S_OPEN if truth.holds(lisp_list(S_STATE, d, S_OPEN)) else S_CLOSED))
+    for b in boxes:
+        for x in seen:
+            if x != b and truth.holds(lisp_list(S_NEXTTO, b, x)):
+                new.add(lisp_list(S_NEXTTO, b, x))
+    changed = len(old ^ new)
+    if not changed:
+        return belief, 0
+    kept = [f for f in belief if f not in old]
+    have = set(kept)
+    return kept + [f for f in new if f not in have], changed
+
+
+# ---------------------------------------------------------------------------
+# The two baselines
+# ---------------------------------------------------------------------------
+
+
+@dataclass
+class Optimum:
+    """The omniscient planner's answer for the true world."""
+
+    status: str                  # optimal | best-found | unsolvable | unknown
+    length: Optional[int]        # the plan's length (optimal, or the best found)
+    lower_bound: Optional[int]   # a proven lower bound on the optimum (= length when optimal)
+    cpu: float                   # CPU seconds of its searches (the translation is counted in Task)
+    plan: Optional[List[Any]] = None
+    searches: List[Search] = field(default_factory=list)
+
+
+def omniscient(task: Task, true_facts: Sequence[Any], optimal_limit: float = 30.0,
+               anytime_limit: float = 30.0, first_limit: float = 600.0) -> Optimum:
+    """The shortest plan in the true world, or the best found and a lower bound.
+
+    First lama-first (is there a plan at all?  Its CPU time also measures what any
+    search of this task spends reading and preparing it); then A* with LM-cut under
+    `optimal_limit` CPU seconds on top of that; if A* does not finish, LAMA anytime
+    under `anytime_limit` on top of it, and A*'s last completed f-layer is the bound.
+    """
+    first = task.plan_checked(true_facts, SATISFICING, first_limit)
+    if first.plan is None:
+        status = "unsolvable" if first.status == "unsolvable" else "unknown"
+        return Optimum(status, None, None, first.cpu, None, [first])
+    setup = first.cpu
+    a = task.plan_checked(true_facts, OPTIMAL, optimal_limit + setup)
+    if a.status == "solved":
+        return Optimum("optimal", len(a.plan), len(a.plan), first.cpu + a.cpu, a.plan, [first, a])
+    s = task.plan_checked(true_facts, ANYTIME, anytime_limit + setup)
+    cpu = first.cpu + a.cpu + s.cpu
+    best = min([p for p in (first.plan, s.plan) if p is not None], key=len)
+    lb = a.lower_bound
+    if lb is not None and lb >= len(best):
+        return Optimum("optimal", len(best), len(best), cpu, best, [first, a, s])
+    return Optimum("best-found", len(best), lb, cpu, best, [first, a, s])
+
+
+@dataclass
+class Replanning:
+    """What the free-space replanner did."""
+
+    actions: List[Any]
+    replans: int                 # plans made after the first
+    looks: int                   # facts corrected by looking
+    cpu: float                   # CPU seconds of its searches (the translation is counted in Task)
+    satisfied: bool
+    why: str = ""                # why it stopped short, if it did
+    searches: List[Search] = field(default_factory=list)
+
+
+def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
+                         cpu_limit: Optional[float] = 120.0, max_actions: int = 2000,
+                         max_replans: int = 200) -> Replanning:
+    """Plan on the free-space belief, execute in `truth`, look in each room entered, replan on contradiction."""
+    info = FloorInfo(task.floor)
+    belief = free_space_belief(task.floor, task.goals)
+    done: List[Any] = []
+    searches: List[Search] = []
+    looks = 0
+    room = robot_room(truth)
+    belief, n = look(truth, belief, room, info)
+    looks += n
+    seen = set(info.doors_of.get(room, []))
+    pessimistic = {_items(f)[1] for f in belief if _items(f)[0] == S_STATE and _items(f)[2] == S_CLOSED
+                   and _items(f)[1] not in info.known_state}
+
+    def plan() -> Optional[List[Any]]:
+        nonlocal belief
+        r = task.plan_checked(belief, config, cpu_limit)
+        searches.append(r)
+        unseen = pessimistic - seen
+        if r.status == "unsolvable" and unseen:
+            # A door a goal wants OPEN, assumed closed, may make the goals look impossible
+            # (it can only be opened from a room the robot cannot reach): assume it open after all.
+            belief = [f for f in belief if not (_items(f)[0] == S_STATE and _items(f)[1] in unseen)]
+            belief += [lisp_list(S_STATE, d, S_OPEN) for d in sorted(unseen)]
+            pessimistic.clear()
+            r = task.plan_checked(belief, config, cpu_limit)
+            r.cpu += searches.pop().cpu
+            searches.append(r)
+        return list(r.plan) if r.plan is not None else None
+
+    def result(ok: bool, why: str = "") -> Replanning:
+        return Replanning(done, max(0, len(searches) - 1), looks, sum(s.cpu for s in searches), ok, why, searches)
+
+    if all(truth.holds(g) for g in task.goals):
+        return result(True)
+    rest = plan()
+    while True:
+        if rest is None:
+            return result(False, f"no plan from the belief ({searches[-1].status})")
+        if not rest:
+            if all(truth.holds(g) for g in task.goals):
+                return result(True)
+            if len(searches) > max_replans:
+                return result(False, "too many replans")
+            rest = plan()
+            continue
+        action = rest.pop(0)
+        try:
+            truth.execute(action, task.operators, task.interp)
+        except ActionRefused:
+            # Cannot happen while the robot sees its own room; replan from what it believes.
+            if len(searches) > max_replans:
+                return result(False, "too many replans")
+            rest = plan()
+            continue
+        done.append(action)
+        b = World(belief)
+        b.execute(action, task.operators, task.interp)
+        belief = b.facts()
+        if len(done) >= max_actions:
+            return result(all(truth.holds(g) for g in task.goals), "action limit")
+        here = robot_room(truth)
+        if here != room:
+            room = here
+            seen.update(info.doors_of.get(room, []))
+            belief, n = look(truth, belief, room, info)
+            looks += n
+            if n and not task.replays(belief, rest):
+                if len(searches) > max_replans:
+                    return result(False, "too many replans")
+                rest = plan()

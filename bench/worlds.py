@@ -1,0 +1,87 @@
+"""The worlds bench/run measures: the thesis's Examples I and II, and seeded generated floor plans.
+
+A generated world is `interpreter.floorgen.generate(seed, rooms, boxes, layout)` with
+`plan.goals(k)` (the thesis's three goal families: INROOM of a box, NEXTTO of two
+boxes, STATE of a door), written to floor.lisp and world.lisp.  The same Spec always
+gives the same files.  Whether its goals can be met in the true world is decided in
+the run by the omniscient planner (bench/baselines.py): a world it proves
+unsolvable, or cannot solve within its limits, is skipped and listed as skipped;
+so is a world whose goals already hold.
+
+The seeds of the suites below were picked by `bench/run --select` (which draws
+seeds in order for each size and goal count and keeps the first ones that the
+omniscient planner solves), so that the suites hold solvable worlds; the run checks
+them again.  Random sets of many goals are rarely solvable together; the ten-goal
+world's goals were grown by `bench/run --select ... --grow`: drawn in plan.goals'
+order and each kept only if the omniscient planner still solves the set.
+"""
+
+import os
+from dataclasses import dataclass
+from typing import List, Optional, Tuple
+
+from interpreter.floorgen import generate
+from interpreter.paths import repo_root
+from interpreter.run_command import example_spec
+
+DOMAIN = os.path.join(repo_root(), "domains", "boxes-and-rooms.lisp")
+THESIS_FLOOR = os.path.join(repo_root(), "domains", "thesis-floor-plan.lisp")
+
+# The thesis's run (chapter 9): actions executed and seconds of the PDP-10 run.
+THESIS = {"1": (42, 775.8), "2": (40, 726.2)}
+
+BOXES = 6          # boxes in every generated world (the thesis's floor has 8 in 14 rooms)
+
+
+@dataclass(frozen=True)
+class Spec:
+    """One benchmark world: a thesis example, or a generated floor plan and k goals."""
+
+    rooms: int
+    goals: int = 0
+    seed: int = 0
+    layout: str = "grid"
+    boxes: int = BOXES
+    p_open: float = 0.5                # the chance that a door is open in the true world
+    example: Optional[str] = None      # "1" or "2" for the thesis's examples
+    chosen: Tuple[str, ...] = ()       # goals picked by `bench/run --select --grow` (else plan.goals(goals))
+
+    @property
+    def name(self) -> str:
+        if self.example:
+            return f"Example {'I' * int(self.example)}"
+        po = "" if self.p_open == 0.5 else f" p{self.p_open:g}"
+        return f"{self.layout} r{self.rooms} s{self.seed} g{self.goals}{po}"
+
+    def build(self, directory: str) -> Tuple[List[str], str, List[str]]:
+        """(domain files, world file, goal texts), writing a generated world's files into `directory`."""
+        if self.example:
+            goals, world = example_spec(self.example)
+            return [DOMAIN, THESIS_FLOOR], world, goals
+        plan = generate(self.seed, rooms=self.rooms, boxes=self.boxes, layout=self.layout, p_open=self.p_open)
+        floor, world = plan.write(directory)
+        return [DOMAIN, floor], world, list(self.chosen) if self.chosen else plan.goals(self.goals)
+
+
+EXAMPLES = [Spec(14, 5, example="1"), Spec(14, 5, example="2")]
+
+
+def _g(rooms: int, goals: int, seed: int, layout: str = "grid") -> Spec:
+    return Spec(rooms, goals, seed, layout)
+
+
+# Quick: under 2 minutes on the 2-core machine.
+QUICK: List[Spec] = EXAMPLES + [
+    _g(14, 1, 1), _g(14, 3, 4), _g(25, 5, 1, "graph"), _g(50, 3, 1),
+]
+
+# Ten goals on a 14-room graph, picked by `bench/run --select 14:10:graph:0.8 --grow --select-limit 10`.
+TEN = ("(NEXTTO BOX3 BOX1)", "(NEXTTO BOX5 BOX1)", "(NEXTTO BOX4 BOX3)", "(NEXTTO BOX6 BOX3)", "(STATE D1-2 OPEN)",
+       "(INROOM BOX3 R14)", "(INROOM BOX1 R14)", "(STATE D1-3 CLOSED)", "(STATE D1-5 CLOSED)", "(STATE D1-12 CLOSED)")
+
+# Full: under 30 minutes.  Sizes 14 to 200 rooms, 1 to 10 goals.
+FULL: List[Spec] = EXAMPLES + [
+    _g(14, 1, 1), _g(14, 3, 4), Spec(14, 10, 1, "graph", p_open=0.8, chosen=TEN),
+    _g(25, 5, 1, "graph"), _g(50, 3, 1),
+    _g(100, 3, 1),
+]

@@ -1,0 +1,92 @@
+"""bench/baselines.py on tiny generated worlds: Fast Downward's plans replay in hairry's World simulator.
+
+A smoke test of the benchmark's baselines (bench/run uses them at scale); skipped
+without the bench extra (pip install -e '.[bench]': up-fast-downward).
+"""
+
+import sys
+from pathlib import Path
+
+import hy  # noqa: F401  -- the planning system is written in Hy
+import pytest
+
+pytest.importorskip("up_fast_downward")
+
+BENCH = Path(__file__).resolve().parent.parent / "bench"
+sys.path.insert(0, str(BENCH))
+import baselines  # noqa: E402
+import worlds  # noqa: E402
+
+from interpreter.planner.session import Session  # noqa: E402
+from interpreter.reader import read_all  # noqa: E402
+from interpreter.world import World  # noqa: E402
+
+
+def setup(tmp_path, seed, goals):
+    """Session, true world and Task of generate(seed, rooms=5, boxes=2) with the given goals."""
+    spec = worlds.Spec(5, len(goals), seed, "grid", boxes=2, chosen=tuple(goals))
+    domain, world_file, goal_texts = spec.build(str(tmp_path))
+    assert goal_texts == goals
+    session = Session(domain)
+    floor = list(session.initial().facts())
+    truth = World.from_file(world_file, floor)
+    parsed = read_all(" ".join(goals))
+    task = baselines.Task(session, parsed, baselines.free_space_belief(floor), str(tmp_path / "fd"))
+    return session, truth, parsed, task
+
+
+def replay(plan, truth, session):
+    """Execute every action in a copy of the true world (ActionRefused fails the test); the world after."""
+    world = World(truth.facts())
+    for action in plan:
+        world.execute(action, session.domain.operators, session.interp)
+    return world
+
+
+# Two tiny worlds, the free-space plan of each contradicted on the way (one replan):
+# seed 4 has to open D2-4, which it assumed open; seed 3 likewise opens D3-4.
+CASES = [(4, ["(INROOM BOX2 R3)", "(STATE D1-2 CLOSED)"], 24),
+         (3, ["(STATE D2-4 CLOSED)", "(NEXTTO BOX1 BOX2)"], 11)]
+
+
+@pytest.mark.parametrize("seed, goals, optimum", CASES)
+def test_baselines_plans_replay_in_the_simulator(tmp_path, seed, goals, optimum):
+    session, truth, parsed, task = setup(tmp_path, seed, goals)
+    assert not all(truth.holds(g) for g in parsed)
+
+    opt = baselines.omniscient(task, truth.facts(), optimal_limit=10, anytime_limit=5)
+    assert opt.status == "optimal" and opt.length == len(opt.plan) == opt.lower_bound == optimum
+    after = replay(opt.plan, truth, session)
+    assert all(after.holds(g) for g in parsed)
+
+    world = World(truth.facts())
+    rp = baselines.free_space_replanner(task, world)
+    assert rp.satisfied, rp.why
+    assert all(world.holds(g) for g in parsed)
+    assert rp.replans >= 1                      # the closed door it had assumed open
+    after = replay(rp.actions, truth, session)  # the actions it executed are legal from the start
+    assert all(after.holds(g) for g in parsed)
+    assert len(rp.actions) >= opt.length
+    # One grounding served every search.
+    assert task.translations == 1 and task.translate_cpu > 0
+
+
+def test_belief_assumes_unknown_doors_open_and_looks(tmp_path):
+    session, truth, parsed, task = setup(tmp_path, 4, CASES[0][1])
+    floor = list(session.initial().facts())
+    belief = baselines.free_space_belief(floor, parsed)
+    info = baselines.FloorInfo(floor)
+    states = {f for f in belief if str(f.car) == "STATE"}
+    assert len(info.doors) >= 4
+    assert states == set(read_all(" ".join(f"(STATE {d} OPEN)" for d in info.doors)))
+    assert not any(str(f.car) == "NEXTTO" for f in belief)
+    # A door a goal wants OPEN is assumed closed, so that the robot goes to see.
+    other = baselines.free_space_belief(floor, read_all("(STATE D2-4 OPEN)"))
+    assert read_all("(STATE D2-4 CLOSED)")[0] in other
+    # Looking in the robot's room copies its doors' states from the true world.
+    room = baselines.robot_room(truth)
+    seen, changed = baselines.look(truth, belief, room, info)
+    for d in info.doors_of[room]:
+        fact = read_all(f"(STATE {d} OPEN)")[0]
+        assert (fact in seen) == truth.holds(fact)
+    assert changed == sum(not truth.holds(read_all(f"(STATE {d} OPEN)")[0]) for d in info.doors_of[room]) * 2
