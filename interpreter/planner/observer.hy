@@ -27,22 +27,21 @@
 
   (defn observe-missing [self c env]
     "The planner's hook: ask about c now if the robot can see it; True when asked."
-    (when (pattern-vars c) (return False))
     ;; The planner's environment comes from its hypothetical world (a box it plans to
     ;; move is where the plan puts it); what the robot can see is decided by the real one.
-    (setv #(missing env) (.session.unknown-env self c))
-    (when (not missing) (return False))
-    (setv q (.session.domain.question self c))
-    (when (and (not-in q self.asked) (.conclusive-here? self env))
-      (.ask self q)
-      (return True))
-    False)
+    (.observe-if-possible self c))
 
   (defn observe-if-possible [self c]
     "Ask about c if it is unknown, observable here and not yet asked; True if asked."
     (when (pattern-vars c) (return False))
+    ;; The cheap tests first: the question already asked needs no unknown theorem run.
+    (setv q (.session.domain.question self c))
+    (when (in q self.asked) (return False))
     (setv #(missing env) (.session.unknown-env self c))
-    (and missing (.observe-missing self c env)))
+    (when (and missing (.conclusive-here? self env))
+      (.ask self q)
+      (return True))
+    False)
 
   (defn look-around [self plans [goals []]]
     "On entering a room: ask about each fact the open plans rest on, then the goals, if visible here."
