@@ -6,6 +6,7 @@ mistake in their Lisp: `main` catches every HairryError.
 """
 
 import argparse
+import os
 import sys
 from typing import Callable, Dict, List, NamedTuple, Optional
 
@@ -60,12 +61,32 @@ def make_interpreter(args: argparse.Namespace):
     depth = getattr(args, "max_depth", None)
     if depth is not None:
         interp.max_depth = depth
+    steps = getattr(args, "max_eval_steps", None)
+    if steps is not None:
+        interp.max_steps = steps
     return interp
 
 
+def _positive(text: str) -> int:
+    """An argparse type: a whole number of at least 1."""
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"{text} is not a positive whole number")
+    return n
+
+
 def _add_depth_option(p: argparse.ArgumentParser) -> None:
-    """--max-depth N, the Lisp evaluation depth limit."""
-    p.add_argument("--max-depth", type=int, metavar="N", help="limit on the depth of Lisp evaluation (default 10000)")
+    """--max-depth N and --max-eval-steps N, the Lisp evaluation limits."""
+    from .evaluator import DEFAULT_MAX_DEPTH, DEFAULT_MAX_STEPS
+
+    # SUPPRESS: a subcommand's parser must not overwrite `hairry --max-depth N cmd` with None.
+    p.add_argument("--max-depth", type=_positive, metavar="N", default=argparse.SUPPRESS,
+                   help=f"limit on the depth of Lisp evaluation (default {DEFAULT_MAX_DEPTH})")
+    p.add_argument("--max-eval-steps", type=_positive, metavar="N", default=argparse.SUPPRESS,
+                   help=f"limit on the steps of each top-level Lisp evaluation (default {DEFAULT_MAX_STEPS})")
 
 
 # ============================================================ subcommands
@@ -153,8 +174,12 @@ def main(argv: Optional[List[str]] = None) -> int:
         code = exc.code if isinstance(exc.code, int) else EX_USAGE
         return EX_USAGE if code == 2 else code
     run = getattr(args, "run", None) or default_command
+    from .sandbox import command_line_roots
+
     try:
-        return run(args)
+        # Lisp LOADs may reach the directories of the domain files the user named.
+        with command_line_roots(os.path.dirname(os.path.abspath(f)) for f in getattr(args, "domain", None) or []):
+            return run(args)
     except HairryError as err:
         print(err.format(_sources_of(err)), file=sys.stderr)
         return exit_status(err)

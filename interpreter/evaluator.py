@@ -341,22 +341,19 @@ class Interpreter:
 
     def _step_limit_error(self, form: Any = None) -> "LimitError":
         """The error for reaching the step limit."""
-        err = LimitError(
-            f"evaluation step limit of {self._max_steps} reached: an endless loop? "
-            f"(Interpreter.max_steps sets the limit)",
-            getattr(form, "pos", None),
-        )
-        err.named = False
-        return err
+        return self._limit_error(LimitError, f"evaluation step limit of {self._max_steps} reached: "
+                                 f"an endless loop? (--max-eval-steps N sets the limit)", form)
 
     def _depth_limit_error(self, form: Any = None, python_stack: bool = False) -> LispRuntimeError:
         """The error for nesting deeper than max_depth (or than Python's own stack); ERRSET catches it."""
         where = "Python stack; " if python_stack else ""
-        err = LispRuntimeError(
-            f"evaluation too deep ({where}limit {self._max_depth}): an endless recursion? "
-            f"(--max-depth N sets the limit)",
-            getattr(form, "pos", None),
-        )
+        return self._limit_error(LispRuntimeError, f"evaluation too deep ({where}limit {self._max_depth}): "
+                                 f"an endless recursion? (--max-depth N sets the limit)", form)
+
+    @staticmethod
+    def _limit_error(cls: type, message: str, form: Any) -> LispRuntimeError:
+        """A limit's error of class `cls`, positioned at `form` when it carries a position."""
+        err = cls(message, getattr(form, "pos", None))
         err.named = False
         return err
 

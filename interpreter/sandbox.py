@@ -13,8 +13,11 @@ file only if
     typed at top level (the REPL, or text given to `eval_text` as a string);
   * the repository's `lib/` and `domains/` (where a relative name is looked up
     second, in `lib/`);
-  * every directory in `Interpreter.allowed_roots`, which the host extends with
-    the directories of files named on its command line.
+  * every directory in `Interpreter.allowed_roots`, which a host extends with
+    the directories of files it was given;
+  * while `hairry` runs a command, the directories of its `--domain` files
+    (`command_line_roots`, set by interpreter/cli.py for every Lisp world the
+    command makes, the planner's included).
 
 `..`, absolute paths and symlinks pointing elsewhere are refused with a
 positioned LispRuntimeError.  A host (the planner, the CLI) loading a file it
@@ -24,11 +27,27 @@ LOADs inside it.
 """
 
 import os
-from typing import Any, List
+from contextlib import contextmanager
+from typing import Any, Iterable, Iterator, List
 
 from .errors import LispRuntimeError
 
 LISP_SUFFIX = ".lisp"
+
+
+# The directories of the files named on the command line of the `hairry` command running now.
+_command_line_roots: List[str] = []
+
+
+@contextmanager
+def command_line_roots(dirs: Iterable[str]) -> Iterator[None]:
+    """Let Lisp LOAD under `dirs` (those of files named on the command line) for the with-block."""
+    saved = _command_line_roots[:]
+    _command_line_roots[:] = list(dirs)
+    try:
+        yield
+    finally:
+        _command_line_roots[:] = saved
 
 
 def _refuse(message: str) -> LispRuntimeError:
@@ -54,6 +73,7 @@ def load_roots(interp: Any) -> List[str]:
         roots.append(os.getcwd())
     roots.append(os.path.join(repo_root(), "lib"))
     roots.append(os.path.join(repo_root(), "domains"))
+    roots.extend(_command_line_roots)
     roots.extend(str(r) for r in interp.allowed_roots)
     seen: List[str] = []
     for r in roots:

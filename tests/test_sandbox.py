@@ -383,7 +383,7 @@ def test_step_limit_stops_endless_and_exponential_work(source):
     err = fails(interp, source)
     assert isinstance(err, LimitError) or "evaluation too deep" in err.message
     if isinstance(err, LimitError):
-        assert "evaluation step limit of 20000 reached: an endless loop? (Interpreter.max_steps sets the limit)" \
+        assert "evaluation step limit of 20000 reached: an endless loop? (--max-eval-steps N sets the limit)" \
             in err.message
     assert interp.depth == 0 and interp.steps == 0
     # The budget is per outermost evaluation: the next one starts afresh.
