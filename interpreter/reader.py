@@ -25,7 +25,7 @@ from lark import Lark
 from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedInput
 
 from .data import QUOTE, Cons, Pos, Symbol
-from .errors import IncompleteInput, LispSyntaxError
+from .errors import IncompleteInput, LispSyntaxError, source_lines
 
 __all__ = ["read_all", "read_forms_with_pos", "read_one", "atom_value", "symbol_reads_back", "DEFAULT_MAX_INPUT"]
 
@@ -329,9 +329,9 @@ def _first_line(exc: Exception) -> str:
 def _with_line(exc: LispSyntaxError, text: str) -> LispSyntaxError:
     """Attach the source line of the error's position (lines split at \\n as lark counts)."""
     if exc.pos is not None and exc.line_text is None:
-        lines = text.split("\n")
+        lines = source_lines(text)
         if 1 <= exc.pos.line <= len(lines):
-            exc.line_text = lines[exc.pos.line - 1].rstrip("\r")
+            exc.line_text = lines[exc.pos.line - 1]
     return exc
 
 
