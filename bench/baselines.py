@@ -65,6 +65,10 @@ S_STATE, S_OPEN, S_CLOSED = Symbol("STATE"), Symbol("OPEN"), Symbol("CLOSED")
 S_INROOM, S_NEXTTO, S_CONNECTS, S_TYPE = Symbol("INROOM"), Symbol("NEXTTO"), Symbol("CONNECTS"), Symbol("TYPE")
 S_DOOR, S_OBJECT = Symbol("DOOR"), Symbol("OBJECT")
 
+# The export's encoding: "flags" keeps the grounding small (interpreter/pddl.py); Fast Downward
+# reads its :action-costs (release steps cost 0), so plan costs and A*'s bounds count hairry actions.
+ENCODING = "flags"
+
 OPTIMAL = "astar(lmcut())"
 SATISFICING = "lama-first"          # an alias: LAMA's first iteration (lazy greedy, FF + landmarks)
 ANYTIME = "seq-sat-lama-2011"       # an alias: LAMA, improving its plan until the limit
@@ -182,7 +186,7 @@ class Task:
         t = time.process_time()
         self._translated_from = frozenset(facts)
         self.export = export(self.operators, self.floor, list(facts), self.goals, self.interp,
-                             free_space=False, name="bench")
+                             free_space=False, name="bench", encoding=ENCODING)
         (self.dir / "domain.pddl").write_text(self.export.domain)
         (self.dir / "problem.pddl").write_text(self.export.problem)
         self.export_cpu += time.process_time() - t
@@ -192,12 +196,6 @@ class Task:
         if rc != 0:
             raise BaselineError(f"Fast Downward's translator failed (exit {rc}):\n{out[-2000:]}")
         self._read_sas((self.dir / "task.sas").read_text())
-        # The Lisp atom -> PDDL name maps, for writing an initial state.
-        self._obj = {v: k for k, v in self.export.names.items()}
-        self._pred: Dict[Tuple[Any, int], str] = {}
-        for pname, lisp in self.export.predicates.items():
-            if lisp is not None:
-                self._pred[lisp] = pname    # arity is not part of the key: the boxes domain has none overloaded
 
     def _read_sas(self, text: str) -> None:
         """Keep the SAS text around its initial state, and each variable's values as atom strings."""
@@ -230,21 +228,10 @@ class Task:
             self._atom_values.append(atoms)
             self._none_value.append(none)
 
-    def _atom(self, fact: Any) -> Optional[str]:
-        """A Lisp fact as Fast Downward names the atom: pred(a, b); None if the export knows no such predicate."""
-        items = []
-        x = fact
-        while type(x) is Cons:
-            items.append(x.car)
-            x = x.cdr
-        pred = self._pred.get(items[0])
-        if pred is None or any(a not in self._obj for a in items[1:]):
-            return None
-        return f"{pred}({', '.join(self._obj[a] for a in items[1:])})"
-
     def sas_with(self, facts: Iterable[Any]) -> Optional[str]:
         """The SAS task with initial state `facts`; None if a variable would get two values."""
-        true = {a for a in map(self._atom, facts) if a is not None}
+        # The state's atoms as Fast Downward names them, pred(a, b), the encoding's flags included.
+        true = {f"{p}({', '.join(args)})" for p, args in self.export.state(facts)}
         values = []
         for atoms, none, init in zip(self._atom_values, self._none_value, self._init_values):
             if any(a.startswith("dummy(") for a in atoms):
@@ -293,7 +280,8 @@ class Task:
             p.unlink()
         sas.unlink()
         status = _status(rc, steps is not None)
-        plan = [self.export.action(s) for s in steps] if steps is not None else None
+        # The encoding's release steps (cost 0) are no hairry action: left out.
+        plan = [a for a in map(self.export.action, steps) if a is not None] if steps is not None else None
         lb = _lower_bound(out) if "lmcut" in config or "astar" in config else None
         return Search(status, plan, steps, cpu, config, lb, out[-4000:])
 

@@ -167,3 +167,108 @@ def test_cli_errors_are_messages(tmp_path, capsys, extra, message, status):
     err = capsys.readouterr().err
     assert message in err and "Traceback" not in err
     assert not (tmp_path / "out").exists()
+
+
+# ---------------------------------------------------------------------------
+# The "flags" encoding (what bench/run gives Fast Downward)
+# ---------------------------------------------------------------------------
+
+
+def replay_flags(plan, task, export, session, world):
+    """Execute each hairry step in the World (release steps have none).  After each hairry step the
+    PDDL state and the world agree, except on facts a release step deleted ahead of the step that
+    deletes them in the simulator; the flags say what they must."""
+    state, released = task.initial_state, set()
+    for op in plan:
+        state = op.apply(state)
+        action = export.action(op.name)
+        if action is None:
+            released |= {f for f in task.facts if f not in state and world.holds(export.fact(f))
+                         if export.predicates[f.strip("()").split()[0]] is not None}
+            continue
+        world.execute(action, session.domain.operators, session.interp)
+        released = {f for f in released if world.holds(export.fact(f))}
+        differ = [f for f in task.facts if export.predicates[f.strip("()").split()[0]] is not None
+                  and (f in state) != world.holds(export.fact(f)) and f not in released]
+        assert not differ, f"after {op.name} the PDDL and the simulator differ on {differ}"
+    assert not released
+    return state
+
+
+@pytest.fixture(scope="module")
+def small_flags(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("pddl-flags")
+    world = tmp / "world.lisp"
+    world.write_text(WORLD)
+    session = Session(SMALL)
+    goals = read_all(GOALS)
+    floor = list(session.initial().facts())
+    facts = World.from_file(str(world), floor).facts()
+    # Without :action-costs (pyperplan reads plain STRIPS): a release step counts as a step.
+    export = export_mod.export(session.domain.operators, floor, facts, goals, session.interp,
+                               encoding="flags", costs=False)
+    export.write(tmp / "out")
+    return session, world, goals, export, tmp / "out"
+
+
+export_mod = __import__("interpreter.pddl", fromlist=["export"])
+
+
+def test_flags_plan_replays_in_simulator(small_flags):
+    session, world_file, goals, export, out = small_flags
+    assert ":action-costs" not in export.domain and "release-nextto" in export.domain
+    task = ground(out, "problem.pddl")
+    plan = solve(task)
+    world = World.from_file(world_file, list(session.initial().facts()))
+    state = replay_flags(plan, task, export, session, world)
+    assert task.goal_reached(state)
+    assert all(world.holds(g) for g in goals)
+    steps = [op for op in plan if export.action(op.name) is not None]
+    assert len(steps) == 19          # the same optimum as the expanded encoding's
+    assert len(plan) - len(steps) <= 3
+
+
+def test_flags_free_space_plan_replays(small_flags):
+    session, world_file, goals, export, out = small_flags
+    task = ground(out, "problem-free-space.pddl")
+    plan = solve(task)
+    floor = list(session.initial().facts())
+    opened = read_all("(STATE DA-B OPEN) (STATE DC-D OPEN) (STATE DB-E OPEN) (STATE DB-C OPEN) (NEXTTO CRATE2 DC-D)")
+    replay_flags(plan, task, export, session, World.from_facts(opened, floor))
+    assert len([op for op in plan if export.action(op.name) is not None]) == 14
+
+
+def test_flags_with_costs_and_state_atoms(small):
+    session, world_file, goals, _, _ = small
+    floor = list(session.initial().facts())
+    facts = World.from_file(str(world_file), floor).facts()
+    export = export_mod.export(session.domain.operators, floor, facts, goals, session.interp, encoding="flags")
+    assert ":action-costs" in export.domain and "(:metric minimize (total-cost))" in export.problem
+    # Every hairry operator's action costs 1, a release 0; TO-NBB-2's ground actions are TO-NBB-1's.
+    assert export.domain.count("(increase (total-cost) 1)") == len(session.domain.operators) - 1
+    assert export.releases and all(r in export.domain for r in export.releases)
+    # state(): the problem's :init, flags included (the baselines patch Fast Downward's initial state with it).
+    atoms = {"(" + " ".join((p,) + args) + ")" for p, args in export.state(facts)}
+    assert atoms == init_atoms(export.problem) - {"(total-cost)"}   # the regex reads (= (total-cost) 0) so
+    # CRATE2 stands next to DC-D: no flag "next to no door" for it; CRATE1 has one.
+    assert "(none-nextto-box-anydoor crate1)" in atoms and "(none-nextto-box-anydoor crate2)" not in atoms
+
+
+def test_flags_encoding_stays_small_on_200_rooms(tmp_path):
+    """The expanded encoding deletes (NEXTTO =?BX ?) per door; the flags encoding's actions do not grow with doors."""
+    from interpreter.floorgen import generate
+    plan = generate(1, rooms=200, boxes=6, layout="grid")
+    floor_file, world_file = plan.write(str(tmp_path))
+    session = Session([SMALL[0], floor_file])
+    floor = list(session.initial().facts())
+    facts = World.from_file(world_file, floor).facts()
+    goals = read_all(" ".join(plan.goals(3)))
+    sizes = {}
+    for enc in ("strips", "flags"):
+        e = export_mod.export(session.domain.operators, floor, facts, goals, session.interp, encoding=enc)
+        bodies = e.domain.split("(:action ")[1:]
+        sizes[enc] = max(b.split(":effect", 1)[1].count("(not ") for b in bodies)
+    doors = sum(1 for f in floor if str(f.car) == "TYPE" and str(f.cdr.cdr.car) == "DOOR")
+    assert doors > 200
+    assert sizes["strips"] > doors              # one delete per door a box or the robot could stand by
+    assert sizes["flags"] <= 2 * 6 + 4          # the box-box NEXTTOs both ways, and a few flags
