@@ -4,11 +4,21 @@ Three sources answer the question "IS fact ?": a simulated real world read from 
 world file, a script of yes/no answers, and a person at the terminal.  Each
 returns True or False; each echoes the answer in the transcript as the person's
 line ``>>> yes`` would appear.
+
+An answer that contradicts what the robot has seen is refused: the observer passes
+``check``, which gives the refusal for an answer (None to accept it).  A person and a
+script are then asked again: the refusal and the question are said once more, and the
+next answer is taken.  The real world cannot be asked again (it would answer the same),
+so a world that contradicts what was seen is an error.
 """
 from typing import Callable, Iterable, List, Optional
 
 from .data import Pos
 from .errors import HairryError
+from .printer import to_string
+
+# check(value) is None when the answer may go into the model, else the refusal to say.
+Check = Optional[Callable[[bool], Optional[str]]]
 
 
 class EndOfAnswers(HairryError):
@@ -17,6 +27,21 @@ class EndOfAnswers(HairryError):
 
 YES = ("yes", "y", "t")
 NO = ("no", "n", "nil")
+
+
+def question(fact) -> str:
+    """The robot's question about fact, as the transcript shows it: IS (STATE D4-11 OPEN) ?"""
+    return f"IS {to_string(fact)} ?"
+
+
+def refused(fact, value: bool, check: Check, say: Callable[..., None]) -> bool:
+    """True when check refuses the answer value; then the refusal and the question are said again."""
+    refusal = check(value) if check is not None else None
+    if refusal is None:
+        return False
+    say(refusal)
+    say(question(fact))
+    return True
 
 
 def parse_answer(text: str) -> Optional[bool]:
@@ -35,10 +60,15 @@ class WorldAnswers:
     def __init__(self, world) -> None:
         self.world = world
 
-    def answer(self, fact, say: Callable[[str], None]) -> bool:
-        """The world's answer to IS fact ?, echoed as the person's line."""
+    def answer(self, fact, say: Callable[[str], None], check: Check = None) -> bool:
+        """The world's answer to IS fact ?, echoed as the person's line; WorldError if check refuses it."""
         value = self.world.observe(fact)
         say(">>> " + ("yes" if value else "no"))
+        refusal = check(value) if check is not None else None
+        if refusal is not None:
+            # The world file disagrees with the model built from it and the robot's actions.
+            from .world import WorldError
+            raise WorldError(f"the world file answers {'yes' if value else 'no'} to {question(fact)}: {refusal}")
         return value
 
 
@@ -48,7 +78,12 @@ class ScriptAnswers:
     def __init__(self, words: Iterable[str], source: str = "<answers>") -> None:
         self.words: List[str] = list(words)
         self.source = source
-        self.used = 0
+        self.used = 0       # the words taken, refused ones included
+        self.questions = 0  # the questions answered from the script
+
+    def rewind(self) -> None:
+        """Start again from the first answer."""
+        self.used = self.questions = 0
 
     @classmethod
     def from_text(cls, text: str, source: str = "<answers>") -> "ScriptAnswers":
@@ -63,14 +98,18 @@ class ScriptAnswers:
             words.append(word)
         return cls(words, source)
 
-    def answer(self, fact, say: Callable[[str], None]) -> bool:
-        """The script's next answer, echoed as the person's line."""
-        if self.used >= len(self.words):
-            raise EndOfAnswers(f"the answers in {self.source} ran out at question {self.used + 1}")
-        word = self.words[self.used]
-        self.used += 1
-        say(">>> " + word.lower())
-        return bool(parse_answer(word))
+    def answer(self, fact, say: Callable[[str], None], check: Check = None) -> bool:
+        """The script's next answer, echoed as the person's line; a refused one is passed over."""
+        self.questions += 1
+        while True:
+            if self.used >= len(self.words):
+                raise EndOfAnswers(f"the answers in {self.source} ran out at question {self.questions}")
+            word = self.words[self.used]
+            self.used += 1
+            say(">>> " + word.lower())
+            value = bool(parse_answer(word))
+            if not refused(fact, value, check, say):
+                return value
 
 
 class TerminalAnswers:
@@ -80,15 +119,17 @@ class TerminalAnswers:
         self.read = read
         self.write = write
 
-    def answer(self, fact, say: Callable[[str], None]) -> bool:
-        """Read yes or no; at end of input raise EndOfAnswers."""
+    def answer(self, fact, say: Callable[..., None], check: Check = None) -> bool:
+        """Read yes or no, asking again after a refused answer; at end of input raise EndOfAnswers."""
         while True:
             try:
                 text = self.read(">>> ")
             except EOFError:
                 raise EndOfAnswers("end of input while the robot was asking a question") from None
             value = parse_answer(text)
-            if value is not None:
-                say(">>> " + text.strip().lower(), echo=False)
+            if value is None:
+                self.write("PLEASE ANSWER yes OR no\n")
+                continue
+            say(">>> " + text.strip().lower(), echo=False)
+            if not refused(fact, value, check, say):
                 return value
-            self.write("PLEASE ANSWER yes OR no\n")

@@ -180,7 +180,7 @@ class PlanningRepl(Repl):
         self._adopt(Session(self.domain))
         self.last = None
         if self.script is not None:
-            self.script.used = 0
+            self.script.rewind()
 
     def _open(self) -> Optional[int]:
         """Load the domain and check the world and answers files; an exit status if one is missing."""
@@ -227,8 +227,11 @@ class PlanningRepl(Repl):
                         return EX_OK
                     want_goals = verdict == "goals"
                 except KeyboardInterrupt:
-                    self.stdout.write("\n")
-                    self.complain("interrupted")
+                    try:
+                        self.stdout.write("\n")
+                        self.complain("interrupted")
+                    except KeyboardInterrupt:  # a second Ctrl-C while saying so: the prompt comes anyway
+                        pass
         finally:
             self._save_history()
 

@@ -45,3 +45,28 @@ def test_planning_repl_survives_any_input(lines, with_world):
     assert "Traceback" not in text and "internal error" not in text, text[-2000:]
     # Whatever happened, the REPL was still prompting when the input ended.
     assert out.getvalue().rstrip(" \n").endswith((">>>", "hairry>", "...")), out.getvalue()[-500:]
+
+
+class _SecondCtrlC(io.StringIO):
+    """Output where the first bare newline written -- the one after a Ctrl-C -- meets another Ctrl-C."""
+
+    armed = True
+
+    def write(self, text):
+        if text == "\n" and self.armed:
+            self.armed = False
+            raise KeyboardInterrupt
+        return super().write(text)
+
+
+def test_a_second_ctrl_c_while_the_first_is_reported_is_survived():
+    out, err = _SecondCtrlC(), io.StringIO()
+    repl = PlanningRepl(stdin=Input("go\n^C\nhelp\n"), stdout=out, stderr=err)
+    try:
+        status = repl.run()
+    except KeyboardInterrupt:  # the failure, without ending the whole pytest session
+        raise AssertionError("the second Ctrl-C ended the REPL") from None
+    assert status == 0
+    assert not out.armed  # the second Ctrl-C did come
+    assert "Commands at hairry>" in out.getvalue()
+    assert out.getvalue().rstrip(" \n").endswith("hairry>")

@@ -6,7 +6,8 @@
         interpreter.planner.plan [walk-entries CondNode FACT ASSUMPTION PENDING SHORTCUT]
         interpreter.conniver.matcher [instantiate pattern-vars]
         interpreter.data [Cons lisp-list]
-        interpreter.printer [to-string])
+        interpreter.printer [to-string]
+        interpreter.answers [question])
 
 (defclass Observer []
   "Asks the answer source about facts, and puts each answer into the real-world model."
@@ -64,12 +65,15 @@
     out)
 
   (defn ask [self c]
-    "Ask IS c ? in the thesis's words, and incorporate the answer."
+    "Ask IS c ? in the thesis's words, and incorporate the answer the model allows."
     (setv room (.session.robot-room self) key (to-string c))
     (.add self.asked c)
     (.say self.transcript f"HAIRRY-REASONER IN ROOM {room}")
-    (.say self.transcript f"IS {key} ?")
-    (setv yes (.answers.answer self c self.transcript.say))
+    (.say self.transcript (question c))
+    ;; An answer contradicting the model is refused before anything is learned from it;
+    ;; the source asks again (a person, a script) or stops the run (the world).
+    (setv yes (.answers.answer self c self.transcript.say
+                               (fn [value] (.contradiction self c value))))
     (.append self.questions #(room c yes))
     (if yes
         (do (.session.learn self c)
@@ -78,4 +82,26 @@
             (for [d (.session.domain.denied self c)]
               (.session.learn self d)
               (.say self.transcript (to-string d)))))
-    yes))
+    yes)
+
+  (defn contradiction [self c yes]
+    "The refusal of the answer yes (True) or no to IS c ?, or None when the model allows it."
+    (setv seen (.seen-against self c yes))
+    (when (is-not seen None)
+      (+ "THAT CONTRADICTS WHAT HAIRRY-REASONER HAS SEEN: " (to-string seen))))
+
+  (defn seen-against [self c yes]
+    "What the real-world model holds that the answer contradicts, or None."
+    ;; The domain's DENIED methods give what a no to c implies: its alternatives.
+    ;; A yes contradicts an alternative known true, or c known false; a no contradicts
+    ;; c known true, or an alternative known false (no would make it true).
+    (setv known (fn [f] (.session.known self f))
+          denied (.session.domain.denied self c))
+    (if yes
+        (do (for [d denied]
+              (when (= (known d) "TRUE") (return d)))
+            (when (= (known c) "FALSE") (return (lisp-list (S "NOT") c))))
+        (do (when (= (known c) "TRUE") (return c))
+            (for [d denied]
+              (when (= (known d) "FALSE") (return (lisp-list (S "NOT") d))))))
+    None))
