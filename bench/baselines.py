@@ -193,6 +193,8 @@ class Task:
         rc, out, cpu = run_fd(["--translate", "--sas-file", "task.sas", "domain.pddl", "problem.pddl"], str(self.dir))
         self.translate_cpu += cpu
         self.translations += 1
+        # The grounded task's size, as the translator reports it.
+        self.ground = {k: int(v) for k, v in re.findall(r"Translator (operators|task size|variables): (\d+)", out)}
         if rc != 0:
             raise BaselineError(f"Fast Downward's translator failed (exit {rc}):\n{out[-2000:]}")
         self._read_sas((self.dir / "task.sas").read_text())
@@ -295,10 +297,16 @@ class Task:
             return False
         return all(world.holds(g) for g in self.goals)
 
-    def plan_checked(self, facts: Sequence[Any], config: str, cpu_limit: Optional[float] = None) -> Search:
-        """`search`, its plan replayed in the simulator; if it does not replay, ground again from `facts`."""
+    def plan_checked(self, facts: Sequence[Any], config: str, cpu_limit: Optional[float] = None,
+                     reground_unsolvable: bool = True) -> Search:
+        """`search`, its plan replayed in the simulator; if it does not replay, ground again from `facts`.
+
+        If the search from a patched state finds no plan, the task is grounded again from
+        `facts` and searched again (unless `reground_unsolvable` is false: the caller has
+        a reason to expect no plan, and something else to try first).
+        """
         r = self.search(facts, config, cpu_limit)
-        if r.status == "unsolvable" and frozenset(facts) != self._translated_from:
+        if r.status == "unsolvable" and reground_unsolvable and frozenset(facts) != self._translated_from:
             # The task grounded from another state may lack what this one needs: ground it from this one.
             cpu = r.cpu
             self.why_translated.append(f"{config}: no plan from a patched state")
@@ -474,9 +482,11 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
 
     def plan() -> Optional[List[Any]]:
         nonlocal belief
-        r = task.plan_checked(belief, config, cpu_limit)
-        searches.append(r)
         unseen = pessimistic - seen
+        # With goal doors assumed closed the belief may really have no plan (such a door can
+        # only be opened from its far side): then assume them open before grounding again.
+        r = task.plan_checked(belief, config, cpu_limit, reground_unsolvable=not unseen)
+        searches.append(r)
         if r.status == "unsolvable" and unseen:
             # A door a goal wants OPEN, assumed closed, may make the goals look impossible
             # (it can only be opened from a room the robot cannot reach): assume it open after all.

@@ -90,3 +90,18 @@ def test_belief_assumes_unknown_doors_open_and_looks(tmp_path):
         fact = read_all(f"(STATE {d} OPEN)")[0]
         assert (fact in seen) == truth.holds(fact)
     assert changed == sum(not truth.holds(read_all(f"(STATE {d} OPEN)")[0]) for d in info.doors_of[room]) * 2
+
+
+def test_grounding_of_a_200_room_world_stays_small(tmp_path):
+    """The export's "flags" encoding: Fast Downward grounds a 200-room, 6-box grid to a task of
+    about 110,000 (12,800 operators); the expanded STRIPS encoding gave millions."""
+    spec = worlds.Spec(200, 3, 1, "grid")
+    domain, world_file, goal_texts = spec.build(str(tmp_path))
+    session = Session(domain)
+    floor = list(session.initial().facts())
+    task = baselines.Task(session, read_all(" ".join(goal_texts)), baselines.free_space_belief(floor),
+                          str(tmp_path / "fd"))
+    doors = len(baselines.FloorInfo(floor).doors)
+    assert doors > 200
+    assert task.ground["operators"] < 20_000          # rooms x boxes x boxes pushes dominate
+    assert task.ground["task size"] < 200_000
