@@ -111,21 +111,90 @@ def length(lst: Any) -> int:
     return n
 
 
+# EQUAL compares nested lists by recursion, which takes exponential time on lists that
+# share their parts (n rounds of (SETQ A (LIST A A)) make 2^n leaves of 2n cells) and
+# never ends on circular ones.  Past this many cells, or this deep, one comparison
+# starts again with `equal_shared`, which compares each pair of cells once.
+EQUAL_CELLS = 100_000
+
+
+class TooMuchToCompare(Exception):
+    """equal_within used up its cells: start again with equal_shared."""
+
+
 def equal(a: Any, b: Any) -> bool:
     """Lisp EQUAL: same structure, symbols and strings kept apart."""
+    if a is b:
+        return True
+    ta = type(a)
+    if ta is not Cons or type(b) is not Cons:  # at least one atom: no walk
+        return ta is type(b) and a == b
+    try:
+        return equal_within(a, b, EQUAL_CELLS) >= 0
+    except (TooMuchToCompare, RecursionError):
+        return equal_shared(a, b)
+
+
+def equal_within(a: Any, b: Any, left: int) -> int:
+    """What is left of `left` cells once a and b prove EQUAL, else -1; TooMuchToCompare past 0."""
     while True:
         if a is b:
-            return True
-        ta, tb = type(a), type(b)
+            return left
+        ta = type(a)
         if ta is Cons:
-            if tb is not Cons or not equal(a.car, b.car):
-                return False
+            if type(b) is not Cons:
+                return -1
+            left -= 1
+            if left < 0:
+                raise TooMuchToCompare()
+            x, y = a.car, b.car
+            if type(x) is Cons:
+                left = equal_within(x, y, left)
+                if left < 0:
+                    return -1
+            # Same type required: symbol FOO is not string "FOO", 1 is not 1.0.
+            elif not (x is y or (type(x) is type(y) and x == y)):
+                return -1
             a, b = a.cdr, b.cdr
             continue
-        if tb is Cons:
+        if type(b) is Cons:
+            return -1
+        return left if ta is type(b) and a == b else -1
+
+
+def equal_shared(a: Any, b: Any) -> bool:
+    """EQUAL that compares each pair of cells once; a loop in `a` is a LispRuntimeError."""
+    done = set()  # (id, id) of pairs of cells proved EQUAL
+    path = set()  # ids of the cells of `a` being compared (a cell met again there is a loop)
+    todo = [(a, b, False)]
+    while todo:
+        x, y, leaving = todo.pop()
+        if leaving:
+            path.discard(id(x))
+            done.add((id(x), id(y)))
+            continue
+        if x is y:
+            continue
+        tx = type(x)
+        if tx is not Cons:
+            if type(y) is Cons or tx is not type(y) or not x == y:
+                return False
+            continue
+        if id(x) in path:
+            from .errors import LispRuntimeError
+
+            err = LispRuntimeError("EQUAL of a circular list")
+            err.named = False  # the evaluator names the form and its position
+            raise err
+        if type(y) is not Cons:
             return False
-        # Same type required: symbol FOO is not string "FOO", 1 is not 1.0.
-        return ta is tb and a == b
+        if (id(x), id(y)) in done:
+            continue
+        path.add(id(x))
+        todo.append((x, y, True))
+        todo.append((x.cdr, y.cdr, False))
+        todo.append((x.car, y.car, False))
+    return True
 
 
 def to_str(x: Any) -> str:

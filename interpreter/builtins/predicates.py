@@ -2,7 +2,7 @@
 
 from typing import Any
 
-from ..data import Cons, Symbol
+from ..data import EQUAL_CELLS, Cons, Symbol, TooMuchToCompare, equal_shared, equal_within
 from .registry import Registry, truth
 
 registry = Registry()
@@ -27,9 +27,19 @@ def equal_checked(a: Any, b: Any) -> bool:
     """data.equal for the Lisp's EQUAL, MEMBER, ASSOC, ...: a circular list is an error.
 
     The same answers as data.equal (same structure, symbols and strings kept
-    apart, 1 not EQUAL 1.0), but two distinct lists whose CDRs loop would make
-    data.equal run for ever: here the loop is found (Brent's test, along `a`).
+    apart, 1 not EQUAL 1.0), but a loop in the CDRs of `a` is found as soon as
+    the walk goes round it (Brent's test), where data.equal finds it only after
+    EQUAL_CELLS cells.
     """
+    try:
+        return _equal_checked(a, b)
+    except (TooMuchToCompare, RecursionError):  # lists sharing parts: each pair of cells once
+        return equal_shared(a, b)
+
+
+def _equal_checked(a: Any, b: Any) -> bool:
+    """equal_checked's walk, within EQUAL_CELLS cells of nested lists."""
+    left = EQUAL_CELLS
     mark = a
     power = 1
     lam = 0
@@ -42,7 +52,8 @@ def equal_checked(a: Any, b: Any) -> bool:
                 return False
             car = a.car
             if type(car) is Cons:
-                if not equal_checked(car, b.car):
+                left = equal_within(car, b.car, left)
+                if left < 0:
                     return False
             elif not (car is b.car or (type(car) is type(b.car) and car == b.car)):
                 return False
