@@ -9,7 +9,8 @@ the database.  Pushing a context shares the older layer objects.
 
 from typing import Any, Iterator, List, Optional
 
-from ..data import Cons, Symbol
+from ..data import Cons, Symbol, equal
+from ..errors import LispRuntimeError
 
 # Tags that keep keys apart which Python would confuse: "FOO" vs FOO, 1 vs 1.0.
 _STR, _FLOAT, _DOT = object(), object(), object()
@@ -17,19 +18,27 @@ ABSENT = object()      # the value of an absent marker in a layer's buckets
 NOKEY = object()       # "no usable index key" (a variable, or a list)
 
 
+# A key is a tuple as large as the item printed as a tree, which for an item that
+# shares its parts (n rounds of (SETQ A (LIST A A))) is exponential, and for a circular
+# one endless.  Past this many cells, or this deep, item_key checks the item for loops
+# and keys it by a _SharedKey instead.  Both are properties of the item as a tree, so
+# EQUAL items get the same kind of key.
+KEY_CELLS = 100_000
+KEY_DEPTH = 1_000
+
+
+class _TooLarge(Exception):
+    """The item passed KEY_CELLS or KEY_DEPTH."""
+
+
 def item_key(x: Any) -> Any:
     """A hashable key with data.equal semantics for a Lisp datum."""
     t = type(x)
     if t is Cons:
-        out = []
-        while type(x) is Cons:
-            y = x.car
-            ty = type(y)
-            out.append(y if (ty is Symbol or ty is int or y is None) else item_key(y))
-            x = x.cdr
-        if x is not None:
-            out.append((_DOT, item_key(x)))
-        return tuple(out)
+        try:
+            return _list_key(x, KEY_CELLS, KEY_DEPTH)[0]
+        except _TooLarge:
+            return _SharedKey(x)
     if t is Symbol or t is int or x is None:
         return x
     if t is str:
@@ -37,6 +46,72 @@ def item_key(x: Any) -> Any:
     if t is float:
         return (_FLOAT, x)
     return x
+
+
+def _list_key(x: Cons, left: int, depth: int):
+    """(item_key of the list x, what is left of `left` cells); _TooLarge past 0 cells or depth."""
+    if depth < 0:
+        raise _TooLarge()
+    out = []
+    while type(x) is Cons:
+        left -= 1
+        if left < 0:
+            raise _TooLarge()
+        y = x.car
+        ty = type(y)
+        if ty is Symbol or ty is int or y is None:
+            out.append(y)
+        elif ty is Cons:
+            k, left = _list_key(y, left, depth - 1)
+            out.append(k)
+        else:
+            out.append(item_key(y))
+        x = x.cdr
+    if x is not None:
+        out.append((_DOT, item_key(x)))
+    return tuple(out), left
+
+
+class _SharedKey:
+    """The key of a very large or deep item: a hash computed once per cell, data.equal to compare."""
+
+    __slots__ = ("item", "hash")
+
+    def __init__(self, item: Cons) -> None:
+        self.item = item
+        self.hash = _tree_hash(item)
+
+    def __hash__(self) -> int:
+        return self.hash
+
+    def __eq__(self, other: Any) -> bool:
+        return type(other) is _SharedKey and other.hash == self.hash and equal(self.item, other.item)
+
+
+def _tree_hash(x: Cons) -> int:
+    """A hash of `x` as a tree, computed once per cell; a LispRuntimeError if `x` loops."""
+    hashes: dict = {}  # id(cell) -> its hash, once both its parts are hashed
+    path = set()  # ids of the cells whose parts are being hashed: meeting one again is a loop
+    todo = [x]
+    while todo:
+        cell = todo[-1]
+        if id(cell) in hashes:
+            todo.pop()
+            continue
+        parts = [p for p in (cell.car, cell.cdr) if type(p) is Cons and id(p) not in hashes]
+        if not parts:
+            todo.pop()
+            path.discard(id(cell))
+            hashes[id(cell)] = hash(tuple(hashes[id(p)] if type(p) is Cons else item_key(p)
+                                          for p in (cell.car, cell.cdr)))
+            continue
+        if id(cell) in path or any(id(p) in path for p in parts):
+            err = LispRuntimeError("a circular list cannot be a database item")
+            err.named = False  # the evaluator names the form and its position
+            raise err
+        path.add(id(cell))
+        todo.extend(parts)
+    return hashes[id(x)]
 
 
 def atom_key(x: Any) -> Any:
