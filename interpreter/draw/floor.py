@@ -32,6 +32,7 @@ from collections import deque
 from dataclasses import dataclass, field
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
 
+from .items import items as _items
 from .svg import Canvas
 
 ROBOT = "HAIRRY-REASONER"
@@ -53,19 +54,6 @@ MARGIN = 40
 def natural_key(name: str) -> tuple:
     """R2 before R10: the name split into text and numbers."""
     return tuple(int(p) if p.isdigit() else p for p in re.split(r"(\d+)", str(name)))
-
-
-def _items(x: Any) -> Optional[List[Any]]:
-    """The elements of a Lisp list (a Cons chain), of a Python list or tuple, or None."""
-    if isinstance(x, (list, tuple)):
-        return list(x)
-    if not hasattr(x, "car"):
-        return None
-    out = []
-    while x is not None and hasattr(x, "car"):
-        out.append(x.car)
-        x = x.cdr
-    return out
 
 
 def _tokens(text: str) -> List[str]:
@@ -419,11 +407,16 @@ def _snap(comp: List[str], xy: Dict[str, Tuple[float, float]]) -> Dict[str, Tupl
 
 
 def _seg_hits_cell(p: Tuple[float, float], q: Tuple[float, float], cell: Tuple[int, int]) -> bool:
-    """True when the segment p-q passes through the room drawn in `cell` (Liang-Barsky)."""
-    x0, y0 = p[0] - cell[0], p[1] - cell[1]
+    """True when the segment p-q passes through the room drawn in `cell`."""
+    return _seg_hits_box(p, q, cell, _HX, _HY)
+
+
+def _seg_hits_box(p, q, centre, hx: float, hy: float) -> bool:
+    """True when the segment p-q passes through the box of half-sizes hx, hy at `centre` (Liang-Barsky)."""
+    x0, y0 = p[0] - centre[0], p[1] - centre[1]
     dx, dy = q[0] - p[0], q[1] - p[1]
     t0, t1 = 0.0, 1.0
-    for pp, qq in ((-dx, x0 + _HX), (dx, _HX - x0), (-dy, y0 + _HY), (dy, _HY - y0)):
+    for pp, qq in ((-dx, x0 + hx), (dx, hx - x0), (-dy, y0 + hy), (dy, hy - y0)):
         if pp == 0:
             if qq < 0:
                 return False
@@ -648,24 +641,8 @@ def _in_rect(p: Tuple[float, float], rc: Tuple[float, float], pad: float = 0.0) 
 
 
 def _seg_hits_rect(p, q, rc, pad: float = 4.0) -> bool:
-    """True when the pixel segment p-q passes through the room centred at rc (Liang-Barsky)."""
-    hx, hy = ROOM_W / 2 + pad, ROOM_H / 2 + pad
-    x0, y0 = p[0] - rc[0], p[1] - rc[1]
-    dx, dy = q[0] - p[0], q[1] - p[1]
-    t0, t1 = 0.0, 1.0
-    for pp, qq in ((-dx, x0 + hx), (dx, hx - x0), (-dy, y0 + hy), (dy, hy - y0)):
-        if pp == 0:
-            if qq < 0:
-                return False
-        else:
-            t = qq / pp
-            if pp < 0:
-                t0 = max(t0, t)
-            else:
-                t1 = min(t1, t)
-            if t0 > t1:
-                return False
-    return True
+    """True when the pixel segment p-q passes through the room centred at rc, padded by `pad`."""
+    return _seg_hits_box(p, q, rc, ROOM_W / 2 + pad, ROOM_H / 2 + pad)
 
 
 def _corridors(floor: Floor, cells, centre):

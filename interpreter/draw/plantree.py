@@ -23,6 +23,7 @@ Assumptions are coloured by type (ASSUMPTION_COLOURS).
 import re
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
+from .items import items as _items
 from .svg import Canvas
 
 # The colours of assumptions by type; a (1 cond) entry -- a precondition of low rank,
@@ -77,20 +78,6 @@ class PlanNode:
 
     def __repr__(self) -> str:
         return f"PlanNode({self.kind} {self.name} {self.cond!r}, {len(self.children)} children)"
-
-
-def _items(x: Any) -> Optional[List[Any]]:
-    if isinstance(x, (list, tuple)):
-        return list(x)
-    if x is None:
-        return []
-    if not hasattr(x, "car"):
-        return None
-    out = []
-    while x is not None and hasattr(x, "car"):
-        out.append(x.car)
-        x = x.cdr
-    return out
 
 
 def _show(x: Any) -> str:
@@ -346,15 +333,7 @@ class _Layout:
         for k in kids:
             px, py = parent.x + 10, parent.y + BOX_H
             self.links.append(([(px, py), (px, y - 8), (cx + 10, y - 8), (cx + 10, y)], dashed))
-            if k.kind == "OR":
-                b = self.box(k, cx, y, dashed)
-                r, bt = self.below(b, k.children, cx, y + ROW, dashed)
-                r = max(r, cx + b.w)
-            elif k.kind == "EX":
-                r, bt = self.ex(k, cx, y, dashed)
-            else:
-                b = self.box(k, cx, y, dashed)
-                r, bt = cx + b.w, y + BOX_H
+            r, bt = self.node(k, cx, y, dashed)
             right, bottom = max(right, r), max(bottom, bt)
             cx = r + GAP
         return right, bottom
@@ -398,18 +377,20 @@ class _Layout:
         """What a sub-plan entry hangs to its right: its EX column, or OR and its subplans."""
         right, bottom, cx = x, y, x
         for k in kids:
-            if k.kind == "EX":
-                r, bt = self.ex(k, cx, y, dashed)
-            elif k.kind == "OR":
-                b = self.box(k, cx, y, dashed)
-                r, bt = self.below(b, k.children, cx, y + ROW, dashed)
-                r = max(r, cx + b.w)
-            else:
-                b = self.box(k, cx, y, dashed)
-                r, bt = cx + b.w, y + BOX_H
+            r, bt = self.node(k, cx, y, dashed)
             right, bottom = max(right, r), max(bottom, bt)
             cx = r + GAP
         return right, bottom
+
+    def node(self, k: PlanNode, x: float, y: float, dashed: bool) -> Tuple[float, float]:
+        """One child drawn at (x, y): an EX with its column, an OR with its alternatives below, else a box."""
+        if k.kind == "EX":
+            return self.ex(k, x, y, dashed)
+        b = self.box(k, x, y, dashed)
+        if k.kind == "OR":
+            r, bt = self.below(b, k.children, x, y + ROW, dashed)
+            return max(r, x + b.w), bt
+        return x + b.w, y + BOX_H
 
 
 def _style(n: PlanNode) -> Tuple[str, str, str]:
