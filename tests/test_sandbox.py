@@ -48,6 +48,12 @@ def fails(interp, source, file="test.lisp"):
     return err
 
 
+def fails_with_each(interp, cases):
+    """Each source of `cases` fails with an error whose message holds the text it maps to."""
+    for source, message in cases.items():
+        assert message in fails(interp, source).message, source
+
+
 def lisp_string(path) -> str:
     """A Lisp string literal naming `path`."""
     return '"' + str(path).replace("\\", "\\\\").replace('"', '\\"') + '"'
@@ -253,7 +259,7 @@ def test_the_function_table_holds_no_such_thing():
 
 def test_apply_of_a_non_function_is_refused(lisp):
     """Strings, numbers, lists, contexts: none of them is callable, directly or through APPLY."""
-    cases = {
+    fails_with_each(lisp, {
         "(APPLY \"os.system\" '(\"ls\"))": "not a function",
         "(APPLY 5 NIL)": "not a function: 5",
         "(APPLY '(1 2) NIL)": "not a function",
@@ -262,9 +268,7 @@ def test_apply_of_a_non_function_is_refused(lisp):
         "(APPLY 'COND '((T 1)))": "cannot apply the special form COND",
         "(APPLY 'CAR 'A)": "APPLY needs a list of arguments",
         "(\"print\" 1)": "not a function",
-    }
-    for source, message in cases.items():
-        assert message in fails(lisp, source).message, source
+    })
 
 
 def test_contexts_are_opaque_lisp_values(lisp):
@@ -315,14 +319,12 @@ def test_property_lists_give_lisp_data_only(lisp):
 
 def test_go_and_return_never_escape_as_python_signals(lisp):
     """A GO to a tag whose statements are not running, or a stray RETURN: a Lisp error, not a BaseException."""
-    cases = {
+    fails_with_each(lisp, {
         "(PROG () (PROG ((X (GO B))) B))": "GO to tag B outside the statements of its PROG",
         "(DO ((X 0 (GO A))) (NIL) A)": "GO to tag A outside the statements of its PROG",
         "(RETURN 1)": "RETURN outside PROG",
         "(FUNCALL 'RETURN 5)": "RETURN outside PROG",
-    }
-    for source, message in cases.items():
-        assert message in fails(lisp, source).message, source
+    })
     assert lisp.depth == 0 and lisp.prog_tags == [] and lisp.go_tags == []
     # A GO to an enclosing PROG's tag from an inner one still works.
     assert lisp.eval_text("(PROG (N) (SETQ N 0) A (SETQ N (1+ N)) (PROG () (COND ((< N 3) (GO A)))) (RETURN N))") == 3
@@ -455,26 +457,27 @@ def test_input_size_limit_in_eval_text_and_load(tmp_path):
         interp.load(str(tmp_path / "main.lisp"))
 
 
-def test_repl_refuses_a_line_too_long_and_goes_on():
-    """A line longer than max_input is dropped with a message; the REPL prompts again and ends with 0."""
-    interp = Interpreter(max_input=200, install_conniver=False)
-    stdin = io.StringIO("(PLUS 1 2)\n(LIST " + "A " * 500 + ")\n(PLUS 3 4)\n")
+def run_repl(text, max_input=None):
+    """The bare REPL (no CONNIVER) on `text`, which must end with status 0: (stdout, stderr)."""
+    interp = Interpreter(max_input=max_input, install_conniver=False)
     out, err = io.StringIO(), io.StringIO()
     interp.out = out
-    assert Repl(interp, stdin, out, err).run() == 0
-    assert out.getvalue() == "3\n7\n"
-    assert "<stdin>:2:1: input too long" in err.getvalue()
+    assert Repl(interp, io.StringIO(text), out, err).run() == 0
+    return out.getvalue(), err.getvalue()
+
+
+def test_repl_refuses_a_line_too_long_and_goes_on():
+    """A line longer than max_input is dropped with a message; the REPL prompts again and ends with 0."""
+    out, err = run_repl("(PLUS 1 2)\n(LIST " + "A " * 500 + ")\n(PLUS 3 4)\n", max_input=200)
+    assert out == "3\n7\n"
+    assert "<stdin>:2:1: input too long" in err
 
 
 def test_repl_refuses_an_open_form_that_grows_too_long():
     """An entry of many lines that stays open is refused once past max_input, then the REPL goes on."""
-    interp = Interpreter(max_input=300, install_conniver=False)
-    stdin = io.StringIO("(LIST\n" + " A\n" * 400 + ")\n(PLUS 3 4)\n")
-    out, err = io.StringIO(), io.StringIO()
-    interp.out = out
-    assert Repl(interp, stdin, out, err).run() == 0
-    assert "input too long" in err.getvalue()
-    assert out.getvalue().endswith("7\n")
+    out, err = run_repl("(LIST\n" + " A\n" * 400 + ")\n(PLUS 3 4)\n", max_input=300)
+    assert "input too long" in err
+    assert out.endswith("7\n")
 
 
 def test_repl_keeps_up_with_long_input():
@@ -494,10 +497,6 @@ def test_repl_keeps_up_with_long_input():
 
 def test_repl_error_lines_after_blank_lines_and_long_sessions():
     """Positions and source lines count every line of the session, blank ones included."""
-    interp = Interpreter(install_conniver=False)
-    stdin = io.StringIO("(SETQ A 1)\n\n\n(DEFUN F (X)\n  (CAR X))\n\n(F A)\n(ERRSET (F 2))\n")
-    out, err = io.StringIO(), io.StringIO()
-    interp.out = out
-    assert Repl(interp, stdin, out, err).run() == 0
-    assert "<stdin>:5:3: CAR of a non-list 1 in (CAR X)\n    (CAR X))\n    ^" in err.getvalue()
-    assert "<stdin>:5:3: CAR of a non-list 2 in (CAR X)\n    (CAR X))\n    ^" in out.getvalue()
+    out, err = run_repl("(SETQ A 1)\n\n\n(DEFUN F (X)\n  (CAR X))\n\n(F A)\n(ERRSET (F 2))\n")
+    assert "<stdin>:5:3: CAR of a non-list 1 in (CAR X)\n    (CAR X))\n    ^" in err
+    assert "<stdin>:5:3: CAR of a non-list 2 in (CAR X)\n    (CAR X))\n    ^" in out
