@@ -90,12 +90,40 @@ class _TooLong(Exception):
     """Raised inside _write when the output passes its limit (for `pretty`'s fit test)."""
 
 
+# A text that passes this many characters on its way to a larger limit may be a list
+# sharing its parts (2^n leaves from 2n cells): `_write` then counts, once per cell, the
+# characters it will take at the least, and stops at once if that passes the limit.
+_CHECK_AT = 1 << 16
+
+
+def _least_length(x: Cons, cap: int) -> int:
+    """Characters that printing `x` takes at the least (one a cell), up to `cap`; 0 if `x` loops."""
+    counts: dict = {}  # id(cell) -> cells of its tree (up to cap)
+    path = set()  # cells whose parts are being counted: meeting one again is a loop
+    todo = [x]
+    while todo:
+        cell = todo[-1]
+        parts = [p for p in (cell.car, cell.cdr) if type(p) is Cons and id(p) not in counts]
+        if not parts:
+            todo.pop()
+            path.discard(id(cell))
+            counts[id(cell)] = min(cap, 1 + sum(counts[id(p)] for p in (cell.car, cell.cdr) if type(p) is Cons))
+            continue
+        if id(cell) in path or any(id(p) in path for p in parts):
+            return 0  # circular: printed with #<CIRCULAR>, so no bound from here
+        path.add(id(cell))
+        todo.extend(parts)
+    return counts[id(x)]
+
+
 def _write(x: Any, readable: bool, limit: Optional[int] = None) -> str:
     """Print `x` without recursion; raise _TooLong once the text passes `limit` chars."""
     if type(x) is not Cons:
         return _atom(x, readable)
     out: List[str] = []
     size = 0
+    # `check` is the limit, or first the point at which to count what is left (see _CHECK_AT).
+    check = limit if limit is None or limit <= _CHECK_AT else _CHECK_AT
     # Each open list is a frame [current cell, ids of its cells so far]; the ids
     # of all open lists' cells are kept in `open_cells` to catch circularity.
     frames: List[list] = []
@@ -109,8 +137,8 @@ def _write(x: Any, readable: bool, limit: Optional[int] = None) -> str:
             else:
                 out.append("(")
                 size += 1
-                if limit is not None and size > limit:
-                    raise _TooLong()
+                if check is not None and size > check:
+                    check = _past_check(x, check, limit)
                 open_cells.add(id(todo))
                 frames.append([todo, [id(todo)]])
                 todo = todo.car
@@ -121,8 +149,8 @@ def _write(x: Any, readable: bool, limit: Optional[int] = None) -> str:
         size += len(piece)
         # -- move on to the next element of the innermost open list ---------
         while frames:
-            if limit is not None and size > limit:
-                raise _TooLong()
+            if check is not None and size > check:
+                check = _past_check(x, check, limit)
             frame = frames[-1]
             nxt = frame[0].cdr
             if type(nxt) is Cons and id(nxt) not in open_cells:
@@ -144,6 +172,13 @@ def _write(x: Any, readable: bool, limit: Optional[int] = None) -> str:
             open_cells.difference_update(frames.pop()[1])
         else:
             return "".join(out)
+
+
+def _past_check(x: Cons, check: int, limit: int) -> int:
+    """The text passed `check`: _TooLong at the limit, or if `x` cannot fit in it; else the limit."""
+    if check >= limit or _least_length(x, limit + 1) > limit:
+        raise _TooLong()
+    return limit
 
 
 def to_string(x: Any) -> str:

@@ -145,3 +145,22 @@ def test_the_bare_repl_on_shared_lists(capsys):
     assert "\nT\nNIL\n" in captured.out
     assert "PRIN1: the printed form is longer than 20000 characters" in shown
     assert "... [the printed value is longer than 20000 characters]\n3\n" in captured.out
+
+
+# ============================================================ printing
+
+
+def test_printing_a_shared_list_stops_at_once_past_a_large_limit():
+    """Past 64K characters the printer counts what is left once per cell: 2^60 leaves never start printing."""
+    from interpreter.evaluator import printed_within
+    from interpreter.printer import to_string
+
+    assert printed_within(dag(60), 10**9) is None
+    assert printed_within(dag(3), 10**9) == to_string(dag(3)) == "((((1) (1)) ((1) (1))) (((1) (1)) ((1) (1))))"
+    text = to_string(dag(16))  # 2^16 leaves: past the first count, and within the limit
+    assert len(text) > 1 << 16 and printed_within(dag(16), len(text)) == text
+    assert printed_within(dag(16), len(text) - 1) is None
+    # A list that loops somewhere is printed up to the limit, #<CIRCULAR> where it loops.
+    looped = lisp_list(dag(17), circular(1, 2))
+    assert printed_within(looped, 200_000) is None
+    assert printed_within(lisp_list(dag(15), circular(1, 2)), 10**6).endswith(" (1 2 . #<CIRCULAR>))")
