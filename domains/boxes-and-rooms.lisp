@@ -456,6 +456,24 @@
         (AND (EQ (GET FRAME 'OPERATOR) 'TO-IRR) (ASSUMPTION-S-R ?ADX FRAME)))
      'ASSUMPTION)
 
+;; ASSUMPTION-S-D, the LOGIC assumption for the state a door must be in before it is
+;; closed or opened (6.4.2, "as a precondition to close the door"; not listed in the
+;; thesis): when the robot does not know the state, either it finds the door in that
+;; state and acts, or the door is already as the goal wants it and the goal holds.
+(DEFUN ASSUMPTION-S-D (DOOR FRAME)
+  (COND ((OR (HERE (LIST 'STATE DOOR '?S) PRESENT) (HERE (LIST 'STATE DOOR '?S) INITIAL)) NIL)
+        (T (LIST (CGEN 'A) 'LOGIC FRAME))))
+
+;; A-S-C: (STATE door OPEN) before the door is closed (TO-SDC).
+(ADD '(IF-NEEDED A-S-C (STATE ?ADX OPEN)
+        (AND (EQ (GET FRAME 'OPERATOR) 'TO-SDC) (ASSUMPTION-S-D ?ADX FRAME)))
+     'ASSUMPTION)
+
+;; A-S-O: (STATE door CLOSED) before the door is opened (TO-SDO).
+(ADD '(IF-NEEDED A-S-O (STATE ?ADX CLOSED)
+        (AND (EQ (GET FRAME 'OPERATOR) 'TO-SDO) (ASSUMPTION-S-D ?ADX FRAME)))
+     'ASSUMPTION)
+
 ;; A-LINK: where the robot must be for the first action of a plan is left to the
 ;; LINKER (LINKAGE, 6.4.4); the domain names the predicate, lib/ does the rest.
 (ADD '(IF-NEEDED A-LINK (INROOM HAIRRY-REASONER ?ALR)

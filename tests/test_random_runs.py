@@ -94,20 +94,37 @@ NO_LOOK = ("the goals can be met in the true world, but the run gives up: a plan
 ASK_OUTSIDE = ("IS (NEXTTO box door) ? is asked in a room the box is not in: the observation "
                "environment comes from the planner's hypothetical world (U-NBD reads INROOM from "
                "PRESENT), not from the real-world model")
-TRAPPED = ("the robot shuts itself in: it closes D1-6 from R6 (a goal of the second class, taken "
-           "first), and both doors of R6 open into R6, so it cannot open them from inside to go "
-           "and close D1-3; the thesis's CONTROLLER does not look ahead for this, nor do we")
-CONFLICT = ("three goals that interact -- BOX3 in R5, BOX1 next to BOX3 and next to BOX2 -- can "
-            "only all hold with the three boxes in R5; the CONTROLLER meets the NEXTTO goals in R1 "
-            "first and then cannot move BOX3 without undoing them (no goal ordering of ours sees it)")
-KNOWN_FAILURES: Dict[str, str] = {
-    "seed15": TRAPPED, "seed39": CONFLICT,
+KNOWN_FAILURES: Dict[str, str] = {}
+
+# Seeds that once ended with solvable goals unmet, each kept (beyond the CI range too) with
+# what went wrong; docs/fidelity.md, "Beyond the thesis", says what the planner does now.
+REGRESSIONS: Dict[int, str] = {
+    15: ("the robot shut itself in: it closed D1-6 from R6 (both of R6's doors open into R6) "
+         "before going to close D1-3; and (STATE D1-3 CLOSED) was planned in the model of the "
+         "D1-6 plan, CLOSED being taken for an object the two goals share"),
+    39: ("three goals that interact -- BOX3 in R5, BOX1 next to BOX3 and next to BOX2 -- can only "
+         "all hold with the three boxes in R5; the NEXTTO goals were met in R1 first, and BOX3 could "
+         "not be moved without undoing them"),
+    102: ("all three boxes must end in R1; restoring the goals undone pushed the same box back and "
+          "forth, every protection being set aside at once, and a goal being planned for again "
+          "counted as protected where it did not hold"),
+    115: ("(NEXTTO BOX1 BOX3), planned after (INROOM BOX1 R2), pushes BOX1 to BOX3 in R9 (ASSUMPTION-S-B's "
+          "WHERE-IS finds BOX1 where the real world has it, R1, not in R2 where the earlier plan "
+          "leaves it), and restoring the goals then pushed BOX1 back and forth; it still plans so, "
+          "and the restoring now brings BOX3 to BOX1"),
+    129: "the same box pushed to and fro between two goals' rooms",
+    161: ("no link into the plan of (INROOM BOX1 R8) could be planned for want of door states the "
+          "robot could not see, and it did not go to look; going to look for the goal later, the "
+          "planning was not tried again after the last look"),
+    183: ("planning during execution set the satisfied goals' protections aside before looking for "
+          "a box's NEXTTO facts it could not see, and undid (INROOM BOX1 R1) over and over"),
+    238: "BOX1 pushed out of R2 and back for the NEXTTO goals (protections all set aside at once)",
 }
 
 
 def cases() -> List[Case]:
-    """Every run case: the seeds, then the tiny reproductions."""
-    return [case(s) for s in SEEDS] + TINY
+    """Every run case: the seeds, the regression seeds not among them, then the tiny reproductions."""
+    return [case(s) for s in SEEDS] + [case(s) for s in REGRESSIONS if s not in SEEDS] + TINY
 
 
 def case_params():

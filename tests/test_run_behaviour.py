@@ -130,3 +130,70 @@ def test_planning_stops_at_its_step_limit(capsys):
     assert main(["solve", "(nextto box5 box2)", "--world", world("example-1.lisp"), "--max-steps", "3"]) == 1
     out = capsys.readouterr().out
     assert "NO PLAN FOUND FOR MG1 (NEXTTO BOX5 BOX2)" in out
+
+
+# ---------------------------------------------------------------------------
+# Floor plans nobody has seen (docs/fidelity.md, "Beyond the thesis")
+# ---------------------------------------------------------------------------
+
+
+def corridor(tmp_path, n, into, open_doors, known=()):
+    """Rooms R1..Rn in a row, the robot in R1; door Di-(i+1) opens into the higher room when
+    into[i-1] is 'b', else into the lower one; the doors of open_doors are open in the true
+    world, the facts of known are known from the start.  The domain files and the world file."""
+    from interpreter.floorgen import Door, FloorPlan
+
+    rooms = [f"R{i}" for i in range(1, n + 1)]
+    doors = [Door(f"D{i}-{i + 1}", f"R{i}", f"R{i + 1}", f"R{i + 1}" if into[i - 1] == "b" else f"R{i}")
+             for i in range(1, n)]
+    plan = FloorPlan(0, {}, rooms, doors, [], "R1", {}, list(open_doors), {})
+    floor, world_file = plan.write(str(tmp_path))
+    if known:
+        with open(floor, "a", encoding="utf-8") as f:
+            f.write("(ADD-FACTS INITIAL '(" + " ".join(known) + "))\n")
+    return [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], world_file
+
+
+@pytest.mark.parametrize("d23_open", [True, False])
+def test_a_door_whose_state_is_unknown_is_planned_to_be_closed(tmp_path, d23_open):
+    """6.4.2's logical assumption for (STATE D2-3 OPEN) "as a precondition to close the door":
+    the goal is planned at once; seen open, the door is closed; seen closed, the goal holds and
+    the plan (and the link into it) is dropped."""
+    domain, w = corridor(tmp_path, 3, "bb", ["D1-2", "D2-3"] if d23_open else ["D1-2"])
+    r = solve(["(state d2-3 closed)"], domain, w)
+    assert r.satisfied() and not r.run.unmet
+    assert "FINISHED PLANNING MG1 (STATE D2-3 CLOSED)" in r.run.transcript.lines
+    acts = actions(r)
+    if d23_open:
+        assert acts[-2:] == ["(GOTOD D2-3)", "(CLOSE D2-3)"]
+    else:
+        assert acts == ["(GOTOD D1-2)", "(GOTHRUDR D1-2 R2)"]
+
+
+def test_the_robot_looks_its_way_down_a_corridor(tmp_path):
+    """Every door opens towards the robot and none is known: no route can be planned, or
+    assumed, past the next door; the robot goes to each in turn, looks, and plans again."""
+    domain, w = corridor(tmp_path, 6, "aaaaa", ["D1-2", "D2-3", "D3-4", "D4-5", "D5-6"])
+    r = solve(["(state d5-6 closed)"], domain, w)
+    assert r.satisfied() and not r.run.unmet
+    assert actions(r)[-2:] == ["(GOTOD D5-6)", "(CLOSE D5-6)"]
+    assert [str(room) for room, _, _ in r.run.observer.questions] == ["R1", "R2", "R3", "R4", "R5"]
+
+
+def test_a_plan_that_would_shut_the_robot_in_waits(tmp_path):
+    """Both doors open into R1 and R2: closing D1-2 from R1 (its plan needs no link) would
+    leave the robot no way to R2, where D2-3 is closed, so that plan goes second."""
+    domain, w = corridor(tmp_path, 3, "aa", ["D1-2", "D2-3"], ["(STATE D1-2 OPEN)", "(STATE D2-3 OPEN)"])
+    r = solve(["(state d2-3 closed)", "(state d1-2 closed)"], domain, w)
+    assert r.satisfied() and not r.run.unmet
+    assert actions(r) == ["(GOTOD D1-2)", "(GOTHRUDR D1-2 R2)", "(GOTOD D2-3)", "(CLOSE D2-3)",
+                          "(GOTOD D1-2)", "(GOTHRUDR D1-2 R1)", "(GOTOD D1-2)", "(CLOSE D1-2)"]
+
+
+def test_two_door_goals_are_about_different_doors(tmp_path):
+    """A goal's objects are what the initial model types (boxes, doors, rooms): the CLOSED of
+    (STATE D1-2 CLOSED) is no object, so that goal's plan is not made in the model of the other
+    door's plan, nor made to wait for it (6.9.1)."""
+    domain, w = corridor(tmp_path, 3, "aa", ["D1-2", "D2-3"], ["(STATE D1-2 OPEN)", "(STATE D2-3 OPEN)"])
+    r = solve(["(state d2-3 closed)", "(state d1-2 closed)"], domain, w)
+    assert all(not mg.deps for mg in r.run.mgs)

@@ -216,8 +216,14 @@
     done)
 
   (defn objects [self goal]
-    "The objects a goal is about, other than the robot."
-    (lfor x (lisp-items (cdr goal)) :if (and (isinstance x Symbol) (!= x ROBOT)) x))
+    "The objects a goal is about, other than the robot: those the initial model gives a TYPE."
+    ;; A value such as CLOSED in (STATE D1-3 CLOSED) names no object: two doors'
+    ;; states are about different doors (Appendix I types every box, door and room).
+    (setv initial (.session.initial self))
+    (lfor x (lisp-items (cdr goal))
+          :if (and (isinstance x Symbol) (!= x ROBOT)
+                   (.session.interp.db.here-item self (lisp-list (S "TYPE") x (S "?")) initial))
+          x))
 
   (defn prior-plan [self goal earlier]
     "The last earlier plan that changes a fact about goal's objects, or None."
@@ -261,7 +267,7 @@
 
   (defn execute-class [self mgs]
     "Link and execute the class's plans one at a time (chapter 8)."
-    (setv source "INITIAL" rounds 0)
+    (setv source "INITIAL" rounds 0 looks 0)
     (while True
       (setv pending (lfor mg mgs :if (not (or mg.executed mg.failed)) mg))
       (when (not pending) (break))
@@ -275,7 +281,14 @@
           (.append self.unmet #(mg.goal "no link into its plan could be found"))
           (setv mg.failed True))
         (break))
-      (setv choice (.linker.choose self avail source))
+      (setv choice (.linker.choose self avail source :pending pending))
+      (when (and (is choice None) (< looks self.executor.max-looks)
+                 (.executor.look-for self self.linker.wanted 0))
+        ;; Not in the thesis: no link could be planned for want of facts the robot
+        ;; cannot see from here; it has gone where one can be seen, and links again.
+        (+= looks 1)
+        (-= rounds 1)
+        (continue))
       (when (and choice choice.broken)
         ;; Replan the goal to accept the link; if the new plan does not, link again.
         (.replan self choice.mg choice.alt choice.broken)
@@ -294,7 +307,7 @@
       (setv mg.alts [choice.alt] self.link-roots [])
       (try
         (when choice.link
-          (.executor.execute self choice.link (.linker.caveats self choice.alt)))
+          (.executor.execute self choice.link (.linker.caveats self choice.alt) :serves choice.alt.root))
         (.executor.execute self choice.alt.root)
         (when (!= (.session.known self mg.goal) "TRUE")
           ;; The plan ran but its goal does not hold: plan it afresh from here.

@@ -22,6 +22,13 @@
     (setv self.tag tag self.ex ex)
     None))
 
+(defclass GoalHolds [Exception]
+  "Unwinds execution to a node whose goal has come to hold (chapter 8: the PROG is dropped)."
+  (defn __init__ [self node]
+    (.__init__ (super) node.name)
+    (setv self.node node)
+    None))
+
 (defclass Executor []
   "Executes plans against the real world (simulated or asked), planning as it goes."
   (defn __init__ [self run]
@@ -31,13 +38,15 @@
           self.observer run.observer
           self.stats run.stats
           self.open []              ; the plans being executed, outermost first
+          self.nodes []             ; the condition nodes being executed, outermost first
           self.caveats []           ; (cond doors) of the LINKAIDs the running link must keep
           self.started 0            ; where the running plan's actions begin in the review
           self.max-depth 8          ; execution planning nested deeper than this fails
           self.max-rounds 8         ; attempts to meet an action's preconditions
-          self.max-looks 4          ; times planning may go and look for missing facts
+          self.max-looks 12         ; times planning may go and look for missing facts
           self.looking 0            ; how deep in going to look we are
-          self.max-look-depth 2)    ; looking while going to look, this deep at most
+          self.max-look-depth 2     ; looking while going to look, this deep at most
+          self.max-look-rounds 8)   ; rings of rooms tried outwards when going to look
     None)
 
   (defn known [self c]
@@ -47,12 +56,18 @@
   ;; ------------------------------------------------------------------
   ;; PROG, FACT, ASSUMPTION and ACTION (chapter 8)
 
-  (defn execute [self root [caveats []]]
+  (defn execute [self root [caveats []] [serves None]]
     "Execute one plan (a link, with the caveats of the plan it links, or a main goal)."
+    ;; serves: the main-goal plan a link leads into; when its goal comes to hold on
+    ;; the way, the link is dropped with it.
     (.append self.open root)
+    (when serves (.append self.nodes serves))
     (setv self.caveats caveats self.started (len self.run.review))
     (try (.execute-node self root 0)
+         (except [g GoalHolds]
+           (when (or (is serves None) (is-not g.node serves)) (raise)))
          (finally (.remove self.open root)
+                  (when serves (.remove self.nodes serves))
                   (setv self.caveats []))))
 
   (defn forbidden? [self e]
@@ -70,12 +85,24 @@
   (defn execute-node [self node depth]
     "A condition PROG: dropped when its goal already holds, else its EXECUTE frame is run."
     (when (= (.known self node.goal) "TRUE") (return))
-    (try (.execute-ex self node.ex depth)
-         (except [sc TakeShortcut]
-           ;; Everything down to the tagged node is dropped; the replacement runs.
-           (when (!= sc.tag node.name) (raise))
-           (+= self.stats.shortcuts 1)
-           (.execute-ex self sc.ex depth))))
+    (.append self.nodes node)
+    (try (try (.execute-ex self node.ex depth)
+              (except [sc TakeShortcut]
+                ;; Everything down to the tagged node is dropped; the replacement runs.
+                (when (!= sc.tag node.name) (raise))
+                (+= self.stats.shortcuts 1)
+                (.execute-ex self sc.ex depth)))
+         (except [g GoalHolds]
+           (when (is-not g.node node) (raise)))
+         (finally (.pop self.nodes))))
+
+  (defn plan-for-false [self c depth]
+    "A condition found false: plan for it, unless a goal it serves has come to hold meanwhile."
+    ;; E.g. a door to be closed, its state assumed (6.4.2), is seen closed already:
+    ;; the PROG whose goal holds is dropped (chapter 8), outermost first.
+    (for [node self.nodes]
+      (when (= (.known self node.goal) "TRUE") (raise (GoalHolds node))))
+    (.achieve self c depth))
 
   (defn execute-ex [self ex depth]
     "Run an EXECUTE frame: its preconditions in order, then its action."
@@ -96,7 +123,7 @@
     (when (and (= k "UNKNOWN") (.observer.observe-if-possible self c))
       (setv k (.known self c)))
     (cond (= k "TRUE") (.count-satisfied self depth)
-          (= k "FALSE") (.achieve self c depth)
+          (= k "FALSE") (.plan-for-false self c depth)
           ;; Unknown and not visible here: decide once it is seen, or at the action.
           True (.append deferred c)))
 
@@ -114,7 +141,7 @@
       (setv k (.known self c))
       (when (!= k "UNKNOWN")
         (.remove deferred c)
-        (if (= k "TRUE") (.count-satisfied self depth) (.achieve self c depth)))))
+        (if (= k "TRUE") (.count-satisfied self depth) (.plan-for-false self c depth)))))
 
   (defn count-satisfied [self depth]
     "Count a precondition of a main-goal or link plan found true when it came to be executed."
@@ -132,7 +159,7 @@
         (return))
       (when (pattern-vars unmet)
         (raise (ExecutionError f"cannot execute {(.show self action)}: nothing satisfies {(.show self unmet)}")))
-      (.achieve self unmet depth))
+      (.plan-for-false self unmet depth))
     (raise (ExecutionError f"cannot execute {(.show self action)}: its preconditions cannot all be met")))
 
   (defn first-unmet [self op b]
@@ -189,6 +216,8 @@
 
   (defn plan-for [self c [ignore-protection False]]
     "Plan c in detail from the present world: the plan, or the planner that failed and why."
+    ;; ignore-protection: True sets every satisfied goal's protection aside; a number
+    ;; sets aside those of goals ranked below it.
     (setv planner (Planner self.session :phase "EXECUTION" :min_rank 1
                            :observe self.observer.observe-missing
                            :max_steps self.run.max-steps :ignore-protection ignore-protection))
@@ -197,37 +226,85 @@
 
   (defn plan-or-look [self c depth]
     "Plan c; when that fails for want of facts, look for them and try again (not in the thesis)."
-    (for [_ (range self.max-looks)]
-      (setv #(alts planner err) (.plan-for self c))
-      (when alts (return alts))
-      ;; What the satisfied goals protect may be what stands in the way; they are
-      ;; restored afterwards (the CONTROLLER plans again for a goal undone).
-      (when self.session.protected
-        (setv #(alts _ _) (.plan-for self c :ignore-protection True))
-        (when alts (return alts)))
-      (when (or (>= self.looking self.max-look-depth)
-                (not (.look-for self (lfor f planner.failures f.cond) depth)))
-        (break)))
-    (raise (ExecutionError (+ f"cannot satisfy {(.show self c)}: " err.message))))
+    ;; What the satisfied goals protect may be what stands in the way: if no plan
+    ;; keeps them all, the least critical protections are set aside first (6.1:
+    ;; rank is criticality), then all; the CONTROLLER plans again for a goal undone.
+    ;; At each of these, what is missing is looked for before going on: with it
+    ;; known, the plan may keep more.  Every look learns a fact, so this ends.
+    (setv looks 0 first-err None)
+    (for [level (+ [False] (.relaxations self))]
+      (while True
+        (setv #(alts planner err) (.plan-for self c :ignore-protection level))
+        (when alts (return alts))
+        (when (is first-err None) (setv first-err err))
+        (when (or (>= looks self.max-looks) (>= self.looking self.max-look-depth)
+                  (not (.look-for self (lfor f planner.failures f.cond) depth)))
+          (break))
+        (+= looks 1)))
+    (raise (ExecutionError (+ f"cannot satisfy {(.show self c)}: " first-err.message))))
+
+  (defn relaxations [self]
+    "The ways to set protections aside, least first: rank thresholds, then True (all)."
+    (if self.session.protected
+        (+ (cut (sorted (set (gfor p self.session.protected
+                                   (.session.domain.rank self (car p)))))
+                1 None)
+           [True])
+        []))
 
   (defn look-for [self facts depth]
     "Learn one of the facts planning wanted: ask if it is visible here, else go where it is."
-    (setv facts (lfor #(k f) (enumerate facts) :if (not-in f (cut facts 0 k)) f))
+    (setv facts (.distinct self facts))
     (for [f facts]
       (when (.observer.observe-if-possible self f) (return True)))
+    (setv before (len self.observer.asked) tried #{(.session.robot-room self)} seen (set facts))
     (+= self.looking 1)
     (try
-      (for [f facts]
-        (setv #(missing env) (.session.unknown-env self f))
-        (setv items (if missing (lisp-items env) []))
-        (when (or (< (len items) 2) (!= (get items 0) "CONCLUSIVE")) (continue))
-        (for [room (lisp-items (get items 1))]
-          (try (.achieve self (.session.robot-in self room) (+ depth 1))
-               (except [ExecutionError] (continue)))
-          (when (!= (.session.known self f) "UNKNOWN") (return True))
-          (when (.observer.observe-if-possible self f) (return True))))
+      ;; Each room the facts can be seen from (their CONCLUSIVE environments) in turn,
+      ;; as EXECUTION PLANNING.  When no route to any of them can be planned for want
+      ;; of facts, the rooms those can be seen from are tried next, and so on outwards
+      ;; from the robot; the caller plans again with what it has learned.
+      (for [_ (range self.max-look-rounds)]
+        (setv rooms (.viewpoints self facts tried) wanted [] done False)
+        (when (not rooms) (break))
+        (for [r rooms]
+          (.add tried r)
+          (setv goal (.session.robot-in self r))
+          (+= self.stats.planned 1)
+          (.say self.transcript f"EXECUTION PLANNING BEGINNING {(.show self goal)}")
+          (setv #(alts planner _) (.plan-for self goal))
+          (if alts
+              (do (setv root (. (get alts 0) root))
+                  (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self goal)}")
+                  (.append self.open root)
+                  (try (.execute-node self root (+ depth 1))
+                       (except [ExecutionError] (continue))
+                       (finally (.remove self.open root)))
+                  (setv done True))
+              (.extend wanted (lfor f planner.failures f.cond)))
+          ;; Something was seen while planning or going: the caller plans again.
+          (when (or done (> (len self.observer.asked) before)) (setv done True) (break)))
+        (when done (break))
+        (setv facts (lfor f (.distinct self wanted) :if (not-in f seen) f))
+        (.update seen facts))
+      (for [f facts] (.observer.observe-if-possible self f))
       (finally (-= self.looking 1)))
-    False)
+    (> (len self.observer.asked) before))
+
+  (defn distinct [self xs]
+    "xs without repeats, in order."
+    (lfor #(k x) (enumerate xs) :if (not-in x (cut xs 0 k)) x))
+
+  (defn viewpoints [self facts tried]
+    "The rooms, not in tried, from which one of facts can be seen (CONCLUSIVE), in order."
+    (setv rooms [])
+    (for [f facts]
+      (setv #(missing env) (.session.unknown-env self f))
+      (setv items (if missing (lisp-items env) []))
+      (when (and (>= (len items) 2) (= (get items 0) "CONCLUSIVE"))
+        (for [r (lisp-items (get items 1))]
+          (when (and (not-in r tried) (not-in r rooms)) (.append rooms r)))))
+    rooms)
 
   (defn show [self x]
     "The printed form of a datum."

@@ -30,7 +30,8 @@
     (setv self.run run
           self.session run.session
           self.transcript run.transcript
-          self.saved {})            ; (from, to) -> link alternatives planned before (7.2)
+          self.saved {}             ; (from, to) -> link alternatives planned before (7.2)
+          self.wanted [])           ; the unknown facts the last link planning failed on
     None)
 
   (defn linkconditions [self alt]
@@ -46,20 +47,31 @@
     (setv hits (.session.interp.db.getall self pattern (.session.initial self)))
     (if hits (get (get hits 0) 0) pattern))
 
-  (defn choose [self mgs source [strict True]]
+  (defn choose [self mgs source [strict True] [pending None]]
     "Link one of mgs: a Choice (its broken LINKAIDs, if any, call for a replan, 7.3), or None."
-    (setv free [] pairs [])
+    ;; pending: every plan of the class still to run (mgs are those that may run now)
+    (setv pending (or pending mgs))
+    (setv free [] pairs [] self.wanted [])
     (for [mg mgs]
       (for [alt mg.alts]
         (setv lcs (.linkconditions self alt))
         (if (or (not lcs) (= (.session.known self (get (get lcs 0) 1)) "TRUE"))
             (.append free #(mg alt))
             (.append pairs #(mg alt (get lcs 0))))))
+    (setv fallback None)
     (when free
       ;; Already linked: the LINKCONDITION holds where the robot is (9.1, 6:42:34).
       (setv #(mg alt) (.one-in-one-out self free))
-      (return (Choice mg alt None)))
-    (when (not pairs) (return None))
+      (if (.strands? self mg alt None pending)
+          ;; Not in the thesis: a plan after which the robot could not be linked to
+          ;; the other plans of the class (a door it closes shuts it in) waits, if
+          ;; another can go first and leave the robot a way on.
+          (do (setv others (lfor #(m a) free :if (not (.strands? self m a None pending)) #(m a)))
+              (cond others (return (Choice #* (get others 0) None))
+                    pairs (setv fallback (Choice mg alt None))
+                    True (return (Choice mg alt None))))
+          (return (Choice mg alt None))))
+    (when (not pairs) (return fallback))
     (setv links (.plan-links self pairs source))
     ;; (cost mg alt link-alternative link-name keeps-linkaids?) for every planned link
     (setv candidates [])
@@ -68,7 +80,7 @@
       (for [la alts]
         (.append candidates #((len (plan-actions la.root instantiate)) mg alt la name
                               (.broken-linkaids self la aids)))))
-    (when (not candidates) (return None))
+    (when (not candidates) (return fallback))
     ;; Only the shortest links are considered (7.2); when none of them keeps its
     ;; plan's LINKAIDs, that plan is replanned to accept the link (7.3).
     (setv shortest (min (gfor c candidates (get c 0))))
@@ -84,10 +96,50 @@
                 ok (if kept
                        (lfor c kept :if (= (get c 0) (min (gfor k kept (get k 0)))) c)
                        best-ones))))
-    (setv #(_ mg alt la name broken) (get (.one-in-one-out self (lfor c ok #((get c 1) c))) 1))
+    (setv pick (get (.one-in-one-out self (lfor c ok #((get c 1) c))) 1))
+    (when (.strands? self (get pick 1) (get pick 2) (. (get pick 3) root) pending)
+      ;; As above: another link that keeps its plan's LINKAIDs and leaves the robot
+      ;; a way on goes first; if there is none, the plan already linked does.
+      (setv others (lfor c (sorted candidates :key (fn [c] (get c 0)))
+                         :if (and (not (get c 5)) (is-not c pick)
+                                  (not (.strands? self (get c 1) (get c 2) (. (get c 3) root) pending)))
+                         c))
+      (cond others (setv pick (get others 0))
+            fallback (return fallback)))
+    (setv #(_ mg alt la name broken) pick)
     (.say self.transcript f"LINKS SUCCESSFULLY PLANNED ({name})")
     ;; A goal is replanned once; after that its link is taken as it is.
     (Choice mg alt la.root (if (and strict (not mg.replanned)) broken []) la.root.goal))
+
+  (defn strands? [self mg alt link mgs]
+    "True when, after link and alt, no link to some other plan of mgs could be planned."
+    (setv others (lfor m mgs :if (is-not m mg) m))
+    (when (not others) (return False))
+    ;; The world the plan leaves, as the plan expects it (6.9.2's OUT-WORLD), with
+    ;; the real world under it; nothing is asked about a world not yet there.
+    (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps 3000))
+    (setv ctx (.push (.session.initial self)) added (set))
+    (when link (.replay planner link ctx added None None))
+    (.replay planner alt.root ctx added None None)
+    ;; The trial links are thrown away: the frame names they took are given out
+    ;; again, so that the run's names are those of the plans it keeps.
+    (setv frames self.session.interp.db.frames counter frames.counter)
+    (try
+      (for [m others]
+        (setv goals (lfor a m.alts :setv lcs (.linkconditions self a) :if lcs (get (get lcs 0) 1)))
+        (when (and goals
+                   (not (any (gfor g goals (.session.interp.db.here-item self g ctx))))
+                   (not (any (gfor g goals (.can-link? self g ctx)))))
+          (return True)))
+      (finally (setv frames.counter counter)))
+    False)
+
+  (defn can-link? [self goal world]
+    "True when a link to goal can be planned from world."
+    (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps 3000))
+    (try (setv r (.plan planner "LINK" goal world))
+         (bool r)
+         (except [PlanningError] False)))
 
   (defn caveats [self alt]
     "The caveats of a link into alt (7.2): (cond doors) of each LINKAID with doors."
@@ -171,6 +223,7 @@
       (if (and saved (all (gfor la saved (.still-valid? self la))))
           (setv (get entry 1) saved)
           (.append todo #(key entry))))
+    (setv self.wanted [])
     (when todo
       ;; Every link is planned at once, breadth first in "parallel" (7.1).
       (setv planner (Planner self.session :phase "LINK" :min_rank 2
@@ -181,6 +234,7 @@
                                                    :if (= (to-string c) (get key 1)) c) 0))))
       (try (setv dones (.plan-many planner "LINK" goals (.session.initial self)))
            (except [PlanningError] (setv dones (lfor _ todo []))))
+      (setv self.wanted (lfor f planner.failures f.cond))
       (for [#(#(key entry) alts) (zip todo dones)]
         (setv (get entry 1) alts (get self.saved key) alts)
         (setv self.run.link-roots (+ self.run.link-roots (lfor a alts a.root)))))

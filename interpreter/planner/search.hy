@@ -61,6 +61,7 @@
           ;; session's satisfied main goals: the goals planned before this one.
           self.protect (.get kw "protect" [])
           ;; ignore-protection: plan as if the satisfied main goals were not protected
+          ;; (True), or only those ranked at least this (a number)
           self.ignore-protection (.get kw "ignore_protection" False)
           ;; forbid: conditions not to be assumed (a replan around a broken LINKAID, 7.3)
           self.forbid (.get kw "forbid" [])
@@ -106,7 +107,7 @@
 
   (defn roots [self kind name goal]
     "One plan root per operator that achieves goal."
-    (lfor #(op mb) (.operators-for self goal) (CondNode kind name goal (.make-ex self op mb))))
+    (lfor #(op mb) (.operators-for self goal self.world) (CondNode kind name goal (.make-ex self op mb))))
 
   (defn shortcuts [self done]
     "Give completed plans their shortcuts (6.7.2), in the phases that make them."
@@ -326,7 +327,7 @@
   (defn use-operators [self alt pcs i e cond]
     "Satisfy entry i by a sub-plan for each relevant operator (one alternative each)."
     (when (.ancestor-goal? self alt pcs cond) (return []))
-    (setv results [] ops (.operators-for self cond))
+    (setv results [] ops (.operators-for self cond (get self.current 3)))
     (for [#(k #(op mb)) (enumerate ops)]
       (setv target (if (= k 0) alt (.clone alt)))
       (setv tpcs (.find-pcs self target pcs.name))
@@ -336,25 +337,38 @@
       (.append results #("action" target)))
     results)
 
-  (defn operators-for [self cond]
-    "The operators that achieve cond without undoing a protected condition."
-    (lfor #(op mb) (.domain.operators-for self cond) :if (not (.violates? self op mb)) #(op mb)))
+  (defn operators-for [self cond [world None]]
+    "The operators that achieve cond without undoing a protected condition (that holds in world)."
+    (lfor #(op mb) (.domain.operators-for self cond) :if (not (.violates? self op mb world)) #(op mb)))
 
-  (defn violates? [self op mb]
+  (defn violates? [self op mb [world None]]
     "True when op (bound by mb) deletes a protected condition it does not add back."
     (setv adds (lfor #(_ a) op.additions (instantiate a mb)))
+    ;; A satisfied main goal that no longer holds where the operator would be applied
+    ;; (it is being planned for again) cannot be undone; the goals planned before this
+    ;; one in its class are held wherever they are (their plans have not run yet).
+    (setv held (+ (lfor p (.held-protections self)
+                        :if (or (is world None) (.db.here-item self (car p) world)) p)
+                  self.protect))
     (for [#(_ d) op.deletions]
       (setv pattern (instantiate d mb))
       ;; A deletion about no particular object could match anything; only one
       ;; naming an object is held against the protections.
       (when (any (gfor x (lisp-items (cdr pattern))
                        (and (isinstance x Symbol) (not (.startswith x "?")))))
-        (for [p (if self.ignore-protection self.protect (+ self.session.protected self.protect))]
+        (for [p held]
           (setv c (car p))
           (when (and (is-not (pmatch pattern c {} self.interp) None)
                      (not (any (gfor a adds (equal a c)))))
             (return True)))))
     False)
+
+  (defn held-protections [self]
+    "The satisfied main goals' protections this planning holds (ignore-protection: all, or a rank)."
+    (setv ip self.ignore-protection)
+    (cond (is ip True) []
+          (or (is ip False) (is ip None)) self.session.protected
+          True (lfor p self.session.protected :if (>= (.domain.rank self (car p)) ip) p)))
 
   (defn make-ex [self op mb]
     "A new EXECUTE frame with its PCS frame, every precondition pending."
