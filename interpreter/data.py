@@ -113,8 +113,8 @@ def length(lst: Any) -> int:
 
 # EQUAL compares nested lists by recursion, which takes exponential time on lists that
 # share their parts (n rounds of (SETQ A (LIST A A)) make 2^n leaves of 2n cells) and
-# never ends on circular ones.  Past this many cells, or this deep, one comparison
-# starts again with `equal_shared`, which compares each pair of cells once.
+# never ends on circular ones.  Past this many cells, or past Python's recursion limit,
+# one comparison starts again with `equal_shared`, which compares each pair of cells once.
 EQUAL_CELLS = 100_000
 
 

@@ -49,7 +49,7 @@ def item_key(x: Any) -> Any:
 
 
 def _list_key(x: Cons, left: int, depth: int):
-    """(item_key of the list x, what is left of `left` cells); _TooLarge past 0 cells or depth."""
+    """(item_key of the list x, what is left of `left` cells); _TooLarge once cells or depth run out."""
     if depth < 0:
         raise _TooLarge()
     out = []
