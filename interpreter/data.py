@@ -25,9 +25,12 @@ class Symbol(str):
 
     # str subclasses cannot take non-empty __slots__, so each occurrence the
     # reader makes carries its position in the instance dict.
+    pos: Optional[Pos] = None   # a class default: a symbol made without a position has no dict
+
     def __new__(cls, name: str, pos: Optional[Pos] = None):
         self = str.__new__(cls, name)
-        self.pos = pos
+        if pos is not None:
+            self.pos = pos
         return self
 
     def __repr__(self) -> str:
@@ -68,14 +71,16 @@ class Cons:
         return equal(self, other)
 
     def __hash__(self) -> int:
-        return hash(tuple(_hashable(x) for x in self))
+        items = []
+        cell = self
+        while type(cell) is Cons:
+            x = cell.car
+            items.append(hash(x) if type(x) is Cons else x)
+            cell = cell.cdr
+        return hash(tuple(items))
 
     def __repr__(self) -> str:
         return f"<Cons {to_str(self)}>"
-
-
-def _hashable(x):
-    return x if type(x) is not Cons else hash(x)
 
 
 def lisp_list(*items: Any) -> Any:

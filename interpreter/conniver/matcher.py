@@ -210,12 +210,16 @@ def instantiate(pattern: Any, bindings: Optional[dict] = None, env: Any = None) 
     """Replace ?X, =?X and (!R ?X P) by X's value where bound (bindings, then env); share unchanged parts."""
     if env is not None and not isinstance(env, MatchEnv):
         env = env_for(env)
+    if not bindings and (env is None or env._lookup is None):
+        return pattern  # nothing to replace a variable by: _inst would give `pattern` back
     return _inst(pattern, bindings or {}, env or NO_ENV)
 
 
 def _value(name: str, b: dict, env: MatchEnv) -> Any:
     v = b.get(name, UNBOUND)
     if v is UNBOUND:
+        if env._lookup is None:
+            return UNBOUND
         v = env.lookup(Symbol(name))
     return UNBOUND if isinstance(v, Link) else v
 
@@ -263,6 +267,24 @@ def pattern_vars(x: Any, out: Optional[dict] = None) -> dict:
                 items.append(y)
             stack.extend(reversed(items))
     return out
+
+
+def has_vars(x: Any) -> bool:
+    """True when pattern_vars(x) would name a variable: some ?X or =?X occurs (a lone ? does not count)."""
+    # pattern_vars without the dict and the Symbols: the planner asks this of every condition.
+    stack = [x]
+    while stack:
+        y = stack.pop()
+        while type(y) is Cons:
+            a = y.car
+            if type(a) is Cons:
+                stack.append(a)
+            elif type(a) is Symbol and (a[:1] == "?" and len(a) > 1 or a[:2] == "=?" and len(a) > 2):
+                return True
+            y = y.cdr
+        if type(y) is Symbol and (y[:1] == "?" and len(y) > 1 or y[:2] == "=?" and len(y) > 2):
+            return True
+    return False
 
 
 def check_pattern(x: Any) -> None:

@@ -6,7 +6,7 @@
 (import interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [SUB SHORTCUT executes-ex]
         interpreter.planner.search [Planner]
-        interpreter.conniver.matcher [instantiate pattern-vars is-ground]
+        interpreter.conniver.matcher [instantiate has-vars is-ground]
         interpreter.data [lisp-list]
         interpreter.errors [HairryError PlanningError]
         interpreter.world [ActionRefused]
@@ -91,7 +91,7 @@
   (defn check-entry [self c deferred depth]
     "A FACT or ASSUMPTION: go on if c holds, plan for it if not, wait if it is unknown."
     ;; A pattern (an unbound variable) is left to the action's own check.
-    (when (pattern-vars c) (return))
+    (when (has-vars c) (return))
     (setv k (.known self c))
     (when (and (= k "UNKNOWN") (.observer.observe-if-possible self c))
       (setv k (.known self c)))
@@ -130,7 +130,7 @@
       (when (is unmet None)
         (.act self action op b)
         (return))
-      (when (pattern-vars unmet)
+      (when (has-vars unmet)
         (raise (ExecutionError f"cannot execute {(.show self action)}: nothing satisfies {(.show self unmet)}")))
       (.achieve self unmet depth))
     (raise (ExecutionError f"cannot execute {(.show self action)}: its preconditions cannot all be met")))
@@ -140,7 +140,7 @@
     (setv initial (.session.initial self))
     (for [#(rank p) (sorted op.preconditions :key (fn [rp] (- (get rp 0))))]
       (setv c (instantiate p b))
-      (if (pattern-vars c)
+      (if (has-vars c)
           (do (setv hits (.session.interp.db.getall self c initial b))
               (if hits
                   (setv b (dict (get (get hits 0) 1)))

@@ -4,7 +4,7 @@
 
 (import interpreter.planner.lisp [car cdr cadr S lisp-items]
         interpreter.planner.plan [walk-entries CondNode FACT ASSUMPTION PENDING SHORTCUT]
-        interpreter.conniver.matcher [instantiate pattern-vars]
+        interpreter.conniver.matcher [instantiate has-vars]
         interpreter.data [Cons lisp-list]
         interpreter.printer [to-string])
 
@@ -33,7 +33,7 @@
 
   (defn observe-if-possible [self c]
     "Ask about c if it is unknown, observable here and not yet asked; True if asked."
-    (when (pattern-vars c) (return False))
+    (when (has-vars c) (return False))
     ;; The cheap tests first: the question already asked needs no unknown theorem run.
     (setv q (.session.domain.question self c))
     (when (in q self.asked) (return False))
@@ -55,7 +55,7 @@
       (for [#(pcs _ e) (walk-entries root)]
         (when (in e.kind #(ASSUMPTION PENDING SHORTCUT))
           (setv c (instantiate e.cond pcs.bindings))
-          (when (and (not (pattern-vars c)) (not-in c seen))
+          (when (and (not (has-vars c)) (not-in c seen))
             (.add seen c) (.append out c)))
         ;; A shortcut's own plan matters as much as the shortcut (9.2, R11).
         (when (= e.kind SHORTCUT)

@@ -14,7 +14,7 @@
         interpreter.planner.lisp [car cdr cadr caddr S lisp-items]
         interpreter.planner.plan [Entry PcsNode ExNode CondNode walk-entries executes
                                   PENDING FACT ASSUMPTION SUB]
-        interpreter.conniver.matcher [match :as pmatch instantiate pattern-vars UNBOUND]
+        interpreter.conniver.matcher [match :as pmatch instantiate has-vars UNBOUND]
         interpreter.data [Cons Symbol lisp-list from-iter equal]
         interpreter.errors [PlanningError])
 
@@ -448,7 +448,7 @@
 
   (defn unbound-vars? [self c]
     "True when condition c still has a ?variable."
-    (bool (pattern-vars c)))
+    (has-vars c))
 
   (defn ground? [self c]
     "True when condition c has no variables and no wildcard."

@@ -7,7 +7,7 @@
         interpreter.planner.domain [Domain]
         interpreter.planner.search [Planner]
         interpreter.planner.plan [walk-entries alternatives-form outline-text SUB PENDING executes]
-        interpreter.conniver.matcher [match :as pmatch instantiate]
+        interpreter.conniver.matcher [match :as pmatch instantiate is-var]
         interpreter.data [Cons Symbol from-iter lisp-list equal]
         interpreter.evaluator [Interpreter]
         interpreter.paths [repo-root])
@@ -56,8 +56,15 @@
 
   (defn known-false? [self c]
     "True when the real-world model holds (NOT p) for a pattern p that c matches."
-    (for [#(f _) (.interp.db.getall self (lisp-list (S "NOT") (S "?")) (.initial self))]
-      (when (is-not (pmatch (cadr f) c {} self.interp) None) (return True)))
+    (setv head (if (isinstance c Cons) (car c) None))
+    (for [f (.candidates (.initial self) (S "NOT"))]
+      (when (not (and (isinstance (cdr f) Cons) (is (cdr (cdr f)) None))) (continue))
+      (setv p (cadr f))
+      ;; A different constant predicate cannot match: skip the matcher (the hot case).
+      (when (and (isinstance p Cons) (isinstance (car p) Symbol) (not (is-var (car p)))
+                 (!= (car p) head))
+        (continue))
+      (when (is-not (pmatch p c {} self.interp) None) (return True)))
     False)
 
   (defn unknown-env [self c [present None]]
