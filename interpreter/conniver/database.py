@@ -12,7 +12,7 @@ from ..data import Cons, Symbol, from_iter, lisp_list, to_str
 from ..errors import LispRuntimeError
 from .contexts import ABSENT, NOKEY, Context, Layer, atom_key, item_key
 from .frames import Frames, alist_to_dict, dict_to_alist
-from .matcher import UNBOUND, Link, MatchEnv, _m, check_pattern, instantiate, interp_env, match, \
+from .matcher import UNBOUND, Link, MatchEnv, _m, check_pattern, instantiate, is_ground, interp_env, match, \
     match_two_way
 from .methods import Method, MethodTable, is_method_form
 
@@ -214,8 +214,16 @@ class Database:
         """
         pk = self._const_key(goal.car, bindings) if type(goal) is Cons else NOKEY
         out = []
+        ground = not bindings and is_ground(goal)
+        env = self.env
         for m in self.table.candidates(kind, cls, pk):
-            r = match_two_way(m.pattern, goal, None, bindings, self.env)
+            if ground and m.one_way:
+                # The hot case (an unknown theorem on a ground fact): a one-way match.
+                b = {}
+                if _m(m.pattern, goal, b, env):
+                    out.append((m, b, {}) if goal_side else (m, b))
+                continue
+            r = match_two_way(m.pattern, goal, None, bindings, env)
             if r is not None:
                 out.append((m, r[0], r[1]) if goal_side else (m, r[0]))
         return out

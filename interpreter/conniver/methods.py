@@ -23,10 +23,23 @@ def is_method_form(x: Any) -> bool:
     return type(x) is Cons and type(x.car) is Symbol and x.car in KINDS
 
 
+def _mentions_env_var(x: Any) -> bool:
+    """True when a =?X symbol occurs anywhere in x."""
+    stack = [x]
+    while stack:
+        y = stack.pop()
+        if type(y) is Cons:
+            stack.append(y.car)
+            stack.append(y.cdr)
+        elif type(y) is Symbol and y[:2] == "=?" and len(y) > 2:
+            return True
+    return False
+
+
 class Method:
     """One filed method: kind, name, pattern, body forms, class, and every ?var it mentions."""
 
-    __slots__ = ("kind", "name", "pattern", "body_forms", "cls", "form", "vars", "pred_key")
+    __slots__ = ("kind", "name", "pattern", "body_forms", "cls", "form", "vars", "pred_key", "one_way")
 
     lisp_kind = "METHOD"
 
@@ -49,6 +62,9 @@ class Method:
         self.vars = list(pattern_vars(form.cdr.cdr))
         car = self.pattern.car
         self.pred_key = NOKEY if is_var(car) else atom_key(car)
+        # Without =?X (read from the environment on the goal side only), matching the
+        # pattern one way against a ground goal gives what two-way matching gives.
+        self.one_way = not _mentions_env_var(self.pattern)
 
     @property
     def body(self) -> Any:
