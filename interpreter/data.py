@@ -90,9 +90,8 @@ def lisp_list(*items: Any) -> Any:
 
 def from_iter(items: Iterable[Any], tail: Any = None) -> Any:
     """Build a Lisp list from a Python iterable, ending in `tail`."""
-    seq = list(items)
     result = tail
-    for x in reversed(seq):
+    for x in reversed(items if type(items) in (list, tuple) else list(items)):
         result = Cons(x, result)
     return result
 

@@ -549,7 +549,13 @@ class Interpreter:
                     v = values.get(a, UNBOUND)
                     args.append(self._eval_odd_symbol(a) if v is UNBOUND else v)
                 elif ta is Cons:
-                    args.append(self.eval(a))
+                    q = a.cdr
+                    if a.car == "QUOTE" and type(a.car) is Symbol and type(q) is Cons and q.cdr is None:
+                        # 'X inline, as QUOTE's special form gives it; the step is still counted.
+                        self.steps += 1
+                        args.append(q.car)
+                    else:
+                        args.append(self.eval(a))
                 else:
                     args.append(a)
                 cell = cell.cdr
