@@ -237,9 +237,12 @@ class Database:
         for k, v in (bindings or {}).items():
             frame[Symbol(str(k))] = None if type(v) is Link else v
         result = None
-        with interp.bindings(frame):
+        saved = interp.bind(frame.items())  # bind/unbind directly: no context-manager generator
+        try:
             for form in method.body_forms:
                 result = interp.eval(form)
+        finally:
+            interp.unbind(saved)
         return result
 
     def invoke(self, method: Method, bindings: Optional[dict] = None) -> Any:
