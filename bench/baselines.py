@@ -165,7 +165,11 @@ def _lower_bound(log: str) -> Optional[int]:
 class Task:
     """The export of one floor plan and goal list, translated once by Fast Downward."""
 
-    def __init__(self, session: Any, goals: Sequence[Any], facts: Iterable[Any], workdir: str) -> None:
+    def __init__(self, session: Any, goals: Sequence[Any], facts: Iterable[Any], workdir: str,
+                 keep_all: bool = False) -> None:
+        # keep_all: the translator keeps the variables the goals do not need, so that
+        # `search(goals=...)` can plan for other goals on the same grounding (bench/run --grow).
+        self.keep_all = keep_all
         self.session, self.goals = session, list(goals)
         self.operators, self.interp = session.domain.operators, session.interp
         self.floor = list(session.initial().facts())
@@ -190,7 +194,10 @@ class Task:
         (self.dir / "domain.pddl").write_text(self.export.domain)
         (self.dir / "problem.pddl").write_text(self.export.problem)
         self.export_cpu += time.process_time() - t
-        rc, out, cpu = run_fd(["--translate", "--sas-file", "task.sas", "domain.pddl", "problem.pddl"], str(self.dir))
+        args = ["--translate", "--sas-file", "task.sas", "domain.pddl", "problem.pddl"]
+        if self.keep_all:
+            args += ["--translate-options", "--keep-unimportant-variables"]
+        rc, out, cpu = run_fd(args, str(self.dir))
         self.translate_cpu += cpu
         self.translations += 1
         # The grounded task's size, as the translator reports it.
@@ -230,8 +237,8 @@ class Task:
             self._atom_values.append(atoms)
             self._none_value.append(none)
 
-    def sas_with(self, facts: Iterable[Any]) -> Optional[str]:
-        """The SAS task with initial state `facts`; None if a variable would get two values."""
+    def sas_with(self, facts: Iterable[Any], goals: Optional[Sequence[Any]] = None) -> Optional[str]:
+        """The SAS task with initial state `facts` (and goals, if given); None if it cannot say them."""
         # The state's atoms as Fast Downward names them, pred(a, b), the encoding's flags included.
         true = {f"{p}({', '.join(args)})" for p, args in self.export.state(facts)}
         values = []
@@ -248,13 +255,32 @@ class Task:
                 values.append(none)
             else:
                 return None              # a variable with no "none of those" value and no true atom
-        return self._head + "\n" + "\n".join(map(str, values)) + "\n" + self._tail
+        tail = self._tail
+        if goals is not None:
+            pairs = []
+            for p, args in self.export.state(goals):
+                if self.export.predicates.get(p) is None:
+                    continue             # the statics and flags state() adds: not goals
+                atom = f"{p}({', '.join(args)})"
+                hit = [(i, atoms[atom]) for i, atoms in enumerate(self._atom_values) if atom in atoms]
+                if not hit:
+                    return None
+                pairs.append(hit[0])
+            body = f"begin_goal\n{len(pairs)}\n" + "".join(f"{i} {v}\n" for i, v in pairs) + "end_goal"
+            tail = re.sub(r"begin_goal\n.*?end_goal", body, tail, count=1, flags=re.S)
+        return self._head + "\n" + "\n".join(map(str, values)) + "\n" + tail
 
     # -- searching -------------------------------------------------------------
 
-    def search(self, facts: Sequence[Any], config: str, cpu_limit: Optional[float] = None) -> Search:
+    def search(self, facts: Sequence[Any], config: str, cpu_limit: Optional[float] = None,
+               goals: Optional[Sequence[Any]] = None) -> Search:
         """Plan from the state `facts` with a search configuration (an --alias name or a --search string)."""
         facts = list(facts)
+        if goals is not None:
+            text = self.sas_with(facts, goals)
+            if text is None:
+                return Search("error", None, None, 0.0, config, log="goals not in the grounded task")
+            return self._run(text, config, cpu_limit)
         text = self.sas_with(facts)
         if text is None:                 # the grounded task cannot hold this state: ground again from it
             self.why_translated.append("state not representable")
@@ -262,6 +288,9 @@ class Task:
             text = self.sas_with(facts)
             if text is None:
                 raise BaselineError("the translated task cannot represent the state it was translated from")
+        return self._run(text, config, cpu_limit)
+
+    def _run(self, text: str, config: str, cpu_limit: Optional[float]) -> Search:
         self._searches += 1
         tag = f"s{self._searches}"
         sas = self.dir / f"{tag}.sas"
@@ -287,7 +316,7 @@ class Task:
         lb = _lower_bound(out) if "lmcut" in config or "astar" in config else None
         return Search(status, plan, steps, cpu, config, lb, out[-4000:])
 
-    def replays(self, facts: Sequence[Any], plan: Sequence[Any]) -> bool:
+    def replays(self, facts: Sequence[Any], plan: Sequence[Any], goals: Optional[Sequence[Any]] = None) -> bool:
         """True if `plan` executes from `facts` in hairry's simulator and ends with the goals holding."""
         world = World(list(facts))
         try:
@@ -295,7 +324,7 @@ class Task:
                 world.execute(a, self.operators, self.interp)
         except ActionRefused:
             return False
-        return all(world.holds(g) for g in self.goals)
+        return all(world.holds(g) for g in (self.goals if goals is None else goals))
 
     def plan_checked(self, facts: Sequence[Any], config: str, cpu_limit: Optional[float] = None,
                      reground_unsolvable: bool = True) -> Search:

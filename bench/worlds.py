@@ -79,9 +79,29 @@ QUICK: List[Spec] = EXAMPLES + [
 TEN = ("(NEXTTO BOX3 BOX1)", "(NEXTTO BOX5 BOX1)", "(NEXTTO BOX4 BOX3)", "(NEXTTO BOX6 BOX3)", "(STATE D1-2 OPEN)",
        "(INROOM BOX3 R14)", "(INROOM BOX1 R14)", "(STATE D1-3 CLOSED)", "(STATE D1-5 CLOSED)", "(STATE D1-12 CLOSED)")
 
-# Full: under 30 minutes.  Sizes 14 to 200 rooms, 1 to 10 goals.
+# Goals grown by `bench/run --select ROOMS:20 --grow --tries 1 --select-limit S` (plan.goals(60)'s
+# mix, then 60 door goals, each kept if lama-first still solves the set from the true world; the
+# run checks the set again).  A prefix of a solvable set is solvable: the suite takes prefixes.
+# 200 rooms (S = 20): 9 of the 120 candidates kept -- the rest unsolvable with the others, or
+# lama-first out of its 20 s on this loaded machine (plans of 330-350 steps).
+GRID200 = ("(INROOM BOX4 R144)", "(NEXTTO BOX6 BOX5)", "(STATE D178-192 CLOSED)", "(INROOM BOX6 R193)",
+           "(NEXTTO BOX6 BOX2)", "(STATE D43-44 CLOSED)", "(STATE D162-163 CLOSED)", "(STATE D71-85 OPEN)",
+           "(STATE D166-167 CLOSED)")
+# 50 rooms (S = 10): 16 kept.
+GRID50 = ("(NEXTTO BOX3 BOX1)", "(NEXTTO BOX1 BOX2)", "(NEXTTO BOX6 BOX3)", "(INROOM BOX3 R23)",
+          "(STATE D32-39 CLOSED)", "(STATE D23-30 OPEN)", "(STATE D43-50 CLOSED)", "(STATE D22-23 CLOSED)",
+          "(STATE D30-31 OPEN)", "(STATE D37-44 CLOSED)", "(STATE D46-47 CLOSED)", "(STATE D8-15 OPEN)",
+          "(STATE D17-24 CLOSED)", "(STATE D31-32 OPEN)", "(STATE D45-46 CLOSED)", "(STATE D16-17 CLOSED)")
+
+
+def _chosen(rooms: int, seed: int, layout: str, goals: Tuple[str, ...], p_open: float = 0.5) -> Spec:
+    return Spec(rooms, len(goals), seed, layout, p_open=p_open, chosen=goals)
+
+
+# Full: under 30 minutes.  Sizes 14 to 200 rooms, 1 to 16 goals.
 FULL: List[Spec] = EXAMPLES + [
     _g(14, 1, 1), _g(14, 3, 4), Spec(14, 10, 1, "graph", p_open=0.8, chosen=TEN),
-    _g(25, 5, 1, "graph"), _g(50, 3, 1),
+    _g(25, 5, 1, "graph"), _g(50, 3, 1), _chosen(50, 1, "grid", GRID50),
     _g(100, 3, 1),
+    _chosen(200, 1, "grid", GRID200[:3]), _chosen(200, 1, "grid", GRID200),
 ]

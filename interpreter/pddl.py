@@ -7,8 +7,8 @@ initially assumed OPEN).  Nothing here is written for boxes and rooms: each
 operator filed under TO becomes one PDDL action, the same operators that
 interpreter/world.py's simulator executes, so a PDDL plan replays in `World`.
 
-The encoding (plain :strips, no :typing, no conditional effects, so that
-pyperplan reads it):
+The encoding (the default, "strips": plain :strips, no :typing, no conditional
+effects, so that pyperplan reads it):
 
 * Objects.  Every atom the problem mentions (floor plan, world, goals, the
   operators' constants) is a `(:constants ...)` of the domain: the domain is
@@ -40,6 +40,38 @@ pyperplan reads it):
   listed is false); without a world file, the floor plan with those defaults.  The
   free-space problem differs only in the STATE of the doors that the floor plan
   gives no state: they are OPEN.  :goal is the conjunction of the goals.
+
+The "flags" encoding (`export(..., encoding="flags")`, what bench/run gives Fast
+Downward).  The expansion above makes every ground action that moves the robot or a
+box delete one fact per door and box: a 200-room floor grounds to millions of
+effects.  The flags encoding keeps plain STRIPS (plus :action-costs) and is still
+derived from the operators alone.  Objects fall into kinds by the restriction
+predicates true of them (BOX?, DOOR?, ROOM?, or none).  A class of facts -- a
+wildcard deletion's predicate, its wildcard places and a kind per argument, such as
+(NEXTTO <other> <door>) keyed by its first argument -- is *functional* when no
+operator can make two of its facts with one key true: every operator adding one
+deletes the key's wildcard pattern, every operator deleting one by another pattern
+deletes the key's pattern too, and no problem's state has two.  The robot's NEXTTO
+(of boxes, of doors) and a box's NEXTTO a door are functional; a box's NEXTTO
+another box is not (TO-NBB adds (NEXTTO BY BX) and leaves BY's other neighbours).
+For a functional class the encoding keeps a flag (none-nextto-box-anydoor ?bx: "this
+box stands by no door"), true in the problem's :init for each key with no fact.  An
+operator deleting the class by its wildcard either has the key's one fact in its
+precondition (TO-IRR's (NEXTTO HAIRRY-REASONER =?DX)): it deletes that fact and sets
+the flag; or it requires the flag (TO-NRD), and a release action of cost 0 --
+precondition the fact, effects not the fact and the flag -- stands in for the
+deletion.  Releases are no hairry action (`Export.action` gives None); with the
+costs, a plan's cost is its number of hairry actions, so optimal plans and bounds
+are those of the operators.  Every plan of one encoding maps onto the other (a
+release moved to just before the operator that deletes its fact).  Non-functional
+wildcard deletions are expanded as above, less the facts of functional classes.
+Two more size reductions, neither changing what a plan can do: an addition already
+in the precondition that no deletion can touch is left out (so Fast Downward's
+invariant synthesis finds the INROOM and STATE groups), and an operator whose ground
+actions are another's (TO-NBB-2 and TO-NBB-1) is written once.  A 200-room, 6-box
+grid grounds (Fast Downward's translator) to 12,800 operators and a task of 110,000
+in 13 s instead of millions (bench/README.md).  `costs=False` writes the same
+without costs, for a planner without them (pyperplan; release steps then count).
 
 The simulator checks a goal pattern's restrictions only when the ACTION binds
 all of the pattern's variables; the PDDL always checks them, so every PDDL plan
