@@ -2,7 +2,6 @@
 
 import glob
 from thesis_paths import THESIS_DIR
-import time
 
 import pytest
 from hypothesis import given, settings
@@ -412,14 +411,13 @@ def test_deep_unbalanced_is_incomplete():
     assert (info.value.pos.line, info.value.pos.col) == (1, 1)
 
 
-def test_large_file_reads_fast():
-    """A few thousand lines of plan outlines read in well under a second."""
-    text = open(f"{THESIS}/figures/figure-7-1.lisp").read() * 30  # ~2500 lines
-    read_all("(warm up)")
-    start = time.perf_counter()
-    forms = read_all(text)
-    assert time.perf_counter() - start < 0.8
+def test_large_file_reads_whole():
+    """A few thousand lines of plan outlines read as their 30 data (speed: bench/bench_read.py)."""
+    one = open(f"{THESIS}/figures/figure-7-1.lisp").read()
+    forms = read_all(one * 30)  # ~2500 lines
     assert len(forms) == 30
+    assert all(equal(f, forms[0]) for f in forms)
+    assert equal(forms[0], read_all(one)[0])
 
 
 # ---------------------------------------------------------------------------
