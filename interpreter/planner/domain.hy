@@ -5,7 +5,7 @@
 
 (import interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.data [Cons Symbol]
-        interpreter.conniver.matcher [match :as pmatch]
+        interpreter.conniver.matcher [match :as pmatch is-var]
         interpreter.errors [PlanningError]
         interpreter.world [operator-from-method])
 
@@ -19,15 +19,33 @@
           self.operators (lfor m (reversed (.methods self.db (S "TO")))
                                (operator-from-method m.form))
           self.max-rank 5
-          self.-rank-cache {}))
+          self.-rank-cache {}
+          self.-by-predicate {}))
 
   (defn operators-for [self goal]
     "Each operator whose pattern matches goal, with the operator-side bindings."
     (setv out [])
-    (for [op self.operators]
+    (for [op (.-operators-about self goal)]
       (setv r (.match-method self op.pattern goal))
       (when (is-not r None) (.append out #(op r))))
     out)
+
+  (defn -operators-about [self goal]
+    "The operators, in order, whose pattern could match goal by its predicate alone."
+    ;; An operator whose pattern starts with another constant cannot match: the
+    ;; planner asks this for every condition, so the list is kept per predicate.
+    (setv head (if (isinstance goal Cons) (car goal) None))
+    (when (or (not (isinstance head Symbol)) (is-var head)) (return self.operators))
+    (setv hit (.get self.-by-predicate head))
+    (when (is hit None)
+      (setv hit (lfor op self.operators
+                      :if (not (and (isinstance op.pattern Cons)
+                                    (isinstance (car op.pattern) Symbol)
+                                    (not (is-var (car op.pattern)))
+                                    (!= (car op.pattern) head)))
+                      op))
+      (setv (get self.-by-predicate head) hit))
+    hit)
 
   (defn match-method [self pattern goal]
     "Two-way match of a method pattern with a ground goal; the method's bindings or None."
