@@ -103,6 +103,8 @@
                 (when mg (.append planned mg)))))
       (.execute-class self planned)
       (.restore-goals self seen))
+    ;; A goal given up on for a while and met later (restore-goals) is not unmet.
+    (setv self.unmet (lfor #(g why) self.unmet :if (!= (.session.known self g) "TRUE") #(g why)))
     (for [g goals]
       (when (and (!= (.session.known self g) "TRUE")
                  (not-in (.show self g) (lfor #(u _) self.unmet (.show self u))))
