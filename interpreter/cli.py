@@ -78,8 +78,8 @@ def _positive(text: str) -> int:
     return n
 
 
-def _add_depth_option(p: argparse.ArgumentParser) -> None:
-    """--max-depth N and --max-eval-steps N, the Lisp evaluation limits."""
+def add_lisp_limits(p: argparse.ArgumentParser) -> None:
+    """--max-depth N and --max-eval-steps N, the Lisp evaluation limits (read them with make_interpreter)."""
     from .evaluator import DEFAULT_MAX_DEPTH, DEFAULT_MAX_STEPS
 
     # SUPPRESS: a subcommand's parser must not overwrite `hairry --max-depth N cmd` with None.
@@ -94,7 +94,7 @@ def _add_depth_option(p: argparse.ArgumentParser) -> None:
 
 def _configure_lisp(p: argparse.ArgumentParser) -> None:
     """Arguments of `hairry lisp`."""
-    _add_depth_option(p)
+    add_lisp_limits(p)
 
 
 @command("lisp", "a read-eval-print loop for the bare Lisp (Ctrl-D leaves)", _configure_lisp)
@@ -108,7 +108,7 @@ def lisp_command(args: argparse.Namespace) -> int:
 def _configure_run(p: argparse.ArgumentParser) -> None:
     """Arguments of `hairry run`."""
     p.add_argument("file", metavar="FILE.lisp", help="the Lisp file to evaluate")
-    _add_depth_option(p)
+    add_lisp_limits(p)
 
 
 @command("run", "evaluate a Lisp file (exit 65 on a syntax error, 70 on a run-time error)", _configure_run)
@@ -154,22 +154,84 @@ def build_parser() -> argparse.ArgumentParser:
         prog="hairry",
         description="Weissman's 1976 planner (HAIRRY-REASONER) and its CONNIVER-style Lisp.",
     )
-    _add_depth_option(parser)
+    add_lisp_limits(parser)
     # `hairry` alone is the planning REPL, so it takes the REPL's options too.
     planning_repl.configure(parser)
+    shared = {a.dest for a in parser._actions if a.option_strings}
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name, cmd in COMMANDS.items():
         p = sub.add_parser(name, help=cmd.help, description=cmd.help)
         cmd.configure(p)
         p.set_defaults(run=cmd.run)
+        _share_options(p, shared, frozenset())
     return parser
+
+
+# A subcommand's own copy of a repeatable top-level option collects under this prefix, to be
+# appended to the top-level list; the attribute _TAKES holds (prog, dests) of the subcommand run.
+_LATER = "later_"
+_TAKES = "_takes"
+
+
+def _share_options(p: argparse.ArgumentParser, shared: set, above: frozenset) -> None:
+    """Stop p's copies of top-level options overwriting `hairry OPTION COMMAND`; note what each command takes.
+
+    A subparser parses into a fresh namespace that then overwrites the top-level one,
+    defaults included, so its copies get no default (SUPPRESS).
+    """
+    takes = above | {a.dest for a in p._actions if a.option_strings}
+    subcommands = [a for a in p._actions if isinstance(a, argparse._SubParsersAction)]
+    for action in p._actions:
+        if action.dest in shared and action.option_strings:
+            action.default = argparse.SUPPRESS
+            if isinstance(action, argparse._AppendAction):
+                action.dest = _LATER + action.dest
+    for action in subcommands:
+        for q in {id(q): q for q in action.choices.values()}.values():
+            _share_options(q, shared, takes)
+    p.set_defaults(**{_TAKES: (p.prog, takes)})
+
+
+def _merge_shared(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """Join the top-level and subcommand values of shared options; a usage error for one the command ignores."""
+    prog, takes = getattr(args, _TAKES, (parser.prog, None))  # bare `hairry` takes them all
+    given = {}
+    for action in parser._actions:
+        if not action.option_strings:
+            continue
+        later = getattr(args, _LATER + action.dest, None)
+        if later is not None:
+            setattr(args, action.dest, (getattr(args, action.dest, None) or []) + later)
+            delattr(args, _LATER + action.dest)
+        value = getattr(args, action.dest, argparse.SUPPRESS)
+        if value is argparse.SUPPRESS or value == action.default or value is None:
+            continue
+        given[action.dest] = action
+        # --domain is never ignored: main makes each one's directory a root for Lisp LOADs.
+        if takes is not None and action.dest not in takes and action.dest != "domain":
+            parser.error(f"argument {action.option_strings[0]}: not an option of {prog}")
+    # The subcommand's own exclusive group cannot see the top level's options.
+    for group in parser._mutually_exclusive_groups:
+        both = [a for a in group._group_actions if a.dest in given]
+        if len(both) > 1:
+            parser.error(f"argument {both[1].option_strings[0]}: not allowed with argument "
+                         f"{both[0].option_strings[0]}")
+    if hasattr(args, _TAKES):
+        delattr(args, _TAKES)
+
+
+def parse_args(argv: Optional[List[str]] = None) -> argparse.Namespace:
+    """The options and arguments of a command line, shared options joined (SystemExit on a usage error)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    _merge_shared(parser, args)
+    return args
 
 
 def main(argv: Optional[List[str]] = None) -> int:
     """Parse the arguments, run the command, turn user errors into messages and exit statuses."""
-    parser = build_parser()
     try:
-        args = parser.parse_args(argv)
+        args = parse_args(argv)
     except SystemExit as exc:  # --help (0) or a usage error (2 from argparse)
         code = exc.code if isinstance(exc.code, int) else EX_USAGE
         return EX_USAGE if code == 2 else code

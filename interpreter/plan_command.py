@@ -3,7 +3,7 @@
 import argparse
 import json
 
-from .cli import command
+from .cli import add_lisp_limits, command, make_interpreter
 from .errors import PlanningError
 from .printer import pretty, to_string
 from .reader import read_all
@@ -27,6 +27,7 @@ def _configure(p: argparse.ArgumentParser) -> None:
     p.add_argument("--one-line", action="store_true", help="print each outline on one line, as the thesis does")
     p.add_argument("--max-steps", type=int, default=20000, metavar="N",
                    help="the planner's search limit in steps (default 20000)")
+    add_lisp_limits(p)
 
 
 def parse_goals(texts):
@@ -162,7 +163,7 @@ def plan_command(args: argparse.Namespace) -> int:
     """Plan each goal, print the outlines (or JSON)."""
     from .planner.session import Session
     goals = parse_goals(args.goals)
-    session = Session(args.domain)
+    session = Session(args.domain, make_interpreter(args))
     plans, objects, found = [], [], set()
     for g in goals:
         alts = _plan_one(session, g, args.max_steps)

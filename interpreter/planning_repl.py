@@ -15,7 +15,7 @@ import os
 from typing import Any, Callable, List, Optional, TextIO
 
 from .answers import ScriptAnswers, TerminalAnswers
-from .cli import EX_NOINPUT, EX_OK, command
+from .cli import EX_NOINPUT, EX_OK, add_lisp_limits, command, make_interpreter
 from .data import Cons
 from .errors import HairryError, IncompleteInput
 from .printer import to_string
@@ -95,8 +95,11 @@ class PlanningRepl(Repl):
 
     def __init__(self, domain: Optional[List[str]] = None, world_file: Optional[str] = None,
                  answers_file: Optional[str] = None, stdin: TextIO = None, stdout: TextIO = None,
-                 stderr: TextIO = None, max_steps: int = 20000, clock: bool = False) -> None:
+                 stderr: TextIO = None, max_steps: int = 20000, clock: bool = False,
+                 make_interp: Optional[Callable[[], Any]] = None) -> None:
         super().__init__(None, stdin, stdout, stderr)
+        # Each session gets a fresh Interpreter from make_interp (the Lisp limits); None: the defaults.
+        self.make_interp = make_interp or (lambda: None)
         self.domain, self.world_file, self.answers_file = domain, world_file, answers_file
         self.max_steps, self.clock = max_steps, clock
         self.own_output = stdout is not None  # Lisp output goes to the given stream too
@@ -177,7 +180,7 @@ class PlanningRepl(Repl):
         import hy  # noqa: F401  -- the planning system is written in Hy
         from .planner.session import Session
 
-        self._adopt(Session(self.domain))
+        self._adopt(Session(self.domain, self.make_interp()))
         self.last = None
         if self.script is not None:
             self.script.rewind()
@@ -290,7 +293,7 @@ class PlanningRepl(Repl):
         out = _AfterHeader(self.stdout, 1 + len(goals))  # the header and goals are on the screen
         try:
             result = solve([to_string(g) for g in goals], self.domain, self.world_file, answers,
-                           out, self.clock, self.max_steps)
+                           out, self.clock, self.max_steps, interp=self.make_interp())
         except KeyboardInterrupt:
             self.stdout.write("\n")
             self.complain("interrupted: the run is abandoned; the world is as it was before it")
@@ -475,8 +478,14 @@ def repl_command(args: argparse.Namespace) -> int:
     """Start the planning REPL with the options in args (absent ones take their defaults)."""
     return PlanningRepl(getattr(args, "domain", None), getattr(args, "world", None),
                         getattr(args, "answers", None), max_steps=getattr(args, "max_steps", 20000),
-                        clock=getattr(args, "clock", False)).run()
+                        clock=getattr(args, "clock", False), make_interp=lambda: make_interpreter(args)).run()
+
+
+def _configure_repl(p: argparse.ArgumentParser) -> None:
+    """The options of `hairry repl`: those of `hairry` alone (which has the Lisp limits already)."""
+    configure(p)
+    add_lisp_limits(p)
 
 
 command("repl", "the planning REPL: type goals, answer the robot, look at the run (what `hairry` alone starts)",
-        configure)(repl_command)
+        _configure_repl)(repl_command)

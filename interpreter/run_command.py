@@ -14,7 +14,7 @@ import time
 from typing import List, Optional
 
 from .answers import ScriptAnswers, TerminalAnswers, WorldAnswers
-from .cli import command
+from .cli import add_lisp_limits, command, make_interpreter
 from .errors import HairryError, InputFileError, PlanningError
 from .paths import repo_root
 from .plan_command import parse_goals
@@ -30,6 +30,7 @@ def _common(p: argparse.ArgumentParser) -> None:
                    help="the planner's search limit in steps, per planning (default 20000)")
     p.add_argument("--max-seconds", type=float, default=60.0, metavar="S",
                    help="the planner's limit in CPU seconds, per planning (default 60)")
+    add_lisp_limits(p)
 
 
 def _configure_solve(p: argparse.ArgumentParser) -> None:
@@ -80,8 +81,8 @@ class RunResult:
 
 def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file: Optional[str] = None,
           answers=None, out=None, clock: bool = False, max_steps: int = 20000,
-          max_seconds: Optional[float] = 60.0) -> RunResult:
-    """Run the goals on a fresh session; answers default to the world file's."""
+          max_seconds: Optional[float] = 60.0, interp=None) -> RunResult:
+    """Run the goals on a fresh session (in interp, if given); answers default to the world file's."""
     import hy  # noqa: F401  -- the planning system is written in Hy
     from .planner.session import Session
     from .planner.controller import Run
@@ -90,7 +91,7 @@ def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file:
 
     start = time.perf_counter()
     goals = parse_goals(goal_texts)
-    session = Session([_readable(f) for f in domain] if domain else None)
+    session = Session([_readable(f) for f in domain] if domain else None, interp)
     session.max_seconds = max_seconds
     world = None
     if world_file is not None:
@@ -179,14 +180,17 @@ def solve_command(args: argparse.Namespace) -> int:
     answers = _answers_from(args.answers) if args.answers else None
     out = None if args.json else sys.stdout
     result = solve(args.goals, args.domain, args.world, answers, out, args.clock, args.max_steps,
-                   args.max_seconds)
+                   args.max_seconds, make_interpreter(args))
     return _finish(result, args)
 
 
 @command("example", "re-run the thesis's Example I or II against its real world", _configure_example)
 def example_command(args: argparse.Namespace) -> int:
     """Replay Example I or II."""
+    if args.domain:  # only `hairry --domain F example N` can give one, and the example ignores it
+        raise PlanningError("example runs on the default domain; leave out --domain")
     goals, world = example_spec(args.number)
     out = None if args.json else sys.stdout
-    result = solve(goals, None, world, None, out, args.clock, args.max_steps, args.max_seconds)
+    result = solve(goals, None, world, None, out, args.clock, args.max_steps, args.max_seconds,
+                   make_interpreter(args))
     return _finish(result, args)

@@ -110,3 +110,166 @@ def test_the_command_line_roots_last_only_while_the_command_runs(tmp_path, capsy
         del cli.COMMANDS["spy-roots"]
     assert os.path.realpath(a) in inside["roots"]
     assert os.path.realpath(a) not in sandbox.load_roots(Interpreter())
+
+
+# ---------------------------------------------------------- options before and after the subcommand
+
+# Each subcommand that shares options with `hairry` alone: (the words naming it, the arguments
+# after the options, the shared options it takes as (option, value, attribute, parsed value)).
+DOMAIN_OPT = ("--domain", "d.lisp", "domain", ["d.lisp"])
+WORLD_OPT = ("--world", "w.lisp", "world", "w.lisp")
+STEPS_OPT = ("--max-steps", "5", "max_steps", 5)
+LIMITS = [("--max-depth", "40", "max_depth", 40), ("--max-eval-steps", "700", "max_eval_steps", 700)]
+SHARING = {
+    "plan": (["plan"], ["(INROOM BOX3 R5)"], [DOMAIN_OPT, STEPS_OPT, *LIMITS]),
+    "solve": (["solve"], ["(INROOM BOX3 R5)"],
+              [DOMAIN_OPT, WORLD_OPT, ("--clock", None, "clock", True), STEPS_OPT, *LIMITS]),
+    "solve --answers": (["solve"], ["(INROOM BOX3 R5)"], [("--answers", "a.txt", "answers", "a.txt")]),
+    "example": (["example"], ["1"], [("--clock", None, "clock", True), STEPS_OPT, *LIMITS]),
+    "repl": (["repl"], [], [DOMAIN_OPT, WORLD_OPT, ("--clock", None, "clock", True), STEPS_OPT, *LIMITS]),
+    "run": (["run"], ["prog.lisp"], LIMITS),
+    "lisp": (["lisp"], [], LIMITS),
+    "draw floor": (["draw", "floor"], ["out.svg"], [DOMAIN_OPT, WORLD_OPT]),
+    "draw plan": (["draw", "plan"], ["(INROOM BOX3 R5)", "out.svg"], [DOMAIN_OPT, STEPS_OPT]),
+    "export-pddl": (["export-pddl"], ["outdir", "--goals", "(INROOM BOX3 R5)"], [DOMAIN_OPT, WORLD_OPT]),
+}
+
+
+def option_words(options):
+    """The command-line words of (option, value, ...) tuples; a value of None is a flag."""
+    return [w for opt, value, *_ in options for w in ([opt] if value is None else [opt, value])]
+
+
+@pytest.mark.parametrize("name", sorted(SHARING))
+@pytest.mark.parametrize("where", ["before", "after"])
+def test_shared_options_count_before_and_after_the_subcommand(name, where):
+    """`hairry OPTIONS COMMAND` means what `hairry COMMAND OPTIONS` does: no subcommand default overwrites them."""
+    from interpreter.cli import parse_args
+
+    words, rest, options = SHARING[name]
+    opts = option_words(options)
+    argv = [*opts, *words, *rest] if where == "before" else [*words, *opts, *rest]
+    args = parse_args(argv)
+    for _, _, attr, value in options:
+        assert getattr(args, attr) == value, (argv, attr)
+
+
+@pytest.mark.parametrize("name", sorted(SHARING))
+def test_shared_options_left_out_keep_their_defaults(name):
+    """Without the options, each command sees the top-level defaults (no domain, 20000 planner steps)."""
+    from interpreter.cli import make_interpreter, parse_args
+    from interpreter.evaluator import DEFAULT_MAX_DEPTH, DEFAULT_MAX_STEPS
+
+    words, rest, options = SHARING[name]
+    args = parse_args([*words, *rest])
+    attrs = {attr for _, _, attr, _ in options}
+    if "domain" in attrs:
+        assert args.domain is None
+    if "max_steps" in attrs:
+        assert args.max_steps == 20000
+    lisp = make_interpreter(args)
+    assert (lisp.max_depth, lisp.max_steps) == (DEFAULT_MAX_DEPTH, DEFAULT_MAX_STEPS)
+
+
+def test_domains_before_and_after_the_subcommand_are_all_loaded():
+    """--domain is repeatable on both sides of the subcommand: the files are taken in command-line order."""
+    from interpreter.cli import parse_args
+
+    args = parse_args(["--domain", "a.lisp", "plan", "--domain", "b.lisp", "(G)", "--domain", "c.lisp"])
+    assert args.domain == ["a.lisp", "b.lisp", "c.lisp"]
+    assert parse_args(["--domain", "a.lisp", "draw", "plan", "(G)", "--domain", "b.lisp", "o.svg"]).domain \
+        == ["a.lisp", "b.lisp"]
+
+
+def test_the_subcommand_s_value_of_a_single_option_wins():
+    """`hairry --max-steps 5 plan --max-steps 7`: the later, the subcommand's, as with any option given twice."""
+    from interpreter.cli import parse_args
+
+    assert parse_args(["--max-steps", "5", "plan", "--max-steps", "7", "(G)"]).max_steps == 7
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--clock", "plan", "(G)"], "argument --clock: not an option of hairry plan"),
+    (["--world", "w.lisp", "lisp"], "argument --world: not an option of hairry lisp"),
+    (["--answers", "a.txt", "draw", "floor", "o.svg"], "argument --answers: not an option of hairry draw floor"),
+    (["--max-steps", "5", "draw", "floor", "o.svg"], "argument --max-steps: not an option of hairry draw floor"),
+    (["--max-depth", "40", "export-pddl", "out", "--goals", "(G)"],
+     "argument --max-depth: not an option of hairry export-pddl"),
+    (["--world", "w.lisp", "solve", "--answers", "a.txt", "(G)"],
+     "argument --answers: not allowed with argument --world"),
+    (["--answers", "a.txt", "repl", "--world", "w.lisp"], "argument --answers: not allowed with argument --world"),
+])
+def test_an_option_before_a_subcommand_that_ignores_it_is_a_usage_error(capsys, argv, message):
+    """An option the subcommand would drop, or one its own exclusive group forbids, exits 64 with argparse's message."""
+    assert main(argv) == 64
+    assert message in capsys.readouterr().err
+
+
+def test_example_refuses_a_domain_given_before_it(capsys):
+    """`hairry --domain F example 1` says the example runs on the default domain instead of ignoring F."""
+    assert main(["--domain", os.path.join(REPO, "domains", "small-floor-plan.lisp"), "example", "1"]) == 70
+    assert "example runs on the default domain" in capsys.readouterr().err
+
+
+def test_max_steps_before_plan_reaches_the_planner(capsys):
+    """`hairry --max-steps 1 plan G` stops the search after one step (it was 20000, silently)."""
+    assert main(["--max-steps", "1", "plan", "(INROOM BOX3 R5)"]) == 70
+    assert "search limit of 1 steps reached" in capsys.readouterr().err
+
+
+# ---------------------------------------------------------- the Lisp limits reach the planning commands
+
+
+def runaway_domain(tmp_path, text):
+    """A domain file whose loading never ends by itself."""
+    path = tmp_path / "runaway.lisp"
+    path.write_text(text + "\n")
+    return str(path)
+
+
+@pytest.mark.parametrize("command", ["plan", "solve"])
+@pytest.mark.parametrize("where", ["before", "after"])
+def test_a_runaway_domain_loop_stops_at_max_eval_steps(tmp_path, capsys, command, where):
+    """`hairry plan|solve --domain LOOP --max-eval-steps N`: the domain's endless loop stops after N steps."""
+    opts = ["--domain", runaway_domain(tmp_path, LOOP), "--max-eval-steps", "600"]
+    answers = tmp_path / "answers.txt"
+    answers.write_text("yes\n")
+    rest = ["(INROOM BOX3 R5)"] + (["--answers", str(answers)] if command == "solve" else [])
+    argv = [*opts, command, *rest] if where == "before" else [command, *opts, *rest]
+    assert main(argv) == 70
+    err = capsys.readouterr().err
+    assert "evaluation step limit of 600 reached: an endless loop? (--max-eval-steps N sets the limit)" in err
+    assert "runaway.lisp:1:" in err
+
+
+@pytest.mark.parametrize("command", ["plan", "solve"])
+def test_a_runaway_domain_recursion_stops_at_max_depth(tmp_path, capsys, command):
+    """`hairry plan|solve --max-depth N` stops a domain's endless recursion at depth N."""
+    argv = [command, "--domain", runaway_domain(tmp_path, DEEP), "--max-depth", "40", "(INROOM BOX3 R5)"]
+    assert main(argv) == 70
+    assert "evaluation too deep (limit 40): an endless recursion? (--max-depth N sets the limit)" \
+        in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("argv", [["example", "1", "--max-eval-steps", "50"], ["--max-eval-steps", "50", "example", "1"]])
+def test_example_takes_the_evaluation_step_limit(capsys, argv):
+    """`hairry example N --max-eval-steps` runs the default domain under the limit (50 steps are too few to load it)."""
+    assert main(argv) == 70
+    assert "evaluation step limit of 50 reached" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("before", [True, False])
+def test_the_planning_repl_takes_the_evaluation_step_limit(tmp_path, capsys, monkeypatch, before):
+    """`hairry --max-eval-steps N` and `hairry repl --max-eval-steps N`: the domain and typed Lisp run under N."""
+    import io
+
+    opts = ["--max-eval-steps", "600", "--domain", runaway_domain(tmp_path, LOOP)]
+    monkeypatch.setattr("sys.stdin", io.StringIO(""))
+    assert main(opts if before else ["repl", *opts]) == 70
+    assert "step limit of 600 reached" in capsys.readouterr().err
+    # On the default domain, a loop typed at hairry> stops too, and the REPL goes on.
+    monkeypatch.setattr("sys.stdin", io.StringIO("go\n" + LOOP + "\n(PLUS 1 2)\n"))
+    assert main(["--max-eval-steps", "20000"] if before else ["repl", "--max-eval-steps", "20000"]) == 0
+    out, err = capsys.readouterr()
+    assert "step limit of 20000 reached" in out + err
+    assert "\n3\n" in out or out.rstrip().endswith("3")
