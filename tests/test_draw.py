@@ -3,7 +3,6 @@
 import json
 import random
 import re
-import time
 import xml.etree.ElementTree as ET
 
 import pytest
@@ -205,12 +204,9 @@ def test_200_room_plan_renders_without_overlapping_rooms(tmp_path):
     text, rooms, doors = grid_floor_text(20, 10)
     path = tmp_path / "floor-200.lisp"
     path.write_text(text)
-    start = time.perf_counter()
+    # Its speed is bench/bench_sizes.py's (timed unit tests are against our rules).
     canvas = draw_floor(domain=[str(path)])
-    svg = canvas.svg()
-    seconds = time.perf_counter() - start
-    assert seconds < 10, f"took {seconds:.1f} s"
-    root = parse(svg)
+    root = parse(canvas.svg())
     rs = rects(root)
     assert sorted(r[0] for r in rs) == sorted(rooms)
     for i in range(len(rs)):

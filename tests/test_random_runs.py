@@ -576,11 +576,9 @@ def test_generated_files_load_anywhere(tmp_path):
     assert result.satisfied()
 
 
-def test_large_plans_are_quick():
-    """Benchmark sizes: 200 rooms in either layout are generated in well under a second."""
+def test_large_plans_are_generated():
+    """Benchmark sizes: 200 rooms in either layout (their speed is bench/bench_sizes.py's, not timed here)."""
     for layout in ("grid", "graph"):
-        start = time.perf_counter()
         plan = generate(11, rooms=200, boxes=20, layout=layout)
         text = plan.floor_text() + plan.world_text()
-        assert time.perf_counter() - start < 1.0
         assert len(plan.rooms) == 200 and len(plan.doors) >= 199 and "BOX20" in text

@@ -480,17 +480,27 @@ def test_repl_refuses_an_open_form_that_grows_too_long():
     assert out.endswith("7\n")
 
 
-def test_repl_keeps_up_with_long_input():
+def test_repl_keeps_up_with_long_input(monkeypatch):
     """Thousands of entries, and one long open form, are read in linear time (no re-reading)."""
-    import time
+    from interpreter import reader
 
+    # Counted, not timed (its speed is bench/bench_sizes.py's): each entry reaches the reader once.
+    calls, chars = [0], [0]
+    read_all = reader.read_all
+
+    def counting_read_all(text, *rest, **kw):
+        calls[0] += 1
+        chars[0] += len(text)
+        return read_all(text, *rest, **kw)
+
+    monkeypatch.setattr(reader, "read_all", counting_read_all)
     interp = Interpreter(install_conniver=False)
     text = "".join(f"(SETQ X{i} {i})\n" for i in range(5000)) + "(LIST\n" + " 1\n" * 5000 + ")\n"
     out, err = io.StringIO(), io.StringIO()
     interp.out = out
-    start = time.process_time()
     assert Repl(interp, io.StringIO(text), out, err).run() == 0
-    assert time.process_time() - start < 20
+    assert calls[0] == 5001
+    assert chars[0] < 3 * len(text)
     assert err.getvalue() == ""
     assert out.getvalue().count("\n") == 5001
 
