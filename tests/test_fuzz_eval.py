@@ -13,13 +13,11 @@ CI runs a short derandomized version; the longer run (docs/reliability.md):
     HAIRRY_FUZZ_EXAMPLES=10000 .venv/bin/python -m pytest -q tests/test_fuzz_eval.py
 """
 
-import contextlib
 import io
-import os
-import signal
 
 import pytest
-from hypothesis import HealthCheck, given, seed, settings
+from fuzzing import fuzz, time_limit
+from hypothesis import given
 from hypothesis import strategies as st
 
 from interpreter.data import Symbol, from_iter
@@ -31,48 +29,8 @@ from interpreter.printer import pretty, to_string
 # it to fit its max_depth, which hypothesis then reports.  That is intended here.
 pytestmark = pytest.mark.filterwarnings("ignore:The recursion limit will not be reset")
 
-TIME_LIMIT = 10.0  # seconds per example
 MAX_STEPS = 20_000
 MAX_DEPTH = 300
-
-_EXAMPLES = int(os.environ.get("HAIRRY_FUZZ_EXAMPLES", "0") or 0)
-_SEED = os.environ.get("HAIRRY_FUZZ_SEED")
-
-
-def fuzz(default_examples: int):
-    """The settings of one property: CI's default count, or HAIRRY_FUZZ_EXAMPLES; seeded."""
-
-    def decorate(test):
-        test = settings(
-            max_examples=_EXAMPLES or default_examples,
-            deadline=None,
-            derandomize=_SEED is None,
-            database=None,
-            suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large, HealthCheck.filter_too_much],
-        )(test)
-        return seed(int(_SEED))(test) if _SEED is not None else test
-
-    return decorate
-
-
-class Hang(Exception):
-    """Raised by the alarm when one example runs past TIME_LIMIT."""
-
-
-@contextlib.contextmanager
-def time_limit(seconds: float = TIME_LIMIT):
-    """Fail the example (instead of hanging the run) if its body takes longer than `seconds`."""
-
-    def alarm(signum, frame):
-        raise Hang(f"no answer within {seconds} s")
-
-    old = signal.signal(signal.SIGALRM, alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
 
 
 # ============================================================ the forms

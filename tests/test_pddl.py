@@ -24,14 +24,18 @@ WORLD = "(STATE DB-C OPEN)\n(NEXTTO CRATE2 DC-D)\n"  # every other door closed
 GOALS = "(NEXTTO CRATE1 CRATE2) (STATE DB-E CLOSED)"
 
 
+def small_setup(tmp_path_factory, name):
+    """A fresh directory holding WORLD's world file, with the small floor plan's session and goals."""
+    tmp = tmp_path_factory.mktemp(name)
+    world = tmp / "world.lisp"
+    world.write_text(WORLD)
+    return tmp, world, Session(SMALL), read_all(GOALS)
+
+
 @pytest.fixture(scope="module")
 def small(tmp_path_factory):
     """The small floor plan's session, world file, goals, and its export written to a directory."""
-    tmp = tmp_path_factory.mktemp("pddl")
-    world = tmp / "world.lisp"
-    world.write_text(WORLD)
-    session = Session(SMALL)
-    goals = read_all(GOALS)
+    tmp, world, session, goals = small_setup(tmp_path_factory, "pddl")
     export = export_session(session, str(world), goals)
     export.write(tmp / "out")
     return session, world, goals, export, tmp / "out"
@@ -197,11 +201,7 @@ def replay_flags(plan, task, export, session, world):
 
 @pytest.fixture(scope="module")
 def small_flags(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("pddl-flags")
-    world = tmp / "world.lisp"
-    world.write_text(WORLD)
-    session = Session(SMALL)
-    goals = read_all(GOALS)
+    tmp, world, session, goals = small_setup(tmp_path_factory, "pddl-flags")
     floor = list(session.initial().facts())
     facts = World.from_file(str(world), floor).facts()
     # Without :action-costs (pyperplan reads plain STRIPS): a release step counts as a step.
