@@ -174,11 +174,9 @@ _TAKES = "_takes"
 
 
 def _share_options(p: argparse.ArgumentParser, shared: set, above: frozenset) -> None:
-    """Stop p's copies of top-level options overwriting `hairry OPTION COMMAND`; note what each command takes.
-
-    A subparser parses into a fresh namespace that then overwrites the top-level one,
-    defaults included, so its copies get no default (SUPPRESS).
-    """
+    """Stop p's copies of top-level options overwriting `hairry OPTION COMMAND`; note what each command takes."""
+    # A subparser parses into a fresh namespace that then overwrites the top-level one,
+    # defaults included, so its copies get no default (SUPPRESS).
     takes = above | {a.dest for a in p._actions if a.option_strings}
     subcommands = [a for a in p._actions if isinstance(a, argparse._SubParsersAction)]
     for action in p._actions:
