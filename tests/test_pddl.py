@@ -101,13 +101,19 @@ def test_free_space_differs_only_in_door_states(small):
     assert (out / "problem-free-space.pddl").read_text() == export.free_space
 
 
-def test_free_space_plan_replays_under_its_assumption(small):
-    session, world_file, goals, export, out = small
+def free_space_plan(fixture):
+    """The free-space problem's plan, its task, and the world its assumption describes."""
+    session, world_file, goals, export, out = fixture
     task = ground(out, "problem-free-space.pddl")
-    plan = solve(task)
     floor = list(session.initial().facts())
     opened = read_all("(STATE DA-B OPEN) (STATE DC-D OPEN) (STATE DB-E OPEN) (STATE DB-C OPEN) (NEXTTO CRATE2 DC-D)")
-    replay(plan, task, export, session, World.from_facts(opened, floor))
+    return solve(task), task, World.from_facts(opened, floor), floor
+
+
+def test_free_space_plan_replays_under_its_assumption(small):
+    session, world_file, goals, export, out = small
+    plan, task, assumed, floor = free_space_plan(small)
+    replay(plan, task, export, session, assumed)
     assert len(plan) == 14
     # In the true world DB-E is closed: the robot's first pass through it is refused.
     world = World.from_file(world_file, floor)
@@ -230,11 +236,8 @@ def test_flags_plan_replays_in_simulator(small_flags):
 
 def test_flags_free_space_plan_replays(small_flags):
     session, world_file, goals, export, out = small_flags
-    task = ground(out, "problem-free-space.pddl")
-    plan = solve(task)
-    floor = list(session.initial().facts())
-    opened = read_all("(STATE DA-B OPEN) (STATE DC-D OPEN) (STATE DB-E OPEN) (STATE DB-C OPEN) (NEXTTO CRATE2 DC-D)")
-    replay_flags(plan, task, export, session, World.from_facts(opened, floor))
+    plan, task, assumed, _ = free_space_plan(small_flags)
+    replay_flags(plan, task, export, session, assumed)
     assert len([op for op in plan if export.action(op.name) is not None]) == 14
 
 
