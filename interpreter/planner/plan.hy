@@ -29,7 +29,8 @@
           self.missing (.get kw "missing")))     ; observation environment if unknown
   (defn clone [self]
     "A copy whose sub-plan is copied too."
-    (setv e (Entry self.kind self.rank self.cond))
+    ;; Without __init__: the search clones entries at every step.
+    (setv e (.__new__ Entry Entry))
     (.update e.__dict__ self.__dict__)
     (setv e.linkaids (list self.linkaids))
     (when self.sub (setv e.sub (.clone self.sub)))
