@@ -197,3 +197,31 @@ def test_two_door_goals_are_about_different_doors(tmp_path):
     domain, w = corridor(tmp_path, 3, "aa", ["D1-2", "D2-3"], ["(STATE D1-2 OPEN)", "(STATE D2-3 OPEN)"])
     r = solve(["(state d2-3 closed)", "(state d1-2 closed)"], domain, w)
     assert all(not mg.deps for mg in r.run.mgs)
+
+
+def test_a_planning_that_failed_is_not_searched_again_in_the_same_model():
+    """Not in the thesis: planning during execution that failed is remembered with the
+    model it failed in (what was asked, done and protected); tried again in that model,
+    it fails at once, without a search."""
+    from interpreter.reader import read_all
+    r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
+    ex = r.run.executor
+    goal = read_all("(inroom box1 r14)")[0]
+    alts, planner, err = ex.plan_for(goal)
+    assert alts is None and ex.searched and planner.steps > 0
+    again = ex.plan_for(goal)
+    assert again == (None, planner, err) and not ex.searched
+
+
+def test_plannings_tried_again_share_a_budget():
+    """Not in the thesis: once the run's budget of search steps for plannings tried again
+    (after a look, or with protections set aside) is spent, none is tried again, and the
+    goal's failure says so."""
+    from interpreter.planner.executor import ExecutionError
+    from interpreter.reader import read_all
+    r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
+    ex = r.run.executor
+    assert ex.retry_budget == 2 * r.run.max_steps and 0 <= ex.retry_spent <= ex.retry_budget
+    ex.retry_spent = ex.retry_budget
+    with pytest.raises(ExecutionError, match="budget of .* search steps for plannings tried again is spent"):
+        ex.plan_or_look(read_all("(inroom box1 r14)")[0], 0)

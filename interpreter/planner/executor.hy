@@ -46,7 +46,14 @@
           self.max-looks 12         ; times planning may go and look for missing facts
           self.looking 0            ; how deep in going to look we are
           self.max-look-depth 2     ; looking while going to look, this deep at most
-          self.max-look-rounds 8)   ; rings of rooms tried outwards when going to look
+          self.max-look-rounds 8    ; rings of rooms tried outwards when going to look
+          ;; Not in the thesis: the search steps the run may spend on plannings during
+          ;; execution that are tried again (after a look, or with protections set
+          ;; aside) and fail; once spent, such a planning is not tried again.
+          self.retry-budget (* 2 run.max-steps)
+          self.retry-spent 0
+          self.failed {}            ; (goal level model-version) -> (planner err) of a failed planning
+          self.searched False)      ; whether the last plan-for searched (else it was remembered)
     None)
 
   (defn known [self c]
@@ -214,15 +221,47 @@
     (try (.execute-node self root (+ depth 1))
          (finally (.remove self.open root))))
 
-  (defn plan-for [self c [ignore-protection False]]
+  (defn model-version [self]
+    "What the real-world model and the protections are now, as far as planning is concerned."
+    ;; The model changes only by asking (observer.asked grows), by acting (the review
+    ;; grows) and by protecting a goal met (session.protected grows).
+    #((len self.observer.asked) (len self.run.review) (len self.session.protected)))
+
+  (defn plan-for [self c [ignore-protection False] [max-steps None]]
     "Plan c in detail from the present world: the plan, or the planner that failed and why."
     ;; ignore-protection: True sets every satisfied goal's protection aside; a number
-    ;; sets aside those of goals ranked below it.
+    ;; sets aside those of goals ranked below it.  A planning that failed is not run
+    ;; again while the model it failed in is unchanged: it would fail again.
+    (setv key #((.show self c) (str ignore-protection) (.model-version self)))
+    (when (in key self.failed)
+      (setv #(planner err) (get self.failed key) self.searched False)
+      (return #(None planner err)))
+    (setv self.searched True)
     (setv planner (Planner self.session :phase "EXECUTION" :min_rank 1
                            :observe self.observer.observe-missing
-                           :max_steps self.run.max-steps :ignore-protection ignore-protection))
+                           :max_steps (or max-steps self.run.max-steps)
+                           :ignore-protection ignore-protection))
     (try #((.plan planner "MG" c (.session.initial self)) planner None)
-         (except [err PlanningError] #(None planner err))))
+         (except [err PlanningError]
+           ;; Only a planning that saw nothing new on the way failed in that model; a
+           ;; planning cut short by a smaller step limit may succeed with the full one,
+           ;; and one stopped by its CPU limit, on a less loaded machine.
+           (when (and (= (get key 2) (.model-version self)) (is max-steps None)
+                      (not (in "CPU seconds" err.message)))
+             (setv (get self.failed key) #(planner err)))
+           #(None planner err))))
+
+  (defn retry [self c level]
+    "Plan c again (after a look, or with protections set aside), within the run's retry budget."
+    ;; Not in the thesis: a failing planning here may spend its whole step limit every
+    ;; time, and on a large floor plan going to look may go on for long; the steps spent
+    ;; on retries that fail are counted, and once the budget is spent none is tried.
+    (setv left (- self.retry-budget self.retry-spent))
+    (when (<= left 0) (return None))
+    (setv #(alts planner err) (.plan-for self c :ignore-protection level
+                                         :max-steps (when (< left self.run.max-steps) left)))
+    (when (and (not alts) self.searched) (+= self.retry-spent planner.steps))
+    #(alts planner err))
 
   (defn plan-or-look [self c depth]
     "Plan c; when that fails for want of facts, look for them and try again (not in the thesis)."
@@ -230,18 +269,27 @@
     ;; keeps them all, the least critical protections are set aside first (6.1:
     ;; rank is criticality), then all; the CONTROLLER plans again for a goal undone.
     ;; At each of these, what is missing is looked for before going on: with it
-    ;; known, the plan may keep more.  Every look learns a fact, so this ends.
-    (setv looks 0 first-err None)
+    ;; known, the plan may keep more.  Every look learns a fact, so this ends; the
+    ;; plannings tried again share the run's retry budget, so it ends soon.
+    (setv looks 0 first-err None spent False)
     (for [level (+ [False] (.relaxations self))]
       (while True
-        (setv #(alts planner err) (.plan-for self c :ignore-protection level))
+        (setv tried (if (is first-err None)
+                        (.plan-for self c :ignore-protection level)
+                        (.retry self c level)))
+        (when (is tried None) (setv spent True) (break))
+        (setv #(alts planner err) tried)
         (when alts (return alts))
         (when (is first-err None) (setv first-err err))
         (when (or (>= looks self.max-looks) (>= self.looking self.max-look-depth)
                   (not (.look-for self (lfor f planner.failures f.cond) depth)))
           (break))
-        (+= looks 1)))
-    (raise (ExecutionError (+ f"cannot satisfy {(.show self c)}: " first-err.message))))
+        (+= looks 1))
+      (when spent (break)))
+    (raise (ExecutionError (+ f"cannot satisfy {(.show self c)}: " first-err.message
+                              (if spent
+                                  f" (the run's budget of {self.retry-budget} search steps for plannings tried again is spent)"
+                                  "")))))
 
   (defn relaxations [self]
     "The ways to set protections aside, least first: rank thresholds, then True (all)."
