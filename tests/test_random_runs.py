@@ -119,6 +119,14 @@ REGRESSIONS: Dict[int, str] = {
     183: ("planning during execution set the satisfied goals' protections aside before looking for "
           "a box's NEXTTO facts it could not see, and undid (INROOM BOX1 R1) over and over"),
     238: "BOX1 pushed out of R2 and back for the NEXTTO goals (protections all set aside at once)",
+    # 312, 518, 568, 861: from the 1,000-world run.
+    312: ("the robot closed D2-4 from R2 first and could not get back into R4 to open D3-4: the "
+          "check that a plan leaves a way on let the link to R4 assume (STATE D3-4 OPEN), the goal "
+          "of the plan it leads into, and the link into the other plan, planned together with the "
+          "shorter one, had not been found"),
+    518: "as 312: D2-5 closed first, then no way into R1 to open D1-2",
+    568: "as 312: D7-8 closed first, then no link into R3 for (STATE D3-6 CLOSED)",
+    861: "as 312: D3-7 closed first, then no link into R7 for (STATE D7-8 CLOSED)",
 }
 
 

@@ -100,6 +100,9 @@
     (when (.strands? self (get pick 1) (get pick 2) (. (get pick 3) root) pending)
       ;; As above: another link that keeps its plan's LINKAIDs and leaves the robot
       ;; a way on goes first; if there is none, the plan already linked does.
+      ;; Not in the thesis: the links planned together end with the first found, so
+      ;; a plan whose link is longer may have none yet; its link is planned on its own.
+      (.extend candidates (.more-links self pairs links candidates))
       (setv others (lfor c (sorted candidates :key (fn [c] (get c 0)))
                          :if (and (not (get c 5)) (is-not c pick)
                                   (not (.strands? self (get c 1) (get c 2) (. (get c 3) root) pending)))
@@ -110,6 +113,24 @@
     (.say self.transcript f"LINKS SUCCESSFULLY PLANNED ({name})")
     ;; A goal is replanned once; after that its link is taken as it is.
     (Choice mg alt la.root (if (and strict (not mg.replanned)) broken []) la.root.goal))
+
+  (defn more-links [self pairs links candidates]
+    "Candidates for the pairs whose links were not planned (the search ended first), each planned alone."
+    (setv have (set (gfor c candidates (id (get c 2)))) out [])
+    (for [#(mg alt #(aname lc aids)) pairs]
+      (setv key (.pair-key self lc) #(name alts) (get links key))
+      (when (and (not alts) (not-in (id alt) have))
+        (setv planner (Planner self.session :phase "LINK" :min_rank 2
+                               :observe self.run.observer.observe-missing
+                               :max_steps self.run.max-steps))
+        (try (setv alts (.plan planner "LINK" lc (.session.initial self) name))
+             (except [PlanningError] (setv alts [])))
+        (setv (get links key) #(name alts) (get self.saved key) alts)
+        (setv self.run.link-roots (+ self.run.link-roots (lfor a alts a.root)))
+        (for [la alts]
+          (.append out #((len (plan-actions la.root instantiate)) mg alt la name
+                         (.broken-linkaids self la aids))))))
+    out)
 
   (defn strands? [self mg alt link mgs]
     "True when, after link and alt, no link to some other plan of mgs could be planned."
@@ -129,14 +150,17 @@
         (setv goals (lfor a m.alts :setv lcs (.linkconditions self a) :if lcs (get (get lcs 0) 1)))
         (when (and goals
                    (not (any (gfor g goals (.session.interp.db.here-item self g ctx))))
-                   (not (any (gfor g goals (.can-link? self g ctx)))))
+                   (not (any (gfor g goals (.can-link? self g ctx [m.goal])))))
           (return True)))
       (finally (setv frames.counter counter)))
     False)
 
-  (defn can-link? [self goal world]
-    "True when a link to goal can be planned from world."
-    (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps 3000))
+  (defn can-link? [self goal world [forbid []]]
+    "True when a link to goal can be planned from world, assuming none of forbid."
+    ;; Not in the thesis: a link into a plan may not assume that plan's own goal holds
+    ;; (a door to be opened, assumed open to pass through on the way to open it).
+    (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps 3000
+                           :forbid forbid))
     (try (setv r (.plan planner "LINK" goal world))
          (bool r)
          (except [PlanningError] False)))
