@@ -127,6 +127,9 @@ REGRESSIONS: Dict[int, str] = {
     518: "as 312: D2-5 closed first, then no way into R1 to open D1-2",
     568: "as 312: D7-8 closed first, then no link into R3 for (STATE D3-6 CLOSED)",
     861: "as 312: D3-7 closed first, then no link into R7 for (STATE D7-8 CLOSED)",
+    987: ("BOX1 was to be pushed to R5 through D1-2, assumed open while it is pushed through; D1-2 "
+          "was closed and could be opened only from R2, which the robot could not reach, and the "
+          "goal was given up instead of planned again through D1-3 without that assumption"),
 }
 
 

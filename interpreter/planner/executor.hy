@@ -53,7 +53,8 @@
           self.retry-budget (* 2 run.max-steps)
           self.retry-spent 0
           self.failed {}            ; (goal level model-version) -> (planner err) of a failed planning
-          self.searched False)      ; whether the last plan-for searched (else it was remembered)
+          self.searched False       ; whether the last plan-for searched (else it was remembered)
+          self.forbid [])           ; conditions execution planning may not assume (found unplannable)
     None)
 
   (defn known [self c]
@@ -219,6 +220,23 @@
     (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self c)}")
     (.append self.open root)
     (try (.execute-node self root (+ depth 1))
+         (except [err ExecutionError]
+           ;; Not in the thesis: the plan assumed a condition now known false that no
+           ;; plan can make true; c is planned again without assuming it.
+           (setv bad (getattr err "cond" None))
+           (when (or (is bad None) (= (.show self bad) (.show self c))
+                     (!= (.known self bad) "FALSE")
+                     (in (.show self bad) (lfor f self.forbid (.show self f))))
+             (raise))
+           (.remove self.open root)
+           (.append self.forbid bad)
+           (try (return (.achieve self c depth))
+                (except [again ExecutionError]
+                  ;; Tried again once: the planning that encloses this one does not.
+                  (setv again.cond None)
+                  (raise))
+                (finally (.remove self.forbid bad)
+                         (.append self.open root))))
          (finally (.remove self.open root))))
 
   (defn model-version [self]
@@ -232,7 +250,8 @@
     ;; ignore-protection: True sets every satisfied goal's protection aside; a number
     ;; sets aside those of goals ranked below it.  A planning that failed is not run
     ;; again while the model it failed in is unchanged: it would fail again.
-    (setv key #((.show self c) (str ignore-protection) (.model-version self)))
+    (setv key #((.show self c) (str ignore-protection) (.model-version self)
+                (tuple (lfor f self.forbid (.show self f)))))
     (when (in key self.failed)
       (setv #(planner err) (get self.failed key) self.searched False)
       (return #(None planner err)))
@@ -240,7 +259,7 @@
     (setv planner (Planner self.session :phase "EXECUTION" :min_rank 1
                            :observe self.observer.observe-missing
                            :max_steps (or max-steps self.run.max-steps)
-                           :ignore-protection ignore-protection))
+                           :ignore-protection ignore-protection :forbid (list self.forbid)))
     (try #((.plan planner "MG" c (.session.initial self)) planner None)
          (except [err PlanningError]
            ;; Only a planning that saw nothing new on the way failed in that model; a
@@ -286,10 +305,12 @@
           (break))
         (+= looks 1))
       (when spent (break)))
-    (raise (ExecutionError (+ f"cannot satisfy {(.show self c)}: " first-err.message
-                              (if spent
-                                  f" (the run's budget of {self.retry-budget} search steps for plannings tried again is spent)"
-                                  "")))))
+    (setv err (ExecutionError (+ f"cannot satisfy {(.show self c)}: " first-err.message
+                                 (if spent
+                                     f" (the run's budget of {self.retry-budget} search steps for plannings tried again is spent)"
+                                     ""))))
+    (setv err.cond c)
+    (raise err))
 
   (defn relaxations [self]
     "The ways to set protections aside, least first: rank thresholds, then True (all)."
