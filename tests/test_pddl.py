@@ -82,14 +82,20 @@ def test_domain_has_one_action_per_operator(small):
     assert "(forall" not in text and "(when" not in text
 
 
-def test_true_plan_replays_in_simulator(small):
-    session, world_file, goals, export, out = small
+def true_plan_replayed(fixture, replayer):
+    """The true problem's plan, replayed in the simulated true world: (plan, export); its goals checked."""
+    session, world_file, goals, export, out = fixture
     task = ground(out, "problem.pddl")
     plan = solve(task)
     world = World.from_file(world_file, list(session.initial().facts()))
-    state = replay(plan, task, export, session, world)
+    state = replayer(plan, task, export, session, world)
     assert task.goal_reached(state)
     assert all(world.holds(g) for g in goals)
+    return plan, export
+
+
+def test_true_plan_replays_in_simulator(small):
+    plan, _ = true_plan_replayed(small, replay)
     assert len(plan) == 19  # the optimum: three doors to open, one to close
 
 
@@ -221,14 +227,9 @@ export_mod = __import__("interpreter.pddl", fromlist=["export"])
 
 
 def test_flags_plan_replays_in_simulator(small_flags):
-    session, world_file, goals, export, out = small_flags
+    export = small_flags[3]
     assert ":action-costs" not in export.domain and "release-nextto" in export.domain
-    task = ground(out, "problem.pddl")
-    plan = solve(task)
-    world = World.from_file(world_file, list(session.initial().facts()))
-    state = replay_flags(plan, task, export, session, world)
-    assert task.goal_reached(state)
-    assert all(world.holds(g) for g in goals)
+    plan, _ = true_plan_replayed(small_flags, replay_flags)
     steps = [op for op in plan if export.action(op.name) is not None]
     assert len(steps) == 19          # the same optimum as the expanded encoding's
     assert len(plan) - len(steps) <= 3
