@@ -164,17 +164,6 @@
       (.append self.unmet #(goal err.message)))
     mg)
 
-  (defn look-at [self goal]
-    "Take the robot into a room from which goal can be observed, and observe it."
-    (setv #(missing env) (.session.unknown-env self goal))
-    (setv items (if missing (lisp-items env) []))
-    (when (or (< (len items) 2) (!= (get items 0) "CONCLUSIVE")) (return))
-    (for [room (lisp-items (get items 1))]
-      (when (.observer.observe-if-possible self goal) (return))
-      (try (.executor.achieve self (.session.robot-in self room) 0)
-           (except [ExecutionError] (continue)))
-      (when (!= (.session.known self goal) "UNKNOWN") (return))))
-
   (defn plan-main-goal [self goal earlier [report True]]
     "Plan goal as a main goal; None (and, if report, the reason noted) when no plan is found."
     (setv name (.session.cgen self "MG"))
