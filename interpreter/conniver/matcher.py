@@ -269,6 +269,11 @@ def pattern_vars(x: Any, out: Optional[dict] = None) -> dict:
     return out
 
 
+def _names_var(x: Any) -> bool:
+    """True for ?X or =?X (what var_name gives a name of), without making the name."""
+    return type(x) is Symbol and (x[:1] == "?" and len(x) > 1 or x[:2] == "=?" and len(x) > 2)
+
+
 def has_vars(x: Any) -> bool:
     """True when pattern_vars(x) would name a variable: some ?X or =?X occurs (a lone ? does not count)."""
     # pattern_vars without the dict and the Symbols: the planner asks this of every condition.
@@ -279,12 +284,20 @@ def has_vars(x: Any) -> bool:
             a = y.car
             if type(a) is Cons:
                 stack.append(a)
-            elif type(a) is Symbol and (a[:1] == "?" and len(a) > 1 or a[:2] == "=?" and len(a) > 2):
+            elif _names_var(a):
                 return True
             y = y.cdr
-        if type(y) is Symbol and (y[:1] == "?" and len(y) > 1 or y[:2] == "=?" and len(y) > 2):
+        if _names_var(y):
             return True
     return False
+
+
+def other_predicate(pattern: Any, head: Any) -> bool:
+    """True when pattern starts with a constant symbol other than head: it cannot match a list headed by head."""
+    if type(pattern) is not Cons:
+        return False
+    p = pattern.car
+    return type(p) is Symbol and not is_var(p) and p != head
 
 
 def check_pattern(x: Any) -> None:

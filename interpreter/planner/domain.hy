@@ -5,7 +5,7 @@
 
 (import interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.data [Cons Symbol]
-        interpreter.conniver.matcher [match :as pmatch is-var]
+        interpreter.conniver.matcher [match :as pmatch is-var other-predicate]
         interpreter.errors [PlanningError]
         interpreter.world [operator-from-method])
 
@@ -38,12 +38,7 @@
     (when (or (not (isinstance head Symbol)) (is-var head)) (return self.operators))
     (setv hit (.get self.-by-predicate head))
     (when (is hit None)
-      (setv hit (lfor op self.operators
-                      :if (not (and (isinstance op.pattern Cons)
-                                    (isinstance (car op.pattern) Symbol)
-                                    (not (is-var (car op.pattern)))
-                                    (!= (car op.pattern) head)))
-                      op))
+      (setv hit (lfor op self.operators :if (not (other-predicate op.pattern head)) op))
       (setv (get self.-by-predicate head) hit))
     hit)
 

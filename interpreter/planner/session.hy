@@ -7,7 +7,7 @@
         interpreter.planner.domain [Domain]
         interpreter.planner.search [Planner]
         interpreter.planner.plan [walk-entries alternatives-form outline-text SUB PENDING executes]
-        interpreter.conniver.matcher [match :as pmatch instantiate is-var]
+        interpreter.conniver.matcher [match :as pmatch instantiate other-predicate]
         interpreter.data [Cons Symbol from-iter lisp-list equal]
         interpreter.evaluator [Interpreter]
         interpreter.paths [repo-root])
@@ -61,9 +61,7 @@
       (when (not (and (isinstance (cdr f) Cons) (is (cdr (cdr f)) None))) (continue))
       (setv p (cadr f))
       ;; A different constant predicate cannot match: skip the matcher (the hot case).
-      (when (and (isinstance p Cons) (isinstance (car p) Symbol) (not (is-var (car p)))
-                 (!= (car p) head))
-        (continue))
+      (when (other-predicate p head) (continue))
       (when (is-not (pmatch p c {} self.interp) None) (return True)))
     False)
 
