@@ -4,7 +4,7 @@
 ;;; PLANNING BEGINNING"), and checking an operator's preconditions before its action.
 
 (import interpreter.planner.lisp [car cdr S lisp-items]
-        interpreter.planner.plan [SUB SHORTCUT executes-ex]
+        interpreter.planner.plan [SUB SHORTCUT executes-ex conclusive-rooms]
         interpreter.planner.search [Planner]
         interpreter.conniver.matcher [instantiate has-vars is-ground]
         interpreter.data [lisp-list]
@@ -369,10 +369,8 @@
     (setv rooms [])
     (for [f facts]
       (setv #(missing env) (.session.unknown-env self f))
-      (setv items (if missing (lisp-items env) []))
-      (when (and (>= (len items) 2) (= (get items 0) "CONCLUSIVE"))
-        (for [r (lisp-items (get items 1))]
-          (when (and (not-in r tried) (not-in r rooms)) (.append rooms r)))))
+      (for [r (or (and missing (conclusive-rooms env)) [])]
+        (when (and (not-in r tried) (not-in r rooms)) (.append rooms r))))
     rooms)
 
   (defn show [self x]

@@ -25,7 +25,7 @@
 (require interpreter.planner.lisp [lq])
 (import types [SimpleNamespace]
         interpreter.planner.lisp [S lisp-items]
-        interpreter.planner.plan [walk-entries FACT ASSUMPTION SUB SHORTCUT PENDING]
+        interpreter.planner.plan [walk-entries conclusive-rooms FACT ASSUMPTION SUB SHORTCUT PENDING]
         interpreter.planner.reasons [plan-reasons fetch-reasons]
         interpreter.planner.shortcuts [find-node observation-point]
         interpreter.conniver.matcher [instantiate]
@@ -344,10 +344,8 @@
 
 (defn env-rooms [env]
   "The rooms of a CONCLUSIVE observation environment, or None."
-  (setv items (lisp-items env))
-  (if (and (>= (len items) 2) (= (get items 0) "CONCLUSIVE"))
-      (lfor r (lisp-items (get items 1)) (str r))
-      None))
+  (setv rooms (conclusive-rooms env))
+  (if (is rooms None) None (lfor r rooms (str r))))
 
 (defn verdict [planner alt f]
   "#(made? text): what became of one unknown-failure in the plan of alt."

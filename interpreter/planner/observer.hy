@@ -3,7 +3,7 @@
 ;;; the fact matters to a plan still open, and never twice.
 
 (import interpreter.planner.lisp [car cdr cadr S lisp-items]
-        interpreter.planner.plan [walk-entries CondNode FACT ASSUMPTION PENDING SHORTCUT]
+        interpreter.planner.plan [walk-entries conclusive-rooms CondNode FACT ASSUMPTION PENDING SHORTCUT]
         interpreter.conniver.matcher [instantiate has-vars]
         interpreter.data [Cons lisp-list]
         interpreter.printer [to-string]
@@ -21,10 +21,7 @@
 
   (defn conclusive-here? [self env]
     "True when the robot's room is among the CONCLUSIVE rooms of an environment."
-    (setv room (.session.robot-room self))
-    (setv items (lisp-items env))
-    (and (>= (len items) 2) (= (get items 0) "CONCLUSIVE")
-         (in room (lisp-items (get items 1)))))
+    (in (.session.robot-room self) (or (conclusive-rooms env) [])))
 
   (defn observe-missing [self c env]
     "The planner's hook: ask about c now if the robot can see it; True when asked."

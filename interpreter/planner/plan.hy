@@ -75,6 +75,13 @@
       (yield :from (walk-entries e.sub)))
     (yield #(pcs i e))))
 
+(defn conclusive-rooms [env]
+  "The rooms of a CONCLUSIVE observation environment (6.3), or None for any other."
+  (setv items (lisp-items env))
+  (if (and (>= (len items) 2) (= (get items 0) "CONCLUSIVE"))
+      (lisp-items (get items 1))
+      None))
+
 (defn executes [node]
   "The EXECUTE nodes of a plan in execution order (innermost first)."
   (executes-ex node.ex))

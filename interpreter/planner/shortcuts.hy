@@ -10,7 +10,7 @@
 ;;;     from the world of that point with fewer actions than the node has left.
 
 (import interpreter.planner.lisp [car cdr cadr S lisp-items]
-        interpreter.planner.plan [Entry CondNode walk-entries executes SUB FACT ASSUMPTION SHORTCUT]
+        interpreter.planner.plan [Entry CondNode walk-entries executes conclusive-rooms SUB FACT ASSUMPTION SHORTCUT]
         interpreter.conniver.matcher [instantiate]
         interpreter.data [equal]
         interpreter.errors [PlanningError]
@@ -45,9 +45,9 @@
 
 (defn observation-point [planner node env]
   "The first entry under node (a fact, an assumption or a sub-plan's goal) after which the robot is in env's rooms."
-  (setv items (lisp-items env))
-  (when (or (< (len items) 2) (!= (get items 0) "CONCLUSIVE")) (return None))
-  (setv rooms (lfor r (lisp-items (get items 1)) (str r)))
+  (setv rooms (conclusive-rooms env))
+  (when (is rooms None) (return None))
+  (setv rooms (lfor r rooms (str r)))
   (setv evs (events node))
   ;; Any point before the node's own action (the last event) will do.
   (for [#(k ev) (enumerate (cut evs -1))]
