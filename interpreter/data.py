@@ -6,7 +6,7 @@ chains of `Cons` cells ending in None, numbers are `int` / `float`, strings are
 plain `str`.
 """
 
-from typing import Any, Iterable, Iterator, NamedTuple, Optional
+from typing import Any, Callable, Iterable, Iterator, NamedTuple, Optional
 
 
 class Pos(NamedTuple):
@@ -164,6 +164,38 @@ def equal_within(a: Any, b: Any, left: int) -> int:
         if type(b) is Cons:
             return -1
         return left if ta is type(b) and a == b else -1
+
+
+class CircularList(Exception):
+    """fold_cells met a cell inside its own tree."""
+
+
+def fold_cells(x: "Cons", leaf: Callable[[Any], Any], combine: Callable[[Any, Any], Any]) -> Any:
+    """combine(car, cdr) folded bottom up over the cons tree x, each shared cell once (atoms through leaf).
+
+    Raises CircularList if x loops.  For the walks that must stay linear on lists that
+    share their parts: the database's keys of large items, the printer's length bound.
+    """
+    values: dict = {}  # id(cell) -> its fold, once both its parts are folded
+    path = set()  # ids of the cells whose parts are being folded: meeting one again is a loop
+    todo = [x]
+    while todo:
+        cell = todo[-1]
+        if id(cell) in values:
+            todo.pop()
+            continue
+        parts = [p for p in (cell.car, cell.cdr) if type(p) is Cons and id(p) not in values]
+        if not parts:
+            todo.pop()
+            path.discard(id(cell))
+            car, cdr = ((values[id(p)] if type(p) is Cons else leaf(p)) for p in (cell.car, cell.cdr))
+            values[id(cell)] = combine(car, cdr)
+            continue
+        if id(cell) in path or any(id(p) in path for p in parts):
+            raise CircularList()
+        path.add(id(cell))
+        todo.extend(parts)
+    return values[id(x)]
 
 
 def equal_shared(a: Any, b: Any) -> bool:

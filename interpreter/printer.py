@@ -14,7 +14,7 @@ the open paren; the closing parens follow the last element.
 
 from typing import Any, List, Optional
 
-from .data import Cons, Symbol
+from .data import CircularList, Cons, Symbol, fold_cells
 from .reader import symbol_reads_back
 
 __all__ = ["to_string", "to_display", "pretty"]
@@ -98,22 +98,10 @@ _CHECK_AT = 1 << 16
 
 def _least_length(x: Cons, cap: int) -> int:
     """Characters that printing `x` takes at the least (one a cell), up to `cap`; 0 if `x` loops."""
-    counts: dict = {}  # id(cell) -> cells of its tree (up to cap)
-    path = set()  # cells whose parts are being counted: meeting one again is a loop
-    todo = [x]
-    while todo:
-        cell = todo[-1]
-        parts = [p for p in (cell.car, cell.cdr) if type(p) is Cons and id(p) not in counts]
-        if not parts:
-            todo.pop()
-            path.discard(id(cell))
-            counts[id(cell)] = min(cap, 1 + sum(counts[id(p)] for p in (cell.car, cell.cdr) if type(p) is Cons))
-            continue
-        if id(cell) in path or any(id(p) in path for p in parts):
-            return 0  # circular: printed with #<CIRCULAR>, so no bound from here
-        path.add(id(cell))
-        todo.extend(parts)
-    return counts[id(x)]
+    try:
+        return fold_cells(x, lambda atom: 0, lambda car, cdr: min(cap, 1 + car + cdr))
+    except CircularList:
+        return 0  # circular: printed with #<CIRCULAR>, so no bound from here
 
 
 def _write(x: Any, readable: bool, limit: Optional[int] = None) -> str:

@@ -9,7 +9,7 @@ the database.  Pushing a context shares the older layer objects.
 
 from typing import Any, Iterator, List, Optional
 
-from ..data import Cons, Symbol, equal
+from ..data import CircularList, Cons, Symbol, equal, fold_cells
 from ..errors import LispRuntimeError
 
 # Tags that keep keys apart which Python would confuse: "FOO" vs FOO, 1 vs 1.0.
@@ -90,28 +90,12 @@ class _SharedKey:
 
 def _tree_hash(x: Cons) -> int:
     """A hash of `x` as a tree, computed once per cell; a LispRuntimeError if `x` loops."""
-    hashes: dict = {}  # id(cell) -> its hash, once both its parts are hashed
-    path = set()  # ids of the cells whose parts are being hashed: meeting one again is a loop
-    todo = [x]
-    while todo:
-        cell = todo[-1]
-        if id(cell) in hashes:
-            todo.pop()
-            continue
-        parts = [p for p in (cell.car, cell.cdr) if type(p) is Cons and id(p) not in hashes]
-        if not parts:
-            todo.pop()
-            path.discard(id(cell))
-            hashes[id(cell)] = hash(tuple(hashes[id(p)] if type(p) is Cons else item_key(p)
-                                          for p in (cell.car, cell.cdr)))
-            continue
-        if id(cell) in path or any(id(p) in path for p in parts):
-            err = LispRuntimeError("a circular list cannot be a database item")
-            err.named = False  # the evaluator names the form and its position
-            raise err
-        path.add(id(cell))
-        todo.extend(parts)
-    return hashes[id(x)]
+    try:
+        return fold_cells(x, item_key, lambda car, cdr: hash((car, cdr)))
+    except CircularList:
+        err = LispRuntimeError("a circular list cannot be a database item")
+        err.named = False  # the evaluator names the form and its position
+        raise err from None
 
 
 def atom_key(x: Any) -> Any:
