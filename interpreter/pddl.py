@@ -798,6 +798,7 @@ class _Flags:
 
 
 def _product(sets, ordered: bool = False) -> List[Tuple[Any, ...]]:
+    """The cartesian product of sets, each in a fixed order (sorted by name unless ordered)."""
     out: List[Tuple[Any, ...]] = [()]
     for s in sets:
         items = list(s) if ordered else sorted(s, key=lambda k: sorted(map(str, k)) if isinstance(k, frozenset) else str(k))
