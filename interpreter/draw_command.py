@@ -11,7 +11,7 @@ import argparse
 import os
 import sys
 
-from .cli import EX_NOINPUT, command
+from .cli import EX_NOINPUT, add_lisp_limits, command, make_interpreter
 from .errors import HairryError, PlanningError
 
 
@@ -39,6 +39,7 @@ def _configure(p: argparse.ArgumentParser) -> None:
     f.add_argument("--title", help="the picture's heading")
     f.add_argument("--scale", type=float, default=1.5, help="pixels per SVG unit of a PNG (default 1.5)")
     f.add_argument("out", metavar="OUT.svg", help="the file to write (.svg, .png, or - for standard output)")
+    add_lisp_limits(f)
 
     pl = sub.add_parser("plan", help="plan goals and draw their outlines as trees",
                         description="Plan each goal from the initial world (as `hairry plan` does) and draw its "
@@ -51,6 +52,7 @@ def _configure(p: argparse.ArgumentParser) -> None:
                     help="the planner's search limit in steps (default 20000)")
     pl.add_argument("--scale", type=float, default=1.5, help="pixels per SVG unit of a PNG (default 1.5)")
     pl.add_argument("out", metavar="OUT.svg", help="the file to write (.svg, .png, or - for standard output)")
+    add_lisp_limits(pl)
 
 
 def _write(canvas, out: str, scale: float) -> None:
@@ -75,8 +77,8 @@ class _Missing(HairryError):
     """An input file that is not there."""
 
 
-def draw_floor(domain=None, world=None, run=None, example=None, title=None):
-    """The Canvas of `hairry draw floor` (for tests and the REPL)."""
+def draw_floor(domain=None, world=None, run=None, example=None, title=None, make_interp=lambda: None):
+    """The Canvas of `hairry draw floor` (for tests and the REPL); make_interp() is each session's Lisp (None: a default one)."""
     import hy  # noqa: F401  -- the planning system is written in Hy
     from .draw.floor import Floor, RunTrace, known_states, render_floor
     from .planner.session import Session
@@ -95,11 +97,11 @@ def draw_floor(domain=None, world=None, run=None, example=None, title=None):
         goals, example_world = example_spec(str(example))
         if world and os.path.abspath(world) != os.path.abspath(example_world):
             raise PlanningError("--example runs against its own world; leave out --world")
-        result = solve(goals, None, example_world, None, None)
+        result = solve(goals, None, example_world, None, None, interp=make_interp())
         trace = RunTrace.from_result(result)
         world = example_world
         title = title or f"Example {'I' * int(example)}: the floor plan and the robot's run"
-    session = Session(domain)
+    session = Session(domain, make_interp())
     facts = list(session.initial().facts())
     floor = Floor.from_facts(facts)
     if run:
@@ -119,8 +121,8 @@ def draw_floor(domain=None, world=None, run=None, example=None, title=None):
     return render_floor(floor, trace, title or "Floor plan", states, note)
 
 
-def draw_plans(goal_texts, domain=None, max_steps=20000):
-    """Plan each goal; return (canvas, [text tree per goal])."""
+def draw_plans(goal_texts, domain=None, max_steps=20000, interp=None):
+    """Plan each goal (in interp, if given); return (canvas, [text tree per goal])."""
     import hy  # noqa: F401
     from .draw.plantree import frame_goals, parse_outline, plan_tree_text, render_plans
     from .plan_command import _plan_one, parse_goals
@@ -130,7 +132,7 @@ def draw_plans(goal_texts, domain=None, max_steps=20000):
     for path in (domain or []):
         _check_file(path, "domain file")
     goals = parse_goals(goal_texts)
-    session = Session(domain)
+    session = Session(domain, interp)
     plans, texts = [], []
     for g in goals:
         alts = _plan_one(session, g, max_steps)
@@ -146,9 +148,10 @@ def draw_command(args: argparse.Namespace) -> int:
     texts = []
     try:
         if args.kind == "floor":
-            canvas = draw_floor(args.domain, args.world, args.run_file, args.example, args.title)
+            canvas = draw_floor(args.domain, args.world, args.run_file, args.example, args.title,
+                                lambda: make_interpreter(args))
         else:
-            canvas, texts = draw_plans(args.goals, args.domain, args.max_steps)
+            canvas, texts = draw_plans(args.goals, args.domain, args.max_steps, make_interpreter(args))
     except _Missing as exc:
         print(f"hairry: {exc.message}", file=sys.stderr)
         return EX_NOINPUT

@@ -41,8 +41,8 @@ effects, so that pyperplan reads it):
   free-space problem differs only in the STATE of the doors that the floor plan
   gives no state: they are OPEN.  :goal is the conjunction of the goals.
 
-The "flags" encoding (`export(..., encoding="flags")`, what bench/run gives Fast
-Downward).  The expansion above makes every ground action that moves the robot or a
+The "flags" encoding (`export(..., encoding="flags")`, `hairry export-pddl --encoding
+flags`; what bench/run gives Fast Downward).  The expansion above makes every ground action that moves the robot or a
 box delete one fact per door and box: a 200-room floor grounds to millions of
 effects.  The flags encoding keeps plain STRIPS (plus :action-costs) and is still
 derived from the operators alone.  Objects fall into kinds by the restriction
@@ -70,7 +70,7 @@ in the precondition that no deletion can touch is left out (so Fast Downward's
 invariant synthesis finds the INROOM and STATE groups), and an operator whose ground
 actions are another's (TO-NBB-2 and TO-NBB-1) is written once.  A 200-room, 6-box
 grid grounds (Fast Downward's translator) to 12,800 operators and a task of 110,000
-in 13 s instead of millions (bench/README.md).  `costs=False` writes the same
+in 13 s instead of millions (bench/README.md).  `costs=False` (`--no-costs`) writes the same
 without costs, for a planner without them (pyperplan; release steps then count).
 
 The simulator checks a goal pattern's restrictions only when the ACTION binds
@@ -844,8 +844,8 @@ def _wrap(opening: str, items: List[str]) -> str:
 
 
 def export_session(session: Any, world_file: Optional[str], goals: Sequence[Any],
-                   name: str = "hairry") -> Export:
-    """The Export of a loaded Session's operators and floor plan, the world file (or none) and goals."""
+                   name: str = "hairry", encoding: str = "strips", costs: bool = True) -> Export:
+    """The Export (`encoding` and `costs` as for `export`) of a loaded Session's operators and floor plan, the world file (or none) and goals."""
     from .world import World
     for g in goals:
         session.domain.check_goal(g)
@@ -860,4 +860,4 @@ def export_session(session: Any, world_file: Optional[str], goals: Sequence[Any]
                                  f"{getattr(exc, 'strerror', None) or exc}") from None
     comment = f"world {world_file}" if world_file else "the floor plan, every door closed"
     return export(session.domain.operators, floor, world.facts(), goals, session.interp,
-                  free_space=world_file is not None, name=name, comment=comment)
+                  free_space=world_file is not None, name=name, comment=comment, encoding=encoding, costs=costs)

@@ -3,7 +3,7 @@
 import argparse
 import os
 
-from .cli import command
+from .cli import add_lisp_limits, command, make_interpreter
 from .errors import InputFileError, PlanningError
 
 
@@ -17,6 +17,15 @@ def _configure(p: argparse.ArgumentParser) -> None:
                    help="the true world (a world file); also writes the free-space problem")
     p.add_argument("--goals", nargs="+", metavar="GOAL",
                    help="the goals, e.g. '(NEXTTO CRATE1 CRATE2)' (OUTDIR may follow them)")
+    p.add_argument("--encoding", choices=["strips", "flags"], default="strips",
+                   help="strips (the default): plain STRIPS, each wildcard deletion expanded over the "
+                        "objects, what pyperplan reads; flags: a flag and a cost-0 release action per "
+                        "functional wildcard deletion, with :action-costs (what bench/run gives Fast "
+                        "Downward; grounds near linearly in rooms x boxes)")
+    p.add_argument("--no-costs", dest="costs", action="store_false",
+                   help="write the flags encoding without :action-costs, for a planner without them "
+                        "(pyperplan; a release then counts as a step); the strips encoding has none anyway")
+    add_lisp_limits(p)
 
 
 def _outdir_and_goals(args: argparse.Namespace):
@@ -44,9 +53,9 @@ def export_pddl_command(args: argparse.Namespace) -> int:
     for path in args.domain or []:
         if not os.path.isfile(path) or not os.access(path, os.R_OK):
             raise InputFileError(f"cannot read the domain file {path}")
-    session = Session(args.domain)
+    session = Session(args.domain, make_interpreter(args))
     stem = os.path.splitext(os.path.basename(args.domain[-1]))[0] if args.domain else "thesis-floor-plan"
-    export = export_session(session, args.world, goals, name=stem)
+    export = export_session(session, args.world, goals, name=stem, encoding=args.encoding, costs=args.costs)
     for path in export.write(outdir):
         print(path)
     return 0

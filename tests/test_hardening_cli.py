@@ -59,9 +59,11 @@ def test_a_limit_must_be_a_positive_whole_number(capsys, option, value):
 
 def test_help_names_the_step_limit(capsys):
     """`hairry --help` and `hairry run --help` list --max-eval-steps with its default."""
-    for argv in (["--help"], ["run", "--help"], ["lisp", "--help"]):
+    for argv in (["--help"], ["run", "--help"], ["lisp", "--help"], ["export-pddl", "--help"],
+                 ["draw", "floor", "--help"], ["draw", "plan", "--help"]):
         assert main(argv) == 0
-        assert "--max-eval-steps N" in capsys.readouterr().out
+        out = capsys.readouterr().out
+        assert "--max-eval-steps N" in out and "--max-depth N" in out, argv
     assert "10000000" in build_parser().format_help()
 
 
@@ -129,9 +131,9 @@ SHARING = {
     "repl": (["repl"], [], [DOMAIN_OPT, WORLD_OPT, ("--clock", None, "clock", True), STEPS_OPT, *LIMITS]),
     "run": (["run"], ["prog.lisp"], LIMITS),
     "lisp": (["lisp"], [], LIMITS),
-    "draw floor": (["draw", "floor"], ["out.svg"], [DOMAIN_OPT, WORLD_OPT]),
-    "draw plan": (["draw", "plan"], ["(INROOM BOX3 R5)", "out.svg"], [DOMAIN_OPT, STEPS_OPT]),
-    "export-pddl": (["export-pddl"], ["outdir", "--goals", "(INROOM BOX3 R5)"], [DOMAIN_OPT, WORLD_OPT]),
+    "draw floor": (["draw", "floor"], ["out.svg"], [DOMAIN_OPT, WORLD_OPT, *LIMITS]),
+    "draw plan": (["draw", "plan"], ["(INROOM BOX3 R5)", "out.svg"], [DOMAIN_OPT, STEPS_OPT, *LIMITS]),
+    "export-pddl": (["export-pddl"], ["outdir", "--goals", "(INROOM BOX3 R5)"], [DOMAIN_OPT, WORLD_OPT, *LIMITS]),
 }
 
 
@@ -193,8 +195,8 @@ def test_the_subcommand_s_value_of_a_single_option_wins():
     (["--world", "w.lisp", "lisp"], "argument --world: not an option of hairry lisp"),
     (["--answers", "a.txt", "draw", "floor", "o.svg"], "argument --answers: not an option of hairry draw floor"),
     (["--max-steps", "5", "draw", "floor", "o.svg"], "argument --max-steps: not an option of hairry draw floor"),
-    (["--max-depth", "40", "export-pddl", "out", "--goals", "(G)"],
-     "argument --max-depth: not an option of hairry export-pddl"),
+    (["--max-steps", "5", "export-pddl", "out", "--goals", "(G)"],
+     "argument --max-steps: not an option of hairry export-pddl"),
     (["--world", "w.lisp", "solve", "--answers", "a.txt", "(G)"],
      "argument --answers: not allowed with argument --world"),
     (["--answers", "a.txt", "repl", "--world", "w.lisp"], "argument --answers: not allowed with argument --world"),
@@ -227,33 +229,59 @@ def runaway_domain(tmp_path, text):
     return str(path)
 
 
-@pytest.mark.parametrize("command", ["plan", "solve"])
-@pytest.mark.parametrize("where", ["before", "after"])
-def test_a_runaway_domain_loop_stops_at_max_eval_steps(tmp_path, capsys, command, where):
-    """`hairry plan|solve --domain LOOP --max-eval-steps N`: the domain's endless loop stops after N steps."""
-    opts = ["--domain", runaway_domain(tmp_path, LOOP), "--max-eval-steps", "600"]
+# Each command that loads a domain: (the words naming it, its arguments after the options, given the
+# temporary directory).  What it would write is named OUT...: a runaway domain must leave none.
+LOADING = {
+    "plan": (["plan"], lambda tmp: ["(INROOM BOX3 R5)"]),
+    "solve": (["solve"], lambda tmp: ["(INROOM BOX3 R5)", "--answers", str(answers_file(tmp))]),
+    "draw floor": (["draw", "floor"], lambda tmp: [str(tmp / "OUT.svg")]),
+    "draw plan": (["draw", "plan"], lambda tmp: ["(INROOM BOX3 R5)", str(tmp / "OUT.svg")]),
+    "export-pddl": (["export-pddl"], lambda tmp: [str(tmp / "OUT"), "--goals", "(INROOM BOX3 R5)"]),
+}
+
+
+def answers_file(tmp_path):
+    """A script of answers for solve."""
     answers = tmp_path / "answers.txt"
     answers.write_text("yes\n")
-    rest = ["(INROOM BOX3 R5)"] + (["--answers", str(answers)] if command == "solve" else [])
-    argv = [*opts, command, *rest] if where == "before" else [command, *opts, *rest]
-    assert main(argv) == 70
+    return answers
+
+
+def runaway_run(tmp_path, capsys, name, text, options, where="after"):
+    """`hairry [options] COMMAND [options] ARGS` with a runaway --domain: (status, stderr); checks no OUT, no traceback."""
+    words, rest = LOADING[name]
+    opts = ["--domain", runaway_domain(tmp_path, text), *options]
+    argv = [*opts, *words, *rest(tmp_path)] if where == "before" else [*words, *opts, *rest(tmp_path)]
+    status = main(argv)
     err = capsys.readouterr().err
+    assert "Traceback" not in err
+    assert not any(p.name.startswith("OUT") for p in tmp_path.iterdir())
+    return status, err
+
+
+@pytest.mark.parametrize("command", sorted(LOADING))
+@pytest.mark.parametrize("where", ["before", "after"])
+def test_a_runaway_domain_loop_stops_at_max_eval_steps(tmp_path, capsys, command, where):
+    """`hairry COMMAND --domain LOOP --max-eval-steps N`: the domain's endless loop stops after N steps, positioned."""
+    status, err = runaway_run(tmp_path, capsys, command, LOOP, ["--max-eval-steps", "600"], where)
+    assert status == 70
     assert "evaluation step limit of 600 reached: an endless loop? (--max-eval-steps N sets the limit)" in err
-    assert "runaway.lisp:1:" in err
+    assert "runaway.lisp:1:14:" in err
 
 
-@pytest.mark.parametrize("command", ["plan", "solve"])
+@pytest.mark.parametrize("command", sorted(LOADING))
 def test_a_runaway_domain_recursion_stops_at_max_depth(tmp_path, capsys, command):
-    """`hairry plan|solve --max-depth N` stops a domain's endless recursion at depth N."""
-    argv = [command, "--domain", runaway_domain(tmp_path, DEEP), "--max-depth", "40", "(INROOM BOX3 R5)"]
-    assert main(argv) == 70
-    assert "evaluation too deep (limit 40): an endless recursion? (--max-depth N sets the limit)" \
-        in capsys.readouterr().err
+    """`hairry COMMAND --max-depth N` stops a domain's endless recursion at depth N, positioned."""
+    status, err = runaway_run(tmp_path, capsys, command, DEEP, ["--max-depth", "40"])
+    assert status == 70
+    assert "evaluation too deep (limit 40): an endless recursion? (--max-depth N sets the limit)" in err
+    assert "runaway.lisp:1:14:" in err
 
 
-@pytest.mark.parametrize("argv", [["example", "1", "--max-eval-steps", "50"], ["--max-eval-steps", "50", "example", "1"]])
+@pytest.mark.parametrize("argv", [["example", "1", "--max-eval-steps", "50"], ["--max-eval-steps", "50", "example", "1"],
+                                  ["draw", "floor", "--example", "1", "--max-eval-steps", "50", "-"]])
 def test_example_takes_the_evaluation_step_limit(capsys, argv):
-    """`hairry example N --max-eval-steps` runs the default domain under the limit (50 steps are too few to load it)."""
+    """`hairry example N` and `draw floor --example N` with --max-eval-steps run the default domain under the limit (50 steps are too few to load it)."""
     assert main(argv) == 70
     assert "evaluation step limit of 50 reached" in capsys.readouterr().err
 

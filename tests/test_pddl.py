@@ -185,6 +185,34 @@ def test_cli_errors_are_messages(tmp_path, capsys, extra, message, status):
     assert not (tmp_path / "out").exists()
 
 
+@pytest.mark.parametrize("options, costs", [([], None), (["--encoding", "strips"], None),
+                                           (["--encoding", "flags"], True),
+                                           (["--encoding", "flags", "--no-costs"], False)])
+def test_cli_encoding(tmp_path, capsys, small, options, costs):
+    """--encoding flags writes release actions (with :action-costs unless --no-costs); strips, the default, neither."""
+    session, world, goals, _, _ = small
+    out = tmp_path / "out"
+    args = ["export-pddl", "--domain", SMALL[0], "--domain", SMALL[1], "--world", str(world), *options, str(out)]
+    assert main(args + ["--goals", *re.findall(r"\([^()]*\)", GOALS)]) == 0, capsys.readouterr().err
+    domain = (out / "domain.pddl").read_text()
+    assert ("release-nextto" in domain) == (costs is not None)
+    assert (":action-costs" in domain) == bool(costs)
+    assert ("(:metric minimize (total-cost))" in (out / "problem.pddl").read_text()) == bool(costs)
+    # The command writes what export_session does with the same encoding.
+    encoding = "strips" if costs is None else "flags"
+    expected = export_session(session, str(world), goals, name="small-floor-plan", encoding=encoding,
+                              costs=costs is not False)
+    assert domain == expected.domain
+
+
+def test_cli_unknown_encoding_is_a_usage_error(tmp_path, capsys):
+    args = ["export-pddl", "--encoding", "adl", str(tmp_path / "out"), "--goals", "(NEXTTO CRATE1 CRATE2)"]
+    assert main(args) == 64
+    err = capsys.readouterr().err
+    assert "argument --encoding: invalid choice: 'adl'" in err and "Traceback" not in err
+    assert not (tmp_path / "out").exists()
+
+
 # ---------------------------------------------------------------------------
 # The "flags" encoding (what bench/run gives Fast Downward)
 # ---------------------------------------------------------------------------
