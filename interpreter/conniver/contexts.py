@@ -116,9 +116,10 @@ def index_keys(item: Any):
 class Layer:
     """One context layer: items marked present or absent, indexed for lookup."""
 
-    __slots__ = ("entries", "by_pred", "by_arg", "name")
+    __slots__ = ("entries", "by_pred", "by_arg", "name", "version")
 
     def __init__(self, present=(), absent=(), name: Optional[str] = None) -> None:
+        self.version = 0           # counts the marks: what was computed from the layer is stale when it moves
         self.entries: dict = {}    # key -> item, or ABSENT
         self.by_pred: dict = {}    # pred key -> {key: item or ABSENT}
         self.by_arg: dict = {}     # (pred key, arg key) -> {key: item or ABSENT}
@@ -131,6 +132,7 @@ class Layer:
     def _mark(self, item: Any, value: Any, key: Any = NOKEY) -> None:
         if key is NOKEY:
             key = item_key(item)
+        self.version += 1
         self.entries[key] = value
         pred, a1 = index_keys(item)
         if pred is not NOKEY:
@@ -231,6 +233,10 @@ class Context:
         return False
 
     __contains__ = contains
+
+    def stamp(self) -> tuple:
+        """What the context's contents are now: equal stamps, unchanged contents (its layers and their versions)."""
+        return tuple([(layer, layer.version) for layer in self.layers])
 
     def candidates(self, pred: Any = NOKEY, a1: Any = NOKEY) -> Iterator[Any]:
         """Visible items with predicate key `pred` and first-argument key `a1` (NOKEY = any)."""

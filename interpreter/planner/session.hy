@@ -7,7 +7,7 @@
         interpreter.planner.domain [Domain]
         interpreter.planner.search [Planner]
         interpreter.planner.plan [walk-entries alternatives-form outline-text SUB PENDING executes]
-        interpreter.conniver.matcher [match :as pmatch instantiate other-predicate]
+        interpreter.conniver.matcher [match :as pmatch instantiate is-var]
         interpreter.data [Cons Symbol from-iter lisp-list equal]
         interpreter.evaluator [Interpreter]
         interpreter.paths [repo-root])
@@ -28,7 +28,8 @@
           self.max-seconds None      ; a CPU limit for each planning, if any (--max-seconds)
           self.learned (set)         ; facts learned by looking or acting: REAL-PRESENT
           self.protected []          ; ((cond LEVEL) ...): satisfied main goals
-          self.plans [])
+          self.plans []
+          self.-negations #(None {}))  ; (stamp of INITIAL, negations by predicate)
     (.install-primitives self)
     None)
 
@@ -56,22 +57,34 @@
 
   (defn known-false? [self c]
     "True when the real-world model holds (NOT p) for a pattern p that c matches."
-    (setv head (if (isinstance c Cons) (car c) None))
-    (for [f (.candidates (.initial self) (S "NOT"))]
-      (when (not (and (isinstance (cdr f) Cons) (is (cdr (cdr f)) None))) (continue))
-      (setv p (cadr f))
-      ;; A different constant predicate cannot match: skip the matcher (the hot case).
-      (when (other-predicate p head) (continue))
+    (setv head (if (isinstance c Cons) c.car None)
+          index (.negations self))
+    ;; Only the patterns with c's predicate, or with none, can match: skip the matcher.
+    (for [p (if (is head None) (.get index None []) (+ (.get index head []) (.get index None [])))]
       (when (is-not (pmatch p c {} self.interp) None) (return True)))
     False)
+
+  (defn negations [self]
+    "The p of each (NOT p) in the real-world model, by p's constant predicate (None: any)."
+    ;; Kept until the model changes: the planner asks this of every condition it tests.
+    (setv initial (.initial self) stamp (.stamp initial))
+    (when (= (get self.-negations 0) stamp) (return (get self.-negations 1)))
+    (setv index {})
+    (for [f (.candidates initial (S "NOT"))]
+      (when (not (and (isinstance f.cdr Cons) (is f.cdr.cdr None))) (continue))
+      (setv p f.cdr.car
+            head (if (isinstance p Cons) p.car None))
+      (.append (.setdefault index (if (and (isinstance head Symbol) (not (is-var head))) head None) [])
+               p))
+    (setv self.-negations #(stamp index))
+    index)
 
   (defn unknown-env [self c [present None]]
     "Run the UNKNOWN theorems on c in the real-world model: [missing? env-or-result]."
     (setv present (or present (.initial self)))
     (for [#(m mb) (.interp.db.matching-methods self (S "UNKNOWN") c {})]
-      (with [_ (.interp.bindings self {(S "FRAME") None (S "PRESENT") present
-                                       (S "CONDITION") c})]
-        (setv r (.interp.db.run-method self m mb)))
+      (setv r (.interp.db.run-method self m mb {(S "FRAME") None (S "PRESENT") present
+                                                (S "CONDITION") c}))
       (cond
         (is r None) (return [False None])
         (and (isinstance r Cons) (in (car r) #("CONCLUSIVE" "INCONCLUSIVE"))) (return [True r])
@@ -210,26 +223,36 @@
     (setv #(alt pcs here _) self.planner.current)
     (setv own (lfor e pcs.entries :if (is-not e here)
                     #((instantiate e.cond pcs.bindings) e)))
+    ;; The entries by predicate: a condition is matched only against its own kind.
+    (setv by-head {})
+    (for [#(oc e) own]
+      (.append (.setdefault by-head (if (isinstance oc Cons) (car oc) None) []) #(oc e)))
     (for [#(op2 mb) (.domain.operators-for self c)]
       (setv needed (lfor #(rank p) op2.preconditions :if (> rank 1) p))
-      (setv used (.cover self needed mb own))
+      (setv used (.cover self needed mb own by-head))
       (when (is-not used None)
         (return (from-iter (+ [(S "T")]
                               (lfor #(oc e) used :if (= e.kind PENDING) oc))))))
     None)
 
-  (defn cover [self needed b own]
+  (defn cover [self needed b own [by-head None]]
     "The (cond entry) pairs of own that meet each condition in needed consistently, or None."
     ;; An unalterable fact of the initial model meets a condition as well.
     (when (not needed) (return []))
     (setv p (instantiate (get needed 0) b) rest (cut needed 1 None))
-    (for [#(oc e) own]
+    ;; A condition headed by a constant can only match own entries with that head
+    ;; (by-head holds them in own's order); a variable head tries them all.
+    (setv head (if (isinstance p Cons) (car p) None))
+    (setv candidates (if (and by-head (isinstance head Symbol) (not (is-var head)))
+                         (.get by-head head [])
+                         own))
+    (for [#(oc e) candidates]
       (setv b2 (pmatch p oc b self.interp))
       (when (is-not b2 None)
-        (setv more (.cover self rest b2 own))
+        (setv more (.cover self rest b2 own by-head))
         (when (is-not more None) (return (+ [#(oc e)] more)))))
     (when (not (.domain.alterable? self p))
       (for [#(f b2) (.interp.db.getall self p (.initial self) b)]
-        (setv more (.cover self rest b2 own))
+        (setv more (.cover self rest b2 own by-head))
         (when (is-not more None) (return more))))
     None))
