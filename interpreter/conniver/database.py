@@ -228,14 +228,15 @@ class Database:
                 out.append((m, r[0], r[1]) if goal_side else (m, r[0]))
         return out
 
-    def run_method(self, method: Method, bindings: Optional[dict] = None) -> Any:
-        """Evaluate a method's body with every ?var bound fresh to NIL, then `bindings` bound."""
+    def run_method(self, method: Method, bindings: Optional[dict] = None, around: Optional[dict] = None) -> Any:
+        """Evaluate a method's body with `around` bound, every ?var bound fresh to NIL, then `bindings`."""
         interp = self.interp
         if interp is None:
             raise LispRuntimeError(f"method {method.name}: no interpreter to run its body", _pos(method.form))
-        frame = {Symbol(v): None for v in method.vars}
+        frame = dict(around) if around else {}
+        frame.update(method.fresh)
         for k, v in (bindings or {}).items():
-            frame[Symbol(str(k))] = None if type(v) is Link else v
+            frame[k if type(k) is Symbol else Symbol(str(k))] = None if type(v) is Link else v
         result = None
         saved = interp.bind(frame.items())  # bind/unbind directly: no context-manager generator
         try:

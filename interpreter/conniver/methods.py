@@ -39,7 +39,7 @@ def _mentions_env_var(x: Any) -> bool:
 class Method:
     """One filed method: kind, name, pattern, body forms, class, and every ?var it mentions."""
 
-    __slots__ = ("kind", "name", "pattern", "body_forms", "cls", "form", "vars", "pred_key", "one_way")
+    __slots__ = ("kind", "name", "pattern", "body_forms", "cls", "form", "vars", "fresh", "pred_key", "one_way")
 
     lisp_kind = "METHOD"
 
@@ -60,6 +60,7 @@ class Method:
         self.form = form
         # Every variable anywhere in the method is bound fresh (to NIL) for an invocation.
         self.vars = list(pattern_vars(form.cdr.cdr))
+        self.fresh = [(Symbol(v), None) for v in self.vars]  # run_method's NIL bindings, made once
         car = self.pattern.car
         self.pred_key = NOKEY if is_var(car) else atom_key(car)
         # Without =?X (read from the environment on the goal side only), matching the

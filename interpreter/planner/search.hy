@@ -310,10 +310,9 @@
     "Run a Lisp method with its bindings and FRAME bound to the PCS frame's name."
     (.sync-frame self pcs)
     (setv #(_ _ e world) self.current)
-    (with [_ (.interp.bindings self {(S "FRAME") (S pcs.name)
-                                     (S "PRESENT") world
-                                     (S "CONDITION") (instantiate e.cond pcs.bindings)})]
-      (.db.run-method self m mb)))
+    (.db.run-method self m mb {(S "FRAME") (S pcs.name)
+                               (S "PRESENT") world
+                               (S "CONDITION") (instantiate e.cond pcs.bindings)}))
 
   (defn entry-index [self pcs e]
     "Where entry e stands now in pcs (LINKAID may have moved entries)."
