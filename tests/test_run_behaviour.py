@@ -213,6 +213,26 @@ def test_a_planning_that_failed_is_not_searched_again_in_the_same_model():
     assert again == (None, planner, err) and not ex.searched
 
 
+def test_a_failed_planning_is_searched_again_when_the_protections_changed():
+    """The memory of failed plannings keys the model by its contents, not by counts: one
+    protection set aside and another added in between (as many as before) is a new model."""
+    from interpreter.reader import read_all
+    r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
+    ex, session = r.run.executor, r.run.session
+    goal = read_all("(inroom box1 r14)")[0]
+    alts, planner, err = ex.plan_for(goal)
+    assert alts is None and ex.searched
+    session.protected[:] = [read_all("((state d1-2 open) MAINGOAL)")[0]] * len(session.protected or [1])
+    ex.plan_for(goal)
+    assert ex.searched
+    # And a fact learned (or forgotten) is a new model, whatever the counts say.
+    ex.plan_for(goal)
+    assert not ex.searched
+    session.unlearn(read_all("(state d1-2 open)")[0])
+    ex.plan_for(goal)
+    assert ex.searched
+
+
 def test_plannings_tried_again_share_a_budget():
     """Not in the thesis: once the run's budget of search steps for plannings tried again
     (after a look, or with protections set aside) is spent, none is tried again, and the

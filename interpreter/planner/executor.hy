@@ -241,9 +241,11 @@
 
   (defn model-version [self]
     "What the real-world model and the protections are now, as far as planning is concerned."
-    ;; The model changes only by asking (observer.asked grows), by acting (the review
-    ;; grows) and by protecting a goal met (session.protected grows).
-    #((len self.observer.asked) (len self.run.review) (len self.session.protected)))
+    ;; The model's stamp changes with every fact added to or removed from it (asking,
+    ;; acting); the protections are compared as written, so one set aside and another
+    ;; added in between is a change too.
+    #((.stamp (.session.initial self))
+      (tuple (lfor p self.session.protected (.show self p)))))
 
   (defn plan-for [self c [ignore-protection False] [max-steps None]]
     "Plan c in detail from the present world: the plan, or the planner that failed and why."
