@@ -78,6 +78,13 @@ def _positive(text: str) -> int:
     return n
 
 
+def add_domain_option(p: argparse.ArgumentParser) -> None:
+    """Add --domain FILE (repeatable), the domain files a command loads instead of the default."""
+    p.add_argument("--domain", action="append", metavar="FILE",
+                   help="a domain file to load (repeatable; replaces the default "
+                        "domains/boxes-and-rooms.lisp + domains/thesis-floor-plan.lisp)")
+
+
 def add_lisp_limits(p: argparse.ArgumentParser) -> None:
     """--max-depth N and --max-eval-steps N, the Lisp evaluation limits (read them with make_interpreter)."""
     from .evaluator import DEFAULT_MAX_DEPTH, DEFAULT_MAX_STEPS

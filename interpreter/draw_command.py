@@ -4,21 +4,16 @@
     hairry draw plan GOAL... [--domain FILE]... [--text] OUT.svg
 
 OUT ending in .png writes a PNG instead (needs Pillow: pip install -e '.[draw]');
-OUT '-' writes the SVG to standard output.  See docs/pictures.md.
+OUT '-' writes the SVG to standard output.  Both take --max-depth N and --max-eval-steps N,
+the Lisp limits of the domain files' evaluation.  See docs/pictures.md.
 """
 
 import argparse
 import os
 import sys
 
-from .cli import EX_NOINPUT, add_lisp_limits, command, make_interpreter
+from .cli import EX_NOINPUT, add_domain_option, add_lisp_limits, command, make_interpreter
 from .errors import HairryError, PlanningError
-
-
-def _domain_option(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--domain", action="append", metavar="FILE",
-                   help="a domain file to load (repeatable; replaces the default "
-                        "domains/boxes-and-rooms.lisp + domains/thesis-floor-plan.lisp)")
 
 
 def _configure(p: argparse.ArgumentParser) -> None:
@@ -28,7 +23,7 @@ def _configure(p: argparse.ArgumentParser) -> None:
                        description="Draw the floor plan: rooms, doors (the side they open into, their state), "
                                    "boxes and the robot; with --run or --example, the robot's path numbered by "
                                    "action, the boxes' paths and the doors asked about.")
-    _domain_option(f)
+    add_domain_option(f)
     f.add_argument("--world", metavar="FILE",
                    help="a world file: draw the doors as that world has them (unlisted doors closed), "
                         "or, with --run, the world the run was made in")
@@ -46,7 +41,7 @@ def _configure(p: argparse.ArgumentParser) -> None:
                                     "outline as a tree: MG, EX, PCS, PC, G, A (coloured by type), SC (dashed) "
                                     "and OR.")
     pl.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, e.g. '(INROOM BOX6 R16)'")
-    _domain_option(pl)
+    add_domain_option(pl)
     pl.add_argument("--text", action="store_true", help="also print each plan as an indented text tree")
     pl.add_argument("--max-steps", type=int, default=20000, metavar="N",
                     help="the planner's search limit in steps (default 20000)")

@@ -3,16 +3,14 @@
 import argparse
 import os
 
-from .cli import add_lisp_limits, command, make_interpreter
+from .cli import add_domain_option, add_lisp_limits, command, make_interpreter
 from .errors import InputFileError, PlanningError
 
 
 def _configure(p: argparse.ArgumentParser) -> None:
     p.add_argument("outdir", nargs="?", metavar="OUTDIR",
                    help="where to write domain.pddl, problem.pddl and problem-free-space.pddl")
-    p.add_argument("--domain", action="append", metavar="FILE",
-                   help="a domain file to load (repeatable; replaces the default "
-                        "domains/boxes-and-rooms.lisp + domains/thesis-floor-plan.lisp)")
+    add_domain_option(p)
     p.add_argument("--world", metavar="FILE",
                    help="the true world (a world file); also writes the free-space problem")
     p.add_argument("--goals", nargs="+", metavar="GOAL",

@@ -3,7 +3,7 @@
 import argparse
 import json
 
-from .cli import add_lisp_limits, command, make_interpreter
+from .cli import add_domain_option, add_lisp_limits, command, make_interpreter
 from .errors import PlanningError
 from .printer import pretty, to_string
 from .reader import read_all
@@ -11,9 +11,7 @@ from .reader import read_all
 
 def _configure(p: argparse.ArgumentParser) -> None:
     p.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, e.g. '(INROOM BOX6 R16)'")
-    p.add_argument("--domain", action="append", metavar="FILE",
-                   help="a domain file to load (repeatable; replaces the default "
-                        "domains/boxes-and-rooms.lisp + domains/thesis-floor-plan.lisp)")
+    add_domain_option(p)
     p.add_argument("--reasons", action="store_true", help="also print each plan's reasons")
     p.add_argument("--why", action="append", metavar="FRAME", default=[],
                    help="say which goal a step serves, up to the main goal; FRAME is a frame name "

@@ -14,7 +14,7 @@ import time
 from typing import List, Optional
 
 from .answers import ScriptAnswers, TerminalAnswers, WorldAnswers
-from .cli import add_lisp_limits, command, make_interpreter
+from .cli import add_domain_option, add_lisp_limits, command, make_interpreter
 from .errors import HairryError, InputFileError, PlanningError
 from .paths import repo_root
 from .plan_command import parse_goals
@@ -35,9 +35,7 @@ def _common(p: argparse.ArgumentParser) -> None:
 
 def _configure_solve(p: argparse.ArgumentParser) -> None:
     p.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, e.g. '(INROOM BOX3 R5)'")
-    p.add_argument("--domain", action="append", metavar="FILE",
-                   help="a domain file to load (repeatable; replaces the default "
-                        "domains/boxes-and-rooms.lisp + domains/thesis-floor-plan.lisp)")
+    add_domain_option(p)
     source = p.add_mutually_exclusive_group()
     source.add_argument("--world", metavar="FILE", help="answer from the real world in this world file")
     source.add_argument("--answers", metavar="FILE", help="answer from this script of yes/no lines")
