@@ -21,6 +21,27 @@ def test_adding_a_circular_item_is_a_positioned_error(lisp):
             assert (err.pos.file, err.pos.line, err.pos.col) == ("db.lisp", 2, 3)
 
 
+def test_a_circular_pattern_is_a_positioned_error(lisp):
+    """PRESENT, FETCH and GETALL of a pattern whose CDR or CAR loops: 'circular list' at the form, not a hang."""
+    lisp.eval_text("(ADD '(P 1 2))")
+    for build in ("(SETQ X (LIST 'P 1 2)) (RPLACD (CDDR X) X)", "(SETQ X (LIST 'P '?Y 2)) (RPLACA (CDR X) X)"):
+        lisp.eval_text(build)
+        for call in ("(PRESENT X)", "(FETCH X)", "(GETALL X PRESENT)"):
+            with pytest.raises(LispRuntimeError) as info:
+                lisp.eval_text(f"\n  {call}", "db.lisp")
+            err = info.value
+            assert "a circular list cannot be a pattern" in err.message
+            assert (err.pos.file, err.pos.line, err.pos.col) == ("db.lisp", 2, 3)
+
+
+def test_a_long_pattern_that_does_not_loop_still_fails_to_match(lisp):
+    """Past the cells check_pattern counts before it looks for a loop, a long proper pattern is no error."""
+    lisp.eval_text("(ADD '(P 1 2)) (SETQ X (LIST 'P)) (SETQ N 0)"
+                   "(PROG () L (COND ((= N 30000) (RETURN N))) (SETQ X (CONS 'P X)) (SETQ N (+ N 1)) (GO L))")
+    assert lisp.eval_text("(PRESENT X)") is None
+    assert lisp.eval_text("(PRESENT '(P 1 2))") is not None
+
+
 def test_shared_items_are_added_and_removed(lisp):
     """A DAG of 2^40 leaves is a database item like any other: ADD, then REMOVE of an EQUAL copy."""
     present = lisp.eval_text("PRESENT")

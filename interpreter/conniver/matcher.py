@@ -11,7 +11,7 @@ Bindings are dicts keyed by the bare variable name as a Symbol ("X" for ?X).
 
 from typing import Any, Callable, Dict, Optional
 
-from ..data import Cons, Symbol, equal, to_str
+from ..data import CircularList, Cons, Symbol, equal, fold_cells, to_str
 from ..errors import LispRuntimeError
 
 BANG_R = "!R"
@@ -300,9 +300,13 @@ def other_predicate(pattern: Any, head: Any) -> bool:
     return type(p) is Symbol and not is_var(p) and p != head
 
 
+PATTERN_CELLS = 10_000  # check_pattern looks for a loop only in patterns larger than this
+
+
 def check_pattern(x: Any) -> None:
-    """Raise LispRuntimeError (with pos) for a malformed !R anywhere inside `x`."""
+    """Raise LispRuntimeError (with pos) for a malformed !R anywhere inside `x`, or a circular `x`."""
     stack = [x]
+    cells = 0
     while stack:
         y = stack.pop()
         if type(y) is Cons:
@@ -312,6 +316,29 @@ def check_pattern(x: Any) -> None:
             while type(y) is Cons:
                 stack.append(y.car)
                 y = y.cdr
+                cells += 1
+                # Counting, not a set of cells seen: this runs after every failed search.
+                if cells == PATTERN_CELLS:
+                    return _check_large_pattern(x)
+
+
+def _check_large_pattern(x: Any) -> None:
+    """check_pattern for a large `x`: an error if it loops, else each shared cell checked once."""
+    try:
+        fold_cells(x, lambda a: None, lambda a, d: None)
+    except CircularList:
+        raise LispRuntimeError("a circular list cannot be a pattern", getattr(x, "pos", None)) from None
+    seen = set()
+    stack = [x]
+    while stack:
+        y = stack.pop()
+        if type(y) is Cons and id(y) not in seen:
+            seen.add(id(y))
+            if type(y.car) is Symbol and y.car == BANG_R:
+                restriction(y)
+                continue
+            stack.append(y.car)
+            stack.append(y.cdr)
 
 
 # ---------------------------------------------------------------- two-way matching
