@@ -304,3 +304,122 @@ def test_flags_encoding_stays_small_on_200_rooms(tmp_path):
     assert doors > 200
     assert sizes["strips"] > doors              # one delete per door a box or the robot could stand by
     assert sizes["flags"] <= 2 * 6 + 4          # the box-box NEXTTOs both ways, and a few flags
+
+
+# ---------------------------------------------------------------------------
+# Hand-written domains: the two encodings must have the same plans and optimum
+# ---------------------------------------------------------------------------
+
+
+def tiny_session(tmp_path, facts: str, methods: str, ranks: str) -> Session:
+    """A Session of a hand-written domain: its INITIAL facts, its TO methods, and a RANK per predicate."""
+    rank_forms = "\n".join(f"(ADD '(IF-NEEDED RANK-{i} {pattern} 3) 'RANK)" for i, pattern in enumerate(ranks.split(";")))
+    (tmp_path / "tiny.lisp").write_text(f"""
+(LOAD "{ROOT / 'lib' / 'facts.lisp'}")
+(ADD-FACTS INITIAL '({facts}))
+{methods}
+{rank_forms}
+""")
+    return Session([str(tmp_path / "tiny.lisp")])
+
+
+def optimum(session, goals, encoding, tmp_path):
+    """The number of hairry actions in a shortest plan of the encoding (None if it has none); the plan replays."""
+    export = export_session(session, None, goals, encoding=encoding, costs=False)
+    out = tmp_path / encoding
+    export.write(out)
+    task = ground(out, "problem.pddl")
+    plan = search.breadth_first_search(task)
+    if plan is None:
+        return None
+    world = World.from_facts([], list(session.initial().facts()))
+    (replay if encoding == "strips" else replay_flags)(plan, task, export, session, world)
+    assert all(world.holds(g) for g in goals)
+    return len([op for op in plan if export.action(op.name) is not None])
+
+
+GRAB_AND_DROP = """
+(ADD '(IF-NEEDED TO-GRAB (GRABBED ?X ?Y)
+        (() (ACTION (GRAB =?X =?Y))
+            (PRECONDITIONS (1. (THING =?X)) (1. (THING =?Y)))
+            (DELETION (1. (HOLDS HAND ?)) (1. (EMPTY HAND)))
+            (ADDITION (1. (HOLDS HAND =?X)) (1. (HOLDS HAND =?Y)))))
+     'TO)
+(ADD '(IF-NEEDED TO-DROP (EMPTY HAND)
+        (() (ACTION (DROP))
+            (DELETION (1. (HOLDS HAND ?)))
+            (ADDITION (1. (EMPTY HAND)))))
+     'TO)
+"""
+
+
+def test_flags_an_operator_adding_two_facts_of_one_key_is_not_functional(tmp_path):
+    """GRAB adds (HOLDS HAND A) and (HOLDS HAND B) at once: HOLDS is not functional in HAND, DROP deletes both."""
+    session = tiny_session(tmp_path, "(THING A) (THING B) (HAND HAND)", GRAB_AND_DROP,
+                           "(THING ?);(HAND ?);(HOLDS ? ?);(EMPTY ?);(GRABBED ? ?)")
+    goals = read_all("(EMPTY HAND) (HOLDS HAND B)")   # unreachable: only DROP adds EMPTY, and it empties the hand
+    assert optimum(session, goals, "strips", tmp_path) is None
+    assert optimum(session, goals, "flags", tmp_path) is None
+    assert "release" not in export_session(session, None, goals, encoding="flags").domain
+
+
+LINK = """
+(ADD '(IF-NEEDED TO-LINK (PAIR ?X ?Y)
+        (() (ACTION (LINK =?X =?Y))
+            (PRECONDITIONS (1. (THING =?X)) (1. (THING =?Y)))
+            (DELETION (1. (PAIR ?Z ?Z)))
+            (ADDITION (1. (PAIR =?X =?Y)))))
+     'TO)
+"""
+
+
+def test_flags_a_wildcard_variable_met_twice_deletes_only_its_diagonal(tmp_path):
+    """(PAIR ?Z ?Z) deletes (PAIR A A), not (PAIR A B): no flag "no PAIR at all" may stand in for it."""
+    session = tiny_session(tmp_path, "(THING A) (THING B)", LINK, "(THING ?);(PAIR ? ?)")
+    goals = read_all("(PAIR A B) (PAIR B A)")
+    assert optimum(session, goals, "strips", tmp_path) == 2
+    assert optimum(session, goals, "flags", tmp_path) == 2
+
+
+PAIR_UP = """
+(ADD '(IF-NEEDED TO-PAIR-UP (PAIRED ?X? ?X-P)
+        (() (ACTION (PAIR-UP =?X? =?X-P))
+            (PRECONDITIONS (1. (THING =?X?)) (1. (THING =?X-P)))
+            (ADDITION (1. (PAIRED =?X? =?X-P)))))
+     'TO)
+(ADD '(IF-NEEDED TO-RING (RUNG BELL)
+        (() (ACTION (RING))
+            (ADDITION (1. (RUNG BELL)))))
+     'TO)
+"""
+
+
+@pytest.mark.parametrize("encoding", ["strips", "flags"])
+def test_variables_whose_sanitized_names_clash_stay_apart(tmp_path, encoding):
+    """?X? and ?X-P would both print as ?x-p; an operator with no deletion, or no precondition, is written too."""
+    session = tiny_session(tmp_path, "(THING A) (THING B) (BELL BELL)", PAIR_UP,
+                           "(THING ?);(BELL ?);(PAIRED ? ?);(RUNG ?)")
+    goals = read_all("(PAIRED A B) (RUNG BELL)")
+    export = export_session(session, None, goals, encoding=encoding)
+    params = re.search(r"\(:action to-pair-up\s+:parameters \(([^)]*)\)", export.domain).group(1).split()
+    assert len(params) == len(set(params)) == 2
+    assert optimum(session, goals, encoding, tmp_path) == 2
+
+
+@pytest.mark.parametrize("encoding", ["strips", "flags"])
+def test_predicates_named_like_the_exports_own(tmp_path, encoding):
+    """A domain's own predicates |kind| and |none| are facts of their arity, not the export's kind or flag predicates."""
+    methods = """
+(ADD '(IF-NEEDED TO-MARK (|none| ?X ?Y)
+        (() (ACTION (MARK =?X =?Y))
+            (PRECONDITIONS (1. (|kind| =?X =?Y)))
+            (DELETION (1. (|kind| =?X ?)))
+            (ADDITION (1. (|none| =?X =?Y)))))
+     'TO)
+"""
+    session = tiny_session(tmp_path, "(|kind| A B)", methods, "(|kind| ? ?);(|none| ? ?)")
+    goals = read_all("(|none| A B)")
+    export = export_session(session, None, goals, encoding=encoding)
+    assert "(kind ?x1 ?x2)" in export.domain and "(none ?x1 ?x2)" in export.domain
+    assert export.fact("(none a b)") == goals[0]
+    assert optimum(session, goals, encoding, tmp_path) == 1
