@@ -431,31 +431,24 @@ def export(operators: Sequence[Any], floor_facts: Sequence[Any], world_facts: Se
     places = _places(actions, all_facts, holds, objects)
     flags = _Flags(actions, places, holds, objects, variants, preds) if encoding == "flags" else None
 
-    def arg(a: Any) -> str:
-        v = _variable(a)
-        return "?" + _sanitize(v) if v is not None else objs(a)
-
-    def atom_text(atom: Tuple[Any, ...]) -> str:
-        head = preds.fact(atom[0], len(atom) - 1)
-        return "(" + " ".join([head] + [arg(a) for a in atom[1:]]) + ")"
-
+    text = _Text(objs, preds)
     # Every predicate, named in a fixed order: restrictions, facts, operators, goals.
     for atom in all_facts + goal_atoms:
-        atom_text(atom)
+        text.atom(atom)
     body, seen_bodies, releases = [], set(), set()
     cost = " (increase (total-cost) 1)" if flags is not None and costs else ""
     for act in actions:
         if flags is None:
-            body.append(_action_text(act, atom_text, places, preds))
+            body.append(_action_text(act, text, places))
             continue
-        text, canon = flags.action_text(act, atom_text, arg, cost)
+        action_text, canon = flags.action_text(act, text, cost)
         if canon in seen_bodies:      # the same ground actions as an earlier operator's (TO-NBB-2 and -1)
             continue
         seen_bodies.add(canon)
-        body.append(text)
+        body.append(action_text)
     if flags is not None:
-        for text, rname in flags.release_texts(acts):
-            body.append(text)
+        for release_text, rname in flags.release_texts(acts):
+            body.append(release_text)
             releases.add(rname)
     predicate_lines = ["(" + " ".join([pname] + [f"?x{i}" for i in range(1, arity + 1)]) + ")"
                        for pname, arity in preds.arity.items()]
@@ -487,7 +480,7 @@ def export(operators: Sequence[Any], floor_facts: Sequence[Any], world_facts: Se
         init = ["(" + " ".join((p,) + args) + ")" for p, args in init_atoms(facts)]
         if cost:
             init.append("(= (total-cost) 0)")
-        goal = [atom_text(a) for a in goal_atoms]
+        goal = [text.atom(a) for a in goal_atoms]
         texts[pname] = (header + f"(define (problem {_sanitize(name)}-{pname})\n"
                         f"  (:domain {_sanitize(name)})\n  (:objects)\n"
                         + _wrap("(:init", init) + "\n"
@@ -502,24 +495,50 @@ def export(operators: Sequence[Any], floor_facts: Sequence[Any], world_facts: Se
                   action_map, releases, state, encoding)
 
 
-def _action_text(act: _Action, atom_text, places, preds) -> str:
+class _Text:
+    """How the export prints: injective names for objects, predicates and variables, and the actions' text."""
+
+    def __init__(self, objs: _Names, preds: _Predicates) -> None:
+        self.objs, self.preds = objs, preds
+        self.vars = _Names()   # ?X? and ?X-P would both sanitize to x-p
+
+    def var(self, v: Symbol) -> str:
+        """The PDDL parameter of variable `v`, such as ?bx."""
+        return "?" + self.vars(v)
+
+    def arg(self, a: Any) -> str:
+        """An argument of an atom: a variable's parameter or an object's name."""
+        v = _variable(a)
+        return self.var(v) if v is not None else self.objs(a)
+
+    def atom(self, atom: Tuple[Any, ...]) -> str:
+        """An atom (predicate argument ...), naming its predicate on first use."""
+        head = self.preds.fact(atom[0], len(atom) - 1)
+        return "(" + " ".join([head] + [self.arg(a) for a in atom[1:]]) + ")"
+
+    def preconditions(self, act: _Action) -> List[str]:
+        """The precondition atoms of `act`: its restrictions' static atoms, then its preconditions."""
+        return ([f"({self.preds.of[(_RESTRICTION, p)]} {self.var(v)})" for v, p in act.restrictions]
+                + [self.atom(a) for a in act.pre])
+
+    def action(self, act: _Action, pre: List[str], effects: List[str]) -> str:
+        """The (:action ...) of `act` with these precondition and effect atoms (duplicates dropped)."""
+        lines = [f"  ;; {act.op.name}: {to_string(act.op.action)}",
+                 f"  (:action {act.name}",
+                 "    :parameters (" + " ".join(self.var(v) for v in act.params) + ")",
+                 "    :precondition (and " + " ".join(dict.fromkeys(pre)) + ")",
+                 "    :effect (and " + " ".join(dict.fromkeys(effects)) + "))"]
+        return "\n".join(lines) + "\n"
+
+
+def _action_text(act: _Action, text: _Text, places) -> str:
     """One (:action ...) of the domain, every wildcard deletion expanded (the "strips" encoding)."""
-    pre = [f"({preds.of[(_RESTRICTION, p)]} ?{_sanitize(v)})" for v, p in act.restrictions]
-    pre += [atom_text(a) for a in act.pre]
-    effects = [atom_text(a) for a in act.add]
+    pre = text.preconditions(act)
+    effects = [text.atom(a) for a in act.add]
     for atom in act.delete:
         for inst in _instances(atom, act.bound, places):
-            effects.append(f"(not {atom_text(inst)})")
-    return _lines(act, pre, effects)
-
-
-def _lines(act: _Action, pre: List[str], effects: List[str]) -> str:
-    lines = [f"  ;; {act.op.name}: {to_string(act.op.action)}",
-             f"  (:action {act.name}",
-             "    :parameters (" + " ".join("?" + _sanitize(v) for v in act.params) + ")",
-             "    :precondition (and " + " ".join(dict.fromkeys(pre)) + ")",
-             "    :effect (and " + " ".join(dict.fromkeys(effects)) + "))"]
-    return "\n".join(lines) + "\n"
+            effects.append(f"(not {text.atom(inst)})")
+    return text.action(act, pre, effects)
 
 
 # ---------------------------------------------------------------------------
@@ -704,23 +723,22 @@ class _Flags:
     def kind_pred(self, k: frozenset) -> str:
         return self.preds.declare((_KIND, k), "kind-" + ("-".join(sorted(_sanitize(str(p)) for p in k)) or "other"), 1)
 
-    def action_text(self, act, atom_text, arg, cost: str) -> Tuple[str, Any]:
-        pre = [f"({self.preds.of[(_RESTRICTION, p)]} ?{_sanitize(v)})" for v, p in act.restrictions]
-        pre += [atom_text(a) for a in act.pre]
+    def action_text(self, act, text: _Text, cost: str) -> Tuple[str, Any]:
+        pre = text.preconditions(act)
         # An addition already in the precondition that no deletion can touch changes nothing;
         # left out, so that Fast Downward's invariant synthesis sees the operator balanced.
-        effects = [atom_text(a) for a in act.add
+        effects = [text.atom(a) for a in act.add
                    if not (self._norm(act, a) in {self._norm(act, p) for p in act.pre}
                            and not any(self._may_unify(act, a, d) for d in act.delete))]
         dels: List[str] = []
         fset = {(c[0], c[1], c[3]) for c in self.functional}
         for atom in act.delete:
             if not self.mask(act, atom):
-                dels.append(f"(not {atom_text(atom)})")
+                dels.append(f"(not {text.atom(atom)})")
                 continue
             for inst in _instances(atom, act.bound, self.places):
                 if not self._inst_handled(act, inst, fset):
-                    dels.append(f"(not {atom_text(inst)})")
+                    dels.append(f"(not {text.atom(inst)})")
         done = set()
         for c in self.functional:
             for d in self.handlers(act, c):
@@ -728,12 +746,12 @@ class _Flags:
                 if (c, key) in done:
                     continue
                 done.add((c, key))
-                flag = "(" + " ".join([self.preds.of[(_FLAG, c)]] + [arg(d[1 + i]) for i in self.key_positions(c)]) + ")"
+                flag = "(" + " ".join([self.preds.of[(_FLAG, c)]] + [text.arg(d[1 + i]) for i in self.key_positions(c)]) + ")"
                 adds = any(self.matches(act, a, c) and self.key(act, a, c) == key for a in act.add)
                 held = [p for p in act.pre if (p[0], len(p) - 1) == (c[0], c[1]) and self.key(act, p, c) == key
                         and all(ks == {k} for ks, k in zip(self.kinds_of(act, p), c[3]))]
                 if held:                 # the one fact of the key is in the precondition: delete it
-                    dels.append(f"(not {atom_text(held[0])})")
+                    dels.append(f"(not {text.atom(held[0])})")
                     if not adds:
                         effects.append(flag)
                 else:                    # none may hold: release it first (a step of cost 0)
@@ -741,8 +759,8 @@ class _Flags:
                     if adds:
                         dels.append(f"(not {flag})")
         effects = dels + effects
-        canon = (frozenset(_sanitize(v) for v in act.params), frozenset(pre), frozenset(effects))
-        return _lines(act, pre, [e for e in effects] + ([cost.strip()] if cost else [])), canon
+        canon = (frozenset(text.var(v) for v in act.params), frozenset(pre), frozenset(effects))
+        return text.action(act, pre, effects + ([cost.strip()] if cost else [])), canon
 
     def _norm(self, act, atom):
         return (atom[0],) + tuple(self.term(act, a) for a in atom[1:])
