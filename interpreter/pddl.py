@@ -586,7 +586,7 @@ class _Flags:
         candidates: Dict[_Class, None] = {}
         for act in actions:
             for d in act.delete:
-                mask = self.mask(act, d)
+                mask = self.handler_mask(act, d)
                 if mask:
                     for kinds in _product(self.kinds_of(act, d)):
                         candidates[(d[0], len(d) - 1, mask, kinds)] = None
@@ -626,7 +626,14 @@ class _Flags:
         return _is_wild(a) or (v is not None and v not in self.ranges[id(act)])
 
     def mask(self, act, atom) -> Tuple[int, ...]:
+        """The wildcard positions of `atom` in `act`."""
         return tuple(i for i, a in enumerate(atom[1:]) if self.wild(act, a))
+
+    def handler_mask(self, act, d) -> Tuple[int, ...]:
+        """The wildcard positions of deletion `d`, none if a wildcard variable repeats in it."""
+        # (PAIR ?Z ?Z) deletes (PAIR A A) and not (PAIR A B): not every fact of its key.
+        wild_vars = [_variable(a) for a in d[1:] if self.wild(act, a) and not _is_wild(a)]
+        return () if len(wild_vars) != len(set(wild_vars)) else self.mask(act, d)
 
     def term(self, act, a):
         """A bound term's identity: ("v", name) or ("c", constant); None for a wildcard."""
@@ -663,7 +670,7 @@ class _Flags:
 
     def handlers(self, act, c: _Class) -> List[Tuple[Any, ...]]:
         """The wildcard deletions of `act` that delete the facts of class c for their key."""
-        return [d for d in act.delete if (d[0], len(d) - 1) == (c[0], c[1]) and self.mask(act, d) == c[2]
+        return [d for d in act.delete if (d[0], len(d) - 1) == (c[0], c[1]) and self.handler_mask(act, d) == c[2]
                 and self.matches(act, d, c)]
 
     # -- is a class functional? ------------------------------------------------
@@ -684,18 +691,23 @@ class _Flags:
                         return True
                     seen.add(key)
         for act in actions:
-            handled = {self.key(act, d, c) for d in self.handlers(act, c)}
-            for d in self.handlers(act, c):
+            handlers = self.handlers(act, c)
+            handled = {self.key(act, d, c) for d in handlers}
+            if len(handled) > 1:
+                return True         # two keys, which may name one object: their flags could disagree
+            for d in handlers:
                 if any(len(self.kinds_of(act, d)[i]) > 1 for i in kp):
                     return True     # a key of several kinds: its flag would not be known
-            for a in act.add:
-                if self.matches(act, a, c):
-                    if any(len(ks) > 1 for ks in self.kinds_of(act, a)):
-                        return True
-                    if self.key(act, a, c) not in handled:
-                        return True  # a second fact with this key could be added
+            added = [a for a in act.add if self.matches(act, a, c)]
+            if len({self._norm(act, a) for a in added}) > 1:
+                return True         # two facts of the key added at once
+            for a in added:
+                if any(len(ks) > 1 for ks in self.kinds_of(act, a)):
+                    return True
+                if self.key(act, a, c) not in handled:
+                    return True     # a second fact with this key could be added
             for x in act.delete:
-                if not self.matches(act, x, c) or (self.mask(act, x) == c[2]):
+                if not self.matches(act, x, c) or any(x is d for d in handlers):
                     continue
                 if not any(self._covers(act, d, x, c) for d in self.handlers(act, c)):
                     return True      # deleted by another pattern: the flag would not follow

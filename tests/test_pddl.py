@@ -360,7 +360,7 @@ def test_flags_an_operator_adding_two_facts_of_one_key_is_not_functional(tmp_pat
     goals = read_all("(EMPTY HAND) (HOLDS HAND B)")   # unreachable: only DROP adds EMPTY, and it empties the hand
     assert optimum(session, goals, "strips", tmp_path) is None
     assert optimum(session, goals, "flags", tmp_path) is None
-    assert "release" not in export_session(session, None, goals, encoding="flags").domain
+    assert "(:action release" not in export_session(session, None, goals, encoding="flags").domain
 
 
 LINK = """
@@ -423,3 +423,21 @@ def test_predicates_named_like_the_exports_own(tmp_path, encoding):
     assert "(kind ?x1 ?x2)" in export.domain and "(none ?x1 ?x2)" in export.domain
     assert export.fact("(none a b)") == goals[0]
     assert optimum(session, goals, encoding, tmp_path) == 1
+
+
+CLEAR_TWO = """
+(ADD '(IF-NEEDED TO-CLEAR-TWO (CLEARED ?X ?Y)
+        (() (ACTION (CLEAR-TWO =?X =?Y))
+            (PRECONDITIONS (1. (AT =?X ?P)) (1. (THING =?Y)))
+            (DELETION (1. (AT =?X ?)) (1. (AT =?Y ?)))
+            (ADDITION (1. (CLEARED =?X =?Y)))))
+     'TO)
+"""
+
+
+def test_flags_two_keys_of_one_class_in_one_operator_may_be_one_object(tmp_path):
+    """(AT =?X ?) and (AT =?Y ?) with ?X = ?Y = A: "A is at P1" and "A is nowhere" must not both be required."""
+    session = tiny_session(tmp_path, "(THING A) (AT A P1)", CLEAR_TWO, "(THING ?);(AT ? ?);(CLEARED ? ?)")
+    goals = read_all("(CLEARED A A)")
+    assert optimum(session, goals, "strips", tmp_path) == 1
+    assert optimum(session, goals, "flags", tmp_path) == 1
