@@ -441,3 +441,21 @@ def test_flags_two_keys_of_one_class_in_one_operator_may_be_one_object(tmp_path)
     goals = read_all("(CLEARED A A)")
     assert optimum(session, goals, "strips", tmp_path) == 1
     assert optimum(session, goals, "flags", tmp_path) == 1
+
+
+FETCH = """
+(ADD '(IF-NEEDED TO-FETCH (FETCHED ?X ?Y)
+        (() (ACTION (FETCH =?X =?Y))
+            (PRECONDITIONS (1. (AT =?Y ?P)) (1. (THING =?X)))
+            (DELETION (1. (AT =?X ?)))
+            (ADDITION (1. (FETCHED =?X =?Y)))))
+     'TO)
+"""
+
+
+def test_flags_a_precondition_that_may_be_the_deleted_fact(tmp_path):
+    """FETCH A A needs (AT A P1) and deletes (AT A ?): it cannot require the flag "A is nowhere" instead."""
+    session = tiny_session(tmp_path, "(THING A) (THING B) (AT A P1)", FETCH, "(THING ?);(AT ? ?);(FETCHED ? ?)")
+    goals = read_all("(FETCHED A A)")
+    assert optimum(session, goals, "strips", tmp_path) == 1
+    assert optimum(session, goals, "flags", tmp_path) == 1
