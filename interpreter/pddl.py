@@ -668,6 +668,12 @@ class _Flags:
     def key(self, act, atom, c: _Class):
         return tuple(self.term(act, atom[1 + i]) for i in self.key_positions(c))
 
+    def held(self, act, d, c: _Class) -> List[Tuple[Any, ...]]:
+        """The preconditions of `act` that are surely c's fact of deletion `d`'s key (its one fact)."""
+        key = self.key(act, d, c)
+        return [p for p in act.pre if (p[0], len(p) - 1) == (c[0], c[1]) and self.key(act, p, c) == key
+                and all(ks == {k} for ks, k in zip(self.kinds_of(act, p), c[3]))]
+
     def handlers(self, act, c: _Class) -> List[Tuple[Any, ...]]:
         """The wildcard deletions of `act` that delete the facts of class c for their key."""
         return [d for d in act.delete if (d[0], len(d) - 1) == (c[0], c[1]) and self.handler_mask(act, d) == c[2]
@@ -698,6 +704,9 @@ class _Flags:
             for d in handlers:
                 if any(len(self.kinds_of(act, d)[i]) > 1 for i in kp):
                     return True     # a key of several kinds: its flag would not be known
+                if not self.held(act, d, c) and any(self.matches(act, p, c) and self._may_unify(act, p, d, kp)
+                                                    for p in act.pre):
+                    return True     # the flag "no fact of the key" would exclude a precondition's fact
             added = [a for a in act.add if self.matches(act, a, c)]
             if len({self._norm(act, a) for a in added}) > 1:
                 return True         # two facts of the key added at once
@@ -760,8 +769,7 @@ class _Flags:
                 done.add((c, key))
                 flag = "(" + " ".join([self.preds.of[(_FLAG, c)]] + [text.arg(d[1 + i]) for i in self.key_positions(c)]) + ")"
                 adds = any(self.matches(act, a, c) and self.key(act, a, c) == key for a in act.add)
-                held = [p for p in act.pre if (p[0], len(p) - 1) == (c[0], c[1]) and self.key(act, p, c) == key
-                        and all(ks == {k} for ks, k in zip(self.kinds_of(act, p), c[3]))]
+                held = self.held(act, d, c)
                 if held:                 # the one fact of the key is in the precondition: delete it
                     dels.append(f"(not {text.atom(held[0])})")
                     if not adds:
@@ -777,12 +785,13 @@ class _Flags:
     def _norm(self, act, atom):
         return (atom[0],) + tuple(self.term(act, a) for a in atom[1:])
 
-    def _may_unify(self, act, a, d) -> bool:
-        """True unless fact pattern `a` and deletion `d` of `act` can never name the same fact."""
+    def _may_unify(self, act, a, d, positions: Optional[Sequence[int]] = None) -> bool:
+        """True unless atoms `a` and `d` of `act` can never agree (at `positions`, default all)."""
         if (a[0], len(a)) != (d[0], len(d)):
             return False
         rng = self.ranges[id(act)]
-        for x, y in zip(a[1:], d[1:]):
+        for i in range(len(a) - 1) if positions is None else positions:
+            x, y = a[1 + i], d[1 + i]
             if self.wild(act, x) or self.wild(act, y):
                 continue
             vx, vy = _variable(x), _variable(y)
