@@ -459,3 +459,21 @@ def test_flags_a_precondition_that_may_be_the_deleted_fact(tmp_path):
     goals = read_all("(FETCHED A A)")
     assert optimum(session, goals, "strips", tmp_path) == 1
     assert optimum(session, goals, "flags", tmp_path) == 1
+
+
+FORGET = """
+(ADD '(IF-NEEDED TO-FORGET (FORGOTTEN ?X)
+        (() (ACTION (FORGET =?X))
+            (PRECONDITIONS (1. (THING =?X)))
+            (DELETION (1. (? =?X)))
+            (ADDITION (1. (FORGOTTEN =?X)))))
+     'TO)
+"""
+
+
+def test_a_variable_predicate_is_refused(tmp_path):
+    """(? =?X) deletes every fact (anything X): STRIPS has no variable predicate, so the export says so."""
+    from interpreter.pddl import PddlError
+    session = tiny_session(tmp_path, "(THING A)", FORGET, "(THING ?);(FORGOTTEN ?)")
+    with pytest.raises(PddlError, match=r"a deletion of TO-FORGET \(\? =\?X\)"):
+        export_session(session, None, read_all("(FORGOTTEN A)"))
