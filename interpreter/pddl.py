@@ -83,7 +83,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
 
-from .conniver.matcher import BANG_R, env_for, instantiate, restriction, var_name
+from .conniver.matcher import BANG_R, env_for, instantiate, is_var, restriction, var_name
 from .data import Cons, Symbol, lisp_list
 from .errors import HairryError, InputFileError
 from .printer import to_string
@@ -175,15 +175,16 @@ def _sanitize(text: str) -> str:
 
 
 def _atom_list(form: Any, what: str) -> Tuple[Any, ...]:
-    """The elements of a flat list (predicate first), or PddlError."""
+    """The elements of a flat list (a constant predicate first), or PddlError."""
     items, x = [], form
     while type(x) is Cons:
         items.append(x.car)
         x = x.cdr
-    if x is not None or not items or type(items[0]) is not Symbol or any(type(i) is Cons and i.car != BANG_R
-                                                                          for i in items[1:]):
+    # A variable predicate, such as (? =?X), would match facts of every predicate in the simulator.
+    if (x is not None or not items or type(items[0]) is not Symbol or is_var(items[0])
+            or any(type(i) is Cons and i.car != BANG_R for i in items[1:])):
         raise PddlError(f"cannot write {what} {to_string(form)} in STRIPS: want a flat list "
-                        "(predicate argument ...)", getattr(form, "pos", None))
+                        "(predicate argument ...) with a constant predicate", getattr(form, "pos", None))
     return tuple(items)
 
 
