@@ -109,6 +109,7 @@ class _Names:
     """An injective map from Lisp atoms (or keys) to PDDL names, with the inverse."""
 
     def __init__(self, reserved: Iterable[str] = ()) -> None:
+        """An empty map that never gives out a name in `reserved`."""
         self.of: Dict[Any, str] = {}
         self.back: Dict[str, Any] = {}
         self.taken = set(reserved)
@@ -136,6 +137,7 @@ class _Predicates(_Names):
     """The PDDL predicates' names, with each one's arity and Lisp predicate (None for the export's own)."""
 
     def __init__(self) -> None:
+        """No predicate named yet."""
         super().__init__(_RESERVED)
         self.arity: Dict[str, int] = {}
         self.lisp: Dict[str, Any] = {}
@@ -223,7 +225,7 @@ class _Action:
     pre: List[Tuple[Any, ...]]
     add: List[Tuple[Any, ...]]
     delete: List[Tuple[Any, ...]]               # may hold wildcards: a lone ? or an unbound variable
-    bound: set = field(default_factory=set)
+    bound: set                                  # the variables the simulator binds (ACTION, PRECONDITIONS)
 
 
 def _action(op: Any, names: _Names) -> _Action:
@@ -233,12 +235,12 @@ def _action(op: Any, names: _Names) -> _Action:
     add = [_atom_list(form, f"an addition of {op.name}") for _, form in op.additions]
     delete = [_atom_list(form, f"a deletion of {op.name}") for _, form in op.deletions]
     action_vars = _vars_of(op.action)
+    pre_vars = [v for atom in pre for v in map(_variable, atom[1:]) if v]
     # What the simulator binds: the ACTION form's variables, then the preconditions' (World._satisfy).
-    bound = set(action_vars) | {v for atom in pre for v in map(_variable, atom[1:]) if v}
+    bound = set(action_vars) | set(pre_vars)
     order = [v for v in _vars_of(op.pattern) if v in bound]
     order += [Symbol(v) for v in op.vars if v in bound]
-    order += action_vars + [v for atom in pre for v in map(_variable, atom[1:]) if v]
-    params = list(dict.fromkeys(order))
+    params = list(dict.fromkeys(order + action_vars + pre_vars))
     for atom in add:
         for arg in atom[1:]:
             v = _variable(arg)
@@ -296,24 +298,21 @@ def _places(actions: List[_Action], facts: Iterable[Tuple[Any, ...]], holds: Dic
     places: Dict[Tuple[Any, int], List[set]] = {}
 
     def slot(atom):
+        """The places of `atom`'s predicate, empty on first sight."""
         return places.setdefault((atom[0], len(atom) - 1), [set() for _ in atom[1:]])
 
     for atom in facts:
         for s, a in zip(slot(atom), atom[1:]):
             s.add(a)
+    for act in actions:
+        for atom in act.pre:
+            slot(atom)
     everything = set(objects)
     changed = True
     while changed:
         changed = False
         for act in actions:
-            rng: Dict[Symbol, set] = {v: set(everything) for v in act.bound}
-            for v, pred in act.restrictions:
-                rng[v] &= holds[pred]
-            for atom in act.pre:
-                for s, a in zip(slot(atom), atom[1:]):
-                    v = _variable(a)
-                    if v in rng:
-                        rng[v] &= s
+            rng = _ranges(act, places, holds, everything)
             for atom in act.add:
                 for s, a in zip(slot(atom), atom[1:]):
                     v = _variable(a)
@@ -322,6 +321,19 @@ def _places(actions: List[_Action], facts: Iterable[Tuple[Any, ...]], holds: Dic
                         s |= new
                         changed = True
     return places
+
+
+def _ranges(act: _Action, places, holds: Dict[Any, set], everything: set) -> Dict[Symbol, set]:
+    """The objects each variable `act` binds can stand for: those its restrictions and precondition places allow."""
+    rng: Dict[Symbol, set] = {v: set(everything) for v in act.bound}
+    for v, pred in act.restrictions:
+        rng[v] &= holds[pred]
+    for atom in act.pre:
+        for s, a in zip(places[(atom[0], len(atom) - 1)], atom[1:]):
+            v = _variable(a)
+            if v in rng:
+                rng[v] &= s
+    return rng
 
 
 # ---------------------------------------------------------------------------
@@ -377,14 +389,12 @@ class Export:
 def export(operators: Sequence[Any], floor_facts: Sequence[Any], world_facts: Sequence[Any],
            goals: Sequence[Any], interp: Any, free_space: bool = True, name: str = "hairry",
            comment: str = "", encoding: str = "strips", costs: bool = True) -> Export:
-    """The PDDL of the operators and of the world `world_facts` (floor plan included) with `goals`.
-
-    `encoding` is "strips" (every wildcard deletion expanded over the objects that can
-    stand at its wildcards) or "flags" (the wildcard deletions whose instances are
-    functional kept small with none-of-those flags and release actions; see the module's
-    docstring).  With "flags", `costs` gives the release actions cost 0 and every
-    operator cost 1 (:action-costs); without it they are plain STRIPS steps.
-    """
+    """The PDDL of the operators and of the world `world_facts` (floor plan included) with `goals`."""
+    # `encoding` is "strips" (every wildcard deletion expanded over the objects that can
+    # stand at its wildcards) or "flags" (the wildcard deletions whose instances are
+    # functional kept small with none-of-those flags and release actions; see the module's
+    # docstring).  With "flags", `costs` gives the release actions cost 0 and every
+    # operator cost 1 (:action-costs); without it they are plain STRIPS steps.
     if encoding not in ("strips", "flags"):
         raise PddlError(f"unknown PDDL encoding {encoding!r}: want 'strips' or 'flags'")
     if not goals:
@@ -401,8 +411,8 @@ def export(operators: Sequence[Any], floor_facts: Sequence[Any], world_facts: Se
                    for a in true_facts]
         variants.append(("problem-free-space", list(dict.fromkeys(assumed))))
     goal_atoms = [_atom_list(g, "the goal") for g in goals]
-    for g in goals:
-        if _vars_of(g) or any(_is_wild(a) for a in _atom_list(g, "the goal")):
+    for g, atom in zip(goals, goal_atoms):
+        if _vars_of(g) or any(_is_wild(a) for a in atom):
             raise PddlError(f"a goal must be ground, not {to_string(g)}", getattr(g, "pos", None))
     actions = [_action(op, acts) for op in operators]
 
@@ -490,6 +500,7 @@ def export(operators: Sequence[Any], floor_facts: Sequence[Any], world_facts: Se
     action_map = {act.name: (act.op, [str(v) for v in act.params]) for act in actions}
 
     def state(facts: Iterable[Any]) -> List[Tuple[str, Tuple[str, ...]]]:
+        """The :init atoms of a state given as Lisp facts."""
         return init_atoms([_atom_list(f, "the fact") for f in facts])
 
     return Export(domain, texts["problem"], texts.get("problem-free-space"), dict(objs.back), dict(preds.lisp),
@@ -500,6 +511,7 @@ class _Text:
     """How the export prints: injective names for objects, predicates and variables, and the actions' text."""
 
     def __init__(self, objs: _Names, preds: _Predicates) -> None:
+        """Print with these object and predicate names; variables are named here."""
         self.objs, self.preds = objs, preds
         self.vars = _Names()   # ?X? and ?X-P would both sanitize to x-p
 
@@ -523,13 +535,19 @@ class _Text:
                 + [self.atom(a) for a in act.pre])
 
     def action(self, act: _Action, pre: List[str], effects: List[str]) -> str:
-        """The (:action ...) of `act` with these precondition and effect atoms (duplicates dropped)."""
-        lines = [f"  ;; {act.op.name}: {to_string(act.op.action)}",
-                 f"  (:action {act.name}",
-                 "    :parameters (" + " ".join(self.var(v) for v in act.params) + ")",
-                 "    :precondition (and " + " ".join(dict.fromkeys(pre)) + ")",
-                 "    :effect (and " + " ".join(dict.fromkeys(effects)) + "))"]
-        return "\n".join(lines) + "\n"
+        """The (:action ...) of `act` with these precondition and effect atoms."""
+        return _action_block(f"{act.op.name}: {to_string(act.op.action)}", act.name,
+                             [self.var(v) for v in act.params], pre, effects)
+
+
+def _action_block(comment: str, name: str, params: List[str], pre: List[str], effects: List[str]) -> str:
+    """An (:action ...) of the domain, under a comment line; duplicate atoms written once."""
+    lines = [f"  ;; {comment}",
+             f"  (:action {name}",
+             "    :parameters (" + " ".join(params) + ")",
+             "    :precondition (and " + " ".join(dict.fromkeys(pre)) + ")",
+             "    :effect (and " + " ".join(dict.fromkeys(effects)) + "))"]
+    return "\n".join(lines) + "\n"
 
 
 def _action_text(act: _Action, text: _Text, places) -> str:
@@ -553,37 +571,30 @@ _Class = Tuple[Any, int, Tuple[int, ...], Tuple[frozenset, ...]]
 
 
 class _Flags:
-    """Which wildcard deletions delete at most one true fact per key, and how to write them.
+    """Which wildcard deletions delete at most one true fact per key, and how to write them."""
 
-    Objects fall into kinds by the restriction predicates that hold of them (BOX?, DOOR?,
-    ROOM?, or none).  A class is functional when the operators can never make two of its
-    facts with one key true at once: every operator that adds such a fact also deletes
-    the key's wildcard pattern, every operator that may delete one of its facts by
-    another pattern deletes the key's wildcard pattern too, each problem's state has at
-    most one per key, and the kinds at every place involved are unambiguous.
-    """
+    # Objects fall into kinds by the restriction predicates that hold of them (BOX?, DOOR?,
+    # ROOM?, or none).  A class is functional when the operators can never make two of its
+    # facts with one key true at once, and its flag can stand for a deletion: every operator
+    # that adds such a fact adds one and deletes the key's wildcard pattern; an operator's
+    # wildcard patterns of the class name one key; every operator that may delete one of
+    # its facts by another pattern deletes the key's wildcard pattern too; an operator that
+    # deletes a key's facts without one in its precondition has no precondition that may be
+    # one of them (it will require the flag); each problem's state has at most one per key;
+    # and the kinds at every place involved are unambiguous.  A pattern whose wildcard
+    # variable repeats, (PAIR ?Z ?Z), deletes only some facts of its key: it is no handler.
 
     MAX_KEYS = 200_000
 
     def __init__(self, actions, places, holds, objects, variants, preds) -> None:
-        self.places, self.preds, self.objects = places, preds, objects
+        """Find the functional classes of the operators' wildcard deletions, and name their flags."""
+        self.places, self.preds = places, preds
         self.kind = {o: frozenset(p for p in holds if o in holds[p]) for o in objects}
         self.by_kind: Dict[frozenset, List[Any]] = {}
         for o in objects:
             self.by_kind.setdefault(self.kind[o], []).append(o)
         everything = set(objects)
-        self.ranges = {}
-        for act in actions:
-            rng = {v: set(everything) for v in act.bound}
-            for v, pred in act.restrictions:
-                rng[v] &= holds[pred]
-            for atom in act.pre:
-                s = places.get((atom[0], len(atom) - 1))
-                for i, a in enumerate(atom[1:]):
-                    v = _variable(a)
-                    if v in rng and s:
-                        rng[v] &= s[i]
-            self.ranges[id(act)] = rng
+        self.ranges = {id(act): _ranges(act, places, holds, everything) for act in actions}
         candidates: Dict[_Class, None] = {}
         for act in actions:
             for d in act.delete:
@@ -591,11 +602,7 @@ class _Flags:
                 if mask:
                     for kinds in _product(self.kinds_of(act, d)):
                         candidates[(d[0], len(d) - 1, mask, kinds)] = None
-        bad = set()
-        for c in candidates:
-            if self._violated(c, actions, variants):
-                bad.add(c)
-        self.functional = [c for c in candidates if c not in bad]
+        self.functional = [c for c in candidates if not self._violated(c, actions, variants)]
         for c in self.functional:
             # none-nextto-box-anydoor: "no (NEXTTO box door) true for this box".
             words = [("any" if i in c[2] else "") + self.kind_word(c[3][i]) for i in range(c[1])]
@@ -623,6 +630,7 @@ class _Flags:
     # -- terms -----------------------------------------------------------------
 
     def wild(self, act, a) -> bool:
+        """True for a wildcard argument of `act`: a lone ? or a variable `act` does not bind."""
         v = _variable(a)
         return _is_wild(a) or (v is not None and v not in self.ranges[id(act)])
 
@@ -646,10 +654,10 @@ class _Flags:
     def kinds_of(self, act, atom) -> List[set]:
         """The kinds each argument place of `atom` can hold in `act`."""
         s = self.places.get((atom[0], len(atom) - 1)) or [set() for _ in atom[1:]]
+        rng = self.ranges[id(act)]
         out = []
         for i, a in enumerate(atom[1:]):
             v = _variable(a)
-            rng = self.ranges[id(act)]
             if self.wild(act, a):
                 out.append({self.kind[o] for o in s[i]})
             elif v is not None:
@@ -658,15 +666,22 @@ class _Flags:
                 out.append({self.kind[a]})
         return out
 
+    def of_class(self, fact: Tuple[Any, ...], c: _Class) -> bool:
+        """True if the ground `fact` is one of class c's facts (its predicate, arity and kinds)."""
+        return (fact[0], len(fact) - 1) == (c[0], c[1]) and all(self.kind.get(a) == k for a, k in zip(fact[1:], c[3]))
+
     def matches(self, act, atom, c: _Class) -> bool:
+        """True if `atom` of `act` may name facts of class c (its kinds are possible at each place)."""
         return (atom[0], len(atom) - 1) == (c[0], c[1]) and all(
             k in ks for k, ks in zip(c[3], self.kinds_of(act, atom)))
 
     @staticmethod
     def key_positions(c: _Class) -> List[int]:
+        """The argument positions of c's key (those not wild)."""
         return [i for i in range(c[1]) if i not in c[2]]
 
     def key(self, act, atom, c: _Class):
+        """The terms of `atom` at c's key positions (see `term`)."""
         return tuple(self.term(act, atom[1 + i]) for i in self.key_positions(c))
 
     def held(self, act, d, c: _Class) -> List[Tuple[Any, ...]]:
@@ -683,6 +698,7 @@ class _Flags:
     # -- is a class functional? ------------------------------------------------
 
     def _violated(self, c: _Class, actions, variants) -> bool:
+        """True unless class c is functional (see the class's docstring), or if it has too many keys to flag."""
         kp = self.key_positions(c)
         n_keys = 1
         for i in kp:
@@ -692,7 +708,7 @@ class _Flags:
         for _, facts in variants:
             seen = set()
             for f in facts:
-                if (f[0], len(f) - 1) == (c[0], c[1]) and all(self.kind.get(a) == k for a, k in zip(f[1:], c[3])):
+                if self.of_class(f, c):
                     key = tuple(f[1 + i] for i in kp)
                     if key in seen:
                         return True
@@ -719,7 +735,7 @@ class _Flags:
             for x in act.delete:
                 if not self.matches(act, x, c) or any(x is d for d in handlers):
                     continue
-                if not any(self._covers(act, d, x, c) for d in self.handlers(act, c)):
+                if not any(self._covers(act, d, x, c) for d in handlers):
                     return True      # deleted by another pattern: the flag would not follow
         return False
 
@@ -740,12 +756,15 @@ class _Flags:
 
     @staticmethod
     def kind_word(k: frozenset) -> str:
+        """Kind `k` in a flag's name: box for BOX?, other for no restriction."""
         return "-".join(sorted(_sanitize(str(p)).removesuffix("-p") for p in k)) or "other"
 
     def kind_pred(self, k: frozenset) -> str:
+        """The static predicate of the objects of kind `k`, named on first use."""
         return self.preds.declare((_KIND, k), "kind-" + ("-".join(sorted(_sanitize(str(p)) for p in k)) or "other"), 1)
 
     def action_text(self, act, text: _Text, cost: str) -> Tuple[str, Any]:
+        """The (:action ...) of `act` with flags for its functional deletions, and a key of its ground actions."""
         pre = text.preconditions(act)
         # An addition already in the precondition that no deletion can touch changes nothing;
         # left out, so that Fast Downward's invariant synthesis sees the operator balanced.
@@ -753,13 +772,12 @@ class _Flags:
                    if not (self._norm(act, a) in {self._norm(act, p) for p in act.pre}
                            and not any(self._may_unify(act, a, d) for d in act.delete))]
         dels: List[str] = []
-        fset = {(c[0], c[1], c[3]) for c in self.functional}
         for atom in act.delete:
             if not self.mask(act, atom):
                 dels.append(f"(not {text.atom(atom)})")
                 continue
             for inst in _instances(atom, act.bound, self.places):
-                if not self._inst_handled(act, inst, fset):
+                if not self._inst_handled(act, inst):
                     dels.append(f"(not {text.atom(inst)})")
         done = set()
         for c in self.functional:
@@ -768,7 +786,7 @@ class _Flags:
                 if (c, key) in done:
                     continue
                 done.add((c, key))
-                flag = "(" + " ".join([self.preds.of[(_FLAG, c)]] + [text.arg(d[1 + i]) for i in self.key_positions(c)]) + ")"
+                flag = self.flag_text(c, [text.arg(d[1 + i]) for i in self.key_positions(c)])
                 adds = any(self.matches(act, a, c) and self.key(act, a, c) == key for a in act.add)
                 held = self.held(act, d, c)
                 if held:                 # the one fact of the key is in the precondition: delete it
@@ -784,6 +802,7 @@ class _Flags:
         return text.action(act, pre, effects + ([cost.strip()] if cost else [])), canon
 
     def _norm(self, act, atom):
+        """`atom` with its arguments as terms, to compare atoms of `act` (wildcards None)."""
         return (atom[0],) + tuple(self.term(act, a) for a in atom[1:])
 
     def _may_unify(self, act, a, d, positions: Optional[Sequence[int]] = None) -> bool:
@@ -804,19 +823,11 @@ class _Flags:
                 return False
         return True
 
-    def _inst_handled(self, act, inst, fset) -> bool:
-        rng = self.ranges[id(act)]
-        kinds = []
-        for a in inst[1:]:
-            v = _variable(a)
-            if v is not None and v in rng:
-                kinds.append({self.kind[o] for o in rng[v]})
-            elif v is None and not _is_wild(a):
-                kinds.append({self.kind[a]})
-            else:
-                return False
-        combos = _product(kinds)
-        return bool(combos) and all((inst[0], len(inst) - 1, k) in fset for k in combos)
+    def _inst_handled(self, act, inst) -> bool:
+        """True if every fact an instance of a wildcard deletion may name is of a functional class's kinds."""
+        # The wildcards are objects now: kinds_of gives each place's kinds.
+        combos = _product(self.kinds_of(act, inst))
+        return bool(combos) and all((inst[0], len(inst) - 1, k) in self.groups for k in combos)
 
     def release_texts(self, names: "_Names") -> List[Tuple[str, str]]:
         """A release action per group of functional classes: delete one fact, set its keys' flags."""
@@ -827,19 +838,19 @@ class _Flags:
             head = self.preds.of[(pred, arity)]
             fact = "(" + " ".join([head] + params) + ")"
             pre = [f"({self.kind_pred(k)} {p})" for k, p in zip(kinds, params)] + [fact]
-            effects = [f"(not {fact})"]
-            for c in classes:
-                effects.append("(" + " ".join([self.preds.of[(_FLAG, c)]]
-                                              + [params[i] for i in self.key_positions(c)]) + ")")
-            out.append(("\n".join([f"  ;; release: stop {pred} of these kinds holding, for an operator that "
-                                   "deletes it by a wildcard (cost 0, no hairry action)",
-                                   f"  (:action {rname}",
-                                   "    :parameters (" + " ".join(params) + ")",
-                                   "    :precondition (and " + " ".join(pre) + ")",
-                                   "    :effect (and " + " ".join(effects) + "))"]) + "\n", rname))
+            effects = [f"(not {fact})"] + [self.flag_text(c, [params[i] for i in self.key_positions(c)])
+                                           for c in classes]
+            out.append((_action_block(f"release: stop {pred} of these kinds holding, for an operator that "
+                                      "deletes it by a wildcard (cost 0, no hairry action)",
+                                      rname, params, pre, effects), rname))
         return out
 
+    def flag_text(self, c: _Class, key: List[str]) -> str:
+        """The flag atom of class `c` for a key (PDDL arguments): "no fact of c has this key"."""
+        return "(" + " ".join([self.preds.of[(_FLAG, c)]] + key) + ")"
+
     def static_atoms(self, objs) -> List[Tuple[str, Tuple[str, ...]]]:
+        """The kind atoms of the objects, for the kinds the release actions test."""
         return [(self.preds.of[(_KIND, k)], (objs(o),)) for k in self.by_kind if (_KIND, k) in self.preds.of
                 for o in self.by_kind[k]]
 
@@ -848,8 +859,7 @@ class _Flags:
         out = []
         for c in self.functional:
             kp = self.key_positions(c)
-            have = {tuple(f[1 + i] for i in kp) for f in facts
-                    if (f[0], len(f) - 1) == (c[0], c[1]) and all(self.kind.get(a) == k for a, k in zip(f[1:], c[3]))}
+            have = {tuple(f[1 + i] for i in kp) for f in facts if self.of_class(f, c)}
             for key in _product(self.key_values[c], ordered=True):
                 if key not in have:
                     out.append((self.preds.of[(_FLAG, c)], tuple(objs(o) for o in key)))

@@ -8,6 +8,7 @@ from .errors import InputFileError, PlanningError
 
 
 def _configure(p: argparse.ArgumentParser) -> None:
+    """The command's arguments."""
     p.add_argument("outdir", nargs="?", metavar="OUTDIR",
                    help="where to write domain.pddl, problem.pddl and problem-free-space.pddl")
     add_domain_option(p)

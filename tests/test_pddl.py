@@ -8,7 +8,8 @@ import pytest
 
 from interpreter.cli import main
 from interpreter.paths import repo_root
-from interpreter.pddl import export_session
+from interpreter.pddl import PddlError, export_session
+from interpreter.pddl import export as export_pddl
 from interpreter.planner.session import Session
 from interpreter.reader import read_all
 from interpreter.world import ActionRefused, World
@@ -241,17 +242,15 @@ def replay_flags(plan, task, export, session, world):
 
 @pytest.fixture(scope="module")
 def small_flags(tmp_path_factory):
+    """The small floor plan's flags export without costs, written to a directory (as `small`)."""
     tmp, world, session, goals = small_setup(tmp_path_factory, "pddl-flags")
     floor = list(session.initial().facts())
     facts = World.from_file(str(world), floor).facts()
     # Without :action-costs (pyperplan reads plain STRIPS): a release step counts as a step.
-    export = export_mod.export(session.domain.operators, floor, facts, goals, session.interp,
-                               encoding="flags", costs=False)
+    export = export_pddl(session.domain.operators, floor, facts, goals, session.interp,
+                         encoding="flags", costs=False)
     export.write(tmp / "out")
     return session, world, goals, export, tmp / "out"
-
-
-export_mod = __import__("interpreter.pddl", fromlist=["export"])
 
 
 def test_flags_plan_replays_in_simulator(small_flags):
@@ -274,7 +273,7 @@ def test_flags_with_costs_and_state_atoms(small):
     session, world_file, goals, _, _ = small
     floor = list(session.initial().facts())
     facts = World.from_file(str(world_file), floor).facts()
-    export = export_mod.export(session.domain.operators, floor, facts, goals, session.interp, encoding="flags")
+    export = export_pddl(session.domain.operators, floor, facts, goals, session.interp, encoding="flags")
     assert ":action-costs" in export.domain and "(:metric minimize (total-cost))" in export.problem
     # Every hairry operator's action costs 1, a release 0; TO-NBB-2's ground actions are TO-NBB-1's.
     assert export.domain.count("(increase (total-cost) 1)") == len(session.domain.operators) - 1
@@ -297,7 +296,7 @@ def test_flags_encoding_stays_small_on_200_rooms(tmp_path):
     goals = read_all(" ".join(plan.goals(3)))
     sizes = {}
     for enc in ("strips", "flags"):
-        e = export_mod.export(session.domain.operators, floor, facts, goals, session.interp, encoding=enc)
+        e = export_pddl(session.domain.operators, floor, facts, goals, session.interp, encoding=enc)
         bodies = e.domain.split("(:action ")[1:]
         sizes[enc] = max(b.split(":effect", 1)[1].count("(not ") for b in bodies)
     doors = sum(1 for f in floor if str(f.car) == "TYPE" and str(f.cdr.cdr.car) == "DOOR")
@@ -473,7 +472,6 @@ FORGET = """
 
 def test_a_variable_predicate_is_refused(tmp_path):
     """(? =?X) deletes every fact (anything X): STRIPS has no variable predicate, so the export says so."""
-    from interpreter.pddl import PddlError
     session = tiny_session(tmp_path, "(THING A)", FORGET, "(THING ?);(FORGOTTEN ?)")
     with pytest.raises(PddlError, match=r"a deletion of TO-FORGET \(\? =\?X\)"):
         export_session(session, None, read_all("(FORGOTTEN A)"))
