@@ -49,9 +49,14 @@ derived from the operators alone.  Objects fall into kinds by the restriction
 predicates true of them (BOX?, DOOR?, ROOM?, or none).  A class of facts -- a
 wildcard deletion's predicate, its wildcard places and a kind per argument, such as
 (NEXTTO <other> <door>) keyed by its first argument -- is *functional* when no
-operator can make two of its facts with one key true: every operator adding one
-deletes the key's wildcard pattern, every operator deleting one by another pattern
-deletes the key's pattern too, and no problem's state has two.  The robot's NEXTTO
+operator can make two of its facts with one key true and a flag can stand for its
+deletions: every operator adding one adds one and deletes the key's wildcard
+pattern, an operator's wildcard patterns of the class name one key, every operator
+deleting one by another pattern deletes the key's pattern too, an operator without
+the key's fact in its precondition has no precondition that may be that fact, and no
+problem's state has two.  The test is conservative: a pattern whose wildcard
+variable repeats, such as (PAIR ?Z ?Z), or a key that may be of several kinds, leaves
+the class expanded.  The robot's NEXTTO
 (of boxes, of doors) and a box's NEXTTO a door are functional; a box's NEXTTO
 another box is not (TO-NBB adds (NEXTTO BY BX) and leaves BY's other neighbours).
 For a functional class the encoding keeps a flag (none-nextto-box-anydoor ?bx: "this
@@ -62,8 +67,9 @@ the flag; or it requires the flag (TO-NRD), and a release action of cost 0 --
 precondition the fact, effects not the fact and the flag -- stands in for the
 deletion.  Releases are no hairry action (`Export.action` gives None); with the
 costs, a plan's cost is its number of hairry actions, so optimal plans and bounds
-are those of the operators.  Every plan of one encoding maps onto the other (a
-release moved to just before the operator that deletes its fact).  Non-functional
+are those of the operators.  Every plan of one encoding maps onto the other: a
+flags plan less its releases is a strips plan, and a strips plan is a flags plan
+once each fact a flag needs gone is released just before its operator.  Non-functional
 wildcard deletions are expanded as above, less the facts of functional classes.
 Two more size reductions, neither changing what a plan can do: an addition already
 in the precondition that no deletion can touch is left out (so Fast Downward's
@@ -76,6 +82,9 @@ without costs, for a planner without them (pyperplan; release steps then count).
 The simulator checks a goal pattern's restrictions only when the ACTION binds
 all of the pattern's variables; the PDDL always checks them, so every PDDL plan
 is executable in the simulator (the converse holds for the domains in domains/).
+A PDDL step replays as its ACTION form: the simulator binds the preconditions'
+other variables to the first facts that satisfy them, the step's own values
+wherever the ACTION and the state determine them, as in domains/'s operators.
 """
 
 import re
