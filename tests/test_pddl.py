@@ -475,3 +475,10 @@ def test_a_variable_predicate_is_refused(tmp_path):
     session = tiny_session(tmp_path, "(THING A)", FORGET, "(THING ?);(FORGOTTEN ?)")
     with pytest.raises(PddlError, match=r"a deletion of TO-FORGET \(\? =\?X\)"):
         export_session(session, None, read_all("(FORGOTTEN A)"))
+
+
+def test_atoms_python_takes_for_one_are_refused(tmp_path):
+    """The symbol A and the string "A" (or 1 and 1.0) are two Lisp atoms that one PDDL name cannot stand for."""
+    session = tiny_session(tmp_path, '(THING A) (LABEL "A")', PAIR_UP, "(THING ?);(LABEL ?);(PAIRED ? ?);(RUNG ?)")
+    with pytest.raises(PddlError, match='A and "A" are different atoms'):
+        export_session(session, None, read_all("(PAIRED A A)"))
