@@ -332,6 +332,21 @@ def _places(actions: List[_Action], facts: Iterable[Tuple[Any, ...]], holds: Dic
     return places
 
 
+def _objects(atoms: Iterable[Tuple[Any, ...]]) -> List[Any]:
+    """The constants the atoms' arguments name, in order of first appearance (PddlError for two Python equates)."""
+    first: Dict[Any, Any] = {}
+    for atom in atoms:
+        for a in atom[1:]:
+            if _variable(a) is not None or _is_wild(a):
+                continue
+            b = first.setdefault(a, a)
+            # Python's == takes the symbol A for the string "A", and 1 for 1.0; Lisp does not.
+            if type(b) is not type(a):
+                raise PddlError(f"{to_string(b)} and {to_string(a)} are different atoms, "
+                                "which one PDDL name would stand for", getattr(a, "pos", None))
+    return list(first)
+
+
 def _ranges(act: _Action, places, holds: Dict[Any, set], everything: set) -> Dict[Symbol, set]:
     """The objects each variable `act` binds can stand for: those its restrictions and precondition places allow."""
     rng: Dict[Symbol, set] = {v: set(everything) for v in act.bound}
@@ -425,17 +440,8 @@ def export(operators: Sequence[Any], floor_facts: Sequence[Any], world_facts: Se
             raise PddlError(f"a goal must be ground, not {to_string(g)}", getattr(g, "pos", None))
     actions = [_action(op, acts) for op in operators]
 
-    # The objects, in order of first appearance: facts, goals, the operators' constants.
-    universe: Dict[Any, None] = {}
-    for _, facts in variants:
-        for atom in facts:
-            universe.update(dict.fromkeys(atom[1:]))
-    for atom in goal_atoms:
-        universe.update(dict.fromkeys(atom[1:]))
-    for act in actions:
-        for atom in act.pre + act.add + act.delete:
-            universe.update(dict.fromkeys(a for a in atom[1:] if _variable(a) is None and not _is_wild(a)))
-    objects = list(universe)
+    objects = _objects([a for _, facts in variants for a in facts] + goal_atoms
+                       + [a for act in actions for a in act.pre + act.add + act.delete])
     for o in objects:
         objs(o)
 
