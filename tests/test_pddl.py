@@ -337,19 +337,22 @@ def optimum(session, goals, encoding, tmp_path):
     return len([op for op in plan if export.action(op.name) is not None])
 
 
-GRAB_AND_DROP = """
-(ADD '(IF-NEEDED TO-GRAB (GRABBED ?X ?Y)
-        (() (ACTION (GRAB =?X =?Y))
-            (PRECONDITIONS (1. (THING =?X)) (1. (THING =?Y)))
-            (DELETION (1. (HOLDS HAND ?)) (1. (EMPTY HAND)))
-            (ADDITION (1. (HOLDS HAND =?X)) (1. (HOLDS HAND =?Y)))))
-     'TO)
-(ADD '(IF-NEEDED TO-DROP (EMPTY HAND)
-        (() (ACTION (DROP))
-            (DELETION (1. (HOLDS HAND ?)))
-            (ADDITION (1. (EMPTY HAND)))))
-     'TO)
-"""
+def optima(session, goals, tmp_path):
+    """The optimum of the strips encoding and of the flags one, which must be the same."""
+    return optimum(session, goals, "strips", tmp_path), optimum(session, goals, "flags", tmp_path)
+
+
+def method(name, pattern, action, pre="", delete="", add=""):
+    """An operator's (ADD '(IF-NEEDED name pattern (() clause ...)) 'TO) form, every condition at rank 1."""
+    clauses = [f"(ACTION {action})"] + [
+        f"({word} " + " ".join(f"(1. {c})" for c in re.findall(r"\([^()]*\)", conds)) + ")"
+        for word, conds in (("PRECONDITIONS", pre), ("DELETION", delete), ("ADDITION", add)) if conds]
+    return f"(ADD '(IF-NEEDED {name} {pattern} (() {' '.join(clauses)})) 'TO)\n"
+
+
+GRAB_AND_DROP = (method("TO-GRAB", "(GRABBED ?X ?Y)", "(GRAB =?X =?Y)", pre="(THING =?X) (THING =?Y)",
+                        delete="(HOLDS HAND ?) (EMPTY HAND)", add="(HOLDS HAND =?X) (HOLDS HAND =?Y)")
+                 + method("TO-DROP", "(EMPTY HAND)", "(DROP)", delete="(HOLDS HAND ?)", add="(EMPTY HAND)"))
 
 
 def test_flags_an_operator_adding_two_facts_of_one_key_is_not_functional(tmp_path):
@@ -357,40 +360,24 @@ def test_flags_an_operator_adding_two_facts_of_one_key_is_not_functional(tmp_pat
     session = tiny_session(tmp_path, "(THING A) (THING B) (HAND HAND)", GRAB_AND_DROP,
                            "(THING ?);(HAND ?);(HOLDS ? ?);(EMPTY ?);(GRABBED ? ?)")
     goals = read_all("(EMPTY HAND) (HOLDS HAND B)")   # unreachable: only DROP adds EMPTY, and it empties the hand
-    assert optimum(session, goals, "strips", tmp_path) is None
-    assert optimum(session, goals, "flags", tmp_path) is None
+    assert optima(session, goals, tmp_path) == (None, None)
     assert "(:action release" not in export_session(session, None, goals, encoding="flags").domain
 
 
-LINK = """
-(ADD '(IF-NEEDED TO-LINK (PAIR ?X ?Y)
-        (() (ACTION (LINK =?X =?Y))
-            (PRECONDITIONS (1. (THING =?X)) (1. (THING =?Y)))
-            (DELETION (1. (PAIR ?Z ?Z)))
-            (ADDITION (1. (PAIR =?X =?Y)))))
-     'TO)
-"""
+LINK = method("TO-LINK", "(PAIR ?X ?Y)", "(LINK =?X =?Y)", pre="(THING =?X) (THING =?Y)",
+              delete="(PAIR ?Z ?Z)", add="(PAIR =?X =?Y)")
 
 
 def test_flags_a_wildcard_variable_met_twice_deletes_only_its_diagonal(tmp_path):
     """(PAIR ?Z ?Z) deletes (PAIR A A), not (PAIR A B): no flag "no PAIR at all" may stand in for it."""
     session = tiny_session(tmp_path, "(THING A) (THING B)", LINK, "(THING ?);(PAIR ? ?)")
     goals = read_all("(PAIR A B) (PAIR B A)")
-    assert optimum(session, goals, "strips", tmp_path) == 2
-    assert optimum(session, goals, "flags", tmp_path) == 2
+    assert optima(session, goals, tmp_path) == (2, 2)
 
 
-PAIR_UP = """
-(ADD '(IF-NEEDED TO-PAIR-UP (PAIRED ?X? ?X-P)
-        (() (ACTION (PAIR-UP =?X? =?X-P))
-            (PRECONDITIONS (1. (THING =?X?)) (1. (THING =?X-P)))
-            (ADDITION (1. (PAIRED =?X? =?X-P)))))
-     'TO)
-(ADD '(IF-NEEDED TO-RING (RUNG BELL)
-        (() (ACTION (RING))
-            (ADDITION (1. (RUNG BELL)))))
-     'TO)
-"""
+PAIR_UP = (method("TO-PAIR-UP", "(PAIRED ?X? ?X-P)", "(PAIR-UP =?X? =?X-P)", pre="(THING =?X?) (THING =?X-P)",
+                  add="(PAIRED =?X? =?X-P)")
+           + method("TO-RING", "(RUNG BELL)", "(RING)", add="(RUNG BELL)"))
 
 
 @pytest.mark.parametrize("encoding", ["strips", "flags"])
@@ -408,14 +395,8 @@ def test_variables_whose_sanitized_names_clash_stay_apart(tmp_path, encoding):
 @pytest.mark.parametrize("encoding", ["strips", "flags"])
 def test_predicates_named_like_the_exports_own(tmp_path, encoding):
     """A domain's own predicates |kind| and |none| are facts of their arity, not the export's kind or flag predicates."""
-    methods = """
-(ADD '(IF-NEEDED TO-MARK (|none| ?X ?Y)
-        (() (ACTION (MARK =?X =?Y))
-            (PRECONDITIONS (1. (|kind| =?X =?Y)))
-            (DELETION (1. (|kind| =?X ?)))
-            (ADDITION (1. (|none| =?X =?Y)))))
-     'TO)
-"""
+    methods = method("TO-MARK", "(|none| ?X ?Y)", "(MARK =?X =?Y)", pre="(|kind| =?X =?Y)", delete="(|kind| =?X ?)",
+                     add="(|none| =?X =?Y)")
     session = tiny_session(tmp_path, "(|kind| A B)", methods, "(|kind| ? ?);(|none| ? ?)")
     goals = read_all("(|none| A B)")
     export = export_session(session, None, goals, encoding=encoding)
@@ -424,50 +405,30 @@ def test_predicates_named_like_the_exports_own(tmp_path, encoding):
     assert optimum(session, goals, encoding, tmp_path) == 1
 
 
-CLEAR_TWO = """
-(ADD '(IF-NEEDED TO-CLEAR-TWO (CLEARED ?X ?Y)
-        (() (ACTION (CLEAR-TWO =?X =?Y))
-            (PRECONDITIONS (1. (AT =?X ?P)) (1. (THING =?Y)))
-            (DELETION (1. (AT =?X ?)) (1. (AT =?Y ?)))
-            (ADDITION (1. (CLEARED =?X =?Y)))))
-     'TO)
-"""
+CLEAR_TWO = method("TO-CLEAR-TWO", "(CLEARED ?X ?Y)", "(CLEAR-TWO =?X =?Y)", pre="(AT =?X ?P) (THING =?Y)",
+                   delete="(AT =?X ?) (AT =?Y ?)", add="(CLEARED =?X =?Y)")
 
 
 def test_flags_two_keys_of_one_class_in_one_operator_may_be_one_object(tmp_path):
     """(AT =?X ?) and (AT =?Y ?) with ?X = ?Y = A: "A is at P1" and "A is nowhere" must not both be required."""
     session = tiny_session(tmp_path, "(THING A) (AT A P1)", CLEAR_TWO, "(THING ?);(AT ? ?);(CLEARED ? ?)")
     goals = read_all("(CLEARED A A)")
-    assert optimum(session, goals, "strips", tmp_path) == 1
-    assert optimum(session, goals, "flags", tmp_path) == 1
+    assert optima(session, goals, tmp_path) == (1, 1)
 
 
-FETCH = """
-(ADD '(IF-NEEDED TO-FETCH (FETCHED ?X ?Y)
-        (() (ACTION (FETCH =?X =?Y))
-            (PRECONDITIONS (1. (AT =?Y ?P)) (1. (THING =?X)))
-            (DELETION (1. (AT =?X ?)))
-            (ADDITION (1. (FETCHED =?X =?Y)))))
-     'TO)
-"""
+FETCH = method("TO-FETCH", "(FETCHED ?X ?Y)", "(FETCH =?X =?Y)", pre="(AT =?Y ?P) (THING =?X)",
+               delete="(AT =?X ?)", add="(FETCHED =?X =?Y)")
 
 
 def test_flags_a_precondition_that_may_be_the_deleted_fact(tmp_path):
     """FETCH A A needs (AT A P1) and deletes (AT A ?): it cannot require the flag "A is nowhere" instead."""
     session = tiny_session(tmp_path, "(THING A) (THING B) (AT A P1)", FETCH, "(THING ?);(AT ? ?);(FETCHED ? ?)")
     goals = read_all("(FETCHED A A)")
-    assert optimum(session, goals, "strips", tmp_path) == 1
-    assert optimum(session, goals, "flags", tmp_path) == 1
+    assert optima(session, goals, tmp_path) == (1, 1)
 
 
-FORGET = """
-(ADD '(IF-NEEDED TO-FORGET (FORGOTTEN ?X)
-        (() (ACTION (FORGET =?X))
-            (PRECONDITIONS (1. (THING =?X)))
-            (DELETION (1. (? =?X)))
-            (ADDITION (1. (FORGOTTEN =?X)))))
-     'TO)
-"""
+FORGET = method("TO-FORGET", "(FORGOTTEN ?X)", "(FORGET =?X)", pre="(THING =?X)", delete="(? =?X)",
+                add="(FORGOTTEN =?X)")
 
 
 def test_a_variable_predicate_is_refused(tmp_path):
