@@ -14,7 +14,9 @@ effects, so that pyperplan reads it):
   operators' constants) is a `(:constants ...)` of the domain: the domain is
   written for one floor plan, and the wildcard deletions below name objects.
   Symbols are lower-cased; other characters, numbers and clashes are renamed
-  (`Export.names` maps each PDDL name back to its Lisp atom).
+  (`Export.names` maps each PDDL name back to its Lisp atom); two atoms that
+  Python's == equates, the symbol A and the string "A", are refused.  Variables
+  and predicates are named injectively too.
 * Parameters.  The variables the simulator binds when it executes an action:
   those of the ACTION form and of PRECONDITIONS (all ranks), in the order goal
   pattern, local variables, ACTION, PRECONDITIONS.  A lone `?` in a precondition
