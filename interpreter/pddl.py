@@ -187,14 +187,14 @@ def _sanitize(text: str) -> str:
 # ---------------------------------------------------------------------------
 
 
-def _atom_list(form: Any, what: str) -> Tuple[Any, ...]:
-    """The elements of a flat list (a constant predicate first), or PddlError."""
+def _atom_list(form: Any, what: str, written: bool = True) -> Tuple[Any, ...]:
+    """The elements of a flat list (predicate first, a constant if `written` in PDDL), or PddlError."""
     items, x = [], form
     while type(x) is Cons:
         items.append(x.car)
         x = x.cdr
     # A variable predicate, such as (? =?X), would match facts of every predicate in the simulator.
-    if (x is not None or not items or type(items[0]) is not Symbol or is_var(items[0])
+    if (x is not None or not items or type(items[0]) is not Symbol or (written and is_var(items[0]))
             or any(type(i) is Cons and i.car != BANG_R for i in items[1:])):
         raise PddlError(f"cannot write {what} {to_string(form)} in STRIPS: want a flat list "
                         "(predicate argument ...) with a constant predicate", getattr(form, "pos", None))
@@ -241,7 +241,8 @@ class _Action:
 
 def _action(op: Any, names: _Names) -> _Action:
     """Read one Operator into an _Action (PddlError for what STRIPS cannot say)."""
-    pattern = _atom_list(op.pattern, f"the goal pattern of {op.name}")
+    # The goal pattern gives only its restrictions: its predicate is never written.
+    pattern = _atom_list(op.pattern, f"the goal pattern of {op.name}", written=False)
     pre = [_atom_list(form, f"a precondition of {op.name}") for _, form in op.preconditions]
     add = [_atom_list(form, f"an addition of {op.name}") for _, form in op.additions]
     delete = [_atom_list(form, f"a deletion of {op.name}") for _, form in op.deletions]
