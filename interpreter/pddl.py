@@ -376,7 +376,7 @@ class Export:
     problem: str
     free_space: Optional[str]
     names: Dict[str, Any]                 # PDDL object name -> Lisp atom
-    predicates: Dict[str, Any]            # PDDL predicate name -> Lisp predicate (None for a restriction)
+    predicates: Dict[str, Any]            # PDDL predicate name -> Lisp predicate (None: a restriction, kind, flag)
     actions: Dict[str, Tuple[Any, List[Symbol]]]  # PDDL action name -> (Operator, parameter variables)
     releases: set = field(default_factory=set)    # the "flags" encoding's release actions (no hairry action)
     state: Any = None                     # state(Lisp facts) -> the :init atoms, as (predicate, (args...))
@@ -443,8 +443,8 @@ def export(operators: Sequence[Any], floor_facts: Sequence[Any], world_facts: Se
             raise PddlError(f"a goal must be ground, not {to_string(g)}", getattr(g, "pos", None))
     actions = [_action(op, acts) for op in operators]
 
-    objects = _objects([a for _, facts in variants for a in facts] + goal_atoms
-                       + [a for act in actions for a in act.pre + act.add + act.delete])
+    all_facts = [a for _, facts in variants for a in facts]
+    objects = _objects(all_facts + goal_atoms + [a for act in actions for a in act.pre + act.add + act.delete])
     for o in objects:
         objs(o)
 
@@ -456,7 +456,6 @@ def export(operators: Sequence[Any], floor_facts: Sequence[Any], world_facts: Se
             if pred not in holds:
                 holds[pred] = {o for o in objects if env.test(pred, o)}
                 preds.declare((_RESTRICTION, pred), str(pred) if type(pred) is Symbol else "restriction", 1)
-    all_facts = [a for _, facts in variants for a in facts]
     places = _places(actions, all_facts, holds, objects)
     flags = _Flags(actions, places, holds, objects, variants, preds) if encoding == "flags" else None
 
