@@ -21,8 +21,9 @@ effects, so that pyperplan reads it):
   those of the ACTION form and of PRECONDITIONS (all ranks), in the order goal
   pattern, local variables, ACTION, PRECONDITIONS.  A lone `?` in a precondition
   matches anything, so it becomes a fresh parameter (an existential).
-* Restrictions.  `(!R ?BX BOX?)` in the goal pattern or a precondition becomes
-  the static precondition `(box-p ?bx)`; the problems' :init list `(box-p x)` for
+* Restrictions.  `(!R ?BX BOX?)` in the goal pattern or a precondition, of a
+  parameter, becomes the static precondition `(box-p ?bx)` (one of a goal-pattern
+  variable nothing binds is dropped); the problems' :init list `(box-p x)` for
   every object x for which the domain's own predicate (BOX? here, a Lisp function
   reading TYPE facts) is true, evaluated by the interpreter that loaded the
   domain -- the same test the simulator makes.
