@@ -9,16 +9,21 @@ from interpreter.errors import LispRuntimeError
 from tests.test_hardening_shared import dag, hang_guard, lisp  # noqa: F401  -- the fixtures are used here
 
 
+def assert_error_at_form(lisp, call, message):
+    """Evaluating call, read at db.lisp:2:3, raises a LispRuntimeError with message, positioned at the form."""
+    with pytest.raises(LispRuntimeError) as info:
+        lisp.eval_text(f"\n  {call}", "db.lisp")
+    err = info.value
+    assert message in err.message
+    assert (err.pos.file, err.pos.line, err.pos.col) == ("db.lisp", 2, 3)
+
+
 def test_adding_a_circular_item_is_a_positioned_error(lisp):
     """(ADD X) of a list whose CDR or CAR loops: 'circular list' at the form, not a hang."""
     for loop in ("(RPLACD (CDR X) X)", "(RPLACA (CDR X) X)"):
         lisp.eval_text(f"(SETQ X (LIST 'P 2)) {loop}")
         for op in ("ADD", "REMOVE"):
-            with pytest.raises(LispRuntimeError) as info:
-                lisp.eval_text(f"\n  ({op} X)", "db.lisp")
-            err = info.value
-            assert "a circular list cannot be a database item" in err.message
-            assert (err.pos.file, err.pos.line, err.pos.col) == ("db.lisp", 2, 3)
+            assert_error_at_form(lisp, f"({op} X)", "a circular list cannot be a database item")
 
 
 def test_a_circular_pattern_is_a_positioned_error(lisp):
@@ -27,11 +32,7 @@ def test_a_circular_pattern_is_a_positioned_error(lisp):
     for build in ("(SETQ X (LIST 'P 1 2)) (RPLACD (CDDR X) X)", "(SETQ X (LIST 'P '?Y 2)) (RPLACA (CDR X) X)"):
         lisp.eval_text(build)
         for call in ("(PRESENT X)", "(FETCH X)", "(GETALL X PRESENT)"):
-            with pytest.raises(LispRuntimeError) as info:
-                lisp.eval_text(f"\n  {call}", "db.lisp")
-            err = info.value
-            assert "a circular list cannot be a pattern" in err.message
-            assert (err.pos.file, err.pos.line, err.pos.col) == ("db.lisp", 2, 3)
+            assert_error_at_form(lisp, call, "a circular list cannot be a pattern")
 
 
 def test_a_long_pattern_that_does_not_loop_still_fails_to_match(lisp):
