@@ -282,10 +282,13 @@ class _FloorPlan:
         self.type: Dict[Any, Any] = {}
         self.room: Dict[Any, Any] = {}
         self.door_rooms: Dict[Any, set] = {}
+        self.state: Dict[Any, Any] = {}   # door -> OPEN or CLOSED, where the floor plan itself says
         for fact in floor:
             items = _elements(fact) or []
             if len(items) == 3 and _is_sym(items[0], "TYPE"):
                 self.type[items[1]] = items[2]
+            elif len(items) == 3 and _is_sym(items[0], "STATE"):
+                self.state[items[1]] = items[2]
             elif len(items) == 3 and _is_sym(items[0], "INROOM"):
                 self.room[items[1]] = items[2]
             elif len(items) == 4 and _is_sym(items[0], "CONNECTS"):
@@ -299,6 +302,7 @@ class _FloorPlan:
         """Raise WorldError at the first listed fact that contradicts the floor plan or another fact."""
         state: Dict[Any, Any] = {}
         room = dict(self.room)
+        floor_state = self.state
         # NEXTTO facts last, so that they are checked against every INROOM listed.
         for fact in sorted(listed, key=lambda f: _is_sym(_head(f), "NEXTTO")):
             items = _elements(fact)
@@ -322,6 +326,8 @@ class _FloorPlan:
                     refuse(f"{_show(door)} is not a door")
                 if value not in _STATES:
                     refuse(f"a door's state is OPEN or CLOSED, not {_show(value)}")
+                if floor_state.get(door, value) != value:
+                    refuse(f"the floor plan says {door} is {floor_state[door]}")
                 if state.setdefault(door, value) != value:
                     refuse(f"the world also says {door} is {state[door]}")
             elif head == "INROOM":
@@ -350,8 +356,8 @@ class _FloorPlan:
                     refuse(f"{a} is in {room[a]} and {b} in {room[b]}")
 
     def defaults(self, listed: List[Any]) -> List[Any]:
-        """The closed-world facts: (STATE door CLOSED) for every door the world gives no state."""
-        given = {items[1] for items in map(_elements, listed) if _is_sym(items[0], "STATE")}
+        """The closed-world facts: (STATE door CLOSED) for every door neither the world nor the floor plan gives a state."""
+        given = {items[1] for items in map(_elements, listed) if _is_sym(items[0], "STATE")} | set(self.state)
         return [lisp_list(Symbol("STATE"), door, Symbol("CLOSED"))
                 for door, kind in self.type.items() if kind == "DOOR" and door not in given]
 

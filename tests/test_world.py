@@ -324,3 +324,15 @@ def test_pattern_restrictions_with_an_interpreter(floor, operators):
     for action in review(1):
         w.execute(datum(f"({action})"), operators, interp)
     assert all(w.holds(datum(g)) for g in GOALS)
+
+
+def test_a_door_state_the_floor_plan_gives_is_kept():
+    """A floor plan may itself give a door's state: the world has that state only (not the
+    closed default too), and a world file saying the other is refused."""
+    floor = [datum(t) for t in ("(TYPE R1 ROOM)", "(TYPE R2 ROOM)", "(TYPE D1-2 DOOR)",
+                                "(CONNECTS D1-2 R1 R2)", "(STATE D1-2 OPEN)")]
+    w = World.from_text("", floor)
+    assert sorted(to_string(f) for f in w.facts() if f.car == "STATE") == ["(STATE D1-2 OPEN)"]
+    assert World.from_text("(STATE D1-2 OPEN)", floor).holds(datum("(STATE D1-2 OPEN)"))
+    with pytest.raises(WorldError, match="the floor plan says D1-2 is OPEN"):
+        World.from_text("(STATE D1-2 CLOSED)", floor, "w.lisp")
