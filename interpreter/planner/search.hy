@@ -21,11 +21,12 @@
 (defclass Alternative []
   "One candidate plan for a goal: its tree, its rank threshold and its unknown-failures."
   (defn __init__ [self root threshold]
-    (setv self.root root self.threshold threshold self.failures []))
+    ;; expanded: the conditions this plan or its ancestors planned by an action
+    (setv self.root root self.threshold threshold self.failures [] self.expanded #{}))
   (defn clone [self]
     "A copy that can go its own way."
     (setv a (Alternative (.clone self.root) self.threshold))
-    (setv a.failures (list self.failures))
+    (setv a.failures (list self.failures) a.expanded (set self.expanded))
     a))
 
 (defclass UnknownFailure []
@@ -37,7 +38,8 @@
 (defclass SearchGroup []
   "The search for one goal: its live alternatives, its backpoints, its completions."
   (defn __init__ [self live]
-    (setv self.live live self.backpoints [] self.done [] self.finished False)
+    ;; expanded: condition -> the fewest operators a plan had when it planned it by an action
+    (setv self.live live self.backpoints [] self.done [] self.finished False self.expanded {})
     None))
 
 (defclass Planner []
@@ -68,6 +70,11 @@
           ;; observed: conditions a shortcut plan takes as seen true (6.7.2)
           self.observed (.get kw "observed" [])
           self.current None          ; (alternative pcs entry world) being satisfied now
+          self.group None            ; the SearchGroup whose round is being taken
+          ;; Not in the thesis: after this many steps, routes reaching a condition
+          ;; another route has planned are dropped (transposed?); a small search keeps
+          ;; every route, as the thesis's does.
+          self.transpose-after (.get kw "transpose_after" 500)
           self.failures []           ; every unknown-failure met, for shortcuts and messages
           self.set-aside []          ; the alternatives left on backpoints by the last search
           self.started None          ; when this planner began searching (CPU seconds)
@@ -158,7 +165,7 @@
         (setv g.finished True)
         (return))
       (setv g.live (.pop g.backpoints)))
-    (setv results [])
+    (setv results [] self.group g)
     (for [alt g.live]
       (+= self.steps 1)
       (when (> self.steps self.max-steps)
@@ -327,6 +334,7 @@
   (defn use-operators [self alt pcs i e cond]
     "Satisfy entry i by a sub-plan for each relevant operator (one alternative each)."
     (when (.ancestor-goal? self alt pcs cond) (return []))
+    (when (.transposed? self alt cond) (return []))
     (setv results [] ops (.operators-for self cond (get self.current 3)))
     (for [#(k #(op mb)) (enumerate ops)]
       (setv target (if (= k 0) alt (.clone alt)))
@@ -336,6 +344,20 @@
             te.sub (CondNode "PC" (.cgen self "PC") cond (.make-ex self op mb)))
       (.append results #("action" target)))
     results)
+
+  (defn transposed? [self alt cond]
+    "True when another plan of this search planned cond by an action with no more operators so far."
+    ;; Not in the thesis: two routes that reach the same condition go on alike from
+    ;; there, so the search keeps the first and shortest; without this the rooms of
+    ;; a floor plan with cycles are reached by exponentially many routes.  A plan
+    ;; needing cond again itself (its own lineage planned it) is not dropped.
+    (setv key (.show self cond) n (len (executes alt.root)) g self.group)
+    (when (in key alt.expanded) (return False))
+    (setv before (.get g.expanded key))
+    (when (and (is-not before None) (<= before n) (> self.steps self.transpose-after)) (return True))
+    (when (or (is before None) (< n before)) (setv (get g.expanded key) n))
+    (.add alt.expanded key)
+    False)
 
   (defn operators-for [self cond [world None]]
     "The operators that achieve cond without undoing a protected condition (that holds in world)."
