@@ -337,11 +337,13 @@
         (setv rooms (.viewpoints self facts tried) wanted [] done False)
         (when (not rooms) (break))
         (for [r rooms]
+          (when (in r tried) (continue))
           (.add tried r)
           (setv goal (.session.robot-in self r))
           (+= self.stats.planned 1)
           (.say self.transcript f"EXECUTION PLANNING BEGINNING {(.show self goal)}")
-          (setv #(alts planner _) (.plan-for self goal))
+          (setv #(alts planner err) (.plan-for self goal))
+          (when (not alts) (.skip-unreachable self planner err rooms tried))
           (if alts
               (do (setv root (. (get alts 0) root))
                   (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self goal)}")
@@ -359,6 +361,15 @@
       (for [f facts] (.observer.observe-if-possible self f))
       (finally (-= self.looking 1)))
     (> (len self.observer.asked) before))
+
+  (defn skip-unreachable [self planner err rooms tried]
+    "Mark tried the rooms of rooms that the failed route planning passed through: no route reaches them either."
+    ;; Not in the thesis: a route to room A that failed, searched to the end, planned
+    ;; getting to B by an action on the way; from here, in this model, a route to B
+    ;; could then be carried on to A, so there is none, and B is not planned again.
+    (when (in "search limit" err.message) (return))
+    (for [r rooms]
+      (when (in (.show self (.session.robot-in self r)) planner.acted-on) (.add tried r))))
 
   (defn distinct [self xs]
     "xs without repeats, in order."

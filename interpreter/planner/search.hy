@@ -76,6 +76,7 @@
           ;; every route, as the thesis's does.
           self.transpose-after (.get kw "transpose_after" 500)
           self.failures []           ; every unknown-failure met, for shortcuts and messages
+          self.acted-on (set)        ; the conditions (printed) it planned by an action
           self.set-aside []          ; the alternatives left on backpoints by the last search
           self.started None          ; when this planner began searching (CPU seconds)
           self.steps 0))             ; steps taken, against max-steps
@@ -352,6 +353,7 @@
     ;; a floor plan with cycles are reached by exponentially many routes.  A plan
     ;; needing cond again itself (its own lineage planned it) is not dropped.
     (setv key (.show self cond) n (len (executes alt.root)) g self.group)
+    (.add self.acted-on key)
     (when (in key alt.expanded) (return False))
     (setv before (.get g.expanded key))
     (when (and (is-not before None) (<= before n) (> self.steps self.transpose-after)) (return True))
