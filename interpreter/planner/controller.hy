@@ -51,6 +51,12 @@
           self.set-aside []          ; the last main-goal planning's backpoint alternatives
           self.planner None          ; the last main-goal planning's Planner
           self.no-plan None          ; (MG-name error) of the last main goal that found no plan
+          ;; Not in the thesis: the search steps the run may spend on main-goal plannings
+          ;; tried again after a look that fail (plan-or-look), and the looks each goal may
+          ;; take at most; the steps, not the looks, are what runs out on a large floor plan.
+          self.main-retry-budget (* 2 max-steps)
+          self.main-retry-spent 0
+          self.max-main-looks 64
           self.unmet [])             ; goals left unsatisfied, with why
     (setv self.observer (Observer session answers transcript)
           self.executor (Executor self)
@@ -145,8 +151,9 @@
   (defn plan-or-look [self goal earlier]
     "Plan goal; if that fails for want of facts (its own truth among them), go and look, then again."
     (setv mg (.plan-main-goal self goal earlier :report False))
-    (for [_ (range self.executor.max-looks)]
+    (for [_ (range self.max-main-looks)]
       (when mg (return mg))
+      (when (>= self.main-retry-spent self.main-retry-budget) (break))
       ;; Not in the thesis: what the planning lacked is looked for -- the goal itself
       ;; if its truth is unknown, else the facts its unknown-failures name -- by going
       ;; where they can be seen (chapter 5: observing is asking).
@@ -157,7 +164,8 @@
         (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")
         (.session.protect self goal "MAINGOAL")
         (return None))
-      (setv mg (.plan-main-goal self goal earlier :report False)))
+      (setv mg (.plan-main-goal self goal earlier :report False))
+      (when (and (not mg) self.planner) (+= self.main-retry-spent self.planner.steps)))
     (when (not mg)
       (setv #(name err) self.no-plan)
       (.say self f"NO PLAN FOUND FOR {name} {(.show self goal)}")
