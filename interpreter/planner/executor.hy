@@ -29,6 +29,13 @@
     (setv self.node node)
     None))
 
+(defclass LookDone [Exception]
+  "Unwinds a trip to look (look-for) once a fact it went for has been learned on the way."
+  (defn __init__ [self trip]
+    (.__init__ (super) "look done")
+    (setv self.trip trip)
+    None))
+
 (defclass Executor []
   "Executes plans against the real world (simulated or asked), planning as it goes."
   (defn __init__ [self run]
@@ -47,6 +54,7 @@
           self.looking 0            ; how deep in going to look we are
           self.max-look-depth 2     ; looking while going to look, this deep at most
           self.max-look-rounds 8    ; rings of rooms tried outwards when going to look
+          self.trips []             ; (trip facts) of the trips to look under way, outermost first
           ;; Not in the thesis: the search steps the run may spend on plannings during
           ;; execution that are tried again (after a look, or with protections set
           ;; aside) and fail; once spent, such a planning is not tried again.
@@ -204,7 +212,15 @@
       (.session.learn self (instantiate a b)))
     (.append self.run.review action)
     (when (!= room (.session.robot-room self))
-      (.observer.look-around self (.run.open-plans self) (.run.open-goals self))))
+      (.observer.look-around self (.run.open-plans self) (.run.open-goals self))
+      (.check-trips self)))
+
+  (defn check-trips [self]
+    "End the outermost trip to look whose facts have one now known: the caller plans again."
+    ;; Not in the thesis: the rest of the way to the viewpoint was for facts now known.
+    (for [#(trip facts) self.trips]
+      (when (any (gfor f facts (!= (.known self f) "UNKNOWN")))
+        (raise (LookDone trip)))))
 
   ;; ------------------------------------------------------------------
   ;; Planning during execution
@@ -346,9 +362,12 @@
               (do (setv root (. (get alts 0) root))
                   (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self goal)}")
                   (.append self.open root)
+                  (setv trip (object))
+                  (.append self.trips #(trip (lfor f seen :if (= (.known self f) "UNKNOWN") f)))
                   (try (.execute-node self root (+ depth 1))
                        (except [ExecutionError] (continue))
-                       (finally (.remove self.open root)))
+                       (except [d LookDone] (when (is-not d.trip trip) (raise)))
+                       (finally (.remove self.open root) (.pop self.trips)))
                   (setv done True))
               (.extend wanted (lfor f planner.failures f.cond)))
           ;; Something was seen while planning or going: the caller plans again.
