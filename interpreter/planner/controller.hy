@@ -26,6 +26,8 @@
           self.deps []             ; main goals whose plans must be executed first (6-34)
           self.set-aside []        ; alternatives pruned or left on backpoints
           self.planner None        ; the Planner that made (or last replanned) the plan
+          self.model None          ; the intermediate model it was planned in (None: the initial)
+          self.labels {}           ; that model's labels (fact -> the plan that put it there)
           self.executed False self.failed False self.replanned False)
     None))
 
@@ -171,8 +173,9 @@
     (setv prior (.prior-plan self goal earlier))
     (try
       (if prior
-          (setv #(alt alts) (.plan-after self name goal prior earlier))
-          (setv alt None alts (.plan self name goal (.session.initial self) {} earlier)))
+          (setv #(alt alts model labels) (.plan-after self name goal prior earlier))
+          (setv alt None model None labels {}
+                alts (.plan self name goal (.session.initial self) {} earlier)))
       (except [err PlanningError]
         (setv self.no-plan #(name err))
         (when report
@@ -180,7 +183,7 @@
           (.append self.unmet #(goal err.message)))
         (return None)))
     (setv mg (MainGoal name goal alts))
-    (setv mg.set-aside self.set-aside mg.planner self.planner)
+    (setv mg.set-aside self.set-aside mg.planner self.planner mg.model model mg.labels labels)
     (when prior
       ;; The plan uses the other plan's output: that one goes first, and its other
       ;; subplans are pruned (9.1, 6:38:42).
@@ -220,38 +223,41 @@
     "The last earlier plan that changes a fact about goal's objects, or None."
     (setv objs (.objects self goal))
     (for [mg (reversed earlier)]
-      (when (any (gfor alt mg.alts (get (.output-model self mg alt objs) 1)))
+      (when (any (gfor alt mg.alts (get (.output-model self mg alt objs) 2)))
         (return mg)))
     None)
 
   (defn output-model [self mg alt objs]
-    "The initial model with the facts about objs as alt leaves them: (context labels)."
-    (setv initial (.session.initial self))
+    "The model mg was planned in, the facts about objs as alt leaves them: (context labels changed?)."
+    ;; Not in the thesis's words: mg's own intermediate model is the base, so that a
+    ;; chain of plans (a box moved by one, pushed to another by the next) is followed.
+    (setv base (or mg.model (.session.initial self)))
     (setv planner (Planner self.session))
-    (setv final (.push initial) added (set))
+    (setv final (.push base) added (set))
     (.replay planner alt.root final added None None)
     (setv about (fn [f] (any (gfor x (lisp-items (cdr f)) (in x objs)))))
-    (setv model (.push initial) labels {}
+    (setv model (.push base) labels (dict mg.labels) own 0
           tag (lisp-list (S mg.name) (S alt.root.ex.pcs.name)))
-    (for [f (list (.facts initial))]
-      (when (and (about f) (not (.contains final f))) (.remove model f) (setv (get labels f) tag)))
+    (for [f (list (.facts base))]
+      (when (and (about f) (not (.contains final f)))
+        (.remove model f) (setv (get labels f) tag) (+= own 1)))
     (for [f added]
-      (when (and (about f) (not (.contains initial f)))
-        (.add model f) (setv (get labels f) tag)))
-    #(model labels))
+      (when (and (about f) (not (.contains base f)))
+        (.add model f) (setv (get labels f) tag) (+= own 1)))
+    #(model labels (> own 0)))
 
   (defn plan-after [self name goal prior earlier]
     "Plan goal once after each subplan of prior; keep the best: (prior-subplan alts)."
     (setv best None objs (.objects self goal) err None)
     (for [alt prior.alts]
-      (setv #(model labels) (.output-model self prior alt objs))
+      (setv #(model labels _) (.output-model self prior alt objs))
       (try (setv alts (.plan self name goal model labels earlier))
            (except [e PlanningError] (setv err e) (continue)))
       (setv cost (len (plan-actions (. (get alts 0) root) instantiate)))
       (when (or (is best None) (< cost (get best 0)))
-        (setv best #(cost alt alts))))
+        (setv best #(cost alt alts model labels))))
     (when (is best None) (raise err))
-    #((get best 1) (get best 2)))
+    (cut best 1 None))
 
   ;; ------------------------------------------------------------------
   ;; Linking and executing a class
