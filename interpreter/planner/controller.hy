@@ -154,7 +154,10 @@
       ;; where they can be seen (chapter 5: observing is asking).
       (setv wanted (+ (if (= (.session.known self goal) "UNKNOWN") [goal] [])
                       (if self.planner (lfor f self.planner.failures f.cond) [])))
-      (when (not (.executor.look-for self wanted 0)) (break))
+      (setv planner self.planner)
+      (when (not (.executor.look-for self wanted 0
+                                     (when planner (fn [] (.executor.hypotheses self planner goal)))))
+        (break))
       (when (= (.session.known self goal) "TRUE")
         (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")
         (.session.protect self goal "MAINGOAL")

@@ -4,7 +4,7 @@
 ;;; PLANNING BEGINNING"), and checking an operator's preconditions before its action.
 
 (import interpreter.planner.lisp [car cdr S lisp-items]
-        interpreter.planner.plan [SUB SHORTCUT executes-ex conclusive-rooms]
+        interpreter.planner.plan [SUB SHORTCUT executes-ex conclusive-rooms hypothesized]
         interpreter.planner.search [Planner]
         interpreter.conniver.matcher [instantiate has-vars is-ground]
         interpreter.data [lisp-list]
@@ -317,7 +317,8 @@
         (when alts (return alts))
         (when (is first-err None) (setv first-err err))
         (when (or (>= looks self.max-looks) (>= self.looking self.max-look-depth)
-                  (not (.look-for self (lfor f planner.failures f.cond) depth)))
+                  (not (.look-for self (lfor f planner.failures f.cond) depth
+                                  (fn [] (.hypotheses self planner c)))))
           (break))
         (+= looks 1))
       (when spent (break)))
@@ -337,11 +338,30 @@
            [True])
         []))
 
-  (defn look-for [self facts depth]
+  (defn hypotheses [self planner c]
+    "The unknown facts the shortest plan for c would rest on, in execution order, were they true."
+    ;; Not in the thesis: planned like planner planned c, taking every unknown fact as
+    ;; true (and asking nothing); the plan is not executed, only read for where to look.
+    (setv h (Planner self.session :phase planner.phase :min_rank planner.min-rank
+                     :max_steps planner.max-steps :labels planner.labels :protect planner.protect
+                     :ignore-protection planner.ignore-protection :forbid planner.forbid
+                     :hypothesize True))
+    (try (hypothesized (. (get (.plan h "MG" c planner.world) 0) root) instantiate)
+         (except [PlanningError] [])))
+
+  (defn look-for [self facts depth [guess None]]
     "Learn one of the facts planning wanted: ask if it is visible here, else go where it is."
+    ;; guess: a function giving the unknown facts the shortest plan would rest on were
+    ;; they true (hypotheses); before going anywhere, those are looked for first, in the
+    ;; order that plan would meet them (not in the thesis).
     (setv facts (.distinct self facts))
     (for [f facts]
       (when (.observer.observe-if-possible self f) (return True)))
+    (when (and guess (.viewpoints self facts #{(.session.robot-room self)}))
+      (setv hs (lfor h (guess) :if (= (.known self h) "UNKNOWN") h))
+      (for [h hs]
+        (when (.observer.observe-if-possible self h) (return True)))
+      (setv facts (.distinct self (+ hs facts))))
     (setv before (len self.observer.asked) tried #{(.session.robot-room self)} seen (set facts))
     (+= self.looking 1)
     (try

@@ -136,6 +136,14 @@
   (.append out ex)
   out)
 
+(defn hypothesized [node inst]
+  "The conditions a plan takes as true by HYPOTHESIS (search.hy's hypothesize), by their actions' order."
+  ;; Each is needed at the action of its own frame, which comes after that frame's
+  ;; subplans: the route to a door comes before the door's state.
+  (lfor ex (executes node) e ex.pcs.entries
+        :if (and (= e.kind ASSUMPTION) (= e.atype "HYPOTHESIS"))
+        (inst e.cond ex.pcs.bindings)))
+
 (defn plan-assumptions [node instantiate]
   "Every ASSUMPTION entry of a plan: (name cond type entry)."
   (lfor #(pcs _ e) (walk-entries node) :if (= e.kind ASSUMPTION)

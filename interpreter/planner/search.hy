@@ -67,6 +67,10 @@
           self.forbid (.get kw "forbid" [])
           ;; observed: conditions a shortcut plan takes as seen true (6.7.2)
           self.observed (.get kw "observed" [])
+          ;; hypothesize: take every fact not known (and not protected) as true, as an
+          ;; ASSUMPTION of type HYPOTHESIS -- a plan not to execute, only to read which
+          ;; unknown facts the shortest plan would rest on (where to go and look)
+          self.hypothesize (.get kw "hypothesize" False)
           self.current None          ; (alternative pcs entry world) being satisfied now
           self.failures []           ; every unknown-failure met, for shortcuts and messages
           self.set-aside []          ; the alternatives left on backpoints by the last search
@@ -222,6 +226,10 @@
         (= approach "ACTION")
         (when (not (.unbound-vars? self cond))
           (return (.use-operators self alt pcs i e cond)))))
+    (when (and missing (get missing 0) self.hypothesize)
+      (setv e.kind ASSUMPTION e.cond cond e.name (.cgen self "A") e.atype "HYPOTHESIS"
+            e.missing (get missing 1))
+      (return [#("db" alt)]))
     (when (and missing (get missing 0))
       (setv failure (UnknownFailure cond (get missing 1) pcs.name
                                     (.pcs-goal self alt pcs) pcs.op (dict pcs.bindings)))
