@@ -225,3 +225,63 @@ def test_plannings_tried_again_share_a_budget():
     ex.retry_spent = ex.retry_budget
     with pytest.raises(ExecutionError, match="budget of .* search steps for plannings tried again is spent"):
         ex.plan_or_look(read_all("(inroom box1 r14)")[0], 0)
+
+
+def test_a_hypothetical_plan_names_the_unknown_facts_it_rests_on(tmp_path):
+    """Not in the thesis: every door opens towards the robot and none is known, so no route
+    can be planned or assumed; planned with hypothesize, the route takes each unknown door as
+    open (HYPOTHESIS), and those are what the robot goes to look at first, in route order."""
+    import hy  # noqa: F401
+    from interpreter.planner.plan import hypothesized
+    from interpreter.planner.search import Planner
+    from interpreter.planner.session import Session
+    from interpreter.conniver.matcher import instantiate
+    from interpreter.reader import read_all
+
+    domain, _ = corridor(tmp_path, 4, "aaa", [])
+    s = Session(domain)
+    goal = read_all("(inroom hairry-reasoner r4)")[0]
+    with pytest.raises(PlanningError, match="facts not yet known"):
+        Planner(s, phase="EXECUTION", min_rank=1).plan("MG", goal, s.initial())
+    done = Planner(s, phase="EXECUTION", min_rank=1, hypothesize=True).plan("MG", goal, s.initial())
+    assert [to_string(c) for c in hypothesized(done[0].root, instantiate)] == \
+        ["(STATE D1-2 OPEN)", "(STATE D2-3 OPEN)", "(STATE D3-4 OPEN)"]
+
+
+def test_a_trip_to_look_ends_once_what_it_went_for_is_known():
+    """Not in the thesis: a trip to look (look-for) is unwound when one of its facts is
+    known, wherever the robot is then; a trip whose facts are all still unknown goes on."""
+    from interpreter.planner.executor import LookDone
+    from interpreter.reader import read_all
+    r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
+    ex = r.run.executor
+    known, unknown = read_all("(state d6-7 closed)")[0], read_all("(nextto box1 d1-2)")[0]
+    assert ex.known(known) == "TRUE" and ex.known(unknown) == "UNKNOWN"
+    trip = object()
+    ex.trips = [(trip, [unknown])]
+    ex.check_trips()
+    ex.trips = [(trip, [unknown, known])]
+    with pytest.raises(LookDone) as done:
+        ex.check_trips()
+    assert done.value.trip is trip
+
+
+def test_a_goal_is_planned_in_the_model_of_the_chain_of_plans_before_it():
+    """Not in the thesis's words (6.9.1): (NEXTTO BOX4 BOX3) is planned after (NEXTTO BOX6
+    BOX3), which was planned after (INROOM BOX3 R14); the model it is planned in is the
+    second plan's, built on the first's, so BOX3 is in R14 there and BOX4 is the box pushed."""
+    import sys
+    import tempfile
+    sys.path.insert(0, os.path.join(ROOT, "bench"))
+    import worlds
+    from interpreter.conniver.matcher import instantiate
+    from interpreter.planner.plan import plan_actions
+    spec = next(s for s in worlds.FULL if s.name == "graph r14 s1 g10 p0.8")
+    with tempfile.TemporaryDirectory() as tmp:
+        domain, w, goals = spec.build(tmp)
+        r = solve(goals, domain, w)
+    mg = next(m for m in r.run.mgs if to_string(m.goal) == "(NEXTTO BOX4 BOX3)")
+    assert [to_string(d.goal) for d in mg.deps] == ["(NEXTTO BOX6 BOX3)"]
+    pushes = [to_string(a) for a in plan_actions(mg.alts[0].root, instantiate) if "PUSHTHRUDR" in to_string(a)]
+    assert pushes and all("BOX4" in p for p in pushes)
+    assert r.satisfied()
