@@ -342,8 +342,10 @@
     "The unknown facts the shortest plan for c would rest on, in execution order, were they true."
     ;; Not in the thesis: planned like planner planned c, taking every unknown fact as
     ;; true (and asking nothing); the plan is not executed, only read for where to look.
+    ;; Its search is cut short at a tenth of the step limit: taking everything unknown as
+    ;; true opens every route, and a long search here would cost more than a look.
     (setv h (Planner self.session :phase planner.phase :min_rank planner.min-rank
-                     :max_steps planner.max-steps :labels planner.labels :protect planner.protect
+                     :max_steps (// planner.max-steps 10) :labels planner.labels :protect planner.protect
                      :ignore-protection planner.ignore-protection :forbid planner.forbid
                      :hypothesize True))
     (try (hypothesized (. (get (.plan h "MG" c planner.world) 0) root) instantiate)
