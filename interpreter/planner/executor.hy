@@ -55,6 +55,7 @@
           self.max-look-depth 2     ; looking while going to look, this deep at most
           self.max-look-rounds 8    ; rings of rooms tried outwards when going to look
           self.trips []             ; (trip facts) of the trips to look under way, outermost first
+          self.no-hypotheses {}     ; goal (printed) -> its hypothetical plannings failed in a row
           ;; Not in the thesis: the search steps the run may spend on plannings during
           ;; execution that are tried again (after a look, or with protections set
           ;; aside) and fail; once spent, such a planning is not tried again.
@@ -343,13 +344,20 @@
     ;; Not in the thesis: planned like planner planned c, taking every unknown fact as
     ;; true (and asking nothing); the plan is not executed, only read for where to look.
     ;; Its search is cut short at a tenth of the step limit: taking everything unknown as
-    ;; true opens every route, and a long search here would cost more than a look.
+    ;; true opens every route, and a long search here would cost more than a look.  A
+    ;; goal whose hypothetical planning failed twice running is not planned so again.
+    (setv key (.show self c))
+    (when (>= (.get self.no-hypotheses key 0) 2) (return []))
     (setv h (Planner self.session :phase planner.phase :min_rank planner.min-rank
                      :max_steps (// planner.max-steps 10) :labels planner.labels :protect planner.protect
                      :ignore-protection planner.ignore-protection :forbid planner.forbid
                      :hypothesize True))
-    (try (hypothesized (. (get (.plan h "MG" c planner.world) 0) root) instantiate)
-         (except [PlanningError] [])))
+    (try (setv done (.plan h "MG" c planner.world))
+         (except [PlanningError]
+           (setv (get self.no-hypotheses key) (+ (.get self.no-hypotheses key 0) 1))
+           (return [])))
+    (setv (get self.no-hypotheses key) 0)
+    (hypothesized (. (get done 0) root) instantiate))
 
   (defn look-for [self facts depth [guess None]]
     "Learn one of the facts planning wanted: ask if it is visible here, else go where it is."
