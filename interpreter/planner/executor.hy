@@ -4,7 +4,7 @@
 ;;; PLANNING BEGINNING"), and checking an operator's preconditions before its action.
 
 (import interpreter.planner.lisp [car cdr S lisp-items]
-        interpreter.planner.plan [SUB SHORTCUT executes-ex conclusive-rooms]
+        interpreter.planner.plan [SUB SHORTCUT executes-ex conclusive-rooms hypothesized]
         interpreter.planner.search [Planner]
         interpreter.conniver.matcher [instantiate has-vars is-ground]
         interpreter.data [lisp-list]
@@ -29,6 +29,13 @@
     (setv self.node node)
     None))
 
+(defclass LookDone [Exception]
+  "Unwinds a trip to look (look-for) once a fact it went for has been learned on the way."
+  (defn __init__ [self trip]
+    (.__init__ (super) "look done")
+    (setv self.trip trip)
+    None))
+
 (defclass Executor []
   "Executes plans against the real world (simulated or asked), planning as it goes."
   (defn __init__ [self run]
@@ -47,6 +54,8 @@
           self.looking 0            ; how deep in going to look we are
           self.max-look-depth 2     ; looking while going to look, this deep at most
           self.max-look-rounds 8    ; rings of rooms tried outwards when going to look
+          self.trips []             ; (trip facts) of the trips to look under way, outermost first
+          self.no-hypotheses {}     ; goal (printed) -> its hypothetical plannings failed in a row
           ;; Not in the thesis: the search steps the run may spend on plannings during
           ;; execution that are tried again (after a look, or with protections set
           ;; aside) and fail; once spent, such a planning is not tried again.
@@ -204,7 +213,15 @@
       (.session.learn self (instantiate a b)))
     (.append self.run.review action)
     (when (!= room (.session.robot-room self))
-      (.observer.look-around self (.run.open-plans self) (.run.open-goals self))))
+      (.observer.look-around self (.run.open-plans self) (.run.open-goals self))
+      (.check-trips self)))
+
+  (defn check-trips [self]
+    "End the outermost trip to look whose facts have one now known: the caller plans again."
+    ;; Not in the thesis: the rest of the way to the viewpoint was for facts now known.
+    (for [#(trip facts) self.trips]
+      (when (any (gfor f facts (!= (.known self f) "UNKNOWN")))
+        (raise (LookDone trip)))))
 
   ;; ------------------------------------------------------------------
   ;; Planning during execution
@@ -303,7 +320,8 @@
         (when alts (return alts))
         (when (is first-err None) (setv first-err err))
         (when (or (>= looks self.max-looks) (>= self.looking self.max-look-depth)
-                  (not (.look-for self (lfor f planner.failures f.cond) depth)))
+                  (not (.look-for self (lfor f planner.failures f.cond) depth
+                                  (fn [] (.hypotheses self planner c)))))
           (break))
         (+= looks 1))
       (when spent (break)))
@@ -323,11 +341,39 @@
            [True])
         []))
 
-  (defn look-for [self facts depth]
+  (defn hypotheses [self planner c]
+    "The unknown facts the shortest plan for c would rest on, in execution order, were they true."
+    ;; Not in the thesis: planned like planner planned c, taking every unknown fact as
+    ;; true (and asking nothing); the plan is not executed, only read for where to look.
+    ;; Its search is cut short at a tenth of the step limit: taking everything unknown as
+    ;; true opens every route, and a long search here would cost more than a look.  A
+    ;; goal whose hypothetical planning failed twice running is not planned so again.
+    (setv key (.show self c))
+    (when (>= (.get self.no-hypotheses key 0) 2) (return []))
+    (setv h (Planner self.session :phase planner.phase :min_rank planner.min-rank
+                     :max_steps (// planner.max-steps 10) :labels planner.labels :protect planner.protect
+                     :ignore-protection planner.ignore-protection :forbid planner.forbid
+                     :hypothesize True))
+    (try (setv done (.plan h "MG" c planner.world))
+         (except [PlanningError]
+           (setv (get self.no-hypotheses key) (+ (.get self.no-hypotheses key 0) 1))
+           (return [])))
+    (setv (get self.no-hypotheses key) 0)
+    (hypothesized (. (get done 0) root) instantiate))
+
+  (defn look-for [self facts depth [guess None]]
     "Learn one of the facts planning wanted: ask if it is visible here, else go where it is."
+    ;; guess: a function giving the unknown facts the shortest plan would rest on were
+    ;; they true (hypotheses); before going anywhere, those are looked for first, in the
+    ;; order that plan would meet them (not in the thesis).
     (setv facts (.distinct self facts))
     (for [f facts]
       (when (.observer.observe-if-possible self f) (return True)))
+    (when (and guess (.viewpoints self facts #{(.session.robot-room self)}))
+      (setv hs (lfor h (guess) :if (= (.known self h) "UNKNOWN") h))
+      (for [h hs]
+        (when (.observer.observe-if-possible self h) (return True)))
+      (setv facts (.distinct self (+ hs facts))))
     (setv before (len self.observer.asked) tried #{(.session.robot-room self)} seen (set facts))
     (+= self.looking 1)
     (try
@@ -350,9 +396,12 @@
               (do (setv root (. (get alts 0) root))
                   (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self goal)}")
                   (.append self.open root)
+                  (setv trip (object))
+                  (.append self.trips #(trip (lfor f seen :if (= (.known self f) "UNKNOWN") f)))
                   (try (.execute-node self root (+ depth 1))
                        (except [ExecutionError] (continue))
-                       (finally (.remove self.open root)))
+                       (except [d LookDone] (when (is-not d.trip trip) (raise)))
+                       (finally (.remove self.open root) (.pop self.trips)))
                   (setv done True))
               (.extend wanted (lfor f planner.failures f.cond)))
           ;; Something was seen while planning or going: the caller plans again.
