@@ -1,0 +1,28 @@
+"""One warm-up run of a thesis Example, then N more: run under callgrind, N=1 minus N=0 is one run's instructions.
+
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null .venv/bin/python bench/bench_instructions.py 0
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null .venv/bin/python bench/bench_instructions.py 1
+
+(the "Collected" line of each; optional second argument: the Example, 1 or 2).  Run it once
+without valgrind first, with bytecode caching on, so that Hy's compiling is not counted.
+"""
+
+import io
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from interpreter import run_command  # noqa: E402
+
+
+def main() -> None:
+    """Warm up with one run, then run the Example N more times (output discarded)."""
+    n = int(sys.argv[1]) if len(sys.argv) > 1 else 1
+    goals, world = run_command.example_spec(sys.argv[2] if len(sys.argv) > 2 else "1")
+    for _ in range(1 + n):
+        run_command.solve(goals, world_file=world, out=io.StringIO())
+
+
+if __name__ == "__main__":
+    main()
