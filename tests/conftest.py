@@ -6,6 +6,14 @@ from interpreter.evaluator import Interpreter
 from interpreter.printer import to_string
 
 
+@pytest.fixture(scope="session", autouse=True)
+def python_recursion_limit():
+    """Raise Python's recursion limit as every Interpreter does, once before any test runs."""
+    # Raised inside a Hypothesis test instead, it is not put back, and Hypothesis warns.
+    Interpreter()
+    yield
+
+
 @pytest.fixture
 def interp():
     """A bare Lisp world (no CONNIVER layer), so these tests exercise only the evaluator."""
