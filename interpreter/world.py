@@ -191,8 +191,9 @@ class World:
     def execute(self, action: Any, operators: Iterable[Operator], interp: Any = None) -> Applied:
         """Carry out `action` by the first operator it instantiates whose preconditions hold, else refuse it."""
         # E.g. (GOTHRUDR D4-7 R7) by TO-IRR.  With `interp` (an Interpreter holding the
-        # domain) the goal pattern's restrictions, such as (!R ?BX BOX?), are checked too;
-        # without it only the preconditions guard an action.
+        # domain) the goal pattern's restrictions, such as (!R ?BX BOX?), are checked too,
+        # and those in preconditions and deletions can be; without it only the
+        # preconditions guard an action, and a restriction in them is an error.
         pos = getattr(action, "pos", None)
         candidates = [(op, b) for op in operators
                       if (b := _bind_action(op, action, interp)) is not None]
@@ -200,9 +201,9 @@ class World:
             raise ActionRefused(f"no operator has the action {_show(action)}", pos)
         failures = []
         for op, bindings in candidates:
-            found, failed = self._satisfy(op.preconditions, bindings)
+            found, failed = self._satisfy(op.preconditions, bindings, interp)
             if found is not None:
-                self._apply(op, found)
+                self._apply(op, found, interp)
                 self.executed.append(action)
                 return Applied(op, found)
             failures.append((op, failed))
@@ -211,7 +212,7 @@ class World:
             f"cannot execute {_show(action)}: precondition ({rank}. {_show(cond)}) of {op.name} "
             "does not hold", pos)
 
-    def _satisfy(self, conds, bindings) -> Tuple[Optional[dict], Optional[Tuple[int, Any]]]:
+    def _satisfy(self, conds, bindings, interp: Any = None) -> Tuple[Optional[dict], Optional[Tuple[int, Any]]]:
         """Bindings satisfying every condition in order (backtracking), or None and the deepest failure."""
         deepest: List[Any] = [-1, None]
 
@@ -220,7 +221,7 @@ class World:
             if i == len(conds):
                 return b
             rank, cond = conds[i]
-            for extended in self._matches(cond, b):
+            for extended in self._matches(cond, b, interp):
                 result = solve(i + 1, extended)
                 if result is not None:
                     return result
@@ -230,7 +231,7 @@ class World:
 
         return solve(0, dict(bindings)), deepest[1]
 
-    def _apply(self, op: Operator, bindings: dict) -> None:
+    def _apply(self, op: Operator, bindings: dict, interp: Any = None) -> None:
         """Remove every fact matching a DELETION pattern, then add each ADDITION fact."""
         additions = [_instantiate(form, bindings) for _, form in op.additions]
         for fact in additions:
@@ -239,7 +240,7 @@ class World:
                                     getattr(fact, "pos", None))
         for _, pattern in op.deletions:
             for fact in [f for f in self._candidates(pattern, bindings)
-                         if _match(pattern, f, bindings) is not None]:
+                         if _match(pattern, f, bindings, interp) is not None]:
                 del self._facts[_head(fact)][fact]
         for fact in additions:
             self._insert(fact)
@@ -257,10 +258,10 @@ class World:
             return self.facts()
         return list(self._facts.get(head, ()))
 
-    def _matches(self, pattern: Any, bindings: dict) -> Iterator[dict]:
-        """Each extension of `bindings` under which `pattern` matches a fact now true."""
+    def _matches(self, pattern: Any, bindings: dict, interp: Any = None) -> Iterator[dict]:
+        """Each extension of `bindings` under which `pattern` matches a fact now true (restrictions tested in `interp`)."""
         for fact in self._candidates(pattern, bindings):
-            extended = _match(pattern, fact, bindings)
+            extended = _match(pattern, fact, bindings, interp)
             if extended is not None:
                 yield extended
 

@@ -336,3 +336,27 @@ def test_a_door_state_the_floor_plan_gives_is_kept():
     assert World.from_text("(STATE D1-2 OPEN)", floor).holds(datum("(STATE D1-2 OPEN)"))
     with pytest.raises(WorldError, match="the floor plan says D1-2 is OPEN"):
         World.from_text("(STATE D1-2 CLOSED)", floor, "w.lisp")
+
+
+def test_restrictions_in_preconditions_and_deletions_with_an_interpreter():
+    """A domain of one's own may restrict a precondition's or a deletion's variable, (!R ?X THING?):
+    with the interpreter holding the predicate the simulator checks it; without, it is a Lisp error."""
+    from interpreter.errors import LispRuntimeError
+    from interpreter.evaluator import Interpreter
+    interp = Interpreter()
+    interp.eval_text("(DEFUN THING? (X) (MEMQ X '(A B)))")
+    (op,) = operators_from_forms(read_all(
+        "(ADD '(IF-NEEDED TO-TAKE (HELD ?X) (() (ACTION (TAKE =?X))"
+        " (PRECONDITIONS (1 (ON (!R ?Y THING?) =?X))) (DELETION (1 (ON (!R ?Z THING?) =?X)))"
+        " (ADDITION (1 (HELD =?X))))) 'TO)"))
+    facts = [datum(t) for t in ("(ON A T1)", "(ON C T1)", "(ON B T2)")]
+    w = World(facts)
+    w.execute(datum("(TAKE T1)"), [op], interp)
+    assert w.holds(datum("(HELD T1)"))
+    # (ON A T1) is deleted; (ON C T1) is no THING's, so the restricted deletion leaves it.
+    assert not w.holds(datum("(ON A T1)")) and w.holds(datum("(ON C T1)"))
+    # Only C is left on T1, and it is no THING: the precondition fails.
+    with pytest.raises(ActionRefused, match=r"precondition \(1\. \(ON \(!R \?Y THING\?\) T1\)\)"):
+        w.execute(datum("(TAKE T1)"), [op], interp)
+    with pytest.raises(LispRuntimeError, match="THING\\? is not defined"):
+        World(facts).execute(datum("(TAKE T2)"), [op])
