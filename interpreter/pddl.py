@@ -85,6 +85,8 @@ without costs, for a planner without them (pyperplan; release steps then count).
 The simulator checks a goal pattern's restrictions only when the ACTION binds
 all of the pattern's variables; the PDDL always checks them, so every PDDL plan
 is executable in the simulator (the converse holds for the domains in domains/).
+A restriction in a deletion, (ON (!R ?Z THING?) =?X), is refused: the simulator
+deletes only the facts whose argument passes it, an effect STRIPS cannot say.
 A PDDL step replays as its ACTION form: the simulator binds the preconditions'
 other variables to the first facts that satisfy them, the step's own values
 wherever the ACTION and the state determine them, as in domains/'s operators.
@@ -260,6 +262,12 @@ def _action(op: Any, names: _Names) -> _Action:
             if _is_wild(arg) or (v is not None and v not in bound):
                 raise PddlError(f"operator {op.name} adds {to_string(lisp_list(*atom))}, which nothing binds",
                                 getattr(op.name, "pos", None))
+    for atom in delete:
+        # The simulator deletes only the facts whose restricted argument passes the
+        # predicate: a conditional effect, which STRIPS cannot say.
+        if any(_restriction(arg) is not None for arg in atom[1:]):
+            raise PddlError(f"operator {op.name} deletes {to_string(lisp_list(*atom))} with a restriction, "
+                            "which STRIPS cannot say", getattr(op.name, "pos", None))
     restrictions = [r for atom in [pattern] + pre for r in map(_restriction, atom[1:])
                     if r is not None and r[0] in bound]
     act = _Action(op, names(op.name), params, list(dict.fromkeys(restrictions)), [], add, delete, bound)

@@ -438,6 +438,20 @@ def test_a_variable_predicate_is_refused(tmp_path):
         export_session(session, None, read_all("(FORGOTTEN A)"))
 
 
+# Written out: method() takes flat conditions only.
+TAKE_THINGS = ("(ADD '(IF-NEEDED TO-TAKE (HELD ?X) (() (ACTION (TAKE =?X)) (PRECONDITIONS (1. (ON ?Y =?X)))"
+               " (DELETION (1. (ON (!R ?Z THING?) =?X))) (ADDITION (1. (HELD =?X))))) 'TO)\n")
+
+
+def test_a_restricted_deletion_is_refused(tmp_path):
+    """(ON (!R ?Z THING?) =?X) deletes only the THINGs' facts, as the simulator does: a conditional effect STRIPS lacks."""
+    session = tiny_session(tmp_path, "(ON A T1) (THING A)", "(DEFUN THING? (X) (MEMQ X '(A)))" + TAKE_THINGS,
+                           "(ON ? ?);(THING ?);(HELD ?)")
+    for encoding in ("strips", "flags"):
+        with pytest.raises(PddlError, match=r"TO-TAKE deletes \(ON \(!R \?Z THING\?\) =\?X\) with a restriction"):
+            export_session(session, None, read_all("(HELD T1)"), encoding=encoding)
+
+
 def test_atoms_python_takes_for_one_are_refused(tmp_path):
     """The symbol A and the string "A" (or 1 and 1.0) are two Lisp atoms that one PDDL name cannot stand for."""
     session = tiny_session(tmp_path, '(THING A) (LABEL "A")', PAIR_UP, "(THING ?);(LABEL ?);(PAIRED ? ?);(RUNG ?)")
