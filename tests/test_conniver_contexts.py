@@ -5,6 +5,7 @@ import pytest
 from interpreter.conniver import Context, Database, Layer
 from interpreter.conniver.contexts import item_key
 from interpreter.data import Symbol
+from interpreter.printer import to_string
 from interpreter.errors import LispRuntimeError
 from interpreter.reader import read_all
 
@@ -79,6 +80,26 @@ def test_index_by_predicate_and_first_argument():
     assert [repr(x) for x in ctx.candidates(Symbol("INROOM"), Symbol("BOX2"))] == ["<Cons (INROOM BOX2 R1)>"]
     db = Database()
     assert db.getall(R("((ODD) ?X)"), ctx) == [(R("((ODD) ITEM)"), {"X": "ITEM"})]   # unindexed: scanned
+
+
+def test_index_by_second_argument_finds_what_a_scan_finds_in_its_order():
+    """(CONNECTS ?D R2 ?R): the second argument's bucket gives the scan's matches, in its order,
+    and an item removed in a newer layer stays hidden."""
+    old = Layer([R("(CONNECTS D1 R1 R2)"), R("(CONNECTS D2 R2 R3)"), R("(CONNECTS D3 R2 R4)"),
+                 R("(CONNECTS D4 R3 R2)"), R("(CONNECTS D5 (R2) R5)"), R("(CONNECTS D6)")])
+    assert len(old.by_arg2[(Symbol("CONNECTS"), Symbol("R2"))]) == 2
+    new = Layer([R("(CONNECTS D7 R2 R7)")])
+    new.remove(R("(CONNECTS D2 R2 R3)"))
+    ctx = Context([new, old])
+    db = Database()
+    found = [to_string(i) for i, _ in db.getall(R("(CONNECTS ?D R2 ?R)"), ctx)]
+    assert found == ["(CONNECTS D7 R2 R7)", "(CONNECTS D3 R2 R4)"]
+    scanned = [to_string(i) for i in ctx.candidates(Symbol("CONNECTS"))
+               if db.getall(R("(CONNECTS ?D R2 ?R)"), Context([Layer([i])]))]
+    assert found == scanned
+    # A bound =?X in second place uses the bucket too.
+    assert [to_string(i) for i, _ in db.getall(R("(CONNECTS ?D =?X ?R)"), ctx, {"X": Symbol("R3")})] == \
+        ["(CONNECTS D4 R3 R2)"]
 
 
 LOOKUPS = [

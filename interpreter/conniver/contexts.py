@@ -104,25 +104,30 @@ def atom_key(x: Any) -> Any:
 
 
 def index_keys(item: Any):
-    """(predicate key, first-argument key) of an item, NOKEY where not indexable."""
+    """(predicate key, first-argument key, second-argument key) of an item, NOKEY where not indexable."""
     if type(item) is not Cons:
-        return NOKEY, NOKEY
+        return NOKEY, NOKEY, NOKEY
     pred = atom_key(item.car)
     rest = item.cdr
-    a1 = atom_key(rest.car) if type(rest) is Cons else NOKEY
-    return pred, a1
+    if type(rest) is not Cons:
+        return pred, NOKEY, NOKEY
+    more = rest.cdr
+    return pred, atom_key(rest.car), atom_key(more.car) if type(more) is Cons else NOKEY
 
 
 class Layer:
     """One context layer: items marked present or absent, indexed for lookup."""
 
-    __slots__ = ("entries", "by_pred", "by_arg", "name", "version")
+    __slots__ = ("entries", "by_pred", "by_arg", "by_arg2", "name", "version")
 
     def __init__(self, present=(), absent=(), name: Optional[str] = None) -> None:
         self.version = 0           # counts the marks: what was computed from the layer is stale when it moves
         self.entries: dict = {}    # key -> item, or ABSENT
         self.by_pred: dict = {}    # pred key -> {key: item or ABSENT}
         self.by_arg: dict = {}     # (pred key, arg key) -> {key: item or ABSENT}
+        # (pred key, second arg key) -> {key: item or ABSENT}: for patterns whose first
+        # argument is a variable, as (CONNECTS ?D R4 ?R) is in the thesis's programs.
+        self.by_arg2: dict = {}
         self.name = name
         for item in present:
             self.add(item)
@@ -134,7 +139,7 @@ class Layer:
             key = item_key(item)
         self.version += 1
         self.entries[key] = value
-        pred, a1 = index_keys(item)
+        pred, a1, a2 = index_keys(item)
         if pred is not NOKEY:
             b = self.by_pred.get(pred)
             if b is None:
@@ -145,6 +150,12 @@ class Layer:
                 b = self.by_arg.get(ak)
                 if b is None:
                     b = self.by_arg[ak] = {}
+                b[key] = value
+            if a2 is not NOKEY:
+                ak = (pred, a2)
+                b = self.by_arg2.get(ak)
+                if b is None:
+                    b = self.by_arg2[ak] = {}
                 b[key] = value
 
     def add(self, item: Any) -> None:

@@ -111,15 +111,20 @@ class Database:
                 self.run_method(m, b)
 
     def _keys(self, pattern: Any, bindings: Optional[dict]):
-        """Index keys (predicate, first argument) usable for `pattern`, NOKEY where variable."""
+        """Index keys (predicate, first argument, second argument) usable for `pattern`, NOKEY where variable."""
         if type(pattern) is not Cons:
-            return NOKEY, NOKEY
+            return NOKEY, NOKEY, NOKEY
         pk = self._const_key(pattern.car, bindings)
         if pk is NOKEY:
-            return NOKEY, NOKEY
+            return NOKEY, NOKEY, NOKEY
         rest = pattern.cdr
-        ak = self._const_key(rest.car, bindings) if type(rest) is Cons else NOKEY
-        return pk, ak
+        if type(rest) is not Cons:
+            return pk, NOKEY, NOKEY
+        ak = self._const_key(rest.car, bindings)
+        if ak is not NOKEY:
+            return pk, ak, NOKEY  # the first argument's bucket is used: the second is not needed
+        more = rest.cdr
+        return pk, NOKEY, self._const_key(more.car, bindings) if type(more) is Cons else NOKEY
 
     def _const_key(self, x: Any, bindings: Optional[dict]) -> Any:
         if type(x) is Symbol:
@@ -140,17 +145,24 @@ class Database:
         """(item, bindings) for every visible item matching `pattern` (only the first if `first`)."""
         if type(ctx) is not Context:
             ctx = self.context(ctx, pattern)
-        pk, ak = self._keys(pattern, bindings)
+        pk, ak, a2k = self._keys(pattern, bindings)
         env = self.env
         b0 = bindings or {}
         out = []
         layers = ctx.layers
         # Inline of Context.candidates: this loop is the planner's hot path.
         seen = set() if len(layers) > 1 else None
-        mode = 0 if pk is NOKEY else 1 if ak is NOKEY else 2
-        k2 = (pk, ak)
+        if pk is NOKEY:
+            mode = 0
+        elif ak is not NOKEY:
+            mode, k2 = 2, (pk, ak)
+        elif a2k is not NOKEY:
+            mode, k2 = 3, (pk, a2k)
+        else:
+            mode = 1
         for layer in layers:
-            bucket = layer.by_arg.get(k2) if mode == 2 else layer.by_pred.get(pk) if mode else layer.entries
+            bucket = (layer.by_arg.get(k2) if mode == 2 else layer.by_pred.get(pk) if mode == 1
+                      else layer.by_arg2.get(k2) if mode == 3 else layer.entries)
             if not bucket:
                 continue
             for k, item in bucket.items():
