@@ -290,7 +290,7 @@
           (setv mg.failed True))
         (break))
       (setv choice (.linker.choose self avail source :pending pending))
-      (when (and (is choice None) (< looks self.executor.max-looks)
+      (when (and (or (is choice None) choice.look-first) (< looks self.executor.max-looks)
                  (.executor.look-for self self.linker.wanted 0))
         ;; Not in the thesis: no link could be planned for want of facts the robot
         ;; cannot see from here; it has gone where one can be seen, and links again.

@@ -14,10 +14,11 @@
 
 (defclass Choice []
   "The main goal linked next: its chosen subplan and the link plan to run first (or None)."
-  (defn __init__ [self mg alt link [broken []] [goal None]]
+  (defn __init__ [self mg alt link [broken []] [goal None] [look-first False]]
     (setv self.mg mg self.alt alt self.link link
           self.broken broken        ; assumptions whose LINKAIDs the link breaks: replan (7.3)
-          self.goal goal)           ; the link's goal, the LINKCONDITION a replan must keep
+          self.goal goal            ; the link's goal, the LINKCONDITION a replan must keep
+          self.look-first look-first) ; look for the facts other links lacked before running it
     None))
 
 (defclass Wrap []
@@ -96,7 +97,7 @@
                 ok (if kept
                        (lfor c kept :if (= (get c 0) (min (gfor k kept (get k 0)))) c)
                        best-ones))))
-    (setv pick (get (.one-in-one-out self (lfor c ok #((get c 1) c))) 1))
+    (setv pick (get (.one-in-one-out self (lfor c ok #((get c 1) c))) 1) look-first False)
     (when (.strands? self (get pick 1) (get pick 2) (. (get pick 3) root) pending)
       ;; As above: another link that keeps its plan's LINKAIDs and leaves the robot
       ;; a way on goes first; if there is none, the plan already linked does.
@@ -108,11 +109,14 @@
                                   (not (.strands? self (get c 1) (get c 2) (. (get c 3) root) pending)))
                          c))
       (cond others (setv pick (get others 0))
-            fallback (return fallback)))
+            fallback (return fallback)
+            ;; Not in the thesis: every plan strands the robot, and some link failed for
+            ;; want of facts; the caller looks for them before running this one.
+            self.wanted (setv look-first True)))
     (setv #(_ mg alt la name broken) pick)
     (.say self.transcript f"LINKS SUCCESSFULLY PLANNED ({name})")
     ;; A goal is replanned once; after that its link is taken as it is.
-    (Choice mg alt la.root (if (and strict (not mg.replanned)) broken []) la.root.goal))
+    (Choice mg alt la.root (if (and strict (not mg.replanned)) broken []) la.root.goal look-first))
 
   (defn more-links [self pairs links candidates]
     "Candidates for the pairs whose links were not planned (the search ended first), each planned alone."
