@@ -115,6 +115,14 @@ def index_keys(item: Any):
     return pred, atom_key(rest.car), atom_key(more.car) if type(more) is Cons else NOKEY
 
 
+def _put(index: dict, bucket: Any, key: Any, value: Any) -> None:
+    """Mark `key` as `value` in the bucket `bucket` of `index` (made if new)."""
+    b = index.get(bucket)
+    if b is None:
+        b = index[bucket] = {}
+    b[key] = value
+
+
 class Layer:
     """One context layer: items marked present or absent, indexed for lookup."""
 
@@ -141,22 +149,11 @@ class Layer:
         self.entries[key] = value
         pred, a1, a2 = index_keys(item)
         if pred is not NOKEY:
-            b = self.by_pred.get(pred)
-            if b is None:
-                b = self.by_pred[pred] = {}
-            b[key] = value
+            _put(self.by_pred, pred, key, value)
             if a1 is not NOKEY:
-                ak = (pred, a1)
-                b = self.by_arg.get(ak)
-                if b is None:
-                    b = self.by_arg[ak] = {}
-                b[key] = value
+                _put(self.by_arg, (pred, a1), key, value)
             if a2 is not NOKEY:
-                ak = (pred, a2)
-                b = self.by_arg2.get(ak)
-                if b is None:
-                    b = self.by_arg2[ak] = {}
-                b[key] = value
+                _put(self.by_arg2, (pred, a2), key, value)
 
     def add(self, item: Any) -> None:
         """Mark `item` present in this layer."""
