@@ -1,17 +1,27 @@
 """Shared fixtures: a fresh Lisp world per test and a helper that evaluates source text."""
 
+import sys
+
 import pytest
 
 from interpreter.evaluator import Interpreter
 from interpreter.printer import to_string
 
 
-@pytest.fixture(scope="session", autouse=True)
-def python_recursion_limit():
-    """Raise Python's recursion limit as every Interpreter does, once before any test runs."""
-    # Raised inside a Hypothesis test instead, it is not put back, and Hypothesis warns.
+@pytest.fixture(scope="session")
+def interpreter_recursion_limit():
+    """The Python recursion limit an Interpreter with the default depth limit sets."""
     Interpreter()
-    yield
+    return sys.getrecursionlimit()
+
+
+@pytest.fixture(autouse=True)
+def python_recursion_limit(interpreter_recursion_limit):
+    """Before each test, Python's recursion limit at least what an Interpreter would raise it to."""
+    # Raised inside a Hypothesis test instead, it is not put back, and Hypothesis warns;
+    # some tests put a lower limit back, so this is checked before every test.
+    if sys.getrecursionlimit() < interpreter_recursion_limit:
+        sys.setrecursionlimit(interpreter_recursion_limit)
 
 
 @pytest.fixture
