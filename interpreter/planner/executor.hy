@@ -285,7 +285,7 @@
            ;; planning cut short by a smaller step limit may succeed with the full one,
            ;; and one stopped by its CPU limit, on a less loaded machine.
            (when (and (= (get key 2) (.model-version self)) (is max-steps None)
-                      (not (in "CPU seconds" err.message)))
+                      (!= (getattr err "limit" None) "seconds"))
              (setv (get self.failed key) #(planner err)))
            #(None planner err))))
 
@@ -418,7 +418,7 @@
     ;; Not in the thesis: a route to room A that failed, searched to the end, planned
     ;; getting to B by an action on the way; from here, in this model, a route to B
     ;; could then be carried on to A, so there is none, and B is not planned again.
-    (when (in "search limit" err.message) (return))
+    (when (getattr err "limit" None) (return))
     (for [r rooms]
       (when (in (.show self (.session.robot-in self r)) planner.acted-on) (.add tried r))))
 

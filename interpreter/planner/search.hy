@@ -163,6 +163,13 @@
     (while (not g.finished) (.search-round self g))
     g.done)
 
+  (defn limit-error [self limit message]
+    "The PlanningError of a search cut short; its limit (steps or seconds) says which."
+    ;; Callers tell a search that ended without a plan from one stopped by a limit.
+    (setv err (PlanningError message))
+    (setv err.limit limit)
+    err)
+
   (defn search-round [self g]
     "One breadth-first round of a goal's search; marks the group finished when it is over."
     (when (not g.live)
@@ -174,9 +181,9 @@
     (for [alt g.live]
       (+= self.steps 1)
       (when (> self.steps self.max-steps)
-        (raise (PlanningError f"search limit of {self.max-steps} steps reached")))
+        (raise (.limit-error self "steps" f"search limit of {self.max-steps} steps reached")))
       (when (and self.max-seconds (> (- (time.process-time) self.started) self.max-seconds))
-        (raise (PlanningError f"search limit of {self.max-seconds} CPU seconds reached")))
+        (raise (.limit-error self "seconds" f"search limit of {self.max-seconds} CPU seconds reached")))
       (.extend results (.step self alt)))
     (setv db-like (lfor #(k a) results :if (in k #("db" "lowered")) a)
           actions (lfor #(k a) results :if (= k "action") a))
