@@ -201,7 +201,7 @@ def test_two_door_goals_are_about_different_doors(tmp_path):
 
 def test_a_planning_that_failed_is_not_searched_again_in_the_same_model():
     """Not in the thesis: planning during execution that failed is remembered with the
-    model it failed in (what was asked, done and protected); tried again in that model,
+    model it failed in (its contents and the protections); tried again in that model,
     it fails at once, without a search."""
     from interpreter.reader import read_all
     r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
