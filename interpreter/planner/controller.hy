@@ -59,6 +59,9 @@
           self.main-retry-budget (* 2 max-steps)
           self.main-retry-spent 0
           self.max-main-looks 64
+          ;; Not in the thesis: a main goal's plan is replaced by a route set aside on a
+          ;; backpoint that ends with at least this many fewer actions (search.hy).
+          self.shorten 2
           self.unmet [])             ; goals left unsatisfied, with why
     (setv self.observer (Observer session answers transcript)
           self.executor (Executor self)
@@ -208,13 +211,15 @@
   (defn plan [self name goal world labels [earlier []]]
     "The subplans of goal planned as main goal name from world, earlier plans' goals protected."
     (setv protect (lfor mg earlier (lisp-list mg.goal (S "MAINGOAL"))))
-    (setv planner (Planner self.session :max_steps self.max-steps :labels labels :protect protect)
+    (setv planner (Planner self.session :max_steps self.max-steps :labels labels :protect protect
+                           :shorten self.shorten)
           self.planner planner)
     (try (setv done (.plan planner "MG" goal world name))
          (except [err PlanningError]
            (when (not protect) (raise))
            ;; The goals may conflict: plan this one on its own, as if alone.
-           (setv planner (Planner self.session :max_steps self.max-steps :labels labels)
+           (setv planner (Planner self.session :max_steps self.max-steps :labels labels
+                                  :shorten self.shorten)
                  self.planner planner)
            (setv done (.plan planner "MG" goal world name))))
     (setv self.set-aside planner.set-aside self.planner planner)

@@ -39,7 +39,9 @@
   "The search for one goal: its live alternatives, its backpoints, its completions."
   (defn __init__ [self live]
     ;; expanded: condition -> the fewest operators a plan had when it planned it by an action
-    (setv self.live live self.backpoints [] self.done [] self.finished False self.expanded {})
+    ;; bound: the most operators a plan of this search may have (None: no bound)
+    (setv self.live live self.backpoints [] self.done [] self.finished False self.expanded {}
+          self.bound None)
     None))
 
 (defclass Planner []
@@ -79,6 +81,9 @@
           ;; another route has planned are dropped (transposed?); a small search keeps
           ;; every route, as the thesis's does.
           self.transpose-after (.get kw "transpose_after" 500)
+          ;; shorten: after a plan is found, search on the routes set aside on
+          ;; backpoints that could still end with this many fewer operators (None: not)
+          self.shorten (.get kw "shorten" None)
           self.failures []           ; every unknown-failure met, for shortcuts and messages
           self.acted-on (set)        ; the conditions (printed) it planned by an action
           self.set-aside []          ; the alternatives left on backpoints by the last search
@@ -150,12 +155,37 @@
           (when (not g.finished) (.search-round self g)))
         (when (and first-only (any (gfor g groups (and g.finished g.done))))
           (break)))
+      (when (and self.shorten (not first-only))
+        (for [g groups] (.shorten-from-backpoints self g)))
       (finally (setv self.session.planner outer)
                (+= self.session.planning-seconds (- (time.process-time) start))))
     ;; The paths set aside are kept: a replan may resume them, and what they rest on
     ;; may still be worth seeing.
     (setv self.set-aside (lfor g groups bp g.backpoints a bp a))
     (lfor g groups g.done))
+
+  (defn shorten-from-backpoints [self g]
+    "Search on g's set-aside alternatives that could beat its plans; keep shorter plans found."
+    ;; Not in the thesis: the backpoints (6.8.2) set aside a route that needs an
+    ;; action while others go on by assumption, so the plan found first may be much
+    ;; longer than a route set aside early (a box pushed round a ring of doors).
+    (when (not g.done) (return))
+    (setv bound (- (min (gfor a g.done (len (executes a.root)))) self.shorten))
+    (setv live (lfor bp g.backpoints a bp :if (<= (len (executes a.root)) bound) (.clone a)))
+    (when (not live) (return))
+    (setv frames self.session.interp.db.frames counter frames.counter
+          nfail (len self.failures) steps self.steps max-steps self.max-steps
+          sub (SearchGroup live))
+    (setv sub.bound bound self.max-steps (min max-steps (+ steps (max 1000 steps))))
+    (try
+      (while (not sub.finished) (.search-round self sub))
+      (except [err PlanningError]
+        (when (is (getattr err "limit" None) None) (raise)))
+      (finally (setv self.max-steps max-steps)))
+    (if sub.done
+        (setv g.done sub.done)
+        ;; Nothing shorter: the search left no trace (names, failures) behind.
+        (setv frames.counter counter (cut self.failures nfail None) [])))
 
   (defn search [self live]
     "Breadth-first search until some alternatives are complete; return those."
@@ -185,6 +215,8 @@
       (when (and self.max-seconds (> (- (time.process-time) self.started) self.max-seconds))
         (raise (.limit-error self "seconds" f"search limit of {self.max-seconds} CPU seconds reached")))
       (.extend results (.step self alt)))
+    (when (is-not g.bound None)
+      (setv results (lfor #(k a) results :if (<= (len (executes a.root)) g.bound) #(k a))))
     (setv db-like (lfor #(k a) results :if (in k #("db" "lowered")) a)
           actions (lfor #(k a) results :if (= k "action") a))
     (.extend g.done (lfor #(k a) results :if (= k "complete") a))
