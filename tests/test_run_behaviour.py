@@ -305,3 +305,103 @@ def test_a_goal_is_planned_in_the_model_of_the_chain_of_plans_before_it():
     pushes = [to_string(a) for a in plan_actions(mg.alts[0].root, instantiate) if "PUSHTHRUDR" in to_string(a)]
     assert pushes and all("BOX4" in p for p in pushes)
     assert r.satisfied()
+
+
+def _bench_world(name, directory):
+    """(domain files, world file, goals) of a bench/worlds.py world, written into directory."""
+    import sys
+    sys.path.insert(0, os.path.join(ROOT, "bench"))
+    import worlds
+    spec = next(s for s in worlds.FULL if s.name == name)
+    return spec.build(str(directory))
+
+
+def _r25_knowing(directory, robot_room, known):
+    """graph r25 s1's domain files, the robot in robot_room and the facts of known known from the start."""
+    domain, _, _ = _bench_world("graph r25 s1 g5", directory)
+    with open(domain[1], encoding="utf-8") as f:
+        text = f.read()
+    assert "(INROOM HAIRRY-REASONER R2)" in text
+    with open(domain[1], "w", encoding="utf-8") as f:
+        f.write(text.replace("(INROOM HAIRRY-REASONER R2)", f"(INROOM HAIRRY-REASONER {robot_room}) {known}"))
+    return domain
+
+
+def test_a_route_set_aside_on_a_backpoint_that_ends_shorter_is_taken(tmp_path):
+    """Not in the thesis: with the robot in R7, D4-7 and D4-22 known open and D7-9 known
+    closed, (INROOM BOX4 R22) from R19 is planned round a ring of nine doors, because the
+    route through R7 and R4 needs an action (opening D7-9) early and is set aside on a
+    backpoint (6.8.2) while the ring goes on by assumptions.  Searching on the set-aside
+    routes that could still end shorter finds the four-door route."""
+    import hy  # noqa: F401
+    from interpreter.conniver.matcher import instantiate
+    from interpreter.planner.plan import plan_actions
+    from interpreter.planner.search import Planner
+    from interpreter.planner.session import Session
+    from interpreter.reader import read_all
+
+    domain = _r25_knowing(tmp_path, "R7", "(STATE D4-7 OPEN) (STATE D4-22 OPEN) (STATE D2-4 OPEN) "
+                          "(STATE D7-9 CLOSED) (STATE D7-15 CLOSED)")
+    s = Session(domain)
+    goal = read_all("(inroom box4 r22)")[0]
+
+    def pushes(**kw):
+        done = Planner(s, **kw).plan("MG", goal, s.initial())
+        return [to_string(a) for a in plan_actions(done[0].root, instantiate) if "PUSHTHRUDR" in to_string(a)]
+
+    assert len(pushes()) == 9
+    assert pushes(shorten=2) == ["(PUSHTHRUDR BOX4 D9-19 R9)", "(PUSHTHRUDR BOX4 D7-9 R7)",
+                                 "(PUSHTHRUDR BOX4 D4-7 R4)", "(PUSHTHRUDR BOX4 D4-22 R22)"]
+
+
+def test_a_search_on_set_aside_routes_that_finds_nothing_shorter_leaves_no_trace(tmp_path):
+    """When the routes set aside that could end shorter do not (here one, for (NEXTTO BOX5
+    BOX1) with the robot in R15), the plan is the one found first, and the frame names the
+    extra search took are given out again: the run's names are those of the plans it keeps."""
+    import hy  # noqa: F401
+    from interpreter.planner import search
+    from interpreter.planner.search import Planner
+    from interpreter.planner.session import Session
+    from interpreter.reader import read_all
+
+    domain = _r25_knowing(tmp_path, "R15", "(STATE D1-18 CLOSED) (STATE D1-21 CLOSED) (STATE D1-25 OPEN) "
+                          "(STATE D1-3 CLOSED) (STATE D1-5 OPEN) (STATE D11-23 OPEN) (STATE D13-22 OPEN) "
+                          "(STATE D16-18 OPEN) (STATE D19-21 CLOSED) (STATE D4-22 CLOSED) (STATE D4-6 OPEN) "
+                          "(STATE D4-7 CLOSED) (STATE D8-17 CLOSED) (STATE D8-22 OPEN) (STATE D8-25 OPEN)")
+    goal = read_all("(nextto box5 box1)")[0]
+    searched = []
+    shorten = search.Planner.shorten_from_backpoints
+
+    def spy(self, g):
+        steps = self.steps
+        shorten(self, g)
+        searched.append(self.steps - steps)
+
+    runs = []
+    for kw in ({}, {"shorten": 2}):
+        s = Session(domain)
+        search.Planner.shorten_from_backpoints = spy
+        try:
+            done = Planner(s, **kw).plan("MG", goal, s.initial())
+        finally:
+            search.Planner.shorten_from_backpoints = shorten
+        runs.append((s.outline_text(done), s.interp.db.frames.counter))
+    assert searched[-1] > 0            # the set-aside routes were searched on
+    assert runs[0] == runs[1]
+
+
+def test_a_goal_about_two_boxes_sees_each_where_its_last_plan_leaves_it(tmp_path):
+    """Not in the thesis (6.9.1 names one earlier plan): in graph r14 s1 g10, (NEXTTO BOX3
+    BOX1) comes after (NEXTTO BOX5 BOX1), the last plan to change BOX1, whose model has BOX3
+    where the initial model has it (R8); (NEXTTO BOX4 BOX3), the last plan to change BOX3,
+    leaves it in R14.  Planned in a model with each box where its own last plan leaves it,
+    the goal needs no box pushed through a door, and both plans go first."""
+    from interpreter.conniver.matcher import instantiate
+    from interpreter.planner.plan import plan_actions
+    domain, w, goals = _bench_world("graph r14 s1 g10 p0.8", tmp_path)
+    r = solve(goals, domain, w)
+    mg = next(m for m in r.run.mgs if to_string(m.goal) == "(NEXTTO BOX3 BOX1)")
+    assert sorted(to_string(d.goal) for d in mg.deps) == ["(NEXTTO BOX4 BOX3)", "(NEXTTO BOX5 BOX1)"]
+    acts = [to_string(a) for a in plan_actions(mg.alts[0].root, instantiate)]
+    assert acts and not any("PUSHTHRUDR" in a for a in acts)
+    assert r.satisfied() and len(r.run.review) < 120

@@ -184,10 +184,11 @@
     "Plan goal as a main goal; None (and, if report, the reason noted) when no plan is found."
     (setv name (.session.cgen self "MG"))
     (.say self f"INITIATING PLANNING {name} {(.show self goal)}")
-    (setv prior (.prior-plan self goal earlier))
+    (setv prior (.prior-plan self goal earlier)
+          others (if prior (.others-last self goal prior earlier) []))
     (try
       (if prior
-          (setv #(alt alts model labels) (.plan-after self name goal prior earlier))
+          (setv #(alt alts model labels) (.plan-after self name goal prior earlier others))
           (setv alt None model None labels {}
                 alts (.plan self name goal (.session.initial self) {} earlier)))
       (except [err PlanningError]
@@ -204,6 +205,11 @@
       (.append mg.deps prior)
       (.extend prior.set-aside (lfor a prior.alts :if (is-not a alt) a))
       (setv prior.alts [alt]))
+    (for [#(_ o) others]
+      ;; So do the plans that last moved the goal's other objects (overlay).
+      (when (not-in o mg.deps) (.append mg.deps o))
+      (.extend o.set-aside (cut o.alts 1 None))
+      (setv o.alts [(get o.alts 0)]))
     (.append self.mgs mg)
     (.say self f"FINISHED PLANNING {name} {(.show self goal)}")
     mg)
@@ -262,11 +268,36 @@
         (.add model f) (setv (get labels f) tag) (+= own 1)))
     #(model labels (> own 0)))
 
-  (defn plan-after [self name goal prior earlier]
+  (defn others-last [self goal prior earlier]
+    "[(object plan) ...]: each of goal's objects prior leaves alone, with the last earlier plan that moves it."
+    (setv out [])
+    (for [x (.objects self goal)]
+      (when (not (any (gfor alt prior.alts (get (.output-model self prior alt [x]) 2))))
+        (for [mg (reversed earlier)]
+          (when (and (is-not mg prior) (get (.output-model self mg (get mg.alts 0) [x]) 2))
+            (.append out #(x mg))
+            (break)))))
+    out)
+
+  (defn overlay [self model labels mg x]
+    "Put into model (and labels) the facts about x as mg's first subplan leaves them."
+    ;; Not in the thesis: 6.9.1 names one earlier plan; a goal about two boxes last
+    ;; moved by different plans must see each where its own last plan leaves it.
+    (setv #(out out-labels _) (.output-model self mg (get mg.alts 0) [x]))
+    (setv about (fn [f] (in x (lisp-items (cdr f)))))
+    (for [f (list (.facts model))]
+      (when (and (about f) (not (.contains out f))) (.remove model f)))
+    (for [f (list (.facts out))]
+      (when (and (about f) (not (.contains model f)))
+        (.add model f)
+        (when (in f out-labels) (setv (get labels f) (get out-labels f))))))
+
+  (defn plan-after [self name goal prior earlier others]
     "Plan goal once after each subplan of prior; keep the best: (prior-subplan alts)."
     (setv best None objs (.objects self goal) err None)
     (for [alt prior.alts]
       (setv #(model labels _) (.output-model self prior alt objs))
+      (for [#(x mg) others] (.overlay self model labels mg x))
       (try (setv alts (.plan self name goal model labels earlier))
            (except [e PlanningError] (setv err e) (continue)))
       (setv cost (len (plan-actions (. (get alts 0) root) instantiate)))
