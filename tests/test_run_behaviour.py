@@ -405,3 +405,17 @@ def test_a_goal_about_two_boxes_sees_each_where_its_last_plan_leaves_it(tmp_path
     acts = [to_string(a) for a in plan_actions(mg.alts[0].root, instantiate)]
     assert acts and not any("PUSHTHRUDR" in a for a in acts)
     assert r.satisfied() and len(r.run.review) < 120
+
+
+def test_when_no_link_can_be_planned_a_goal_of_unknown_truth_is_looked_at_first(tmp_path):
+    """Not in the thesis: in graph r25 s1 g5 the last goal, (STATE D8-17 OPEN), is planned by
+    the door-state assumption (6.4.2) to be opened from R17, but no link from R22 to R17 can
+    be planned for want of door states.  Looking at the goal itself first, the robot goes to
+    R8 next door (learning on the way that D8-22 is open) and sees D8-17 open: the goal holds
+    and the plan is dropped, instead of a walk round to R17 to look from there."""
+    domain, w, goals = _bench_world("graph r25 s1 g5", tmp_path)
+    r = solve(goals, domain, w)
+    asked = [(str(room), to_string(f)) for room, f, _ in r.run.observer.questions]
+    assert ("R8", "(STATE D8-17 OPEN)") in asked
+    assert actions(r)[-2:] == ["(GOTOD D8-22)", "(GOTHRUDR D8-22 R8)"]
+    assert r.satisfied() and not r.run.unmet

@@ -327,7 +327,7 @@
         (break))
       (setv choice (.linker.choose self avail source :pending pending))
       (when (and (or (is choice None) choice.look-first) (< looks self.executor.max-looks)
-                 (.executor.look-for self self.linker.wanted 0))
+                 (.executor.look-for self (+ (.unknown-goals self avail) self.linker.wanted) 0))
         ;; Not in the thesis: no link could be planned for want of facts the robot
         ;; cannot see from here; it has gone where one can be seen, and links again.
         (+= looks 1)
@@ -363,6 +363,13 @@
           (.say self f"EXECUTION OF {mg.name} {(.show self mg.goal)} FAILED: {err.message}")
           (.append self.unmet #(mg.goal err.message))
           (setv mg.failed True)))))
+
+  (defn unknown-goals [self mgs]
+    "The goals of mgs whose truth is unknown, in order."
+    ;; Not in the thesis: when no link can be planned, such a goal is looked at first,
+    ;; as plan-or-look looks at a main goal's own truth first: seen to hold, its plan
+    ;; and its link are dropped.
+    (lfor mg mgs :if (= (.session.known self mg.goal) "UNKNOWN") mg.goal))
 
   (defn replan [self mg alt broken]
     "Replan the part of the linked subplan that rests on the assumptions the link broke (7.3)."
