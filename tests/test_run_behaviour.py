@@ -419,3 +419,15 @@ def test_when_no_link_can_be_planned_a_goal_of_unknown_truth_is_looked_at_first(
     assert ("R8", "(STATE D8-17 OPEN)") in asked
     assert actions(r)[-2:] == ["(GOTOD D8-22)", "(GOTHRUDR D8-22 R8)"]
     assert r.satisfied() and not r.run.unmet
+
+
+def test_the_hypothetical_plan_that_chooses_where_to_look_takes_a_shorter_route_set_aside(tmp_path):
+    """Not in the thesis: the hypothetical planning (executor.hy hypotheses) searches on its
+    set-aside routes too, so the robot looks along the shorter route; on this generated
+    world (bench/bench_actions.py's mid set) the run takes 22 actions instead of 27."""
+    from interpreter.floorgen import generate
+    plan = generate(1051, rooms=12, boxes=3, layout="grid")
+    floor, w = plan.write(str(tmp_path))
+    r = solve(plan.goals(2), [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w)
+    assert r.satisfied() and not r.run.unmet
+    assert len(r.run.review) == 22

@@ -353,7 +353,7 @@
     (setv h (Planner self.session :phase planner.phase :min_rank planner.min-rank
                      :max_steps (// planner.max-steps 10) :labels planner.labels :protect planner.protect
                      :ignore-protection planner.ignore-protection :forbid planner.forbid
-                     :hypothesize True))
+                     :hypothesize True :shorten self.run.shorten))
     (try (setv done (.plan h "MG" c planner.world))
          (except [PlanningError]
            (setv (get self.no-hypotheses key) (+ (.get self.no-hypotheses key 0) 1))
