@@ -431,20 +431,3 @@ def test_the_hypothetical_plan_that_chooses_where_to_look_takes_a_shorter_route_
     r = solve(plan.goals(2), [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w)
     assert r.satisfied() and not r.run.unmet
     assert len(r.run.review) == 22
-
-
-def test_a_goal_that_needs_a_trip_to_look_waits_for_the_plans_of_its_class(tmp_path):
-    """Not in the thesis: (INROOM BOX2 R13) cannot be planned without going to look; a plan
-    of its class, (INROOM BOX3 R19), has been made, so it waits: that plan runs first, and the
-    goal is planned (and looked for) from where it leaves the robot.  35 actions, 42 before."""
-    from interpreter.floorgen import generate
-    plan = generate(1026, rooms=20, boxes=3, layout="graph")
-    floor, w = plan.write(str(tmp_path))
-    assert plan.goals(2) == ["(INROOM BOX2 R13)", "(INROOM BOX3 R19)"]
-    r = solve(plan.goals(2), [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w)
-    lines = r.run.transcript.lines
-    first = next(i for i, l in enumerate(lines) if l.startswith("INITIATING PLANNING") and "(INROOM BOX2 R13)" in l)
-    planned = next(i for i, l in enumerate(lines) if l.startswith("FINISHED PLANNING") and "(INROOM BOX2 R13)" in l)
-    pushed = lines.index("*****EXECUTE ACTION: PUSHTHRUDR BOX3 D12-19 R19")
-    assert first < pushed < planned
-    assert r.satisfied() and not r.run.unmet and len(r.run.review) == 35

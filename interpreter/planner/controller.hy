@@ -105,20 +105,14 @@
     (setv self.goals (list goals) seen [])
     (for [#(klass members) (.classes self goals)]
       (.extend seen members)
-      ;; Not in the thesis: a goal that could be planned only by going to look waits
-      ;; while plans of its class are made; those run first, then it is planned from
-      ;; there (and so on, round by round: the first goal of a round never waits).
-      (setv waiting members)
-      (while waiting
-        (setv planned [] todo waiting waiting [])
-        (for [goal todo]
-          (if (= (.session.known self goal) "TRUE")
-              (do (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")
-                  (.session.protect self goal "MAINGOAL"))
-              (do (setv mg (.plan-or-look self goal planned :wait (bool planned)))
-                  (cond (= mg "WAIT") (.append waiting goal)
-                        mg (.append planned mg)))))
-        (.execute-class self planned))
+      (setv planned [])
+      (for [goal members]
+        (if (= (.session.known self goal) "TRUE")
+            (do (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")
+                (.session.protect self goal "MAINGOAL"))
+            (do (setv mg (.plan-or-look self goal planned))
+                (when mg (.append planned mg)))))
+      (.execute-class self planned)
       (.restore-goals self seen))
     ;; A goal given up on for a while and met later (restore-goals) is not unmet.
     (setv self.unmet (lfor #(g why) self.unmet :if (!= (.session.known self g) "TRUE") #(g why)))
@@ -159,9 +153,8 @@
   ;; ------------------------------------------------------------------
   ;; Planning main goals, in the intermediate models of earlier plans (6.9.1)
 
-  (defn plan-or-look [self goal earlier [wait False]]
+  (defn plan-or-look [self goal earlier]
     "Plan goal; if that fails for want of facts (its own truth among them), go and look, then again."
-    ;; wait: rather than go anywhere to look, return "WAIT" (solve plans it later)
     (setv mg (.plan-main-goal self goal earlier :report False))
     (for [_ (range self.max-main-looks)]
       (when mg (return mg))
@@ -172,11 +165,8 @@
       (setv wanted (+ (if (= (.session.known self goal) "UNKNOWN") [goal] [])
                       (if self.planner (lfor f self.planner.failures f.cond) [])))
       (setv planner self.planner)
-      (when (and wait (not (any (gfor f wanted (.observer.observe-if-possible self f)))))
-        (return "WAIT"))
-      (when (and (not wait)
-                 (not (.executor.look-for self wanted 0
-                                          (when planner (fn [] (.executor.hypotheses self planner goal))))))
+      (when (not (.executor.look-for self wanted 0
+                                     (when planner (fn [] (.executor.hypotheses self planner goal)))))
         (break))
       (when (= (.session.known self goal) "TRUE")
         (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")
