@@ -257,6 +257,16 @@ def main(argv: Optional[List[str]] = None) -> int:
         return EX_OK
 
 
+def entry() -> int:
+    """The `hairry` command: main, in a process of its own."""
+    import gc
+
+    # What is loaded by now lives as long as the process: out of the collector's walks
+    # (about 1% of Example I's instructions).  Not in main: tests call it many times.
+    gc.freeze()
+    return main()
+
+
 def _sources_of(err: HairryError):
     """A SourceTable able to show the error's line (read back from its file if need be)."""
     from .errors import SourceTable

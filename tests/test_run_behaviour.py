@@ -305,3 +305,23 @@ def test_a_goal_is_planned_in_the_model_of_the_chain_of_plans_before_it():
     pushes = [to_string(a) for a in plan_actions(mg.alts[0].root, instantiate) if "PUSHTHRUDR" in to_string(a)]
     assert pushes and all("BOX4" in p for p in pushes)
     assert r.satisfied()
+
+
+def test_plannable_ends_its_search_at_the_first_completed_plan():
+    """The linker's look-ahead (can-link?) asks only whether a link can be planned: the
+    search stops with the round of the first completed plan (never later than plan) and
+    makes no shortcuts; a goal no plan reaches is no."""
+    import hy  # noqa: F401
+    from interpreter.planner.search import Planner
+    from interpreter.planner.session import Session
+    from interpreter.reader import read_all
+
+    s = Session()
+    goal = read_all("(nextto hairry-reasoner box3)")[0]
+    full = Planner(s, phase="LINK", min_rank=2)
+    assert full.plan("LINK", goal, s.initial())
+    quick = Planner(s, phase="LINK", min_rank=2)
+    assert quick.hyx_plannableXquestion_markX("LINK", goal, s.initial()) is True
+    assert 0 < quick.steps <= full.steps
+    nowhere = read_all("(inroom box3 r99)")[0]
+    assert Planner(s, phase="LINK", min_rank=2).hyx_plannableXquestion_markX("LINK", nowhere, s.initial()) is False

@@ -115,18 +115,19 @@ def index_keys(item: Any):
     return pred, atom_key(rest.car), atom_key(more.car) if type(more) is Cons else NOKEY
 
 
-def _put(index: dict, bucket: Any, key: Any, value: Any) -> None:
-    """Mark `key` as `value` in the bucket `bucket` of `index` (made if new)."""
+def _put(index: dict, versions: dict, bucket: Any, key: Any, value: Any) -> None:
+    """Mark `key` as `value` in the bucket `bucket` of `index` (made if new), and count the change."""
     b = index.get(bucket)
     if b is None:
         b = index[bucket] = {}
     b[key] = value
+    versions[bucket] = versions.get(bucket, 0) + 1
 
 
 class Layer:
     """One context layer: items marked present or absent, indexed for lookup."""
 
-    __slots__ = ("entries", "by_pred", "by_arg", "by_arg2", "name", "version")
+    __slots__ = ("entries", "by_pred", "by_arg", "by_arg2", "name", "version", "changes")
 
     def __init__(self, present=(), absent=(), name: Optional[str] = None) -> None:
         self.version = 0           # counts the marks: what was computed from the layer is stale when it moves
@@ -136,6 +137,9 @@ class Layer:
         # (pred key, second arg key) -> {key: item or ABSENT}: for patterns whose first
         # argument is a variable, as (CONNECTS ?D R4 ?R) is in the thesis's programs.
         self.by_arg2: dict = {}
+        # the marks made in each bucket, per index (BUCKETS order): what was read from a
+        # bucket still holds while its count stays (restrictions.py keeps tests by it)
+        self.changes = ({}, {}, {})
         self.name = name
         for item in present:
             self.add(item)
@@ -149,11 +153,12 @@ class Layer:
         self.entries[key] = value
         pred, a1, a2 = index_keys(item)
         if pred is not NOKEY:
-            _put(self.by_pred, pred, key, value)
+            changes = self.changes
+            _put(self.by_pred, changes[0], pred, key, value)
             if a1 is not NOKEY:
-                _put(self.by_arg, (pred, a1), key, value)
+                _put(self.by_arg, changes[1], (pred, a1), key, value)
             if a2 is not NOKEY:
-                _put(self.by_arg2, (pred, a2), key, value)
+                _put(self.by_arg2, changes[2], (pred, a2), key, value)
 
     def add(self, item: Any) -> None:
         """Mark `item` present in this layer."""
@@ -163,6 +168,10 @@ class Layer:
         """Mark `item` absent in this layer (hides it in older layers)."""
         # The absent marker remembers the item itself so REMOVE's IF-REMOVED has data.
         self._mark(item, ABSENT)
+
+    def bucket_marks(self, index: int, bucket: Any) -> int:
+        """How many marks bucket `bucket` of index `index` (0 predicate, 1 first, 2 second argument; 3 all) has had."""
+        return self.version if index == 3 else self.changes[index].get(bucket, 0)
 
     def mentions(self, item: Any) -> bool:
         """True if this layer says anything (present or absent) about `item`."""

@@ -19,6 +19,11 @@ from .methods import Method, MethodTable, is_method_form
 POSSIBILITIES, FACT, METHOD = Symbol("POSSIBILITIES"), Symbol("FACT"), Symbol("METHOD")
 
 
+# Database.search's modes (0 all items, 1 predicate, 2 first argument, 3 second argument)
+# as Layer.bucket_marks's index numbers.
+_INDEX_OF_MODE = (3, 0, 1, 2)
+
+
 def _pos(x: Any):
     return getattr(x, "pos", None)
 
@@ -32,6 +37,8 @@ class Database:
 
     def __init__(self, interp: Any = None, preds: Optional[dict] = None) -> None:
         self.interp = interp
+        # While a restriction test runs to be kept (restrictions.py): what it reads.
+        self.reads = None
         self.env = interp_env(interp) if interp is not None else MatchEnv(preds=preds)
         if preds and interp is not None:
             self.env.preds.update(preds)
@@ -62,6 +69,8 @@ class Database:
         """`x` as a context (a Context, or the name of a registered one); else a positioned error."""
         if type(x) is Context:
             return x
+        if self.reads is not None:
+            self.reads.impure()  # the registry of names is not watched
         if type(x) is Symbol and str(x) in self.contexts:
             return self.contexts[str(x)]
         raise LispRuntimeError(f"{_show(x)} is not a context", _pos(x) or _pos(form))
@@ -160,6 +169,8 @@ class Database:
             mode, k2 = 3, (pk, a2k)
         else:
             mode = 1
+        if self.reads is not None:
+            self.reads.note(ctx, _INDEX_OF_MODE[mode], pk if mode == 1 else k2 if mode > 1 else None)
         for layer in layers:
             bucket = (layer.by_arg.get(k2) if mode == 2 else layer.by_pred.get(pk) if mode == 1
                       else layer.by_arg2.get(k2) if mode == 3 else layer.entries)

@@ -34,10 +34,11 @@ class MatchEnv:
 
     def __init__(self, lookup: Optional[Callable[[Symbol], Any]] = None,
                  preds: Optional[Dict[str, Callable[[Any], Any]]] = None,
-                 apply: Optional[Callable[[Any, list], Any]] = None) -> None:
+                 apply: Optional[Callable[[Any, list], Any]] = None, memo: Any = None) -> None:
         self._lookup = lookup
         self.preds = preds if preds is not None else {}
         self._apply = apply
+        self.memo = memo                     # a RestrictionMemo: Lisp predicates' kept answers
         self.names: Dict[str, Symbol] = {}   # ?X / =?X -> X, so matching makes no new Symbols
 
     def lookup(self, name: Symbol) -> Any:
@@ -57,6 +58,8 @@ class MatchEnv:
             return r is not None and r is not False
         if self._apply is None:
             raise LispRuntimeError(f"predicate {pred} is not defined", getattr(pred, "pos", None))
+        if self.memo is not None and type(pred) is Symbol:
+            return self.memo.test(pred, value)
         return self._apply(pred, [value]) is not None
 
 
@@ -80,15 +83,21 @@ def is_var(x: Any) -> bool:
 
 def is_ground(x: Any) -> bool:
     """True if `x` holds no pattern variable (?X, =?X, a lone ?) and no (!R ...) restriction."""
+    # is_var inline, along each list's cdr: the planner asks this of every goal it matches.
     stack = [x]
     while stack:
         y = stack.pop()
-        if type(y) is Cons:
-            if type(y.car) is Symbol and y.car == "!R":
-                return False
-            stack.append(y.car)
-            stack.append(y.cdr)
-        elif is_var(y):
+        while type(y) is Cons:
+            a = y.car
+            ta = type(a)
+            if ta is Symbol:
+                c = a[:1]
+                if c == "?" or (c == "=" and a[1:2] == "?") or a == "!R":
+                    return False
+            elif ta is Cons:
+                stack.append(a)
+            y = y.cdr
+        if type(y) is Symbol and (y[:1] == "?" or y[:2] == "=?"):
             return False
     return True
 
@@ -147,7 +156,9 @@ def interp_env(interp: Any) -> MatchEnv:
                 return interp.lookup(name)
             except HairryError:
                 return UNBOUND
-    return MatchEnv(lookup=lookup, apply=interp.apply)
+    from .restrictions import RestrictionMemo
+
+    return MatchEnv(lookup=lookup, apply=interp.apply, memo=RestrictionMemo(interp))
 
 
 def _m(p: Any, d: Any, b: dict, env: MatchEnv) -> bool:
@@ -224,27 +235,58 @@ def _value(name: str, b: dict, env: MatchEnv) -> Any:
     return UNBOUND if isinstance(v, Link) else v
 
 
+# ?X and =?X -> X (False for other symbols starting with ? or =): a memo of a pure
+# function, so that instantiating makes no new strings and hashes none.
+_INST_NAMES: Dict[str, Any] = {}
+
+
+def _inst_var(p: Symbol, b: dict, env: MatchEnv) -> Any:
+    """The value of variable symbol p (?X or =?X) where bound, else p; p itself for other symbols."""
+    name = _INST_NAMES.get(p)
+    if name is None:
+        if p[:1] == "?" and len(p) > 1:
+            name = Symbol(p[1:])
+        elif p[:2] == "=?" and len(p) > 2:
+            name = Symbol(p[2:])
+        else:
+            name = False
+        _INST_NAMES[p] = name
+    if name is False:
+        return p
+    v = b.get(name, UNBOUND)
+    if v is UNBOUND:
+        if env._lookup is None:
+            return p
+        v = env._lookup(name)
+    return p if v is UNBOUND or type(v) is Link else v
+
+
 def _inst(p: Any, b: dict, env: MatchEnv) -> Any:
     tp = type(p)
     if tp is Symbol:
-        if p[:1] == "?" and len(p) > 1:
-            v = _value(p[1:], b, env)
-            return p if v is UNBOUND else v
-        if p[:2] == "=?" and len(p) > 2:
-            v = _value(p[2:], b, env)
-            return p if v is UNBOUND else v
-        return p
+        c = p[:1]
+        return _inst_var(p, b, env) if c == "?" or c == "=" else p
     if tp is not Cons:
         return p
-    if type(p.car) is Symbol and p.car == BANG_R:
-        v, _ = restriction(p)
-        val = _value(v[1:], b, env)
-        return p if val is UNBOUND else val
-    car = _inst(p.car, b, env)
-    cdr = _inst(p.cdr, b, env)
-    if car is p.car and cdr is p.cdr:
+    car = p.car
+    tc = type(car)
+    # Atoms in the car are handled here, not by a call each: most elements are.
+    if tc is Symbol:
+        if car == BANG_R:
+            v, _ = restriction(p)
+            val = _value(v[1:], b, env)
+            return p if val is UNBOUND else val
+        c = car[:1]
+        new_car = _inst_var(car, b, env) if c == "?" or c == "=" else car
+    elif tc is Cons:
+        new_car = _inst(car, b, env)
+    else:
+        new_car = car
+    cdr = p.cdr
+    new_cdr = cdr if cdr is None else _inst(cdr, b, env)
+    if new_car is car and new_cdr is cdr:
         return p
-    return Cons(car, cdr, p.pos)
+    return Cons(new_car, new_cdr, p.pos)
 
 
 def pattern_vars(x: Any, out: Optional[dict] = None) -> dict:
@@ -276,16 +318,20 @@ def _names_var(x: Any) -> bool:
 
 def has_vars(x: Any) -> bool:
     """True when pattern_vars(x) would name a variable: some ?X or =?X occurs (a lone ? does not count)."""
-    # pattern_vars without the dict and the Symbols: the planner asks this of every condition.
+    # pattern_vars without the dict and the Symbols, _names_var inline: the planner asks
+    # this of every condition.
     stack = [x]
     while stack:
         y = stack.pop()
         while type(y) is Cons:
             a = y.car
-            if type(a) is Cons:
+            ta = type(a)
+            if ta is Symbol:
+                c = a[:1]
+                if (c == "?" and len(a) > 1) or (c == "=" and a[1:2] == "?" and len(a) > 2):
+                    return True
+            elif ta is Cons:
                 stack.append(a)
-            elif _names_var(a):
-                return True
             y = y.cdr
         if _names_var(y):
             return True

@@ -115,6 +115,8 @@ def _here(interp, pattern, *args):
     r = interp.db.here_item(pattern, _ctx(interp, args, 0))
     if r is None:
         return None
+    if r[1] and interp.db.reads is not None:
+        interp.db.reads.impure()  # it sets variables: a kept answer would not
     _setq_all(interp, r[1])
     return r[0]
 

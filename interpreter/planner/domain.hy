@@ -6,6 +6,7 @@
 (import interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.data [Cons Symbol]
         interpreter.conniver.matcher [match :as pmatch is-var other-predicate]
+        interpreter.conniver.contexts [item-key]
         interpreter.errors [PlanningError]
         interpreter.world [operator-from-method])
 
@@ -48,15 +49,15 @@
 
   (defn rank [self cond]
     "The rank of a condition (Figure 6-1), from the RANK methods; 1 if none matches."
-    (setv key (hash cond))
-    (setv hit (.get self.-rank-cache key))
-    (when (and hit (= (get hit 0) cond)) (return (get hit 1)))
+    ;; item-key has EQUAL's meaning: a tuple hashes and compares without a walk in Python.
+    (setv key (item-key cond) hit (.get self.-rank-cache key))
+    (when (is-not hit None) (return hit))
     (setv r 1)
     (for [m (.methods self.db (S "RANK"))]
       (when (is-not (.match-method self m.pattern cond) None)
         (setv r m.body)
         (break)))
-    (setv (get self.-rank-cache key) #(cond r))
+    (setv (get self.-rank-cache key) r)
     r)
 
   (defn goal-class [self goal]

@@ -165,8 +165,7 @@
     ;; (a door to be opened, assumed open to pass through on the way to open it).
     (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps 3000
                            :forbid forbid))
-    (try (setv r (.plan planner "LINK" goal world))
-         (bool r)
+    (try (.plannable? planner "LINK" goal world)
          (except [PlanningError] False)))
 
   (defn caveats [self alt]

@@ -131,10 +131,19 @@
     "Search from these plan roots; the completed alternatives."
     (get (.search-goals self [roots]) 0))
 
-  (defn search-goals [self root-lists [first-only False]]
+  (defn plannable? [self kind goal world]
+    "True when some plan for goal from world completes; the search ends at the first."
+    ;; For a yes or no (can the robot still be linked there?) neither the rest of the
+    ;; round, nor the other alternatives, nor their shortcuts are needed.
+    (setv self.world world)
+    (setv roots (.roots self kind (.cgen self kind) goal))
+    (bool (and roots (any (.search-goals self [roots] :until-done True)))))
+
+  (defn search-goals [self root-lists [first-only False] [until-done False]]
     "Search for several goals at once, in lockstep (links, 7.1); each goal's completions."
     ;; With first-only the search ends with the round in which some goal is done:
     ;; "all of these linkages have the same number of planned operators" (7.1).
+    ;; With until-done it ends with the round in which some plan completes.
     (setv groups (lfor roots root-lists
                        (SearchGroup (lfor r roots (Alternative r self.domain.max-rank)))))
     ;; The session's Lisp primitives (LINKAID, FIRST-ACTION?, ...) work on the
@@ -149,6 +158,8 @@
         (for [g groups]
           (when (not g.finished) (.search-round self g)))
         (when (and first-only (any (gfor g groups (and g.finished g.done))))
+          (break))
+        (when (and until-done (any (gfor g groups g.done)))
           (break)))
       (finally (setv self.session.planner outer)
                (+= self.session.planning-seconds (- (time.process-time) start))))
@@ -182,7 +193,9 @@
       (+= self.steps 1)
       (when (> self.steps self.max-steps)
         (raise (.limit-error self "steps" f"search limit of {self.max-steps} steps reached")))
-      (when (and self.max-seconds (> (- (time.process-time) self.started) self.max-seconds))
+      ;; The CPU clock is a system call: read every 8th step, a few milliseconds apart at most.
+      (when (and self.max-seconds (not (% self.steps 8))
+                 (> (- (time.process-time) self.started) self.max-seconds))
         (raise (.limit-error self "seconds" f"search limit of {self.max-seconds} CPU seconds reached")))
       (.extend results (.step self alt)))
     (setv db-like (lfor #(k a) results :if (in k #("db" "lowered")) a)
