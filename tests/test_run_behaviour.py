@@ -431,3 +431,23 @@ def test_the_hypothetical_plan_that_chooses_where_to_look_takes_a_shorter_route_
     r = solve(plan.goals(2), [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w)
     assert r.satisfied() and not r.run.unmet
     assert len(r.run.review) == 22
+
+
+def test_plannable_ends_its_search_at_the_first_completed_plan():
+    """The linker's look-ahead (can-link?) asks only whether a link can be planned: the
+    search stops with the round of the first completed plan (never later than plan) and
+    makes no shortcuts; a goal no plan reaches is no."""
+    import hy  # noqa: F401
+    from interpreter.planner.search import Planner
+    from interpreter.planner.session import Session
+    from interpreter.reader import read_all
+
+    s = Session()
+    goal = read_all("(nextto hairry-reasoner box3)")[0]
+    full = Planner(s, phase="LINK", min_rank=2)
+    assert full.plan("LINK", goal, s.initial())
+    quick = Planner(s, phase="LINK", min_rank=2)
+    assert quick.hyx_plannableXquestion_markX("LINK", goal, s.initial()) is True
+    assert 0 < quick.steps <= full.steps
+    nowhere = read_all("(inroom box3 r99)")[0]
+    assert Planner(s, phase="LINK", min_rank=2).hyx_plannableXquestion_markX("LINK", nowhere, s.initial()) is False
