@@ -190,6 +190,27 @@ def test_a_plan_that_would_shut_the_robot_in_waits(tmp_path):
                           "(GOTOD D1-2)", "(GOTHRUDR D1-2 R1)", "(GOTOD D1-2)", "(CLOSE D1-2)"]
 
 
+def test_a_plan_that_cuts_off_a_link_the_robot_could_take_goes_last(tmp_path):
+    """Closing D1-2 from R1 (no link needed) cuts off R2, whose door D2-3 is to be opened and
+    which the robot could reach now; every plan "strands" it, since no link to R5 can be
+    planned before or after (D4-5 opens towards it, unseen), so the plan that cuts off only
+    that blind link, opening D2-3, goes before the one that closes a way for good."""
+    from interpreter.floorgen import Door, FloorPlan
+
+    doors = [Door("D1-2", "R1", "R2", "R1"), Door("D2-3", "R2", "R3", "R3"), Door("D1-4", "R1", "R4", "R4"),
+             Door("D4-5", "R4", "R5", "R4"), Door("D5-6", "R5", "R6", "R5")]
+    plan = FloorPlan(0, {}, [f"R{i}" for i in range(1, 7)], doors, [], "R1", {},
+                     ["D1-2", "D1-4", "D4-5", "D5-6"], {})
+    floor, w = plan.write(str(tmp_path))
+    with open(floor, "a", encoding="utf-8") as f:
+        f.write("(ADD-FACTS INITIAL '((STATE D1-2 OPEN) (STATE D1-4 OPEN)))\n")
+    r = solve(["(state d1-2 closed)", "(state d2-3 open)", "(state d5-6 closed)"],
+              [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w)
+    assert r.satisfied() and not r.run.unmet
+    acts = actions(r)
+    assert acts.index("(OPEN D2-3)") < acts.index("(CLOSE D1-2)")
+
+
 def test_two_door_goals_are_about_different_doors(tmp_path):
     """A goal's objects are what the initial model types (boxes, doors, rooms): the CLOSED of
     (STATE D1-2 CLOSED) is no object, so that goal's plan is not made in the model of the other

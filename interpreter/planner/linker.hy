@@ -32,6 +32,7 @@
           self.session run.session
           self.transcript run.transcript
           self.saved {}             ; (from, to) -> link alternatives planned before (7.2)
+          self.live {}              ; id of a main goal -> a link into it can be planned now
           self.wanted [])           ; the unknown facts the last link planning failed on
     None)
 
@@ -52,7 +53,7 @@
     "Link one of mgs: a Choice (its broken LINKAIDs, if any, call for a replan, 7.3), or None."
     ;; pending: every plan of the class still to run (mgs are those that may run now)
     (setv pending (or pending mgs))
-    (setv free [] pairs [] self.wanted [])
+    (setv free [] pairs [] self.wanted [] self.live {})
     (for [mg mgs]
       (for [alt mg.alts]
         (setv lcs (.linkconditions self alt))
@@ -63,7 +64,8 @@
     (when free
       ;; Already linked: the LINKCONDITION holds where the robot is (9.1, 6:42:34).
       (setv #(mg alt) (.one-in-one-out self free))
-      (if (.strands? self mg alt None pending)
+      (setv fallback-level (.strands? self mg alt None pending))
+      (if fallback-level
           ;; Not in the thesis: a plan after which the robot could not be linked to
           ;; the other plans of the class (a door it closes shuts it in) waits, if
           ;; another can go first and leave the robot a way on.
@@ -98,21 +100,29 @@
                        (lfor c kept :if (= (get c 0) (min (gfor k kept (get k 0)))) c)
                        best-ones))))
     (setv pick (get (.one-in-one-out self (lfor c ok #((get c 1) c))) 1) look-first False)
-    (when (.strands? self (get pick 1) (get pick 2) (. (get pick 3) root) pending)
+    (setv level (.strands? self (get pick 1) (get pick 2) (. (get pick 3) root) pending))
+    (when level
       ;; As above: another link that keeps its plan's LINKAIDs and leaves the robot
       ;; a way on goes first; if there is none, the plan already linked does.
       ;; Not in the thesis: the links planned together end with the first found, so
       ;; a plan whose link is longer may have none yet; its link is planned on its own.
       (.extend candidates (.more-links self pairs links candidates))
-      (setv others (lfor c (sorted candidates :key (fn [c] (get c 0)))
-                         :if (and (not (get c 5)) (is-not c pick)
-                                  (not (.strands? self (get c 1) (get c 2) (. (get c 3) root) pending)))
-                         c))
+      (setv graded (lfor c (sorted candidates :key (fn [c] (get c 0)))
+                         :if (and (not (get c 5)) (is-not c pick))
+                         #((.strands? self (get c 1) (get c 2) (. (get c 3) root) pending) c)))
+      (setv others (lfor #(l c) graded :if (= l 0) c)
+            least (min (+ [level] (lfor #(l c) graded l))))
       (cond others (setv pick (get others 0))
-            fallback (return fallback)
-            ;; Not in the thesis: every plan strands the robot, and some link failed for
-            ;; want of facts; the caller looks for them before running this one.
-            self.wanted (setv look-first True)))
+            ;; Not in the thesis: when every plan strands the robot, one that cuts off
+            ;; only links that cannot be planned now either goes before one that cuts
+            ;; off a link the robot could take now (a door closed behind it for good).
+            (and fallback (<= fallback-level least)) (return fallback)
+            True
+            (do (when (< least level)
+                  (setv pick (get (lfor #(l c) graded :if (= l least) c) 0)))
+                ;; Not in the thesis: every plan strands the robot, and some link failed
+                ;; for want of facts; the caller looks for them before running this one.
+                (when self.wanted (setv look-first True)))))
     (setv #(_ mg alt la name broken) pick)
     (.say self.transcript f"LINKS SUCCESSFULLY PLANNED ({name})")
     ;; A goal is replanned once; after that its link is taken as it is.
@@ -137,9 +147,9 @@
     out)
 
   (defn strands? [self mg alt link mgs]
-    "True when, after link and alt, no link to some other plan of mgs could be planned."
+    "0 if after link and alt every other plan of mgs can be linked; 2 if one linkable now cannot, else 1."
     (setv others (lfor m mgs :if (is-not m mg) m))
-    (when (not others) (return False))
+    (when (not others) (return 0))
     ;; The world the plan leaves, as the plan expects it (6.9.2's OUT-WORLD), with
     ;; the real world under it; nothing is asked about a world not yet there.
     (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps 3000))
@@ -148,16 +158,27 @@
     (.replay planner alt.root ctx added None None)
     ;; The trial links are thrown away: the frame names they took are given out
     ;; again, so that the run's names are those of the plans it keeps.
-    (setv frames self.session.interp.db.frames counter frames.counter)
+    (setv frames self.session.interp.db.frames counter frames.counter level 0)
     (try
       (for [m others]
         (setv goals (lfor a m.alts :setv lcs (.linkconditions self a) :if lcs (get (get lcs 0) 1)))
-        (when (and goals
+        ;; A link that cannot be planned now either only makes the verdict 1; one is enough.
+        (when (and goals (or (.linkable-now? self m goals) (= level 0))
                    (not (any (gfor g goals (.session.interp.db.here-item self g ctx))))
                    (not (any (gfor g goals (.can-link? self g ctx [m.goal])))))
-          (return True)))
+          (if (.linkable-now? self m goals) (return 2) (setv level 1))))
       (finally (setv frames.counter counter)))
-    False)
+    level)
+
+  (defn linkable-now? [self m goals]
+    "True when a link into m (one of its LINKCONDITIONs goals) can be planned from the present world."
+    ;; Kept for one choice: the world does not change while the LINKER chooses.
+    (when (not-in (id m) self.live)
+      (setv world (.session.initial self))
+      (setv (get self.live (id m))
+            (or (any (gfor g goals (.session.interp.db.here-item self g world)))
+                (any (gfor g goals (.can-link? self g world [m.goal]))))))
+    (get self.live (id m)))
 
   (defn can-link? [self goal world [forbid []]]
     "True when a link to goal can be planned from world, assuming none of forbid."
