@@ -211,6 +211,23 @@ def test_a_plan_that_cuts_off_a_link_the_robot_could_take_goes_last(tmp_path):
     assert acts.index("(OPEN D2-3)") < acts.index("(CLOSE D1-2)")
 
 
+def test_a_saved_link_through_a_door_closed_since_is_planned_again(tmp_path):
+    """A link is saved and reused (7.2) while none of its assumptions is known false; a door
+    it found open in the real world and passed, closed since, makes it stale too."""
+    import hy  # noqa: F401
+    from interpreter.planner.search import Planner
+    from interpreter.reader import read_all
+
+    domain, w = corridor(tmp_path, 3, "bb", ["D1-2", "D2-3"], ["(STATE D1-2 OPEN)", "(STATE D2-3 OPEN)"])
+    r = solve(["(state d1-2 open)"], domain, w)
+    session, linker = r.run.session, r.run.linker
+    goal, door = read_all("(inroom hairry-reasoner r3) (state d1-2 open)")
+    alts = Planner(session, phase="LINK", min_rank=2).plan("LINK", goal, session.initial())
+    assert alts and all(linker.hyx_still_validXquestion_markX(la) for la in alts)
+    session.unlearn(door)
+    assert not any(linker.hyx_still_validXquestion_markX(la) for la in alts)
+
+
 def test_two_door_goals_are_about_different_doors(tmp_path):
     """A goal's objects are what the initial model types (boxes, doors, rooms): the CLOSED of
     (STATE D1-2 CLOSED) is no object, so that goal's plan is not made in the model of the other

@@ -5,7 +5,7 @@
 
 (require interpreter.planner.lisp [lq])
 (import interpreter.planner.lisp [car cdr S lisp-items]
-        interpreter.planner.plan [walk-entries plan-actions SUB ASSUMPTION SHORTCUT]
+        interpreter.planner.plan [walk-entries plan-actions SUB FACT ASSUMPTION SHORTCUT]
         interpreter.planner.search [Planner]
         interpreter.conniver.matcher [instantiate]
         interpreter.data [Cons Symbol from-iter lisp-list equal]
@@ -290,9 +290,11 @@
     (dfor #(k v) (.items links) k (tuple v)))
 
   (defn still-valid? [self la]
-    "True when no assumption of a saved link is now known false."
+    "True when no assumption of a saved link, nor a fact it found in the real world, is now known false."
+    ;; Not in the thesis: a door the link passed, open when it was planned, may have
+    ;; been closed since (a goal met on the way); the link is planned again.
     (for [#(pcs _ e) (walk-entries la.root)]
-      (when (and (= e.kind ASSUMPTION)
+      (when (and (or (= e.kind ASSUMPTION) (and (= e.kind FACT) (!= (str e.db) "PRESENT")))
                  (= (.session.known self (instantiate e.cond pcs.bindings)) "FALSE"))
         (return False)))
     True)
