@@ -93,15 +93,22 @@ GRID50 = ("(NEXTTO BOX3 BOX1)", "(NEXTTO BOX1 BOX2)", "(NEXTTO BOX6 BOX3)", "(IN
           "(STATE D30-31 OPEN)", "(STATE D37-44 CLOSED)", "(STATE D46-47 CLOSED)", "(STATE D8-15 OPEN)",
           "(STATE D17-24 CLOSED)", "(STATE D31-32 OPEN)", "(STATE D45-46 CLOSED)", "(STATE D16-17 CLOSED)")
 
+# 70 rooms (`--select 70:20 --grow --tries 1 --select-limit 10`): 20 kept of the first 55 candidates tried.
+GRID70 = ("(STATE D57-65 CLOSED)", "(STATE D34-35 CLOSED)", "(STATE D25-33 CLOSED)", "(STATE D49-57 CLOSED)",
+          "(STATE D57-58 OPEN)", "(STATE D9-17 OPEN)", "(STATE D68-69 OPEN)", "(STATE D60-61 CLOSED)",
+          "(STATE D69-70 CLOSED)", "(NEXTTO BOX5 BOX4)", "(STATE D46-47 OPEN)", "(STATE D45-53 OPEN)",
+          "(STATE D59-67 OPEN)", "(STATE D65-66 CLOSED)", "(STATE D58-66 CLOSED)", "(STATE D1-9 CLOSED)",
+          "(STATE D59-60 CLOSED)", "(STATE D43-44 CLOSED)", "(STATE D54-55 CLOSED)", "(STATE D58-59 OPEN)")
+
 
 def _chosen(rooms: int, seed: int, layout: str, goals: Tuple[str, ...], p_open: float = 0.5) -> Spec:
     return Spec(rooms, len(goals), seed, layout, p_open=p_open, chosen=goals)
 
 
-# Full: under 30 minutes.  Sizes 14 to 200 rooms, 1 to 16 goals.
+# Full: under 30 minutes.  Sizes 14 to 200 rooms, 1 to 20 goals.
 FULL: List[Spec] = EXAMPLES + [
     _g(14, 1, 1), _g(14, 3, 4), Spec(14, 10, 1, "graph", p_open=0.8, chosen=TEN),
     _g(25, 5, 1, "graph"), _g(50, 3, 1), _chosen(50, 1, "grid", GRID50),
-    _g(100, 3, 1),
+    _chosen(70, 1, "grid", GRID70), _g(100, 3, 1),
     _chosen(200, 1, "grid", GRID200[:3]), _chosen(200, 1, "grid", GRID200),
 ]
