@@ -163,7 +163,7 @@
       (for [m others]
         (setv goals (lfor a m.alts :setv lcs (.linkconditions self a) :if lcs (get (get lcs 0) 1)))
         ;; A link that cannot be planned now either only makes the verdict 1; one is enough.
-        (when (and goals (or (.linkable-now? self m goals) (= level 0))
+        (when (and goals (or (= level 0) (.linkable-now? self m goals))
                    (not (any (gfor g goals (.session.interp.db.here-item self g ctx))))
                    (not (any (gfor g goals (.can-link? self g ctx [m.goal])))))
           (if (.linkable-now? self m goals) (return 2) (setv level 1))))
