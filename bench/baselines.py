@@ -43,7 +43,7 @@ Downward call (driver, translator and search processes together), plus the
 export's own CPU in this process.
 """
 
-import importlib.resources
+import importlib.util
 import os
 import re
 import resource
@@ -85,12 +85,16 @@ class BaselineError(RuntimeError):
 
 def fd_driver() -> Optional[str]:
     """The path of Fast Downward's driver script shipped in up-fast-downward, or None if not installed."""
-    try:
-        res = importlib.resources.files("up_fast_downward").joinpath("downward/fast-downward.py")
-    except ModuleNotFoundError:
+    # Found without importing the package: its __init__ imports unified_planning, which
+    # up-fast-downward does not require, and the driver script needs neither.
+    spec = importlib.util.find_spec("up_fast_downward")
+    if spec is None or not spec.submodule_search_locations:
         return None
-    path = str(res)
-    return path if os.path.exists(path) else None
+    for base in spec.submodule_search_locations:
+        path = os.path.join(base, "downward", "fast-downward.py")
+        if os.path.exists(path):
+            return path
+    return None
 
 
 def _children_cpu() -> float:
