@@ -69,11 +69,30 @@
 
 (defn walk-entries [node]
   "Yield (pcs, index, entry) for every entry of the plan, in execution order."
+  ;; With a stack, not a generator per level: a route across a large floor plan is
+  ;; a plan nested as deep as it is long, and each yield would pass every level.
+  (setv stack [#(node.ex.pcs (enumerate node.ex.pcs.entries))] after [])
+  (while stack
+    (setv #(pcs it) (get stack -1) nxt (next it None))
+    (cond (is nxt None)
+          (do (.pop stack)
+              (when after (yield (.pop after))))
+          (= (. (get nxt 1) kind) SUB)
+          (do (setv e (get nxt 1) sub e.sub.ex.pcs)
+              (.append after #(pcs (get nxt 0) e))
+              (.append stack #(sub (enumerate sub.entries))))
+          True (yield #(pcs #* nxt)))))
+
+(defn first-pending [node threshold]
+  "The first PENDING entry at or above threshold, in execution order: (pcs index entry), or None."
   (setv pcs node.ex.pcs)
-  (for [[i e] (enumerate pcs.entries)]
-    (when (= e.kind SUB)
-      (yield :from (walk-entries e.sub)))
-    (yield #(pcs i e))))
+  (for [#(i e) (enumerate pcs.entries)]
+    (setv k e.kind)
+    (when (= k SUB)
+      (setv found (first-pending e.sub threshold))
+      (when (is-not found None) (return found)))
+    (when (and (= k PENDING) (>= e.rank threshold)) (return #(pcs i e))))
+  None)
 
 (defn conclusive-rooms [env]
   "The rooms of a CONCLUSIVE observation environment (6.3), or None for any other."

@@ -12,7 +12,7 @@
 (require interpreter.planner.lisp [lq])
 (import time
         interpreter.planner.lisp [car cdr cadr caddr S lisp-items]
-        interpreter.planner.plan [Entry PcsNode ExNode CondNode walk-entries executes
+        interpreter.planner.plan [Entry PcsNode ExNode CondNode walk-entries first-pending executes
                                   PENDING FACT ASSUMPTION SUB]
         interpreter.conniver.matcher [match :as pmatch instantiate has-vars UNBOUND]
         interpreter.data [Cons Symbol lisp-list from-iter equal]
@@ -261,10 +261,7 @@
 
   (defn next-pending [self alt]
     "The first pending entry, in execution order, at or above the threshold."
-    (for [#(pcs i e) (walk-entries alt.root)]
-      (when (and (= e.kind PENDING) (>= e.rank alt.threshold))
-        (return #(pcs i e))))
-    None)
+    (first-pending alt.root alt.threshold))
 
   ;; ------------------------------------------------------------------
   ;; FACT: the databases
