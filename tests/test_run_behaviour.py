@@ -268,6 +268,54 @@ def test_a_hypothetical_plan_names_the_unknown_facts_it_rests_on(tmp_path):
         ["(STATE D1-2 OPEN)", "(STATE D2-3 OPEN)", "(STATE D3-4 OPEN)"]
 
 
+def test_a_hypothetical_plan_is_kept_while_none_of_its_facts_is_found_false(tmp_path):
+    """Not in the thesis: between the looks of one loop, the facts of the last hypothetical
+    plan are used again while each is true or still unknown and some are unknown; once one
+    is found false, or all are known, the goal is planned hypothetically again."""
+    import hy  # noqa: F401
+    from interpreter.answers import WorldAnswers
+    from interpreter.planner import executor
+    from interpreter.planner.controller import Run
+    from interpreter.planner.search import Planner
+    from interpreter.planner.session import Session
+    from interpreter.planner.transcript import Transcript
+    from interpreter.reader import read_all
+    from interpreter.world import World
+
+    domain, w = corridor(tmp_path, 4, "aaa", [])
+    s = Session(domain)
+    world = World.from_file(w, list(s.initial().facts()))
+    ex = Run(s, WorldAnswers(world), Transcript(None, False), world, 20000).executor
+    goal = read_all("(inroom hairry-reasoner r4)")[0]
+    planner = Planner(s, phase="EXECUTION", min_rank=1)
+    with pytest.raises(PlanningError):
+        planner.plan("MG", goal, s.initial())
+    made = []
+
+    class Counting(Planner):
+        def __init__(self, *args, **kw):
+            made.append(kw.get("hypothesize"))
+            super().__init__(*args, **kw)
+
+    old, executor.Planner = executor.Planner, Counting
+    try:
+        kept = {}
+        names = lambda hs: [to_string(h) for h in hs]
+        assert names(ex.hypotheses(planner, goal, kept)) == \
+            ["(STATE D1-2 OPEN)", "(STATE D2-3 OPEN)", "(STATE D3-4 OPEN)"]
+        s.learn(read_all("(state d1-2 open)")[0])
+        assert names(ex.hypotheses(planner, goal, kept)) == ["(STATE D2-3 OPEN)", "(STATE D3-4 OPEN)"]
+        assert made == [True] and ex.hypotheses_kept == 1
+        s.learn(read_all("(state d2-3 closed)")[0])
+        s.unlearn(read_all("(state d2-3 open)")[0])
+        ex.hypotheses(planner, goal, kept)
+        assert made == [True, True]
+        ex.hypotheses(planner, goal, {})     # a loop of its own keeps nothing from another
+        assert made == [True, True, True]
+    finally:
+        executor.Planner = old
+
+
 def test_a_trip_to_look_ends_once_what_it_went_for_is_known():
     """Not in the thesis: a trip to look (look-for) is unwound when one of its facts is
     known, wherever the robot is then; a trip whose facts are all still unknown goes on."""

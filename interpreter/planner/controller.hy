@@ -152,7 +152,7 @@
 
   (defn plan-or-look [self goal earlier]
     "Plan goal; if that fails for want of facts (its own truth among them), go and look, then again."
-    (setv mg (.plan-main-goal self goal earlier :report False))
+    (setv mg (.plan-main-goal self goal earlier :report False) kept {})
     (for [_ (range self.max-main-looks)]
       (when mg (return mg))
       (when (>= self.main-retry-spent self.main-retry-budget) (break))
@@ -163,7 +163,7 @@
                       (if self.planner (lfor f self.planner.failures f.cond) [])))
       (setv planner self.planner)
       (when (not (.executor.look-for self wanted 0
-                                     (when planner (fn [] (.executor.hypotheses self planner goal)))))
+                                     (when planner (fn [] (.executor.hypotheses self planner goal kept)))))
         (break))
       (when (= (.session.known self goal) "TRUE")
         (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")

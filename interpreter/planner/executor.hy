@@ -56,6 +56,7 @@
           self.max-look-rounds 8    ; rings of rooms tried outwards when going to look
           self.trips []             ; (trip facts) of the trips to look under way, outermost first
           self.no-hypotheses {}     ; goal (printed) -> its hypothetical plannings failed in a row
+          self.hypotheses-kept 0    ; times a hypothetical plan's facts were used again, not planned
           ;; Not in the thesis: the search steps the run may spend on plannings during
           ;; execution that are tried again (after a look, or with protections set
           ;; aside) and fail; once spent, such a planning is not tried again.
@@ -309,7 +310,7 @@
     ;; At each of these, what is missing is looked for before going on: with it
     ;; known, the plan may keep more.  Every look learns a fact, so this ends; the
     ;; plannings tried again share the run's retry budget, so it ends soon.
-    (setv looks 0 first-err None spent False)
+    (setv looks 0 first-err None spent False kept {})
     (for [level (+ [False] (.relaxations self))]
       (while True
         (setv tried (if (is first-err None)
@@ -321,7 +322,7 @@
         (when (is first-err None) (setv first-err err))
         (when (or (>= looks self.max-looks) (>= self.looking self.max-look-depth)
                   (not (.look-for self (lfor f planner.failures f.cond) depth
-                                  (fn [] (.hypotheses self planner c)))))
+                                  (fn [] (.hypotheses self planner c kept)))))
           (break))
         (+= looks 1))
       (when spent (break)))
@@ -341,15 +342,26 @@
            [True])
         []))
 
-  (defn hypotheses [self planner c]
+  (defn hypotheses [self planner c [kept None]]
     "The unknown facts the shortest plan for c would rest on, in execution order, were they true."
     ;; Not in the thesis: planned like planner planned c, taking every unknown fact as
     ;; true (and asking nothing); the plan is not executed, only read for where to look.
     ;; Its search is cut short at a tenth of the step limit: taking everything unknown as
     ;; true opens every route, and a long search here would cost more than a look.  A
     ;; goal whose hypothetical planning failed twice running is not planned so again.
+    ;; kept: a dict the caller's loop of looks keeps; the last plan's facts are used
+    ;; again while none has been found false and some are still unknown (the robot
+    ;; keeps to its hypothesis; only looking was done in between).
     (setv key (.show self c))
     (when (>= (.get self.no-hypotheses key 0) 2) (return []))
+    (setv mark #(key planner.phase planner.min-rank (str planner.ignore-protection)
+                 (tuple (lfor f planner.forbid (.show self f)))
+                 (tuple (lfor p planner.protect (.show self p)))))
+    (when (and kept (= (get kept "mark") mark) (is (get kept "world") planner.world))
+      (setv hs (get kept "facts") ks (lfor h hs (.known self h)))
+      (when (and (not-in "FALSE" ks) (in "UNKNOWN" ks))
+        (+= self.hypotheses-kept 1)
+        (return (lfor #(h k) (zip hs ks) :if (= k "UNKNOWN") h))))
     (setv h (Planner self.session :phase planner.phase :min_rank planner.min-rank
                      :max_steps (// planner.max-steps 10) :labels planner.labels :protect planner.protect
                      :ignore-protection planner.ignore-protection :forbid planner.forbid
@@ -359,7 +371,10 @@
            (setv (get self.no-hypotheses key) (+ (.get self.no-hypotheses key 0) 1))
            (return [])))
     (setv (get self.no-hypotheses key) 0)
-    (hypothesized (. (get done 0) root) instantiate))
+    (setv hs (hypothesized (. (get done 0) root) instantiate))
+    (when (is-not kept None)
+      (.update kept {"mark" mark "world" planner.world "facts" hs}))
+    hs)
 
   (defn look-for [self facts depth [guess None]]
     "Learn one of the facts planning wanted: ask if it is visible here, else go where it is."
