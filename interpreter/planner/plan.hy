@@ -29,11 +29,11 @@
           self.missing (.get kw "missing")))     ; observation environment if unknown
   (defn clone [self]
     "A copy whose sub-plan is copied too."
-    ;; Without __init__: the search clones entries at every step.
-    (setv e (.__new__ Entry Entry))
-    (.update e.__dict__ self.__dict__)
-    (setv e.linkaids (list self.linkaids))
-    (when self.sub (setv e.sub (.clone self.sub)))
+    ;; Without __init__, its attributes copied in one: the search clones entries at every step.
+    (setv e (.__new__ Entry Entry) d (.copy self.__dict__))
+    (setv (get d "linkaids") (list self.linkaids))
+    (when self.sub (setv (get d "sub") (.clone self.sub)))
+    (setv e.__dict__ d)
     e))
 
 (defclass PcsNode []

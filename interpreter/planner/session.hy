@@ -223,6 +223,17 @@
     (setv #(alt pcs here _) self.planner.current)
     (setv own (lfor e pcs.entries :if (is-not e here)
                     #((instantiate e.cond pcs.bindings) e)))
+    ;; The answer rests on c, the other entries (as written, and which are still
+    ;; pending) and the model's unalterable facts: kept for the planning, whose
+    ;; alternatives reach the same operator's frame for the same door or room often.
+    (setv key #(c (tuple (gfor #(oc e) own #(oc (= e.kind PENDING)))) (.stamp (.initial self)))
+          memo self.planner.dominated)
+    (when (in key memo) (return (get memo key)))
+    (setv (get memo key) (.dominated-by self c own))
+    (get memo key))
+
+  (defn dominated-by [self c own]
+    "(T pending...) when the frame whose other entries are own dominates an operator that achieves c, else NIL."
     ;; The entries by predicate: a condition is matched only against its own kind.
     (setv by-head {})
     (for [#(oc e) own]
