@@ -14,7 +14,7 @@
         interpreter.planner.lisp [car cdr cadr caddr S lisp-items]
         interpreter.planner.plan [Entry PcsNode ExNode CondNode walk-entries first-pending executes
                                   PENDING FACT ASSUMPTION SUB]
-        interpreter.conniver.matcher [match :as pmatch instantiate has-vars UNBOUND]
+        interpreter.conniver.matcher [match :as pmatch instantiate has-vars is-ground UNBOUND]
         interpreter.data [Cons Symbol lisp-list from-iter equal]
         interpreter.errors [PlanningError])
 
@@ -75,6 +75,7 @@
           self.hypothesize (.get kw "hypothesize" False)
           self.current None          ; (alternative pcs entry world) being satisfied now
           self.group None            ; the SearchGroup whose round is being taken
+          self.synced #(None None)   ; (current pcs) whose frame sync-frame last filled
           ;; Not in the thesis: after this many steps, routes reaching a condition
           ;; another route has planned are dropped (transposed?); a small search keeps
           ;; every route, as the thesis's does.
@@ -445,8 +446,12 @@
     "Apply an operator's DELETION and ADDITION lists to a context."
     (setv b ex.pcs.bindings)
     (for [#(_ d) ex.op.deletions]
-      (for [#(fact _) (.db.getall self (instantiate d b) ctx)]
-        (.remove ctx fact) (.discard added fact)))
+      (setv p (instantiate d b))
+      ;; A ground deletion is the one fact it names: no search of the context.
+      (if (is-ground p)
+          (when (.contains ctx p) (.remove ctx p) (.discard added p))
+          (for [#(fact _) (.db.getall self p ctx)]
+            (.remove ctx fact) (.discard added fact))))
     (for [#(_ a) ex.op.additions]
       (setv c (instantiate a b))
       (when (.ground? self c) (.add ctx c) (.add added c))))
@@ -486,6 +491,10 @@
 
   (defn sync-frame [self pcs]
     "Give the PCS frame the properties Lisp programs read: ALIST, GOAL-LIST, OPERATOR."
+    ;; Once a step: the step's unknown theorem and assumption programs read one frame,
+    ;; and nothing they do changes its bindings or the goals above it.
+    (when (and (is (get self.synced 0) self.current) (is (get self.synced 1) pcs)) (return))
+    (setv self.synced #(self.current pcs))
     (setv alt (get self.current 0))
     (setv f (get self.db.frames (S pcs.name)))
     (setv f.alist (dict pcs.bindings))
