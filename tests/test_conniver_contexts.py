@@ -102,6 +102,26 @@ def test_index_by_second_argument_finds_what_a_scan_finds_in_its_order():
         ["(CONNECTS D4 R3 R2)"]
 
 
+def test_index_by_third_argument_finds_what_a_scan_finds_in_its_order():
+    """(CONNECTS ?D ?R R2): the third argument's bucket gives the scan's matches, in its order,
+    and an item removed in a newer layer stays hidden."""
+    old = Layer([R("(CONNECTS D1 R1 R2)"), R("(CONNECTS D2 R3 R2)"), R("(CONNECTS D3 R2 R4)"),
+                 R("(CONNECTS D4 R4 R2)"), R("(CONNECTS D5 R5 (R2))"), R("(CONNECTS D6 R6)"),
+                 R("(CONNECTS D8 R8 . R2)")])
+    assert len(old.by_arg3[(Symbol("CONNECTS"), Symbol("R2"))]) == 3
+    new = Layer([R("(CONNECTS D7 R7 R2)")])
+    new.remove(R("(CONNECTS D2 R3 R2)"))
+    ctx = Context([new, old])
+    db = Database()
+    found = [to_string(i) for i, _ in db.getall(R("(CONNECTS ?D ?R R2)"), ctx)]
+    assert found == ["(CONNECTS D7 R7 R2)", "(CONNECTS D1 R1 R2)", "(CONNECTS D4 R4 R2)"]
+    scanned = [to_string(i) for i in ctx.candidates(Symbol("CONNECTS"))
+               if db.getall(R("(CONNECTS ?D ?R R2)"), Context([Layer([i])]))]
+    assert found == scanned
+    assert [to_string(i) for i, _ in db.getall(R("(CONNECTS ?D ? =?X)"), ctx, {"X": Symbol("R4")})] == \
+        ["(CONNECTS D3 R2 R4)"]
+
+
 LOOKUPS = [
     # pattern, bindings, expected items found
     ("(INROOM BOX1 ?R)", {}, ["(INROOM BOX1 R1)"]),

@@ -3,8 +3,8 @@
 A Layer records items present and items absent.  A Context is a list of layers searched
 in order: the first layer that mentions an item decides, so an absent marker in a newer
 layer hides the item in an older one.  Layers are indexed by predicate (the car) and by
-(predicate, first argument) when the first argument is an atom, so lookups never scan
-the database.  Pushing a context shares the older layer objects.
+(predicate, first, second or third argument) when that argument is an atom, so lookups
+never scan the database.  Pushing a context shares the older layer objects.
 """
 
 from typing import Any, Iterator, List, Optional
@@ -104,15 +104,18 @@ def atom_key(x: Any) -> Any:
 
 
 def index_keys(item: Any):
-    """(predicate key, first-argument key, second-argument key) of an item, NOKEY where not indexable."""
+    """(predicate, first-, second- and third-argument keys) of an item, NOKEY where not indexable."""
     if type(item) is not Cons:
-        return NOKEY, NOKEY, NOKEY
+        return NOKEY, NOKEY, NOKEY, NOKEY
     pred = atom_key(item.car)
     rest = item.cdr
     if type(rest) is not Cons:
-        return pred, NOKEY, NOKEY
+        return pred, NOKEY, NOKEY, NOKEY
     more = rest.cdr
-    return pred, atom_key(rest.car), atom_key(more.car) if type(more) is Cons else NOKEY
+    if type(more) is not Cons:
+        return pred, atom_key(rest.car), NOKEY, NOKEY
+    last = more.cdr
+    return pred, atom_key(rest.car), atom_key(more.car), atom_key(last.car) if type(last) is Cons else NOKEY
 
 
 def _put(index: dict, bucket: Any, key: Any, value: Any) -> None:
@@ -126,7 +129,7 @@ def _put(index: dict, bucket: Any, key: Any, value: Any) -> None:
 class Layer:
     """One context layer: items marked present or absent, indexed for lookup."""
 
-    __slots__ = ("entries", "by_pred", "by_arg", "by_arg2", "name", "version")
+    __slots__ = ("entries", "by_pred", "by_arg", "by_arg2", "by_arg3", "name", "version")
 
     def __init__(self, present=(), absent=(), name: Optional[str] = None) -> None:
         self.version = 0           # counts the marks: what was computed from the layer is stale when it moves
@@ -136,6 +139,9 @@ class Layer:
         # (pred key, second arg key) -> {key: item or ABSENT}: for patterns whose first
         # argument is a variable, as (CONNECTS ?D R4 ?R) is in the thesis's programs.
         self.by_arg2: dict = {}
+        # (pred key, third arg key) -> {key: item or ABSENT}: for patterns whose first two
+        # arguments are variables, as the robot's (CONNECTS ?DX ?RY =?RX) into a room.
+        self.by_arg3: dict = {}
         self.name = name
         for item in present:
             self.add(item)
@@ -147,13 +153,15 @@ class Layer:
             key = item_key(item)
         self.version += 1
         self.entries[key] = value
-        pred, a1, a2 = index_keys(item)
+        pred, a1, a2, a3 = index_keys(item)
         if pred is not NOKEY:
             _put(self.by_pred, pred, key, value)
             if a1 is not NOKEY:
                 _put(self.by_arg, (pred, a1), key, value)
             if a2 is not NOKEY:
                 _put(self.by_arg2, (pred, a2), key, value)
+            if a3 is not NOKEY:
+                _put(self.by_arg3, (pred, a3), key, value)
 
     def add(self, item: Any) -> None:
         """Mark `item` present in this layer."""

@@ -111,20 +111,28 @@ class Database:
                 self.run_method(m, b)
 
     def _keys(self, pattern: Any, bindings: Optional[dict]):
-        """Index keys (predicate, first argument, second argument) usable for `pattern`, NOKEY where variable."""
+        """Index keys (predicate, first, second, third argument) usable for `pattern`, NOKEY where variable.
+
+        Only the first argument's key that is constant is given: that bucket is used."""
         if type(pattern) is not Cons:
-            return NOKEY, NOKEY, NOKEY
+            return NOKEY, NOKEY, NOKEY, NOKEY
         pk = self._const_key(pattern.car, bindings)
         if pk is NOKEY:
-            return NOKEY, NOKEY, NOKEY
+            return NOKEY, NOKEY, NOKEY, NOKEY
         rest = pattern.cdr
         if type(rest) is not Cons:
-            return pk, NOKEY, NOKEY
+            return pk, NOKEY, NOKEY, NOKEY
         ak = self._const_key(rest.car, bindings)
         if ak is not NOKEY:
-            return pk, ak, NOKEY  # the first argument's bucket is used: the second is not needed
+            return pk, ak, NOKEY, NOKEY
         more = rest.cdr
-        return pk, NOKEY, self._const_key(more.car, bindings) if type(more) is Cons else NOKEY
+        if type(more) is not Cons:
+            return pk, NOKEY, NOKEY, NOKEY
+        a2k = self._const_key(more.car, bindings)
+        if a2k is not NOKEY:
+            return pk, NOKEY, a2k, NOKEY
+        last = more.cdr
+        return pk, NOKEY, NOKEY, self._const_key(last.car, bindings) if type(last) is Cons else NOKEY
 
     def _const_key(self, x: Any, bindings: Optional[dict]) -> Any:
         if type(x) is Symbol:
@@ -145,7 +153,7 @@ class Database:
         """(item, bindings) for every visible item matching `pattern` (only the first if `first`)."""
         if type(ctx) is not Context:
             ctx = self.context(ctx, pattern)
-        pk, ak, a2k = self._keys(pattern, bindings)
+        pk, ak, a2k, a3k = self._keys(pattern, bindings)
         env = self.env
         b0 = bindings or {}
         out = []
@@ -158,11 +166,14 @@ class Database:
             mode, k2 = 2, (pk, ak)
         elif a2k is not NOKEY:
             mode, k2 = 3, (pk, a2k)
+        elif a3k is not NOKEY:
+            mode, k2 = 4, (pk, a3k)
         else:
             mode = 1
         for layer in layers:
             bucket = (layer.by_arg.get(k2) if mode == 2 else layer.by_pred.get(pk) if mode == 1
-                      else layer.by_arg2.get(k2) if mode == 3 else layer.entries)
+                      else layer.by_arg2.get(k2) if mode == 3 else layer.by_arg3.get(k2) if mode == 4
+                      else layer.entries)
             if not bucket:
                 continue
             for k, item in bucket.items():
