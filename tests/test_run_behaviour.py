@@ -316,6 +316,31 @@ def test_a_hypothetical_plan_is_kept_while_none_of_its_facts_is_found_false(tmp_
         executor.Planner = old
 
 
+def test_a_search_step_carries_on_the_last_steps_world_as_replay_would_build_it(monkeypatch):
+    """Every local world a search step carries on from the alternative's last step has the
+    facts, marks and order that replaying the plan from its root gives (Example I's run)."""
+    import hy  # noqa: F401
+    from interpreter.planner import search
+
+    carried = []
+    orig = search.Planner.carry_world
+
+    def checked(self, alt, pcs, i):
+        w = orig(self, alt, pcs, i)
+        if w is not None:
+            ctx, added = self.world.push(), set()
+            self.replay(alt.root, ctx, added, pcs, i)
+            marks = lambda c: [(k, v) for k, v in c.layers[0].entries.items()]
+            assert marks(w[0]) == marks(ctx) and w[1] == added
+            carried.append(i)
+        return w
+
+    monkeypatch.setattr(search.Planner, "carry_world", checked)
+    goals, w = example_spec("1")
+    r = solve(goals, None, w)
+    assert r.satisfied() and len(carried) > 100
+
+
 def test_a_trip_to_look_ends_once_what_it_went_for_is_known():
     """Not in the thesis: a trip to look (look-for) is unwound when one of its facts is
     known, wherever the robot is then; a trip whose facts are all still unknown goes on."""

@@ -22,7 +22,9 @@
   "One candidate plan for a goal: its tree, its rank threshold and its unknown-failures."
   (defn __init__ [self root threshold]
     ;; expanded: the conditions this plan or its ancestors planned by an action
-    (setv self.root root self.threshold threshold self.failures [] self.expanded #{}))
+    ;; world-at: the local world of its last search step (Planner.local-world)
+    (setv self.root root self.threshold threshold self.failures [] self.expanded #{}
+          self.world-at None))
   (defn clone [self]
     "A copy that can go its own way."
     (setv a (Alternative (.clone self.root) self.threshold))
@@ -210,7 +212,7 @@
           (return [#("complete" alt)])))
     (setv #(pcs i e) found)
     (setv cond (instantiate e.cond pcs.bindings))
-    (setv world (.local-world self alt pcs i))
+    (setv world (.local-world self alt pcs i e))
     ;; The Lisp programs run below see this entry and this world (LINKAID only moves
     ;; pending entries, which change no world, so the world stays valid).
     (setv self.current #(alt pcs e (get world 0)))
@@ -422,10 +424,46 @@
   ;; ------------------------------------------------------------------
   ;; World models (6.9.2): the local world at a point of a plan
 
-  (defn local-world [self alt pcs i]
+  (defn local-world [self alt pcs i [e None]]
     "The world just before entry i of pcs: (context, facts-added-by-the-plan)."
-    (setv ctx (.push self.world) added (set))
-    (.replay self alt.root ctx added pcs i)
+    ;; e: the entry at i, for a search step; the world is then kept on the alternative
+    ;; and the next step's carried on from it where it can be (carry-world).
+    (setv w (when e (.carry-world self alt pcs i)))
+    (when (is w None)
+      (setv ctx (.push self.world) added (set))
+      (.replay self alt.root ctx added pcs i)
+      (setv w #(ctx added)))
+    (when e
+      (setv alt.world-at #(pcs e (dict pcs.bindings) (get w 0) (get w 1)
+                           (.stamp (get w 0)) (.stamp self.world))))
+    w)
+
+  (defn carry-world [self alt pcs i]
+    "The world before entry i of pcs carried on from the one the alternative's last step had, or None."
+    ;; Exactly what replay gives when only that step's entry (and its frame's
+    ;; bindings) changed the plan before i: i is later in the same frame, or in the
+    ;; new subplan that satisfied the entry.  Anything else, or a world or context
+    ;; changed meanwhile (an observation, a Lisp program), is replayed from the root.
+    (setv at alt.world-at)
+    (when (is at None) (return None))
+    (setv #(p e b ctx added s ws) at)
+    (when (or (!= (.stamp ctx) s) (!= (.stamp self.world) ws)) (return None))
+    (setv j (next (gfor #(k x) (enumerate p.entries) :if (is x e) k) None))
+    (cond (is j None) (return None)
+          (and (is pcs p) (< j i)) (setv start j)
+          (and (= e.kind SUB) (is pcs e.sub.ex.pcs)) (setv start 0)
+          True (return None))
+    ;; New bindings of e's frame may make an earlier assumption of it ground.
+    (when (and (!= p.bindings b)
+               (any (gfor x (cut p.entries 0 j) (= x.kind ASSUMPTION))))
+      (return None))
+    (for [k (range start i)]
+      (setv x (get pcs.entries k))
+      (cond
+        (= x.kind SUB) (.replay self x.sub ctx added None None)
+        (= x.kind ASSUMPTION)
+        (do (setv c (instantiate x.cond pcs.bindings))
+            (when (.ground? self c) (.add ctx c) (.add added c)))))
     #(ctx added))
 
   (defn replay [self node ctx added stop-pcs stop-i]
