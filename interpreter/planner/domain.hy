@@ -21,7 +21,8 @@
           self.max-rank 5
           self.-rank-cache {}
           self.-by-predicate {}
-          self.-operators-for #(None {})))   ; (model stamp, goal -> operators-for's answer)
+          self.-operators-for #(None {})    ; (model stamp, goal -> operators-for's answer)
+          self.-always-alterable {}))
 
   (defn operators-for [self goal]
     "Each operator whose pattern matches goal, with the operator-side bindings."
@@ -95,6 +96,21 @@
     (for [#(m mb) (.db.matching-methods self (S "DENIED") fact {})]
       (.extend out (lisp-items (.db.run-method self m mb))))
     out)
+
+  (defn always-alterable? [self head]
+    "True when every condition headed by the symbol head is alterable: no RANK method that could match one gives the maximum."
+    (setv hit (.get self.-always-alterable head))
+    (when (is hit None)
+      (setv hit (< 1 self.max-rank))
+      (for [m (.methods self.db (S "RANK"))]
+        (setv p m.pattern)
+        (when (and (or (not (isinstance p Cons)) (not (isinstance (car p) Symbol))
+                       (is-var (car p)) (= (car p) head))
+                   (>= m.body self.max-rank))
+          (setv hit False)
+          (break)))
+      (setv (get self.-always-alterable head) hit))
+    hit)
 
   (defn alterable? [self cond]
     "True when some operator can change a condition of this predicate (rank below the maximum)."

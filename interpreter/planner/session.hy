@@ -240,6 +240,13 @@
       (.append (.setdefault by-head (if (isinstance oc Cons) (car oc) None) []) #(oc e)))
     (for [#(op2 mb) (.domain.operators-for self c)]
       (setv needed (lfor #(rank p) op2.preconditions :if (> rank 1) p))
+      ;; A needed condition of a predicate no other entry has, and that no model fact can
+      ;; meet (always alterable), is met by no cover: the search is not made.
+      (when (any (gfor p needed
+                       :setv head (if (isinstance p Cons) (car p) None)
+                       (and (isinstance head Symbol) (not (is-var head)) (not-in head by-head)
+                            (.domain.always-alterable? self head))))
+        (continue))
       (setv used (.cover self needed mb own by-head))
       (when (is-not used None)
         (return (from-iter (+ [(S "T")]
