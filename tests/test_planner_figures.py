@@ -91,22 +91,3 @@ def test_thesis_text_prints_ranks_with_point(session):
     text = session.outline_text(alts, one_line=True)
     assert "(1. (NEXTTO HAIRRY-REASONER BOX6))" in text
     assert text.startswith("(MG")
-
-
-def test_the_plans_a_search_returns_share_no_entry_with_each_other_or_the_paths_set_aside():
-    """The search's copies of a plan share its satisfied entries; the plans it returns are each
-    given their own, so that adding a shortcut or replanning one changes no other."""
-    import hy  # noqa: F401
-    from interpreter.planner.plan import walk_entries
-    from interpreter.planner.search import Planner
-    from interpreter.planner.session import Session
-    s = Session()
-    planner = Planner(s)
-    done = planner.plan("MG", read_all("(NEXTTO BOX6 BOX1)")[0], s.initial())
-    assert len(done) > 1 and planner.set_aside
-    owners = {}
-    for n, alt in enumerate(done + planner.set_aside):
-        for _, _, e in walk_entries(alt.root):
-            owners.setdefault(id(e), set()).add(n)
-    returned = set(range(len(done)))
-    assert all(len(ns & returned) <= 1 and (not ns & returned or len(ns) == 1) for ns in owners.values())

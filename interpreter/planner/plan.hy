@@ -27,15 +27,12 @@
           self.saving (.get kw "saving" 0)  ; SHORTCUT: the actions it saves when taken
           self.linkaids (.get kw "linkaids" [])  ; ((assumption-name cond doors) ...)
           self.missing (.get kw "missing")))     ; observation environment if unknown
-  (defn clone [self [share False]]
-    "A copy whose sub-plan is copied too; with share, a FACT or ASSUMPTION entry is itself."
-    ;; share: the search's copies, which only ever change PENDING entries (and the
-    ;; SUB entries above them), share the satisfied ones.
-    (when (and share (in self.kind #(FACT ASSUMPTION))) (return self))
+  (defn clone [self]
+    "A copy whose sub-plan is copied too."
     ;; Without __init__, its attributes copied in one: the search clones entries at every step.
     (setv e (.__new__ Entry Entry) d (.copy self.__dict__))
     (setv (get d "linkaids") (list self.linkaids))
-    (when self.sub (setv (get d "sub") (.clone self.sub share)))
+    (when self.sub (setv (get d "sub") (.clone self.sub)))
     (setv e.__dict__ d)
     e))
 
@@ -43,18 +40,18 @@
   "A PRECONDITIONS frame: the operator's preconditions, its alist, its entries."
   (defn __init__ [self name op bindings entries]
     (setv self.name name self.op op self.bindings bindings self.entries entries))
-  (defn clone [self [share False]]
-    "A copy with its entries copied (share: see Entry.clone)."
+  (defn clone [self]
+    "A copy with its entries copied."
     (PcsNode self.name self.op (dict self.bindings)
-             (lfor e self.entries (.clone e share)))))
+             (lfor e self.entries (.clone e)))))
 
 (defclass ExNode []
   "An EXECUTE frame: applies one operator once its PCS is satisfied."
   (defn __init__ [self name exec-name op pcs]
     (setv self.name name self.exec-name exec-name self.op op self.pcs pcs))
-  (defn clone [self [share False]]
+  (defn clone [self]
     "A copy with its PCS copied."
-    (ExNode self.name self.exec-name self.op (.clone self.pcs share)))
+    (ExNode self.name self.exec-name self.op (.clone self.pcs)))
   (defn action [self instantiate]
     "The action form, instantiated with the PCS bindings."
     (instantiate self.op.action self.pcs.bindings)))
@@ -63,9 +60,9 @@
   "A condition frame (MAINGOAL, PRECONDITION, LINKCONDITION, SHORTCUT)."
   (defn __init__ [self kind name goal ex]
     (setv self.kind kind self.name name self.goal goal self.ex ex))
-  (defn clone [self [share False]]
+  (defn clone [self]
     "A copy of the whole plan below this condition."
-    (CondNode self.kind self.name self.goal (.clone self.ex share))))
+    (CondNode self.kind self.name self.goal (.clone self.ex))))
 
 ;;; ====================================================================
 ;;; Walking a plan in execution order

@@ -25,9 +25,9 @@
     ;; world-at: the local world of its last search step (Planner.local-world)
     (setv self.root root self.threshold threshold self.failures [] self.expanded #{}
           self.world-at None))
-  (defn clone [self [share False]]
-    "A copy that can go its own way (share: its satisfied entries shared, for the search)."
-    (setv a (Alternative (.clone self.root share) self.threshold))
+  (defn clone [self]
+    "A copy that can go its own way."
+    (setv a (Alternative (.clone self.root) self.threshold))
     (setv a.failures (list self.failures) a.expanded (set self.expanded))
     a))
 
@@ -159,18 +159,13 @@
     ;; The paths set aside are kept: a replan may resume them, and what they rest on
     ;; may still be worth seeing.
     (setv self.set-aside (lfor g groups bp g.backpoints a bp a))
-    (lfor g groups (.own self g.done)))
-
-  (defn own [self alts]
-    "alts, each given a plan of its own: the search's copies share satisfied entries, and plans are changed later."
-    (for [a alts] (setv a.root (.clone a.root)))
-    alts)
+    (lfor g groups g.done))
 
   (defn search [self live]
     "Breadth-first search until some alternatives are complete; return those."
     (setv g (SearchGroup live))
     (while (not g.finished) (.search-round self g))
-    (.own self g.done))
+    g.done)
 
   (defn limit-error [self limit message]
     "The PlanningError of a search cut short; its limit (steps or seconds) says which."
@@ -290,18 +285,13 @@
 
   (defn use-facts [self alt pcs i e hits]
     "Satisfy entry i by the first hit; each further hit becomes an EXTENSION (6.6.3)."
-    ;; The extensions are copied before entry i is satisfied: a copy shares the
-    ;; satisfied entries, and each extension's entry i is its own.  Each gets the first
-    ;; hit's bindings under its own, as when it was copied after them.
-    (setv results [] first-b (.bare-bindings self (get (get hits 0) 1))
-          extensions (lfor _ (range 1 (len hits)) (.clone alt True)))
+    (setv results [])
     (for [#(k #(fact b label)) (enumerate hits)]
       (if (= k 0)
           (setv target alt tpcs pcs)
-          (do (setv target (get extensions (- k 1))
-                    tpcs (.find-pcs self target pcs.name)
-                    tpcs.name (.cgen self "PCS"))
-              (.update tpcs.bindings first-b)))
+          (setv target (.clone alt)
+                tpcs (.find-pcs self target pcs.name)
+                tpcs.name (.cgen self "PCS")))
       (.update tpcs.bindings (.bare-bindings self b))
       (setv te (get tpcs.entries i))
       (setv te.kind FACT te.cond fact te.db (if (isinstance label str) (S label) label)
@@ -363,7 +353,7 @@
     (when (.transposed? self alt cond) (return []))
     (setv results [] ops (.operators-for self cond (get self.current 3)))
     (for [#(k #(op mb)) (enumerate ops)]
-      (setv target (if (= k 0) alt (.clone alt True)))
+      (setv target (if (= k 0) alt (.clone alt)))
       (setv tpcs (.find-pcs self target pcs.name))
       (setv te (get tpcs.entries i))
       (setv te.kind SUB te.cond cond
