@@ -114,6 +114,11 @@
 
   (defn alterable? [self cond]
     "True when some operator can change a condition of this predicate (rank below the maximum)."
+    ;; The planner asks this at every step: a predicate whose every rank is below the
+    ;; maximum needs no rank looked up.
+    (setv head (if (isinstance cond Cons) (car cond) None))
+    (when (and (isinstance head Symbol) (not (is-var head)) (.always-alterable? self head))
+      (return True))
     (< (.rank self cond) self.max-rank))
 
   (defn check-goal [self goal]
