@@ -3,8 +3,8 @@
 A Layer records items present and items absent.  A Context is a list of layers searched
 in order: the first layer that mentions an item decides, so an absent marker in a newer
 layer hides the item in an older one.  Layers are indexed by predicate (the car) and by
-(predicate, first argument) when the first argument is an atom, so lookups never scan
-the database.  Pushing a context shares the older layer objects.
+(predicate, first, second or third argument) when that argument is an atom, so lookups
+never scan the database.  Pushing a context shares the older layer objects.
 """
 
 from typing import Any, Iterator, List, Optional
@@ -104,15 +104,18 @@ def atom_key(x: Any) -> Any:
 
 
 def index_keys(item: Any):
-    """(predicate key, first-argument key, second-argument key) of an item, NOKEY where not indexable."""
+    """(predicate, first-, second- and third-argument keys) of an item, NOKEY where not indexable."""
     if type(item) is not Cons:
-        return NOKEY, NOKEY, NOKEY
+        return NOKEY, NOKEY, NOKEY, NOKEY
     pred = atom_key(item.car)
     rest = item.cdr
     if type(rest) is not Cons:
-        return pred, NOKEY, NOKEY
+        return pred, NOKEY, NOKEY, NOKEY
     more = rest.cdr
-    return pred, atom_key(rest.car), atom_key(more.car) if type(more) is Cons else NOKEY
+    if type(more) is not Cons:
+        return pred, atom_key(rest.car), NOKEY, NOKEY
+    last = more.cdr
+    return pred, atom_key(rest.car), atom_key(more.car), atom_key(last.car) if type(last) is Cons else NOKEY
 
 
 def _put(index: dict, versions: dict, bucket: Any, key: Any, value: Any) -> None:
@@ -127,7 +130,7 @@ def _put(index: dict, versions: dict, bucket: Any, key: Any, value: Any) -> None
 class Layer:
     """One context layer: items marked present or absent, indexed for lookup."""
 
-    __slots__ = ("entries", "by_pred", "by_arg", "by_arg2", "name", "version", "changes")
+    __slots__ = ("entries", "by_pred", "by_arg", "by_arg2", "by_arg3", "name", "version", "changes")
 
     def __init__(self, present=(), absent=(), name: Optional[str] = None) -> None:
         self.version = 0           # counts the marks: what was computed from the layer is stale when it moves
@@ -137,9 +140,12 @@ class Layer:
         # (pred key, second arg key) -> {key: item or ABSENT}: for patterns whose first
         # argument is a variable, as (CONNECTS ?D R4 ?R) is in the thesis's programs.
         self.by_arg2: dict = {}
-        # the marks made in each bucket, per index (BUCKETS order): what was read from a
-        # bucket still holds while its count stays (restrictions.py keeps tests by it)
-        self.changes = ({}, {}, {})
+        # (pred key, third arg key) -> {key: item or ABSENT}: for patterns whose first two
+        # arguments are variables, as the robot's (CONNECTS ?DX ?RY =?RX) into a room.
+        self.by_arg3: dict = {}
+        # the marks made in each bucket, per index (by_pred, by_arg, by_arg2, by_arg3): what
+        # was read from a bucket still holds while its count stays (restrictions.py keeps tests by it)
+        self.changes = ({}, {}, {}, {})
         self.name = name
         for item in present:
             self.add(item)
@@ -151,7 +157,7 @@ class Layer:
             key = item_key(item)
         self.version += 1
         self.entries[key] = value
-        pred, a1, a2 = index_keys(item)
+        pred, a1, a2, a3 = index_keys(item)
         if pred is not NOKEY:
             changes = self.changes
             _put(self.by_pred, changes[0], pred, key, value)
@@ -159,6 +165,8 @@ class Layer:
                 _put(self.by_arg, changes[1], (pred, a1), key, value)
             if a2 is not NOKEY:
                 _put(self.by_arg2, changes[2], (pred, a2), key, value)
+            if a3 is not NOKEY:
+                _put(self.by_arg3, changes[3], (pred, a3), key, value)
 
     def add(self, item: Any) -> None:
         """Mark `item` present in this layer."""
@@ -170,8 +178,8 @@ class Layer:
         self._mark(item, ABSENT)
 
     def bucket_marks(self, index: int, bucket: Any) -> int:
-        """How many marks bucket `bucket` of index `index` (0 predicate, 1 first, 2 second argument; 3 all) has had."""
-        return self.version if index == 3 else self.changes[index].get(bucket, 0)
+        """How many marks bucket `bucket` of index `index` (0 predicate, 1-3 first to third argument; 4 all) has had."""
+        return self.version if index == 4 else self.changes[index].get(bucket, 0)
 
     def mentions(self, item: Any) -> bool:
         """True if this layer says anything (present or absent) about `item`."""

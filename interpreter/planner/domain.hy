@@ -21,14 +21,24 @@
                                (operator-from-method m.form))
           self.max-rank 5
           self.-rank-cache {}
-          self.-by-predicate {}))
+          self.-by-predicate {}
+          self.-operators-for #(None {})    ; (model stamp, goal -> operators-for's answer)
+          self.-always-alterable {}))
 
   (defn operators-for [self goal]
     "Each operator whose pattern matches goal, with the operator-side bindings."
+    ;; Kept until the real-world model changes: the planner asks this of the same
+    ;; conditions at many steps, and a pattern's restrictions (BOX?, ROOM?, ...) read
+    ;; the types in that model.
+    (setv stamp (.stamp (.named self.db "INITIAL")))
+    (when (!= (get self.-operators-for 0) stamp) (setv self.-operators-for #(stamp {})))
+    (setv memo (get self.-operators-for 1) hit (.get memo goal))
+    (when (is-not hit None) (return (list hit)))
     (setv out [])
     (for [op (.-operators-about self goal)]
       (setv r (.match-method self op.pattern goal))
       (when (is-not r None) (.append out #(op r))))
+    (setv (get memo goal) (list out))
     out)
 
   (defn -operators-about [self goal]
@@ -88,8 +98,28 @@
       (.extend out (lisp-items (.db.run-method self m mb))))
     out)
 
+  (defn always-alterable? [self head]
+    "True when every condition headed by the symbol head is alterable: no RANK method that could match one gives the maximum."
+    (setv hit (.get self.-always-alterable head))
+    (when (is hit None)
+      (setv hit (< 1 self.max-rank))
+      (for [m (.methods self.db (S "RANK"))]
+        (setv p m.pattern)
+        (when (and (or (not (isinstance p Cons)) (not (isinstance (car p) Symbol))
+                       (is-var (car p)) (= (car p) head))
+                   (>= m.body self.max-rank))
+          (setv hit False)
+          (break)))
+      (setv (get self.-always-alterable head) hit))
+    hit)
+
   (defn alterable? [self cond]
     "True when some operator can change a condition of this predicate (rank below the maximum)."
+    ;; The planner asks this at every step: a predicate whose every rank is below the
+    ;; maximum needs no rank looked up.
+    (setv head (if (isinstance cond Cons) (car cond) None))
+    (when (and (isinstance head Symbol) (not (is-var head)) (.always-alterable? self head))
+      (return True))
     (< (.rank self cond) self.max-rank))
 
   (defn check-goal [self goal]

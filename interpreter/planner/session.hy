@@ -223,12 +223,30 @@
     (setv #(alt pcs here _) self.planner.current)
     (setv own (lfor e pcs.entries :if (is-not e here)
                     #((instantiate e.cond pcs.bindings) e)))
+    ;; The answer rests on c, the other entries (as written, and which are still
+    ;; pending) and the model's unalterable facts: kept for the planning, whose
+    ;; alternatives reach the same operator's frame for the same door or room often.
+    (setv key #(c (tuple (gfor #(oc e) own #(oc (= e.kind PENDING)))) (.stamp (.initial self)))
+          memo self.planner.dominated)
+    (when (in key memo) (return (get memo key)))
+    (setv (get memo key) (.dominated-by self c own))
+    (get memo key))
+
+  (defn dominated-by [self c own]
+    "(T pending...) when the frame whose other entries are own dominates an operator that achieves c, else NIL."
     ;; The entries by predicate: a condition is matched only against its own kind.
     (setv by-head {})
     (for [#(oc e) own]
       (.append (.setdefault by-head (if (isinstance oc Cons) (car oc) None) []) #(oc e)))
     (for [#(op2 mb) (.domain.operators-for self c)]
       (setv needed (lfor #(rank p) op2.preconditions :if (> rank 1) p))
+      ;; A needed condition of a predicate no other entry has, and that no model fact can
+      ;; meet (always alterable), is met by no cover: the search is not made.
+      (when (any (gfor p needed
+                       :setv head (if (isinstance p Cons) (car p) None)
+                       (and (isinstance head Symbol) (not (is-var head)) (not-in head by-head)
+                            (.domain.always-alterable? self head))))
+        (continue))
       (setv used (.cover self needed mb own by-head))
       (when (is-not used None)
         (return (from-iter (+ [(S "T")]
