@@ -22,23 +22,16 @@
           self.max-rank 5
           self.-rank-cache {}
           self.-by-predicate {}
-          self.-operators-for #(None {})    ; (model stamp, goal -> operators-for's answer)
           self.-always-alterable {}))
 
   (defn operators-for [self goal]
     "Each operator whose pattern matches goal, with the operator-side bindings."
-    ;; Kept until the real-world model changes: the planner asks this of the same
-    ;; conditions at many steps, and a pattern's restrictions (BOX?, ROOM?, ...) read
-    ;; the types in that model.
-    (setv stamp (.stamp (.named self.db "INITIAL")))
-    (when (!= (get self.-operators-for 0) stamp) (setv self.-operators-for #(stamp {})))
-    (setv memo (get self.-operators-for 1) hit (.get memo goal))
-    (when (is-not hit None) (return (list hit)))
+    ;; Not kept per condition: the restrictions' answers (BOX?, ROOM?, ...) are kept
+    ;; exactly (conniver/restrictions.py), and keeping this as well saved nothing measurable.
     (setv out [])
     (for [op (.-operators-about self goal)]
       (setv r (.match-method self op.pattern goal))
       (when (is-not r None) (.append out #(op r))))
-    (setv (get memo goal) (list out))
     out)
 
   (defn -operators-about [self goal]
