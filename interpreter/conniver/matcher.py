@@ -311,6 +311,20 @@ def pattern_vars(x: Any, out: Optional[dict] = None) -> dict:
     return out
 
 
+def env_var_names(x: Any) -> set:
+    """The names X of the =?X symbols anywhere in x: the values a match of x reads."""
+    out = set()
+    stack = [x]
+    while stack:
+        y = stack.pop()
+        if type(y) is Cons:
+            stack.append(y.car)
+            stack.append(y.cdr)
+        elif type(y) is Symbol and y[:2] == "=?" and len(y) > 2:
+            out.add(Symbol(y[2:]))
+    return out
+
+
 def _names_var(x: Any) -> bool:
     """True for ?X or =?X (what var_name gives a name of), without making the name."""
     return type(x) is Symbol and (x[:1] == "?" and len(x) > 1 or x[:2] == "=?" and len(x) > 2)

@@ -9,7 +9,7 @@ from typing import Any, Dict, List, Optional
 from ..data import Cons, Symbol, to_str
 from ..errors import LispRuntimeError
 from .contexts import NOKEY, atom_key
-from .matcher import check_pattern, is_var, pattern_vars
+from .matcher import check_pattern, env_var_names, is_var, pattern_vars
 
 KINDS = ("IF-NEEDED", "IF-ADDED", "IF-REMOVED")
 
@@ -21,19 +21,6 @@ _CODE_HEADS = {"PROG", "PROGN", "COND", "LET", "SETQ", "RETURN", "AND", "OR", "I
 def is_method_form(x: Any) -> bool:
     """True for a list headed by IF-NEEDED, IF-ADDED or IF-REMOVED."""
     return type(x) is Cons and type(x.car) is Symbol and x.car in KINDS
-
-
-def _mentions_env_var(x: Any) -> bool:
-    """True when a =?X symbol occurs anywhere in x."""
-    stack = [x]
-    while stack:
-        y = stack.pop()
-        if type(y) is Cons:
-            stack.append(y.car)
-            stack.append(y.cdr)
-        elif type(y) is Symbol and y[:2] == "=?" and len(y) > 2:
-            return True
-    return False
 
 
 class Method:
@@ -65,7 +52,7 @@ class Method:
         self.pred_key = NOKEY if is_var(car) else atom_key(car)
         # Without =?X (read from the environment on the goal side only), matching the
         # pattern one way against a ground goal gives what two-way matching gives.
-        self.one_way = not _mentions_env_var(self.pattern)
+        self.one_way = not env_var_names(self.pattern)
 
     @property
     def body(self) -> Any:

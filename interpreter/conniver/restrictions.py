@@ -19,7 +19,7 @@ from typing import Any, Optional, Tuple
 
 from ..data import Cons, Symbol
 from .contexts import _TooLarge, item_key
-from .matcher import UNBOUND, var_name
+from .matcher import UNBOUND, env_var_names, var_name
 
 PURE_FUNCTIONS = ("HERE", "LIST", "CONS", "CAR", "CDR", "CAAR", "CADR", "CDAR", "CDDR",
                   "CADDR", "EQ", "EQUAL", "NULL", "NOT", "ATOM", "MEMQ", "MEMBER", "ASSQ",
@@ -208,13 +208,4 @@ class _Analysis:
 
     def _quoted(self, datum: Any, params: set) -> None:
         """A quoted pattern reads the value of each =?X in it."""
-        stack = [datum]
-        while stack:
-            y = stack.pop()
-            if type(y) is Cons:
-                stack.append(y.car)
-                stack.append(y.cdr)
-            elif type(y) is Symbol and y[:2] == "=?":
-                name = var_name(y)
-                if name is not None and name not in params:
-                    self.reads.add(name)
+        self.reads.update(env_var_names(datum) - params)
