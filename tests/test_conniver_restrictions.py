@@ -160,3 +160,18 @@ def test_instantiate_replaces_each_bound_variable(p, b):
     assert to_string(instantiate(p, b)) == to_string(ref_inst(p, b))
     if not b:
         assert instantiate(p, b) is p
+
+
+@given(DATA, st.dictionaries(st.sampled_from([Symbol("X"), Symbol("Y"), Symbol("T"), Symbol("=?Z")]),
+                             st.one_of(ATOMS, DATA)))
+def test_ground_key_is_the_key_of_the_instantiated_condition_when_it_is_ground(p, b):
+    """The observer's one walk (contexts.ground_key) agrees with instantiate, has_vars and item_key."""
+    from interpreter.conniver.contexts import ground_key, item_key
+    from interpreter.errors import LispRuntimeError
+    try:
+        c = instantiate(p, b)
+    except LispRuntimeError:  # a malformed (!R ...): the same error either way
+        with pytest.raises(LispRuntimeError):
+            ground_key(p, b)
+        return
+    assert ground_key(p, b) == (None if has_vars(c) else item_key(c))

@@ -11,6 +11,7 @@ from typing import Any, Iterator, List, Optional
 
 from ..data import CircularList, Cons, Symbol, equal, fold_cells
 from ..errors import LispRuntimeError
+from .matcher import UNBOUND, Link, bare_name, has_vars, instantiate
 
 # Tags that keep keys apart which Python would confuse: "FOO" vs FOO, 1 vs 1.0.
 _STR, _FLOAT, _DOT = object(), object(), object()
@@ -70,6 +71,79 @@ def _list_key(x: Cons, left: int, depth: int):
     if x is not None:
         out.append((_DOT, item_key(x)))
     return tuple(out), left
+
+
+class _Other(Exception):
+    """ground_key met what it leaves to instantiate and item_key."""
+
+
+GROUND_KEY_CELLS = 1_000   # larger conditions take the plain way
+
+
+def ground_key(pattern: Any, bindings: dict) -> Any:
+    """item_key(instantiate(pattern, bindings)) when that names no ?X or =?X (has_vars), else None."""
+    # One walk, no list built: the observer asks this of every condition of every open
+    # plan at each room the robot enters, most of them met before.
+    state = [GROUND_KEY_CELLS, False]   # cells left; a variable without a value met
+    try:
+        k = _ground_key(pattern, bindings, state)
+    except _Other:
+        c = instantiate(pattern, bindings)
+        return None if has_vars(c) else item_key(c)
+    return None if state[1] else k
+
+
+def _ground_value_key(x: Symbol, b: dict, state: list) -> Any:
+    """The key of what instantiate puts for the symbol x (?X, =?X or another starting so)."""
+    name = bare_name(x)
+    if name is False:
+        return x
+    v = b.get(name, UNBOUND)
+    if v is UNBOUND or type(v) is Link or has_vars(v):
+        state[1] = True   # the walk goes on: a (!R ...) further on is instantiate's to judge
+        return None
+    k = item_key(v)
+    if type(k) is _SharedKey:
+        raise _Other()
+    return k
+
+
+def _ground_key(x: Any, b: dict, state: list) -> Any:
+    """ground_key's walk of x; _Other for what it leaves to the plain way."""
+    t = type(x)
+    if t is Symbol:
+        c = x[:1]
+        if c == "?" or c == "=":
+            return _ground_value_key(x, b, state)
+        if x == "!R":
+            raise _Other()
+        return x
+    if t is not Cons:
+        return item_key(x)
+    out = []
+    while type(x) is Cons:
+        state[0] -= 1
+        if state[0] < 0:
+            raise _Other()
+        a = x.car
+        ta = type(a)
+        # Atoms here, not by a call each: most elements are.
+        if ta is Symbol:
+            c = a[:1]
+            if c == "?" or c == "=":
+                out.append(_ground_value_key(a, b, state))
+            elif a == "!R":
+                raise _Other()
+            else:
+                out.append(a)
+        elif ta is Cons:
+            out.append(_ground_key(a, b, state))
+        else:
+            out.append(item_key(a))
+        x = x.cdr
+    if x is not None:
+        raise _Other()  # a dotted tail: a list value there would be spliced in
+    return tuple(out)
 
 
 class _SharedKey:

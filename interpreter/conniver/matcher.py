@@ -240,8 +240,8 @@ def _value(name: str, b: dict, env: MatchEnv) -> Any:
 _INST_NAMES: Dict[str, Any] = {}
 
 
-def _inst_var(p: Symbol, b: dict, env: MatchEnv) -> Any:
-    """The value of variable symbol p (?X or =?X) where bound, else p; p itself for other symbols."""
+def bare_name(p: Symbol) -> Any:
+    """X for the symbol ?X or =?X, False for any other symbol."""
     name = _INST_NAMES.get(p)
     if name is None:
         if p[:1] == "?" and len(p) > 1:
@@ -251,6 +251,12 @@ def _inst_var(p: Symbol, b: dict, env: MatchEnv) -> Any:
         else:
             name = False
         _INST_NAMES[p] = name
+    return name
+
+
+def _inst_var(p: Symbol, b: dict, env: MatchEnv) -> Any:
+    """The value of variable symbol p (?X or =?X) where bound, else p; p itself for other symbols."""
+    name = bare_name(p)
     if name is False:
         return p
     v = b.get(name, UNBOUND)

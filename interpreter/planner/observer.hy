@@ -5,7 +5,7 @@
 (import interpreter.planner.lisp [car cdr cadr S lisp-items]
         interpreter.planner.plan [walk-entries conclusive-rooms CondNode FACT ASSUMPTION PENDING SHORTCUT]
         interpreter.conniver.matcher [instantiate has-vars]
-        interpreter.conniver.contexts [item-key]
+        interpreter.conniver.contexts [ground-key]
         interpreter.data [Cons lisp-list]
         interpreter.printer [to-string]
         interpreter.answers [question])
@@ -53,12 +53,11 @@
     (defn visit [root]
       (for [#(pcs _ e) (walk-entries root)]
         (when (in e.kind #(ASSUMPTION PENDING SHORTCUT))
-          (setv c (instantiate e.cond pcs.bindings))
-          ;; Keyed by item-key: a tuple hashes and compares without walking the list in Python.
-          (when (not (has-vars c))
-            (setv k (item-key c))
-            (when (not-in k seen)
-              (.add seen k) (.append out c))))
+          ;; Keyed by item-key (a tuple hashes and compares in C), made without building
+          ;; the condition: most are met again in another plan or entry.
+          (setv k (ground-key e.cond pcs.bindings))
+          (when (and (is-not k None) (not-in k seen))
+            (.add seen k) (.append out (instantiate e.cond pcs.bindings))))
         ;; A shortcut's own plan matters as much as the shortcut (9.2, R11).
         (when (= e.kind SHORTCUT)
           (visit (CondNode "SC" e.name e.cond e.sub)))))
