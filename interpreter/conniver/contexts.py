@@ -11,7 +11,7 @@ from typing import Any, Iterator, List, Optional
 
 from ..data import CircularList, Cons, Symbol, equal, fold_cells
 from ..errors import LispRuntimeError
-from .matcher import UNBOUND, Link, bare_name, has_vars, instantiate
+from .matcher import NO_ENV, UNBOUND, bare_name, has_vars, instantiate, var_value
 
 # Tags that keep keys apart which Python would confuse: "FOO" vs FOO, 1 vs 1.0.
 _STR, _FLOAT, _DOT = object(), object(), object()
@@ -98,8 +98,8 @@ def _ground_value_key(x: Symbol, b: dict, state: list) -> Any:
     name = bare_name(x)
     if name is False:
         return x
-    v = b.get(name, UNBOUND)
-    if v is UNBOUND or type(v) is Link or has_vars(v):
+    v = var_value(name, b, NO_ENV)   # instantiate's lookup: it is called here without an env
+    if v is UNBOUND or has_vars(v):
         state[1] = True   # the walk goes on: a (!R ...) further on is instantiate's to judge
         return None
     k = item_key(v)
@@ -181,15 +181,14 @@ def index_keys(item: Any):
     """(predicate, first-, second- and third-argument keys) of an item, NOKEY where not indexable."""
     if type(item) is not Cons:
         return NOKEY, NOKEY, NOKEY, NOKEY
-    pred = atom_key(item.car)
-    rest = item.cdr
-    if type(rest) is not Cons:
-        return pred, NOKEY, NOKEY, NOKEY
-    more = rest.cdr
-    if type(more) is not Cons:
-        return pred, atom_key(rest.car), NOKEY, NOKEY
-    last = more.cdr
-    return pred, atom_key(rest.car), atom_key(more.car), atom_key(last.car) if type(last) is Cons else NOKEY
+    keys = [atom_key(item.car), NOKEY, NOKEY, NOKEY]
+    cell = item.cdr
+    for i in (1, 2, 3):
+        if type(cell) is not Cons:
+            break
+        keys[i] = atom_key(cell.car)
+        cell = cell.cdr
+    return keys
 
 
 def _put(index: dict, versions: dict, bucket: Any, key: Any, value: Any) -> None:

@@ -128,20 +128,17 @@ class Database:
         pk = self._const_key(pattern.car, bindings)
         if pk is NOKEY:
             return NOKEY, NOKEY, NOKEY, NOKEY
-        rest = pattern.cdr
-        if type(rest) is not Cons:
-            return pk, NOKEY, NOKEY, NOKEY
-        ak = self._const_key(rest.car, bindings)
-        if ak is not NOKEY:
-            return pk, ak, NOKEY, NOKEY
-        more = rest.cdr
-        if type(more) is not Cons:
-            return pk, NOKEY, NOKEY, NOKEY
-        a2k = self._const_key(more.car, bindings)
-        if a2k is not NOKEY:
-            return pk, NOKEY, a2k, NOKEY
-        last = more.cdr
-        return pk, NOKEY, NOKEY, self._const_key(last.car, bindings) if type(last) is Cons else NOKEY
+        keys = [pk, NOKEY, NOKEY, NOKEY]
+        cell = pattern.cdr
+        for i in (1, 2, 3):
+            if type(cell) is not Cons:
+                break
+            k = self._const_key(cell.car, bindings)
+            if k is not NOKEY:
+                keys[i] = k
+                break
+            cell = cell.cdr
+        return keys
 
     def _const_key(self, x: Any, bindings: Optional[dict]) -> Any:
         if type(x) is Symbol:

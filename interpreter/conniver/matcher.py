@@ -68,11 +68,8 @@ NO_ENV = MatchEnv()   # read-only uses only (instantiate, two-way): it never cac
 
 def var_name(x: Any) -> Optional[Symbol]:
     """The bare variable name of ?X or =?X, else None (a lone ? is not a variable)."""
-    if type(x) is Symbol:
-        if x[:1] == "?":
-            return Symbol(x[1:]) if len(x) > 1 else None
-        if x[:2] == "=?" and len(x) > 2:
-            return Symbol(x[2:])
+    if type(x) is Symbol and (x[:1] == "?" or x[:1] == "="):
+        return bare_name(x) or None
     return None
 
 
@@ -226,12 +223,13 @@ def instantiate(pattern: Any, bindings: Optional[dict] = None, env: Any = None) 
     return _inst(pattern, bindings or {}, env or NO_ENV)
 
 
-def _value(name: str, b: dict, env: MatchEnv) -> Any:
+def var_value(name: Symbol, b: dict, env: MatchEnv) -> Any:
+    """X's value (name is X): from the bindings, else env's; UNBOUND if none (or a Link)."""
     v = b.get(name, UNBOUND)
     if v is UNBOUND:
         if env._lookup is None:
             return UNBOUND
-        v = env.lookup(Symbol(name))
+        v = env._lookup(name)
     return UNBOUND if isinstance(v, Link) else v
 
 
@@ -259,6 +257,7 @@ def _inst_var(p: Symbol, b: dict, env: MatchEnv) -> Any:
     name = bare_name(p)
     if name is False:
         return p
+    # var_value inline: instantiate is the planner's hot path (a call here costs ~1% of a run).
     v = b.get(name, UNBOUND)
     if v is UNBOUND:
         if env._lookup is None:
@@ -280,7 +279,7 @@ def _inst(p: Any, b: dict, env: MatchEnv) -> Any:
     if tc is Symbol:
         if car == BANG_R:
             v, _ = restriction(p)
-            val = _value(v[1:], b, env)
+            val = var_value(bare_name(v), b, env)
             return p if val is UNBOUND else val
         c = car[:1]
         new_car = _inst_var(car, b, env) if c == "?" or c == "=" else car

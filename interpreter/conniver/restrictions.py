@@ -18,7 +18,7 @@ symbol is not kept; a predicate that is not plain in this sense runs every time.
 from typing import Any, Optional, Tuple
 
 from ..data import Cons, Symbol
-from .contexts import _TooLarge, item_key
+from .contexts import item_key
 from .matcher import UNBOUND, env_var_names, var_name
 
 PURE_FUNCTIONS = ("HERE", "LIST", "CONS", "CAR", "CDR", "CAAR", "CADR", "CDAR", "CDDR",
@@ -75,10 +75,7 @@ class RestrictionMemo:
         deps = self._deps(fn)
         if deps is None:
             return interp.apply(pred, [datum]) is not None
-        try:
-            key = (pred, item_key(datum))
-        except _TooLarge:  # pragma: no cover - item_key handles its own large items
-            return interp.apply(pred, [datum]) is not None
+        key = (pred, item_key(datum))
         db = interp.db
         outer = db.reads
         hit = self.kept.get(key)
