@@ -1,4 +1,4 @@
-"""Shared fixtures: a fresh Lisp world per test and a helper that evaluates source text."""
+"""Shared fixtures: a fresh Lisp world per test (bare, or with the CONNIVER layer) and a helper that evaluates source text."""
 
 import sys
 
@@ -28,6 +28,17 @@ def python_recursion_limit(interpreter_recursion_limit):
 def interp():
     """A bare Lisp world (no CONNIVER layer), so these tests exercise only the evaluator."""
     return Interpreter(install_conniver=False)
+
+
+@pytest.fixture
+def lisp():
+    """A Lisp world with the CONNIVER layer: lisp(text) evaluates text and prints its last value; lisp.interp is the world."""
+    world = Interpreter()
+
+    def evaluate(text, file="test.lisp"):
+        return to_string(world.eval_text(text, file))
+    evaluate.interp = world
+    return evaluate
 
 
 def run(interp, source: str, file: str = "test.lisp") -> str:

@@ -3,18 +3,6 @@
 import pytest
 
 from interpreter.errors import LispRuntimeError
-from interpreter.evaluator import Interpreter
-from interpreter.printer import to_string
-
-
-@pytest.fixture
-def lisp():
-    interp = Interpreter()
-
-    def run(text, file="test.lisp"):
-        return to_string(interp.eval_text(text, file))
-    run.interp = interp
-    return run
 
 
 def test_thesis_6_29_to_6_32(lisp):

@@ -6,18 +6,7 @@ from hypothesis import given, strategies as st
 
 from interpreter.conniver.matcher import has_vars, instantiate, is_ground, var_name
 from interpreter.data import Cons, Symbol, from_iter
-from interpreter.evaluator import Interpreter
 from interpreter.printer import to_string
-
-
-@pytest.fixture
-def lisp():
-    interp = Interpreter()
-
-    def run(text):
-        return to_string(interp.eval_text(text, "test.lisp"))
-    run.interp = interp
-    return run
 
 
 def kept(lisp):
