@@ -8,6 +8,7 @@
         interpreter.planner.search [Planner]
         interpreter.planner.plan [walk-entries alternatives-form outline-text SUB PENDING executes]
         interpreter.conniver.matcher [match :as pmatch instantiate is-var]
+        interpreter.conniver.contexts [item-key]
         interpreter.data [Cons Symbol from-iter lisp-list equal]
         interpreter.evaluator [Interpreter]
         interpreter.paths [repo-root])
@@ -226,7 +227,9 @@
     ;; The answer rests on c, the other entries (as written, and which are still
     ;; pending) and the model's unalterable facts: kept for the planning, whose
     ;; alternatives reach the same operator's frame for the same door or room often.
-    (setv key #(c (tuple (gfor #(oc e) own #(oc (= e.kind PENDING)))) (.stamp (.initial self)))
+    ;; Keyed by item-key: tuples hash and compare in C, Cons cells walk in Python.
+    (setv key #((item-key c) (tuple (gfor #(oc e) own #((item-key oc) (= e.kind PENDING))))
+                (.stamp (.initial self)))
           memo self.planner.dominated)
     (when (in key memo) (return (get memo key)))
     (setv (get memo key) (.dominated-by self c own))
