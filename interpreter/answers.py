@@ -14,7 +14,7 @@ so a world that contradicts what was seen is an error.
 from typing import Callable, Iterable, List, Optional
 
 from .data import Pos
-from .errors import HairryError
+from .errors import HairryError, InputDataError
 from .printer import to_string
 
 # check(value) is None when the answer may go into the model, else the refusal to say.
@@ -22,7 +22,11 @@ Check = Optional[Callable[[bool], Optional[str]]]
 
 
 class EndOfAnswers(HairryError):
-    """No more answers: the script ran out, or the person ended input."""
+    """No more answers: the script ran out, or the person ended input (the goals are left unmet)."""
+
+
+class AnswersError(InputDataError):
+    """A script of answers with a line that is not yes or no (exit 65)."""
 
 
 YES = ("yes", "y", "t")
@@ -94,7 +98,7 @@ class ScriptAnswers:
             if not word:
                 continue
             if parse_answer(word) is None:
-                raise HairryError(f"an answer must be yes or no, not {word!r}", Pos(source, n, 1))
+                raise AnswersError(f"an answer must be yes or no, not {word!r}", Pos(source, n, 1))
             words.append(word)
         return cls(words, source)
 

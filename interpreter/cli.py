@@ -1,8 +1,8 @@
 """The `hairry` command: subcommands registered in a table, one exit-status policy.
 
-Exit statuses: 0 success, 64 usage, 65 syntax error, 66 missing input file,
-70 run-time error, 130 interrupted.  No traceback reaches the user for a
-mistake in their Lisp: `main` catches every HairryError.
+Every command ends with a status of STATUSES, and `exit_status` is the one place that
+maps an error to its status.  No traceback reaches the user: `main` turns every
+HairryError into its message, and Ctrl-C, a closed pipe or a bug into one line.
 """
 
 import argparse
@@ -10,14 +10,42 @@ import os
 import sys
 from typing import Callable, Dict, List, NamedTuple, Optional
 
-from .errors import HairryError, InputFileError, LispRuntimeError, LispSyntaxError, PlanningError
+from .answers import EndOfAnswers
+from .errors import HairryError, InputDataError, InputFileError, LispSyntaxError
+from .interrupts import escaping_cause
+from .paths import read_input
 
 EX_OK = 0
+EX_UNMET = 1
 EX_USAGE = 64
-EX_DATAERR = 65  # syntax error in the Lisp
-EX_NOINPUT = 66  # input file missing or unreadable
-EX_SOFTWARE = 70  # run-time error in the Lisp
+EX_DATAERR = 65
+EX_NOINPUT = 66
+EX_SOFTWARE = 70
 EX_INTERRUPTED = 130
+
+# The exit statuses of every command (sysexits.h's numbers where it has one); README.md shows this table.
+STATUSES = (
+    (EX_OK, "done: the program ran, every goal holds (or --help)"),
+    (EX_UNMET, "a goal is left unmet: the run ended without it, ran out of answers, or reached --run-seconds"),
+    (EX_USAGE, "usage: an unknown command or option, or an option's value out of its range"),
+    (EX_DATAERR, "bad input data: a syntax error in Lisp, a malformed world or answers file"),
+    (EX_NOINPUT, "cannot open input: a file named on the command line is missing, unreadable or not UTF-8"),
+    (EX_SOFTWARE, "error in the Lisp program or the planning: a run-time error, a bad goal, a search limit"),
+    (EX_INTERRUPTED, "interrupted by Ctrl-C"),
+)
+
+class RunLimitError(HairryError):
+    """A whole run reached its --run-seconds bound; its goals are left unmet (exit 1)."""
+
+
+# Error kind -> status, the first that matches; any other HairryError is EX_SOFTWARE.
+_ERROR_STATUS = (
+    (InputFileError, EX_NOINPUT),
+    (LispSyntaxError, EX_DATAERR),
+    (InputDataError, EX_DATAERR),
+    (EndOfAnswers, EX_UNMET),
+    (RunLimitError, EX_UNMET),
+)
 
 
 class Command(NamedTuple):
@@ -44,13 +72,17 @@ def command(name: str, help: str, configure: Callable[[argparse.ArgumentParser],
 
 def exit_status(err: HairryError) -> int:
     """The exit status for an error a user caused."""
-    if isinstance(err, InputFileError):
-        return EX_NOINPUT
-    if isinstance(err, LispSyntaxError):
-        return EX_DATAERR
-    if isinstance(err, (LispRuntimeError, PlanningError)):
-        return EX_SOFTWARE
-    return 1
+    for kind, status in _ERROR_STATUS:
+        if isinstance(err, kind):
+            return status
+    return EX_SOFTWARE
+
+
+def check_readable(paths, what: str) -> None:
+    """InputFileError (exit 66) unless every path (None ones skipped) is a readable UTF-8 file."""
+    for path in paths or ():
+        if path is not None:
+            read_input(path, what)
 
 
 def make_interpreter(args: argparse.Namespace):
@@ -67,15 +99,35 @@ def make_interpreter(args: argparse.Namespace):
     return interp
 
 
-def _positive(text: str) -> int:
-    """An argparse type: a whole number of at least 1."""
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"{text} is not a positive whole number")
-    return n
+def _number(kind: type, low, high) -> Callable[[str], object]:
+    """An argparse type: a number of `kind` (int or float) from low to high, else a usage error."""
+    what = ("a positive whole number" if low == 1 else "a whole number") if kind is int else "a number"
+
+    def parse(text: str):
+        try:
+            n = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not {what}") from None
+        if not low <= n <= high:  # also refuses nan
+            raise argparse.ArgumentTypeError(f"{text} is out of range: give {what} from {low} to {high}")
+        return n
+
+    return parse
+
+
+def add_number(p, flag: str, kind: type, low, high, help: str, default=argparse.SUPPRESS, metavar: str = "N",
+               shown_default=None) -> None:
+    """Add a numeric option whose range (and default) its help states; a value outside it is a usage error."""
+    shown = default if shown_default is None else shown_default
+    tail = f"{low} to {high}" + ("" if shown is argparse.SUPPRESS else f"; default {shown}")
+    p.add_argument(flag, type=_number(kind, low, high), default=default, metavar=metavar,
+                   help=f"{help} ({metavar} from {tail})")
+
+
+def add_search_limit(p: argparse.ArgumentParser, each: str = "") -> None:
+    """--max-steps N, the planner's search limit in steps."""
+    add_number(p, "--max-steps", int, 1, 100_000_000, f"the planner's search limit in steps{each}",
+               default=20000)
 
 
 def add_domain_option(p: argparse.ArgumentParser) -> None:
@@ -90,10 +142,10 @@ def add_lisp_limits(p: argparse.ArgumentParser) -> None:
     from .evaluator import DEFAULT_MAX_DEPTH, DEFAULT_MAX_STEPS
 
     # SUPPRESS: a subcommand's parser must not overwrite `hairry --max-depth N cmd` with None.
-    p.add_argument("--max-depth", type=_positive, metavar="N", default=argparse.SUPPRESS,
-                   help=f"limit on the depth of Lisp evaluation (default {DEFAULT_MAX_DEPTH})")
-    p.add_argument("--max-eval-steps", type=_positive, metavar="N", default=argparse.SUPPRESS,
-                   help=f"limit on the steps of each top-level Lisp evaluation (default {DEFAULT_MAX_STEPS})")
+    add_number(p, "--max-depth", int, 1, 100_000, "limit on the depth of Lisp evaluation",
+               shown_default=DEFAULT_MAX_DEPTH)
+    add_number(p, "--max-eval-steps", int, 1, 10**12, "limit on the steps of each top-level Lisp evaluation",
+               shown_default=DEFAULT_MAX_STEPS)
 
 
 # ============================================================ subcommands
@@ -118,20 +170,13 @@ def _configure_run(p: argparse.ArgumentParser) -> None:
     add_lisp_limits(p)
 
 
-@command("run", "evaluate a Lisp file (exit 65 on a syntax error, 70 on a run-time error)", _configure_run)
+@command("run", "evaluate a Lisp file (exit 65 on a syntax error, 66 if unreadable, 70 on a run-time error)",
+         _configure_run)
 def run_command(args: argparse.Namespace) -> int:
     """Evaluate every form of a file."""
     from .repl import run_source
 
-    try:
-        with open(args.file, encoding="utf-8") as f:
-            text = f.read()
-    except OSError as exc:
-        print(f"hairry: cannot open {args.file}: {exc.strerror or exc}", file=sys.stderr)
-        return EX_NOINPUT
-    except UnicodeDecodeError as exc:
-        print(f"hairry: {args.file} is not UTF-8 text: {exc.reason}", file=sys.stderr)
-        return EX_NOINPUT
+    text = read_input(args.file, "file")
     interp = make_interpreter(args)
     try:
         run_source(interp, text, args.file)
@@ -234,7 +279,29 @@ def parse_args(argv: Optional[List[str]] = None) -> argparse.Namespace:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
-    """Parse the arguments, run the command, turn user errors into messages and exit statuses."""
+    """Parse the arguments, run the command, turn every way it ends into a message and an exit status."""
+    try:
+        try:
+            return _run(argv)
+        except HairryError as err:
+            _say(err.format(_sources_of(err)))
+            return exit_status(err)
+        except Exception as exc:
+            cause = escaping_cause(exc)  # a Ctrl-C or closed pipe that a library wrapped in its own error
+            if cause is None:
+                return _internal_error(exc)
+            raise cause from None
+    except KeyboardInterrupt:
+        _say("interrupted")
+        return EX_INTERRUPTED
+    except BrokenPipeError:
+        # The reader of our output has gone (`hairry example 1 | head`): nothing is wrong.
+        _drop_stdout()
+        return EX_OK
+
+
+def _run(argv: Optional[List[str]]) -> int:
+    """Parse the arguments and run the command."""
     try:
         args = parse_args(argv)
     except SystemExit as exc:  # --help (0) or a usage error (2 from argparse)
@@ -243,28 +310,69 @@ def main(argv: Optional[List[str]] = None) -> int:
     run = getattr(args, "run", None) or default_command
     from .sandbox import command_line_roots
 
+    # Lisp LOADs may reach the directories of the domain files the user named.
+    with command_line_roots(os.path.dirname(os.path.abspath(f)) for f in getattr(args, "domain", None) or []):
+        return run(args)
+
+
+def _say(text: str) -> None:
+    """One message on stderr; a Ctrl-C or a closed stderr while writing it does not stop the exit."""
     try:
-        # Lisp LOADs may reach the directories of the domain files the user named.
-        with command_line_roots(os.path.dirname(os.path.abspath(f)) for f in getattr(args, "domain", None) or []):
-            return run(args)
-    except HairryError as err:
-        print(err.format(_sources_of(err)), file=sys.stderr)
-        return exit_status(err)
-    except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
-        return EX_INTERRUPTED
-    except BrokenPipeError:
-        return EX_OK
+        sys.stdout.flush()
+    except (OSError, ValueError, KeyboardInterrupt):
+        pass
+    try:
+        print(text, file=sys.stderr)
+    except (OSError, ValueError, KeyboardInterrupt):
+        pass
+
+
+def _internal_error(exc: Exception) -> int:
+    """A bug of hairry's: one line (the traceback too with HAIRRY_TRACEBACK=1), status 70."""
+    if os.environ.get("HAIRRY_TRACEBACK") == "1":
+        import traceback
+        _say("".join(traceback.format_exception(exc)).rstrip("\n"))
+    _say(f"hairry: internal error: {type(exc).__name__}: {exc} (HAIRRY_TRACEBACK=1 shows where)")
+    return EX_SOFTWARE
+
+
+def _drop_stdout() -> None:
+    """Point stdout at the null device, so that writing out what is left at exit cannot fail."""
+    try:
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, sys.stdout.fileno())
+        os.close(null)
+    except (OSError, ValueError, AttributeError):  # not a real file (a test's capture)
+        pass
+
+
+def _forgiving_stdio() -> None:
+    """Read stdin's bytes that are not UTF-8 (or the locale's encoding) as U+FFFD; write what cannot be shown escaped."""
+    for stream, errors in ((sys.stdin, "replace"), (sys.stdout, "backslashreplace"), (sys.stderr, "backslashreplace")):
+        try:
+            stream.reconfigure(errors=errors)
+        except (AttributeError, ValueError, OSError):  # closed, or not a text file of the process
+            pass
 
 
 def entry() -> int:
-    """The `hairry` command: main, in a process of its own."""
+    """The `hairry` command: main, in a process of its own; Ctrl-C at any moment is status 130 and one line."""
     import gc
+    import signal
 
-    # What is loaded by now lives as long as the process: out of the collector's walks
-    # (about 1% of Example I's instructions).  Not in main: tests call it many times.
-    gc.freeze()
-    return main()
+    status = EX_INTERRUPTED
+    try:
+        _forgiving_stdio()
+        # What is loaded by now lives as long as the process: out of the collector's walks
+        # (about 1% of Example I's instructions).  Not in main: tests call it many times.
+        gc.freeze()
+        status = main()
+    except KeyboardInterrupt:  # between the steps main guards
+        _say("interrupted")
+    finally:
+        # The process is ending: a Ctrl-C now would only interrupt its exit with a traceback.
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+    return status
 
 
 def _sources_of(err: HairryError):

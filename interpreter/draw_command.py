@@ -12,7 +12,7 @@ import argparse
 import os
 import sys
 
-from .cli import EX_NOINPUT, add_domain_option, add_lisp_limits, command, make_interpreter
+from .cli import add_domain_option, add_lisp_limits, add_number, add_search_limit, check_readable, command, make_interpreter
 from .errors import HairryError, PlanningError
 
 
@@ -32,7 +32,7 @@ def _configure(p: argparse.ArgumentParser) -> None:
     run.add_argument("--example", choices=["1", "2"], metavar="N",
                      help="run the thesis's Example N (1 or 2) against its world and draw it")
     f.add_argument("--title", help="the picture's heading")
-    f.add_argument("--scale", type=float, default=1.5, help="pixels per SVG unit of a PNG (default 1.5)")
+    _add_scale(f)
     f.add_argument("out", metavar="OUT.svg", help="the file to write (.svg, .png, or - for standard output)")
     add_lisp_limits(f)
 
@@ -43,11 +43,15 @@ def _configure(p: argparse.ArgumentParser) -> None:
     pl.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, e.g. '(INROOM BOX6 R16)'")
     add_domain_option(pl)
     pl.add_argument("--text", action="store_true", help="also print each plan as an indented text tree")
-    pl.add_argument("--max-steps", type=int, default=20000, metavar="N",
-                    help="the planner's search limit in steps (default 20000)")
-    pl.add_argument("--scale", type=float, default=1.5, help="pixels per SVG unit of a PNG (default 1.5)")
+    add_search_limit(pl)
+    _add_scale(pl)
     pl.add_argument("out", metavar="OUT.svg", help="the file to write (.svg, .png, or - for standard output)")
     add_lisp_limits(pl)
+
+
+def _add_scale(p: argparse.ArgumentParser) -> None:
+    """--scale S, the size of a PNG."""
+    add_number(p, "--scale", float, 0.1, 20, "pixels per SVG unit of a PNG", default=1.5, metavar="S")
 
 
 def _write(canvas, out: str, scale: float) -> None:
@@ -63,27 +67,15 @@ def _write(canvas, out: str, scale: float) -> None:
         raise HairryError(f"cannot write {out}: {exc.strerror or exc}")
 
 
-def _check_file(path: str, what: str) -> None:
-    if not os.path.isfile(path):
-        raise _Missing(f"cannot open {what} {path}")
-
-
-class _Missing(HairryError):
-    """An input file that is not there."""
-
-
 def draw_floor(domain=None, world=None, run=None, example=None, title=None, make_interp=lambda: None):
     """The Canvas of `hairry draw floor` (for tests and the REPL); make_interp() is each session's Lisp (None: a default one)."""
     import hy  # noqa: F401  -- the planning system is written in Hy
     from .draw.floor import Floor, RunTrace, known_states, render_floor
     from .planner.session import Session
 
-    for path in (domain or []):
-        _check_file(path, "domain file")
-    if world:
-        _check_file(world, "world file")
-    if run:
-        _check_file(run, "run file")
+    check_readable(domain, "domain file")
+    check_readable([world], "world file")
+    check_readable([run], "run file")
     trace, note = None, ""
     if example is not None:
         if domain:
@@ -124,8 +116,7 @@ def draw_plans(goal_texts, domain=None, max_steps=20000, interp=None):
     from .planner.session import Session
     from .printer import to_string
 
-    for path in (domain or []):
-        _check_file(path, "domain file")
+    check_readable(domain, "domain file")
     goals = parse_goals(goal_texts)
     session = Session(domain, interp)
     plans, texts = [], []
@@ -141,15 +132,11 @@ def draw_plans(goal_texts, domain=None, max_steps=20000, interp=None):
 def draw_command(args: argparse.Namespace) -> int:
     """Draw a floor plan or plans."""
     texts = []
-    try:
-        if args.kind == "floor":
-            canvas = draw_floor(args.domain, args.world, args.run_file, args.example, args.title,
-                                lambda: make_interpreter(args))
-        else:
-            canvas, texts = draw_plans(args.goals, args.domain, args.max_steps, make_interpreter(args))
-    except _Missing as exc:
-        print(f"hairry: {exc.message}", file=sys.stderr)
-        return EX_NOINPUT
+    if args.kind == "floor":
+        canvas = draw_floor(args.domain, args.world, args.run_file, args.example, args.title,
+                            lambda: make_interpreter(args))
+    else:
+        canvas, texts = draw_plans(args.goals, args.domain, args.max_steps, make_interpreter(args))
     _write(canvas, args.out, args.scale)
     if getattr(args, "text", False):
         print("\n\n".join(texts), file=sys.stderr if args.out == "-" else sys.stdout)

@@ -88,3 +88,7 @@ class PlanningError(HairryError):
 
 class InputFileError(HairryError):
     """A file named on the command line that cannot be read."""
+
+
+class InputDataError(HairryError):
+    """A file named on the command line whose contents a command cannot use (a malformed world)."""

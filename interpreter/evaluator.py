@@ -577,6 +577,8 @@ class Interpreter:
             e.named = False
             _locate(e, x)
             raise e from None
+        except BrokenPipeError:  # the reader of the output has gone: the command ends, no Lisp error
+            raise
         except Exception as exc:
             e = _runtime_error(_python_error_message(show(x.car), exc), x)
             _locate(e, x)
@@ -641,6 +643,8 @@ class Interpreter:
                 err = LimitError("out of memory")
                 err.named = False
                 raise err from None
+            except BrokenPipeError:  # the reader of the output has gone: the command ends, no Lisp error
+                raise
             except Exception as exc:
                 raise _runtime_error(_python_error_message(fn.name, exc)) from exc
         if t is Cons and fn.car == LAMBDA:

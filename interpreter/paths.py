@@ -3,7 +3,7 @@
 import os
 from typing import Optional
 
-from .errors import HairryError
+from .errors import HairryError, InputFileError
 
 
 def repo_root() -> str:
@@ -36,3 +36,14 @@ def lib_dir_or_none() -> Optional[str]:
     """lib/ if it exists, else None (LOAD's last place to look)."""
     path = os.path.join(repo_root(), "lib")
     return path if os.path.isdir(path) else None
+
+
+def read_input(path: str, what: str = "file") -> str:
+    """The text of a file named on the command line; InputFileError if it is unreadable or not UTF-8."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            return f.read()
+    except OSError as exc:
+        raise InputFileError(f"cannot read the {what} {path}: {exc.strerror or exc}") from None
+    except UnicodeDecodeError as exc:
+        raise InputFileError(f"cannot read the {what} {path}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None

@@ -3,8 +3,8 @@
 import argparse
 import os
 
-from .cli import add_domain_option, add_lisp_limits, command, make_interpreter
-from .errors import InputFileError, PlanningError
+from .cli import add_domain_option, check_readable, add_lisp_limits, command, make_interpreter
+from .errors import PlanningError
 
 
 def _configure(p: argparse.ArgumentParser) -> None:
@@ -49,9 +49,7 @@ def export_pddl_command(args: argparse.Namespace) -> int:
 
     outdir, goal_texts = _outdir_and_goals(args)
     goals = parse_goals(goal_texts)
-    for path in args.domain or []:
-        if not os.path.isfile(path) or not os.access(path, os.R_OK):
-            raise InputFileError(f"cannot read the domain file {path}")
+    check_readable(args.domain, "domain file")
     session = Session(args.domain, make_interpreter(args))
     stem = os.path.splitext(os.path.basename(args.domain[-1]))[0] if args.domain else "thesis-floor-plan"
     export = export_session(session, args.world, goals, name=stem, encoding=args.encoding, costs=args.costs)

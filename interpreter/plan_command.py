@@ -3,8 +3,9 @@
 import argparse
 import json
 
-from .cli import add_domain_option, add_lisp_limits, command, make_interpreter
+from .cli import add_domain_option, check_readable, add_lisp_limits, add_search_limit, command, make_interpreter
 from .errors import PlanningError
+from .interrupts import pass_on
 from .printer import pretty, to_string
 from .reader import read_all
 
@@ -23,9 +24,14 @@ def _configure(p: argparse.ArgumentParser) -> None:
                    help="list each unknown-failure of the planning and whether it became a shortcut")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--one-line", action="store_true", help="print each outline on one line, as the thesis does")
-    p.add_argument("--max-steps", type=int, default=20000, metavar="N",
-                   help="the planner's search limit in steps (default 20000)")
+    add_search_limit(p)
     add_lisp_limits(p)
+
+
+# A goal is one condition of the domain: a short list, a few levels deep at most.  The
+# bounds keep a huge or deeply nested one from reaching the planner's recursive code.
+MAX_GOAL_DEPTH = 100
+MAX_GOAL_CELLS = 10_000
 
 
 def parse_goals(texts):
@@ -35,8 +41,28 @@ def parse_goals(texts):
         data = read_all(text, f"<goal {n}>")
         if len(data) != 1:
             raise PlanningError(f"goal {n} must be exactly one list, such as (INROOM BOX6 R16); got {text!r}")
+        check_goal_size(data[0])
         goals.append(data[0])
     return goals
+
+
+def check_goal_size(goal) -> None:
+    """A PlanningError at the goal's position if it nests deeper than MAX_GOAL_DEPTH or has more than MAX_GOAL_CELLS cells."""
+    from .data import Cons
+
+    cells, stack = 0, [(goal, 1)]
+    while stack:  # iterative: a goal too deep to recurse over must still be refused
+        x, depth = stack.pop()
+        while type(x) is Cons:
+            cells += 1
+            if depth > MAX_GOAL_DEPTH or cells > MAX_GOAL_CELLS:
+                what = (f"nested more than {MAX_GOAL_DEPTH} lists deep" if depth > MAX_GOAL_DEPTH
+                        else f"longer than {MAX_GOAL_CELLS} elements")
+                raise PlanningError(f"a goal {what} cannot be planned; a goal is one condition, "
+                                    "a short list of atoms", getattr(goal, "pos", None))
+            if type(x.car) is Cons:
+                stack.append((x.car, depth + 1))
+            x = x.cdr
 
 
 def _reasons(session, alt):
@@ -152,6 +178,7 @@ def _plan_one(session, goal, max_steps):
     except RecursionError:
         raise PlanningError(f"planning {to_string(goal)} went too deep", getattr(goal, "pos", None))
     except Exception as exc:  # a planner bug or a domain the planner cannot read
+        pass_on(exc)
         raise PlanningError(f"internal error while planning {to_string(goal)}: "
                             f"{type(exc).__name__}: {exc}", getattr(goal, "pos", None))
 
@@ -161,6 +188,7 @@ def plan_command(args: argparse.Namespace) -> int:
     """Plan each goal, print the outlines (or JSON)."""
     from .planner.session import Session
     goals = parse_goals(args.goals)
+    check_readable(args.domain, "domain file")
     session = Session(args.domain, make_interpreter(args))
     plans, objects, found = [], [], set()
     for g in goals:

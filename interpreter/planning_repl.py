@@ -11,13 +11,15 @@ interrupted run leaves things as they were before it.
 """
 
 import argparse
-import os
 from typing import Any, Callable, List, Optional, TextIO
 
 from .answers import ScriptAnswers, TerminalAnswers
-from .cli import EX_NOINPUT, EX_OK, add_lisp_limits, command, make_interpreter
+from .cli import EX_OK, add_lisp_limits, exit_status, add_search_limit, check_readable, command, make_interpreter
 from .data import Cons
 from .errors import HairryError, IncompleteInput
+from .interrupts import pass_on
+from .paths import read_input
+from .plan_command import check_goal_size
 from .printer import to_string
 from .reader import read_all
 from .repl import CONTINUATION, Repl
@@ -63,8 +65,7 @@ def configure(p: argparse.ArgumentParser) -> None:
     source.add_argument("--answers", metavar="FILE",
                         help="answer the robot from this script of yes/no lines (used up across runs)")
     p.add_argument("--clock", action="store_true", help="stamp each transcript line with the clock")
-    p.add_argument("--max-steps", type=int, default=20000, metavar="N",
-                   help="the planner's search limit in steps, per planning (default 20000)")
+    add_search_limit(p, ", per planning")
 
 
 class _AfterHeader:
@@ -185,20 +186,17 @@ class PlanningRepl(Repl):
         if self.script is not None:
             self.script.rewind()
 
-    def _open(self) -> Optional[int]:
-        """Load the domain and check the world and answers files; an exit status if one is missing."""
-        for path in [*(self.domain or []), self.world_file, self.answers_file]:
-            if path is not None and not os.path.isfile(path):
-                self.complain(f"hairry: cannot open {path}: no such file")
-                return EX_NOINPUT
+    def _open(self) -> None:
+        """Load the domain and read the world and answers files (InputFileError if one cannot be read)."""
+        check_readable(self.domain, "domain file")
+        check_readable([self.world_file], "world file")
+        check_readable([self.answers_file], "answers file")
         self._fresh()
         if self.world_file is not None:
             from .world import World
             World.from_file(self.world_file, list(self.planning.initial().facts()))  # its errors, now
         if self.answers_file is not None:
-            with open(self.answers_file, encoding="utf-8") as f:
-                self.script = ScriptAnswers.from_text(f.read(), self.answers_file)
-        return None
+            self.script = ScriptAnswers.from_text(read_input(self.answers_file, "answers file"), self.answers_file)
 
     # ---------------------------------------------------------- the loop
 
@@ -207,9 +205,11 @@ class PlanningRepl(Repl):
         if self.interactive:
             self._setup_readline()
         try:
-            status = self._open()
-            if status is not None:
-                return status
+            try:
+                self._open()
+            except HairryError as err:  # a file that cannot be read or used: no session to start
+                self.complain(err.format(getattr(self.interp, "sources", None)))
+                return exit_status(err)
             want_goals = True
             while True:
                 try:
@@ -270,6 +270,7 @@ class PlanningRepl(Repl):
         hint = False
         for goal in data:
             try:
+                check_goal_size(goal)
                 self.planning.domain.check_goal(goal)
             except HairryError as err:
                 self._report(err, buffer)
@@ -306,6 +307,7 @@ class PlanningRepl(Repl):
             self.complain("error: the run went too deep; it is abandoned")
             return
         except Exception as exc:  # a planner bug: a message, not a traceback
+            pass_on(exc)
             self.complain(f"error: internal error during the run: {type(exc).__name__}: {exc}")
             return
         self.last = result

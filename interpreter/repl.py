@@ -6,6 +6,7 @@ import sys
 from typing import Any, Callable, List, Optional, TextIO, Tuple
 
 from .errors import HairryError, IncompleteInput
+from .interrupts import pass_on
 
 PROMPT = "* "
 CONTINUATION = "  "
@@ -255,7 +256,8 @@ class Repl:
         try:
             run_source(self.interp, buffer, STDIN, self._print_value, first_line=start + 1)
         except IncompleteInput as e:
-            if not final:
+            # Open only if the entry itself is: an open form in a LOADed file is that file's error.
+            if not final and (e.pos is None or e.pos.file == STDIN):
                 return False
             self._report(e, buffer)
         except HairryError as e:
@@ -263,6 +265,7 @@ class Repl:
         except RecursionError:  # e.g. a value nested too deeply to print
             self._report(HairryError("value nested too deeply to print"), buffer)
         except Exception as exc:  # a bug must not end the session with a traceback
+            pass_on(exc)
             self._report(HairryError(f"internal error: {type(exc).__name__}: {exc}"), buffer)
         return True
 

@@ -14,22 +14,38 @@ import time
 from typing import List, Optional
 
 from .answers import ScriptAnswers, TerminalAnswers, WorldAnswers
-from .cli import add_domain_option, add_lisp_limits, command, make_interpreter
-from .errors import HairryError, InputFileError, PlanningError
-from .paths import repo_root
+from .cli import RunLimitError, add_domain_option, check_readable, add_lisp_limits, add_number, add_search_limit, command, make_interpreter
+from .errors import HairryError, PlanningError
+from .interrupts import RunTimeUp, cpu_time_bound, pass_on
+from .paths import read_input, repo_root
 from .plan_command import parse_goals
 from .printer import to_string
 from .reader import read_all
+
+
+# The default bound on a whole run's CPU time grows with its goals: Example I's 7 goals take
+# a few seconds; a run of hundreds of goals must still end.
+RUN_SECONDS_BASE = 120.0
+RUN_SECONDS_PER_GOAL = 20.0
+RUN_SECONDS_MOST = 1800.0
+
+
+def default_run_seconds(goals: int) -> float:
+    """The CPU-time bound on a run of that many goals when --run-seconds is not given."""
+    return min(RUN_SECONDS_BASE + RUN_SECONDS_PER_GOAL * goals, RUN_SECONDS_MOST)
 
 
 def _common(p: argparse.ArgumentParser) -> None:
     """Options shared by solve and example."""
     p.add_argument("--json", action="store_true", help="print one JSON object instead of the transcript")
     p.add_argument("--clock", action="store_true", help="stamp each transcript line with the clock, as the thesis does")
-    p.add_argument("--max-steps", type=int, default=20000, metavar="N",
-                   help="the planner's search limit in steps, per planning (default 20000)")
-    p.add_argument("--max-seconds", type=float, default=60.0, metavar="S",
-                   help="the planner's limit in CPU seconds, per planning (default 60)")
+    add_search_limit(p, ", per planning")
+    add_number(p, "--max-seconds", float, 0.01, 86400, "the planner's limit in CPU seconds, per planning",
+               default=60.0, metavar="S")
+    add_number(p, "--run-seconds", float, 0.01, 86400,
+               "the bound on the whole run's CPU seconds; reaching it ends the run, its goals unmet (exit 1)",
+               default=None, metavar="S",
+               shown_default=f"{RUN_SECONDS_BASE:g} + {RUN_SECONDS_PER_GOAL:g} per goal, at most {RUN_SECONDS_MOST:g}")
     add_lisp_limits(p)
 
 
@@ -79,8 +95,11 @@ class RunResult:
 
 def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file: Optional[str] = None,
           answers=None, out=None, clock: bool = False, max_steps: int = 20000,
-          max_seconds: Optional[float] = 60.0, interp=None) -> RunResult:
-    """Run the goals on a fresh session (in interp, if given); answers default to the world file's."""
+          max_seconds: Optional[float] = 60.0, interp=None, run_seconds: Optional[float] = None) -> RunResult:
+    """Run the goals on a fresh session (in interp, if given); answers default to the world file's.
+
+    The run stops with RunLimitError after run_seconds of CPU time (None: default_run_seconds).
+    """
     import hy  # noqa: F401  -- the planning system is written in Hy
     from .planner.session import Session
     from .planner.controller import Run
@@ -89,11 +108,12 @@ def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file:
 
     start = time.perf_counter()
     goals = parse_goals(goal_texts)
-    session = Session([_readable(f) for f in domain] if domain else None, interp)
+    check_readable(domain, "domain file")
+    session = Session(domain or None, interp)
     session.max_seconds = max_seconds
     world = None
     if world_file is not None:
-        world = World.from_file(_readable(world_file), list(session.initial().facts()))
+        world = World.from_file(world_file, list(session.initial().facts()))
     if answers is None:
         answers = WorldAnswers(world) if world is not None else _terminal()
     transcript = Transcript(out, clock)
@@ -101,15 +121,28 @@ def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file:
     for g in goals:
         transcript.say(">>> " + to_string(g).lower())
     run = Run(session, answers, transcript, world, max_steps)
+    if run_seconds is None:
+        run_seconds = default_run_seconds(len(goals))
     try:
-        ok = run.solve(goals)
-    except (HairryError, KeyboardInterrupt):
+        ok = _bounded_run(run, goals, run_seconds)
+    except RunTimeUp:
+        raise RunLimitError(f"the run reached its bound of {run_seconds:g} CPU seconds and was stopped; "
+                            "its goals are left unmet (--run-seconds S sets the bound)") from None
+    return RunResult(run, goals, world, ok, time.perf_counter() - start)
+
+
+def _bounded_run(run, goals, seconds: float) -> bool:
+    """run.solve(goals) within seconds of CPU time; a fault of the planning system is a message, not a traceback."""
+    try:
+        with cpu_time_bound(seconds):
+            return run.solve(goals)
+    except (HairryError, KeyboardInterrupt, RunTimeUp):
         raise
     except RecursionError:
         raise PlanningError("the run went too deep (a planning or execution loop)")
     except Exception as exc:  # a bug in the planning system: a message, not a traceback
+        pass_on(exc)
         raise PlanningError(f"internal error during the run: {type(exc).__name__}: {exc}")
-    return RunResult(run, goals, world, ok, time.perf_counter() - start)
 
 
 def _terminal() -> TerminalAnswers:
@@ -149,20 +182,9 @@ def _items(x):
     return out
 
 
-def _readable(path: str) -> str:
-    """path, if it names a readable file; else an InputFileError (exit 66)."""
-    try:
-        with open(path, encoding="utf-8") as f:
-            f.read(1)
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputFileError(f"cannot read {path}: {getattr(exc, 'strerror', None) or exc}") from None
-    return path
-
-
 def _answers_from(path: str) -> ScriptAnswers:
     """A script of answers read from a file."""
-    with open(_readable(path), encoding="utf-8") as f:
-        return ScriptAnswers.from_text(f.read(), path)
+    return ScriptAnswers.from_text(read_input(path, "answers file"), path)
 
 
 def _finish(result: RunResult, args: argparse.Namespace) -> int:
@@ -178,7 +200,7 @@ def solve_command(args: argparse.Namespace) -> int:
     answers = _answers_from(args.answers) if args.answers else None
     out = None if args.json else sys.stdout
     result = solve(args.goals, args.domain, args.world, answers, out, args.clock, args.max_steps,
-                   args.max_seconds, make_interpreter(args))
+                   args.max_seconds, make_interpreter(args), args.run_seconds)
     return _finish(result, args)
 
 
@@ -190,5 +212,5 @@ def example_command(args: argparse.Namespace) -> int:
     goals, world = example_spec(args.number)
     out = None if args.json else sys.stdout
     result = solve(goals, None, world, None, out, args.clock, args.max_steps, args.max_seconds,
-                   make_interpreter(args))
+                   make_interpreter(args), args.run_seconds)
     return _finish(result, args)

@@ -15,20 +15,19 @@ INROOM, NEXTTO), because that is what "contradicts the floor plan" means.
 """
 
 from dataclasses import dataclass
-from pathlib import Path
 from types import MappingProxyType
 from typing import Any, Dict, Iterable, Iterator, List, NamedTuple, Optional, Tuple
 
 from .data import Cons, Symbol, lisp_list
-from .errors import HairryError
+from .errors import HairryError, InputDataError
 
 # ---------------------------------------------------------------------------
 # Errors
 # ---------------------------------------------------------------------------
 
 
-class WorldError(HairryError):
-    """A world file or operator that cannot be used: malformed, or contradicting the floor plan."""
+class WorldError(InputDataError):
+    """A world file or operator that cannot be used: malformed, or contradicting the floor plan (exit 65)."""
 
 
 class ActionRefused(HairryError):
@@ -152,7 +151,8 @@ class World:
     @classmethod
     def from_file(cls, path, floor_facts: Iterable[Any]) -> "World":
         """Read the world file at `path` (one ground fact a form) on top of the floor plan's facts."""
-        return cls.from_text(Path(path).read_text(), floor_facts, str(path))
+        from .paths import read_input
+        return cls.from_text(read_input(str(path), "world file"), floor_facts, str(path))
 
     @classmethod
     def from_text(cls, text: str, floor_facts: Iterable[Any], file: str = "<string>") -> "World":

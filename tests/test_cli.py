@@ -54,7 +54,7 @@ def test_run_missing_file():
     """A missing file is a clear message and status 66."""
     p = hairry("run", "no/such/file.lisp")
     assert p.returncode == 66
-    assert "cannot open no/such/file.lisp" in p.stderr
+    assert "cannot read the file no/such/file.lisp" in p.stderr
     assert "Traceback" not in p.stderr
 
 
@@ -160,4 +160,4 @@ def test_missing_world_or_domain_file_exits_66():
     for args in (["--world", "nope.lisp"], ["--domain", "nope.lisp"]):
         p = hairry("solve", "(inroom box3 r5)", *args)
         assert p.returncode == 66, (args, p.stderr)
-        assert "cannot read nope.lisp" in p.stderr and "Traceback" not in p.stderr
+        assert "nope.lisp: No such file" in p.stderr and "Traceback" not in p.stderr

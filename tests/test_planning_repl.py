@@ -100,7 +100,7 @@ def test_missing_world_file_is_a_message():
     """A world file that is not there: status 66 and a message, no traceback."""
     status, out, err = session([], world_file="no/such/world.lisp")
     assert status == 66
-    assert "cannot open no/such/world.lisp" in err
+    assert "cannot read the world file no/such/world.lisp" in err
 
 
 # ============================================================ runs
