@@ -3,7 +3,7 @@
 ;;; Appendix I of Weissman (1976), "Data representation of experimental domain"
 ;;; (the facts behind Figure 5-1, whose drawing is lost from the scan): 14 rooms,
 ;;; 25 doors, 8 boxes, and HAIRRY-REASONER in R4.  Source of truth: the cleaned
-;;; /work/shared/thesis/appendix-1.lisp; every fact is here once, in the scan's
+;;; tests/golden/thesis/appendix-1.lisp; every fact is here once, in the scan's
 ;;; order within each kind, CONNECTS in both directions as printed.
 ;;;
 ;;; Every fact goes into the INITIAL context.  TYPE, CONNECTS, OPEN-INTO and

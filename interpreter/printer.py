@@ -5,7 +5,7 @@ thesis prints: `(STATE D4-11 OPEN)`.  Printing is iterative, so lists nested
 thousands deep print, and a list that contains itself prints `#<CIRCULAR>` at the
 point where it would loop.
 
-`pretty` lays plans out as the thesis figures do (see /work/shared/thesis/figures):
+`pretty` lays plans out as the thesis figures do (see tests/golden/figures):
 a list that fits on the rest of the line prints flat; otherwise its head (both of
 its first two elements when they are atoms, as in `(MG1 PROG`) stays on the first
 line and every other element goes on a line of its own, indented one column past

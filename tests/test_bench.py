@@ -10,8 +10,6 @@ from pathlib import Path
 import hy  # noqa: F401  -- the planning system is written in Hy
 import pytest
 
-pytest.importorskip("up_fast_downward")
-
 BENCH = Path(__file__).resolve().parent.parent / "bench"
 sys.path.insert(0, str(BENCH))
 import baselines  # noqa: E402
@@ -20,6 +18,9 @@ import worlds  # noqa: E402
 from interpreter.planner.session import Session  # noqa: E402
 from interpreter.reader import read_all  # noqa: E402
 from interpreter.world import World  # noqa: E402
+
+# Only after the project's modules, so that a broken one fails here rather than being skipped.
+pytest.importorskip("up_fast_downward")
 
 
 def setup(tmp_path, seed, goals):

@@ -103,8 +103,6 @@ def test_goal_side_gets_method_constants(world):
 DOMAIN = os.path.join(os.path.dirname(__file__), "..", "domains")
 
 
-@pytest.mark.skipif(not os.path.exists(os.path.join(DOMAIN, "boxes-and-rooms.lisp")),
-                    reason="domain files not present")
 def test_domain_operators_load_and_match():
     interp = Interpreter()
     interp.load(os.path.join(DOMAIN, "thesis-floor-plan.lisp"))

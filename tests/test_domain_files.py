@@ -58,8 +58,6 @@ def test_floor_plan_counts(floor):
 
 
 def test_floor_plan_is_the_cleaned_appendix(floor):
-    if not APPENDIX_1.exists():
-        pytest.skip("the cleaned Appendix I is not on this machine")
     source = read_all(APPENDIX_1.read_text(), str(APPENDIX_1))
     assert len(floor) == len(set(floor)) == len(source)
     assert set(floor) == set(source)
@@ -277,12 +275,10 @@ def test_sections_for_the_planner_owner():
 
 
 def new_interpreter():
-    """A fresh Interpreter, or a skip while the evaluator or CONNIVER layer is missing."""
-    evaluator = pytest.importorskip("interpreter.evaluator")
-    try:
-        return evaluator.Interpreter()
-    except ModuleNotFoundError as exc:
-        pytest.skip(f"the CONNIVER layer is not complete yet ({exc.name})")
+    """A fresh Interpreter with the CONNIVER layer."""
+    from interpreter.evaluator import Interpreter
+
+    return Interpreter()
 
 
 @pytest.fixture(scope="module")

@@ -14,7 +14,10 @@ from interpreter.draw.floor import STATE_COLOURS, trace_moves
 from interpreter.draw.plantree import ASSUMPTION_COLOURS
 from interpreter.draw.svg import Canvas, dashed
 from interpreter.draw_command import draw_floor, draw_plans
+from interpreter.paths import domains_dir
 from interpreter.reader import read_all
+
+DOMAINS = domains_dir()
 
 SVG = "{http://www.w3.org/2000/svg}"
 
@@ -79,7 +82,7 @@ def test_thesis_layout_puts_rooms_next_to_the_rooms_they_open_onto(thesis_floor)
 
 
 def test_world_file_gives_the_doors_states():
-    root = parse(draw_floor(world="domains/worlds/example-1.lisp"))
+    root = parse(draw_floor(world=f"{DOMAINS}/worlds/example-1.lisp"))
     state = {g.get("data-door"): g.get("data-state") for g in groups(root, "door")}
     assert state["D4-7"] == "open" and state["D11-15"] == "open"
     assert state["D4-11"] == "closed"                 # not listed: closed
@@ -353,20 +356,20 @@ def test_plan_tree_text_of_or_and_shortcut():
 
 def test_cli_draws_floor_and_plan(tmp_path, capsys):
     out = tmp_path / "small.svg"
-    assert main(["draw", "floor", "--domain", "domains/boxes-and-rooms.lisp",
-                 "--domain", "domains/small-floor-plan.lisp", str(out)]) == 0
+    assert main(["draw", "floor", "--domain", f"{DOMAINS}/boxes-and-rooms.lisp",
+                 "--domain", f"{DOMAINS}/small-floor-plan.lisp", str(out)]) == 0
     root = parse(out.read_text())
     assert {g.get("data-room") for g in groups(root, "room")} == {"RA", "RB", "RC", "RD", "RE"}
     plan = tmp_path / "plan.svg"
-    assert main(["draw", "plan", "(INROOM CRATE1 RB)", "--domain", "domains/boxes-and-rooms.lisp",
-                 "--domain", "domains/small-floor-plan.lisp", "--text", str(plan)]) == 0
+    assert main(["draw", "plan", "(INROOM CRATE1 RB)", "--domain", f"{DOMAINS}/boxes-and-rooms.lisp",
+                 "--domain", f"{DOMAINS}/small-floor-plan.lisp", "--text", str(plan)]) == 0
     parse(plan.read_text())
     assert capsys.readouterr().out.startswith("MG1 (INROOM CRATE1 RB)\n")
 
 
 def test_cli_errors(tmp_path, capsys):
     assert main(["draw", "floor", "--run", str(tmp_path / "missing.json"), str(tmp_path / "x.svg")]) == 66
-    assert main(["draw", "floor", "--example", "1", "--domain", "domains/small-floor-plan.lisp",
+    assert main(["draw", "floor", "--example", "1", "--domain", f"{DOMAINS}/small-floor-plan.lisp",
                  str(tmp_path / "x.svg")]) != 0
     assert main(["draw"]) == 64
     assert main(["draw", "plan", str(tmp_path / "x.svg")]) == 64   # no goal
@@ -376,8 +379,8 @@ def test_cli_errors(tmp_path, capsys):
 def test_png_output(tmp_path):
     pytest.importorskip("PIL")
     out = tmp_path / "small.png"
-    assert main(["draw", "floor", "--domain", "domains/boxes-and-rooms.lisp",
-                 "--domain", "domains/small-floor-plan.lisp", str(out)]) == 0
+    assert main(["draw", "floor", "--domain", f"{DOMAINS}/boxes-and-rooms.lisp",
+                 "--domain", f"{DOMAINS}/small-floor-plan.lisp", str(out)]) == 0
     data = out.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n"
     from PIL import Image

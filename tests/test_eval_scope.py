@@ -136,7 +136,6 @@ def test_functions_print_as_objects(interp):
 
 def test_conniver_layer_installed_when_present():
     """Interpreter() gives the CONNIVER layer its chance to install (interp.db)."""
-    pytest.importorskip("interpreter.conniver")
     from interpreter.evaluator import Interpreter
 
     assert hasattr(Interpreter(), "db")

@@ -10,7 +10,7 @@ import os
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from interpreter.planning_repl import PlanningRepl
-from tests.test_planning_repl import Input
+from tests.test_planning_repl import WORLD1, Input
 
 EXAMPLES = int(os.environ.get("HAIRRY_FUZZ_EXAMPLES", "12"))
 
@@ -36,7 +36,7 @@ PIECES = [
 @given(st.lists(st.sampled_from(PIECES), min_size=1, max_size=25), st.booleans())
 def test_planning_repl_survives_any_input(lines, with_world):
     out, err = io.StringIO(), io.StringIO()
-    world = "domains/worlds/example-1.lisp" if with_world else None
+    world = WORLD1 if with_world else None
     repl = PlanningRepl(stdin=Input("".join(l + "\n" for l in lines)), stdout=out, stderr=err,
                         world_file=world)
     status = repl.run()

@@ -1,14 +1,13 @@
 """Main-goal planning reproduces the thesis's plan figures (frame numbers aside)."""
 
 import re
-from pathlib import Path
-
 import pytest
 
 from interpreter.data import Cons, Symbol, from_iter
 from interpreter.reader import read_all
+from tests.thesis_paths import FIGURES_DIR
 
-GOLDEN = Path(__file__).parent / "golden" / "figures"
+GOLDEN = FIGURES_DIR
 FRAME = re.compile(r"^(MG|EX|PCS|PC|G|A|SC|EXECUTE|LINK)\d+$")
 
 

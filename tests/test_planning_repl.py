@@ -88,7 +88,7 @@ def test_repl_command_with_world_option(monkeypatch, capsys):
     from interpreter.cli import main
 
     monkeypatch.setattr("sys.stdin", io.StringIO(GOAL + "\n"))
-    assert main(["repl", "--world", "domains/worlds/example-1.lisp"]) == 0
+    assert main(["repl", "--world", WORLD1]) == 0
     out, err = capsys.readouterr()
     assert "*****EXECUTE ACTION: PUSHTHRUDR BOX3 D5-6 R5" in out
     assert "IS (STATE D4-7 OPEN) ?\n>>> yes\n" in out  # the world's answer, echoed

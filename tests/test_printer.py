@@ -1,7 +1,7 @@
 """Tests of the Lisp printer (interpreter/printer.py): PRIN1, PRINC, pretty."""
 
 import glob
-from thesis_paths import THESIS_DIR
+from thesis_paths import FIGURES_DIR, THESIS_DIR
 import re
 
 import pytest
@@ -13,6 +13,7 @@ from interpreter.printer import pretty, to_display, to_string
 from interpreter.reader import read_all
 
 THESIS = str(THESIS_DIR)
+FIGURES = str(FIGURES_DIR)
 
 # ---------------------------------------------------------------------------
 # to_string (PRIN1): (datum, printed form)
@@ -130,7 +131,7 @@ def test_print_of_read_is_fixed_point(text):
     assert equal(again, datum)
 
 
-@pytest.mark.parametrize("path", sorted(glob.glob(f"{THESIS}/figures/*.lisp")) + [f"{THESIS}/appendix-1.lisp"])
+@pytest.mark.parametrize("path", sorted(glob.glob(f"{FIGURES}/*.lisp")) + [f"{THESIS}/appendix-1.lisp"])
 def test_thesis_files_round_trip(path):
     """The thesis's figures and Appendix I print and read back EQUAL."""
     for datum in read_all(open(path).read()):
@@ -327,7 +328,7 @@ def test_pretty_counts_closing_parens_in_width():
     assert pretty(datum, width=8) == "(A B\n (C D\n  E))"
 
 
-@pytest.mark.parametrize("path", sorted(glob.glob(f"{THESIS}/figures/*.lisp")))
+@pytest.mark.parametrize("path", sorted(glob.glob(f"{FIGURES}/*.lisp")))
 def test_pretty_reproduces_thesis_figures(path):
     """pretty prints each cleaned figure exactly as the file lays it out.
 
@@ -342,5 +343,5 @@ def test_pretty_reproduces_thesis_figures(path):
 
 def test_pretty_reads_back():
     """A pretty-printed figure reads back EQUAL."""
-    (plan,) = read_all(open(f"{THESIS}/figures/figure-7-1.lisp").read())
+    (plan,) = read_all(open(f"{FIGURES}/figure-7-1.lisp").read())
     assert equal(read_all(pretty(plan, width=40))[0], plan)

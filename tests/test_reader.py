@@ -1,7 +1,7 @@
 """Tests of the Lisp reader (interpreter/reader.py and grammar.lark)."""
 
 import glob
-from thesis_paths import THESIS_DIR
+from thesis_paths import FIGURES_DIR, THESIS_DIR
 
 import pytest
 from hypothesis import given, settings
@@ -13,6 +13,7 @@ from interpreter.printer import to_string
 from interpreter.reader import atom_value, read_all, read_forms_with_pos, read_one
 
 THESIS = str(THESIS_DIR)
+FIGURE_DIR = str(FIGURES_DIR)
 
 # ---------------------------------------------------------------------------
 # What reads as what: (source, the printed form of the data read)
@@ -413,7 +414,7 @@ def test_deep_unbalanced_is_incomplete():
 
 def test_large_file_reads_whole():
     """A few thousand lines of plan outlines read as their 30 data (speed: bench/bench_read.py)."""
-    one = open(f"{THESIS}/figures/figure-7-1.lisp").read()
+    one = open(f"{FIGURE_DIR}/figure-7-1.lisp").read()
     forms = read_all(one * 30)  # ~2500 lines
     assert len(forms) == 30
     assert all(equal(f, forms[0]) for f in forms)
@@ -424,7 +425,7 @@ def test_large_file_reads_whole():
 # The thesis's listings
 # ---------------------------------------------------------------------------
 
-FIGURES = sorted(glob.glob(f"{THESIS}/figures/*.lisp"))
+FIGURES = sorted(glob.glob(f"{FIGURE_DIR}/*.lisp"))
 
 
 def test_there_are_figures():
@@ -445,7 +446,7 @@ def test_figure_reads_as_one_datum(path):
 
 def test_figure_6_4_content():
     """Figure 6-4's ranked entry reads `1.` as the integer 1."""
-    (plan,) = read_all(open(f"{THESIS}/figures/figure-6-4.lisp").read())
+    (plan,) = read_all(open(f"{FIGURE_DIR}/figure-6-4.lisp").read())
     text = to_string(plan)
     assert text.startswith("(MG1 PROG (EX4 PROG (PCS5 PROG (G9 FACT (CONNECTS D13-16 R16 R13) INITIAL)")
     assert "(1 (NEXTTO HAIRRY-REASONER BOX6))" in text

@@ -54,6 +54,15 @@ def fails_with_each(interp, cases):
         assert message in fails(interp, source).message, source
 
 
+@pytest.fixture
+def cwd_apart(tmp_path, monkeypatch):
+    """The cwd (a root at top level) moved to a directory of its own, so that tmp_path is outside every root."""
+    # Run from /tmp, the cwd would hold tmp_path and every file there would be loadable.
+    here = tmp_path / "cwd"
+    here.mkdir()
+    monkeypatch.chdir(here)
+
+
 def lisp_string(path) -> str:
     """A Lisp string literal naming `path`."""
     return '"' + str(path).replace("\\", "\\\\").replace('"', '\\"') + '"'
@@ -69,7 +78,7 @@ def test_load_of_etc_passwd_is_refused(lisp):
     assert (err.pos.line, err.pos.col) == (1, 1)
 
 
-def test_load_of_an_absolute_lisp_path_elsewhere_is_refused(lisp, tmp_path):
+def test_load_of_an_absolute_lisp_path_elsewhere_is_refused(lisp, tmp_path, cwd_apart):
     """An absolute path outside the roots is refused, whether or not the file exists."""
     (tmp_path / "elsewhere.lisp").write_text("(SETQ REACHED T)")
     for path in (tmp_path / "elsewhere.lisp", "/etc/passwd.lisp"):
@@ -178,7 +187,7 @@ def test_a_load_loop_is_an_error_not_a_hang(lisp, tmp_path):
     assert lisp.lookup("N") == 2
 
 
-def test_allowed_roots_extend_where_lisp_may_load(lisp, tmp_path):
+def test_allowed_roots_extend_where_lisp_may_load(lisp, tmp_path, cwd_apart):
     """A host adds the directories of files it was given; Lisp may then LOAD from them."""
     (tmp_path / "given.lisp").write_text("(SETQ GIVEN 'YES)")
     source = f"(LOAD {lisp_string(tmp_path / 'given.lisp')})"
@@ -239,14 +248,10 @@ def test_nor_through_apply_funcall_or_mapcar(lisp, how):
 
 def test_the_function_table_holds_no_such_thing():
     """No name in the Lisp's function table, nor the planner's, names file, process, network or Python access."""
-    tables = [Interpreter().functions]
-    try:
-        import hy  # noqa: F401
-        from interpreter.planner.session import Session
+    import hy  # noqa: F401  -- the planner is written in Hy
+    from interpreter.planner.session import Session
 
-        tables.append(Session(None).interp.functions)
-    except ImportError:  # the planner needs hy; the bare Lisp is checked anyway
-        pass
+    tables = [Interpreter().functions, Session(None).interp.functions]
     words = ("SHELL", "SYSTEM", "EXEC", "SOCKET", "PYTHON", "IMPORT", "ATTR", "VALRET", "GETENV", "PROGRAM",
              "WRITE", "DELETE-FILE", "RENAME", "OUTFILE", "INFILE", "UFILE", "UREAD", "UWRITE")
     for table in tables:

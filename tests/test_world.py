@@ -51,8 +51,6 @@ def world(floor, example: int) -> World:
 def transcript(example: int) -> list:
     """The events of a run's cleaned transcript, notes dropped: (line number, text)."""
     path = THESIS / f"example-{example}.transcript"
-    if not path.exists():
-        pytest.skip("the cleaned transcripts are not on this machine")
     return [(n, line.split("\t", 1)[1]) for n, line in enumerate(path.read_text().splitlines(), 1)
             if line and not line.startswith(";;")]
 
@@ -306,11 +304,9 @@ def test_malformed_operator(text, message):
 
 def test_pattern_restrictions_with_an_interpreter(floor, operators):
     # With the domain loaded, the goal pattern's restrictions such as (!R ?BX BOX?) are checked.
-    evaluator = pytest.importorskip("interpreter.evaluator")
-    try:
-        interp = evaluator.Interpreter()
-    except ModuleNotFoundError as exc:
-        pytest.skip(f"the CONNIVER layer is not complete yet ({exc.name})")
+    from interpreter.evaluator import Interpreter
+
+    interp = Interpreter()
     interp.load(str(DOMAINS / "thesis-floor-plan.lisp"))
     text = (DOMAINS / "boxes-and-rooms.lisp").read_text()
     for form in read_all(text[:text.index(";;; Ranks")]):

@@ -1,7 +1,7 @@
-"""Where the thesis's shared files are: ../shared/thesis beside the clone (as CI lays it), else /work/shared."""
+"""Where the tests find the thesis's cleaned files: tests/golden/thesis and tests/golden/figures, in the repository."""
 
 from pathlib import Path
 
-_CANDIDATES = [Path(__file__).resolve().parents[2] / "shared" / "thesis", Path("/work/shared/thesis")]
-
-THESIS_DIR = next((p for p in _CANDIDATES if p.is_dir()), _CANDIDATES[-1])
+GOLDEN = Path(__file__).resolve().parent / "golden"
+THESIS_DIR = GOLDEN / "thesis"      # the cleaned transcripts of Examples I and II, Appendix I
+FIGURES_DIR = GOLDEN / "figures"    # the cleaned plan outlines of the thesis's figures

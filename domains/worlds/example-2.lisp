@@ -1,7 +1,7 @@
 ;;; domains/worlds/example-2.lisp -- the real world of Example II (thesis section 9.2).
 ;;;
 ;;; The facts the person at the terminal answered "yes" to, in the run of
-;;; /work/shared/thesis/example-2.transcript (cleaned; line numbers are its lines,
+;;; tests/golden/thesis/example-2.transcript (cleaned; line numbers are its lines,
 ;;; times the PDP-10 clock).  The world lies on top of the floor plan of
 ;;; domains/thesis-floor-plan.lisp.  A door whose STATE is not listed is CLOSED
 ;;; (every "no" answer, and every door never asked about); a NEXTTO not listed is
