@@ -32,6 +32,7 @@ RUNS = [
 ]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("text,status,out,err", RUNS, ids=[r[0][:40] or "empty" for r in RUNS])
 def test_run_file(tmp_path, text, status, out, err):
     """`hairry run`: 0 on success, 65 on a syntax error, 70 on a run-time error."""
@@ -43,6 +44,7 @@ def test_run_file(tmp_path, text, status, out, err):
     assert "Traceback" not in p.stderr
 
 
+@pytest.mark.slow
 def test_run_error_shows_source_line_and_caret(tmp_path):
     """The run-time message has the line and a caret under the form."""
     (tmp_path / "prog.lisp").write_text("(SETQ X 1)\n(LIST (CAR X))\n")
@@ -50,6 +52,7 @@ def test_run_error_shows_source_line_and_caret(tmp_path):
     assert p.stderr == "prog.lisp:2:7: CAR of a non-list 1 in (CAR X)\n  (LIST (CAR X))\n        ^\n"
 
 
+@pytest.mark.slow
 def test_run_missing_file():
     """A missing file is a clear message and status 66."""
     p = hairry("run", "no/such/file.lisp")
@@ -58,6 +61,7 @@ def test_run_missing_file():
     assert "Traceback" not in p.stderr
 
 
+@pytest.mark.slow
 def test_run_depth_option(tmp_path):
     """--max-depth sets the evaluation limit."""
     (tmp_path / "prog.lisp").write_text("(DEFUN F (N) (F N)) (F 1)")
@@ -65,6 +69,7 @@ def test_run_depth_option(tmp_path):
     assert p.returncode == 70 and "limit 30" in p.stderr
 
 
+@pytest.mark.slow
 def test_run_load_is_relative_to_the_file(tmp_path):
     """LOAD inside a run file resolves against the file, wherever the command runs."""
     (tmp_path / "lib.lisp").write_text("(DEFUN GREET () (PRINC 'HI))")
@@ -73,6 +78,7 @@ def test_run_load_is_relative_to_the_file(tmp_path):
     assert (p.returncode, p.stdout) == (0, "HI")
 
 
+@pytest.mark.slow
 def test_run_example_hello():
     """The README's example runs."""
     p = hairry("run", "examples/hello.lisp")
@@ -80,6 +86,7 @@ def test_run_example_hello():
     assert "10! = 3628800" in p.stdout
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("args", [["--help"], ["run", "--help"], ["lisp", "--help"]])
 def test_help(args):
     """--help on every command."""
@@ -96,6 +103,7 @@ def test_usage_error():
 # ============================================================ hairry lisp, piped
 
 
+@pytest.mark.slow
 def test_repl_piped_values_and_eof():
     """Piped stdin: no prompts, each value printed, exit 0 at EOF."""
     p = hairry("lisp", stdin="(PLUS 1 2)\n'A (LIST 1 2)\n")
@@ -104,6 +112,7 @@ def test_repl_piped_values_and_eof():
     assert p.stderr == ""
 
 
+@pytest.mark.slow
 def test_repl_continues_an_open_form():
     """An open form reads more lines before it is evaluated."""
     p = hairry("lisp", stdin="(DEFUN SQ (X)\n  (TIMES X\n     X))\n(SQ 9)\n")
@@ -111,6 +120,7 @@ def test_repl_continues_an_open_form():
     assert p.stdout == "SQ\n81\n"
 
 
+@pytest.mark.slow
 def test_repl_error_then_good_form():
     """An error is reported (with its position in the session) and the REPL goes on."""
     p = hairry("lisp", stdin="(SETQ A 1)\n(CAR A)\n(ADD1 A)\n")
@@ -119,12 +129,14 @@ def test_repl_error_then_good_form():
     assert "<stdin>:2:1: CAR of a non-list 1 in (CAR A)\n  (CAR A)\n  ^" in p.stderr
 
 
+@pytest.mark.slow
 def test_repl_error_in_earlier_definition_shows_its_line():
     """Positions count lines over the whole session, so old definitions point right."""
     p = hairry("lisp", stdin="(DEFUN F (X)\n  (CAR X))\n(F 5)\n")
     assert "<stdin>:2:3: CAR of a non-list 5 in (CAR X)\n    (CAR X))\n    ^" in p.stderr
 
 
+@pytest.mark.slow
 def test_repl_syntax_error_goes_on():
     """A syntax error is reported and the next entry still runs."""
     p = hairry("lisp", stdin=")\n(PLUS 2 2)\n")
@@ -133,6 +145,7 @@ def test_repl_syntax_error_goes_on():
     assert "<stdin>:1:" in p.stderr
 
 
+@pytest.mark.slow
 def test_repl_open_form_at_eof():
     """An entry still open at end of input is reported, and the exit is still 0."""
     p = hairry("lisp", stdin="(PLUS 1\n")
@@ -140,6 +153,7 @@ def test_repl_open_form_at_eof():
     assert "<stdin>:" in p.stderr and "Traceback" not in p.stderr
 
 
+@pytest.mark.slow
 def test_default_command_is_the_planning_repl():
     """`hairry` alone starts the planning REPL; `hairry lisp` is the bare Lisp."""
     p = hairry(stdin="")
@@ -150,12 +164,14 @@ def test_default_command_is_the_planning_repl():
     assert "(X)" in p.stdout
 
 
+@pytest.mark.slow
 def test_bare_hairry_takes_the_planning_repls_options():
     p = hairry("--world", "domains/worlds/example-1.lisp", stdin="(inroom box3 r5)\ngo\nreview\n")
     assert p.returncode == 0, p.stderr
     assert "*****EXECUTE ACTION: PUSHTHRUDR BOX3 D5-6 R5" in p.stdout
 
 
+@pytest.mark.slow
 def test_missing_world_or_domain_file_exits_66():
     for args in (["--world", "nope.lisp"], ["--domain", "nope.lisp"]):
         p = hairry("solve", "(inroom box3 r5)", *args)

@@ -111,11 +111,13 @@ def ref_atoms(x):
     return [x]
 
 
+@pytest.mark.slow
 @given(DATA)
 def test_has_vars_is_some_named_variable(x):
     assert has_vars(x) == any(var_name(a) is not None for a in ref_atoms(x))
 
 
+@pytest.mark.slow
 @given(DATA)
 def test_is_ground_is_no_variable_wildcard_or_restriction(x):
     def var_or_wild(a):
@@ -143,6 +145,7 @@ def ref_inst(p, b):
     return Cons(ref_inst(p.car, b), ref_inst(p.cdr, b))
 
 
+@pytest.mark.slow
 @given(DATA.filter(lambda x: "!R" not in to_string(x)),
        st.dictionaries(st.sampled_from([Symbol("X"), Symbol("Y"), Symbol("T"), Symbol("=?Z")]), ATOMS))
 def test_instantiate_replaces_each_bound_variable(p, b):
@@ -151,6 +154,7 @@ def test_instantiate_replaces_each_bound_variable(p, b):
         assert instantiate(p, b) is p
 
 
+@pytest.mark.slow
 @given(DATA, st.dictionaries(st.sampled_from([Symbol("X"), Symbol("Y"), Symbol("T"), Symbol("=?Z")]),
                              st.one_of(ATOMS, DATA)))
 def test_ground_key_is_the_key_of_the_instantiated_condition_when_it_is_ground(p, b):

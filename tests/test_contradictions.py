@@ -53,12 +53,14 @@ def observer(run, answers):
     return Observer(run.session, answers, Transcript(None))
 
 
+@pytest.mark.slow
 def test_the_door_gone_through_is_known_open(finished):
     run, door = finished
     assert run.session.known(datum(f"(STATE {door} OPEN)")) == "TRUE"
     assert run.session.known(datum(f"(STATE {door} CLOSED)")) == "FALSE"
 
 
+@pytest.mark.slow
 def test_a_no_to_the_door_gone_through_is_refused_and_asked_again(finished):
     """Saying the door is not open (so closed) right after the robot went through it."""
     run, door = finished
@@ -199,6 +201,7 @@ def asked(monkeypatch):
     return log
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("example", ["1", "2"])
 def test_the_examples_ask_only_about_unknown_facts(asked, example):
     goals, world = example_spec(example)
@@ -208,6 +211,7 @@ def test_the_examples_ask_only_about_unknown_facts(asked, example):
     assert not any(line.startswith("THAT CONTRADICTS") for line in result.run.transcript.lines)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", range(int(os.environ.get("HAIRRY_FUZZ_WORLDS", "40")) // 8))
 def test_random_worlds_ask_only_about_unknown_facts(asked, seed, tmp_path):
     from interpreter.floorgen import generate

@@ -299,6 +299,7 @@ def test_whole_domain_loads():
     assert {str(m.name) for m in interp.db.methods("TO")} >= {name for name, _, _ in OPERATOR_TABLE}
 
 
+@pytest.mark.slow
 def test_loaded_floor_plan_answers_here(loaded):
     assert loaded.eval_text("(HERE '(INROOM BOX6 ?R) INITIAL)") is not None
     assert loaded.db.here(read_all("(INROOM BOX6 ?R)")[0], loaded.db.named("INITIAL")) == {"R": "R11"}

@@ -103,6 +103,7 @@ def example_1():
     return result, result.as_json()
 
 
+@pytest.mark.slow
 def test_run_overlay_numbers_one_step_per_robot_move(example_1, thesis_floor, tmp_path):
     result, obj = example_1
     moves = [n for n, a in enumerate(obj["actions"], 1) if a.split()[0] in ("GOTHRUDR", "PUSHTHRUDR")]
@@ -128,6 +129,7 @@ def test_run_overlay_numbers_one_step_per_robot_move(example_1, thesis_floor, tm
     assert len(groups(root, "robot-end")) == (1 if moves and obj["actions"][moves[-1] - 1].split()[-1] != "R4" else 0)
 
 
+@pytest.mark.slow
 def test_run_from_a_result_and_from_its_json_agree(example_1, thesis_floor):
     result, obj = example_1
     a, b = RunTrace.from_result(result), RunTrace.from_json(obj)
@@ -203,6 +205,7 @@ def rects(root):
     return out
 
 
+@pytest.mark.slow
 def test_200_room_plan_renders_without_overlapping_rooms(tmp_path):
     text, rooms, doors = grid_floor_text(20, 10)
     path = tmp_path / "floor-200.lisp"

@@ -49,6 +49,7 @@ ERRORS = [
 ]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("source,message,where", ERRORS, ids=[e[1][:50] for e in ERRORS])
 def test_runtime_error(interp, source, message, where):
     """The error names the form and points at the innermost positioned form."""
@@ -93,6 +94,7 @@ def test_depth_limit_is_configurable(interp):
     assert interp.eval_text("(DEFUN D2 (N) (COND ((ZEROP N) 0) (T (ADD1 (D2 (SUB1 N)))))) (D2 2000)") == 2000
 
 
+@pytest.mark.slow
 def test_depth_limit_through_funcall_and_mapcar(interp):
     """Recursion through primitives (FUNCALL, MAPCAR) also hits the Lisp limit."""
     err = error_of(interp, "(DEFUN R (X) (MAPCAR 'R (LIST (FUNCALL 'R X)))) (R 1)")

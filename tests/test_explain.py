@@ -53,6 +53,7 @@ def frames(planned):
 # ============================================================ why
 
 
+@pytest.mark.slow
 def test_why_the_d12_13_push_names_its_pc_and_the_main_goal(planned, frames):
     from interpreter.planner.explain import explain_why
     _, alts = planned
@@ -63,6 +64,7 @@ def test_why_the_d12_13_push_names_its_pc_and_the_main_goal(planned, frames):
                     f"which achieves the main goal (INROOM BOX6 R16) [{f['MG']}]")
 
 
+@pytest.mark.slow
 def test_why_by_frame_name_and_by_action_agree(planned, frames):
     from interpreter.planner.explain import explain_why
     _, alts = planned
@@ -124,6 +126,7 @@ def test_why_of_facts_assumptions_and_the_shortcut(planned, frames):
     assert "(PUSHTHRUDR BOX6 D12-16 R16) instead of the plan of the main goal (INROOM BOX6 R16)" in line
 
 
+@pytest.mark.slow
 def test_unknown_step_lists_valid_names(planned, frames):
     from interpreter.planner.explain import UnknownStep, explain_rests_on, explain_why
     _, alts = planned
@@ -337,6 +340,7 @@ def box6_session():
                  "unknowns", "tree", "why NOSUCH12", "why", "unknowns MG999", "help"], world_file=WORLD1)
 
 
+@pytest.mark.slow
 def test_repl_why_rests_on(box6_session):
     status, out, err = box6_session
     assert status == 0
@@ -386,6 +390,7 @@ def test_repl_before_any_run():
         assert after(out, command) == ["no run yet: type goals to give the robot goals"]
 
 
+@pytest.mark.slow
 def test_repl_example_1_shortcut_through_d3_12():
     """Example I: BOX5's plan (MG233 in the thesis) has the shortcut through D3-12, seen from R12."""
     from interpreter.run_command import example_spec

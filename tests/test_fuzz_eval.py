@@ -25,9 +25,10 @@ from interpreter.errors import HairryError
 from interpreter.evaluator import Interpreter
 from interpreter.printer import pretty, to_string
 
+# Fuzzing: left out of the quick loop (pytest -m "not slow"), run in full by .ci/run.
 # Hypothesis lowers Python's recursion limit around each example; an Interpreter raises
 # it to fit its max_depth, which hypothesis then reports.  That is intended here.
-pytestmark = pytest.mark.filterwarnings("ignore:The recursion limit will not be reset")
+pytestmark = [pytest.mark.slow, pytest.mark.filterwarnings("ignore:The recursion limit will not be reset")]
 
 MAX_STEPS = 20_000
 MAX_DEPTH = 300

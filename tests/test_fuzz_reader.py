@@ -26,6 +26,9 @@ from interpreter.errors import IncompleteInput, LispSyntaxError
 from interpreter.printer import pretty, to_string
 from interpreter.reader import read_all, read_forms_with_pos
 
+# Fuzzing: left out of the quick loop (pytest -m "not slow"), run in full by .ci/run.
+pytestmark = pytest.mark.slow
+
 DOMAIN = Path(__file__).resolve().parent.parent / "domains" / "boxes-and-rooms.lisp"
 
 

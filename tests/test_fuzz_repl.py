@@ -7,10 +7,14 @@ raise, never print a traceback, prompt again after each line, and end with statu
 import io
 import os
 
+import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from interpreter.planning_repl import PlanningRepl
 from tests.test_planning_repl import WORLD1, Input
+
+# Fuzzing: left out of the quick loop (pytest -m "not slow"), run in full by .ci/run.
+pytestmark = pytest.mark.slow
 
 EXAMPLES = int(os.environ.get("HAIRRY_FUZZ_EXAMPLES", "12"))
 

@@ -23,6 +23,9 @@ import pytest
 
 from tests.test_fuzz_repl import PIECES
 
+# Fuzzing: left out of the quick loop (pytest -m "not slow"), run in full by .ci/run.
+pytestmark = pytest.mark.slow
+
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WORLD1 = os.path.join(REPO, "domains", "worlds", "example-1.lisp")
 SESSIONS = max(1, int(os.environ.get("HAIRRY_FUZZ_EXAMPLES", "12")) // 4)

@@ -78,6 +78,7 @@ def small_domain_in_two_directories(tmp_path):
     return a, b
 
 
+@pytest.mark.slow
 def test_a_domain_file_may_load_from_the_directories_named_by_domain(tmp_path, capsys):
     """Every --domain FILE's directory is a root for Lisp LOADs while the command runs."""
     a, b = small_domain_in_two_directories(tmp_path)
@@ -278,6 +279,7 @@ def test_a_runaway_domain_recursion_stops_at_max_depth(tmp_path, capsys, command
     assert "runaway.lisp:1:14:" in err
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("argv", [["example", "1", "--max-eval-steps", "50"], ["--max-eval-steps", "50", "example", "1"],
                                   ["draw", "floor", "--example", "1", "--max-eval-steps", "50", "-"]])
 def test_example_takes_the_evaluation_step_limit(capsys, argv):
@@ -286,6 +288,7 @@ def test_example_takes_the_evaluation_step_limit(capsys, argv):
     assert "evaluation step limit of 50 reached" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("before", [True, False])
 def test_the_planning_repl_takes_the_evaluation_step_limit(tmp_path, capsys, monkeypatch, before):
     """`hairry --max-eval-steps N` and `hairry repl --max-eval-steps N`: the domain and typed Lisp run under N."""

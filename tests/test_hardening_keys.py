@@ -35,6 +35,7 @@ def test_a_circular_pattern_is_a_positioned_error(lisp):
             assert_error_at_form(lisp, call, "a circular list cannot be a pattern")
 
 
+@pytest.mark.slow
 def test_a_long_pattern_that_does_not_loop_still_fails_to_match(lisp):
     """Past the cells check_pattern counts before it looks for a loop, a long proper pattern is no error."""
     lisp.eval_text("(ADD '(P 1 2)) (SETQ X (LIST 'P)) (SETQ N 0)"
@@ -43,6 +44,7 @@ def test_a_long_pattern_that_does_not_loop_still_fails_to_match(lisp):
     assert lisp.eval_text("(PRESENT '(P 1 2))") is not None
 
 
+@pytest.mark.slow
 def test_shared_items_are_added_and_removed(lisp):
     """A DAG of 2^40 leaves is a database item like any other: ADD, then REMOVE of an EQUAL copy."""
     present = lisp.eval_text("PRESENT")

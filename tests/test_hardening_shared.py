@@ -110,6 +110,7 @@ def test_equal_of_circular_lists_is_an_error_not_a_hang():
     assert equal(loop, loop) and equal(Cons(0, loop), Cons(0, loop))  # the same loop: EQ tails
 
 
+@pytest.mark.slow
 def test_equal_of_very_deep_lists():
     """Lists nested 100,000 deep compare without a RecursionError."""
     def deep(n):
@@ -122,6 +123,7 @@ def test_equal_of_very_deep_lists():
     assert not equal(deep(100_000), deep(99_999))
 
 
+@pytest.mark.slow
 def test_lisp_equal_member_and_assoc_on_shared_lists(lisp):
     """From Lisp: EQUAL, MEMBER, ASSOC of DAGs answer, and a loop is still refused."""
     assert lisp.eval_text("(EQUAL A B)") == T
@@ -150,6 +152,7 @@ def test_the_bare_repl_on_shared_lists(capsys):
 # ============================================================ printing
 
 
+@pytest.mark.slow
 def test_printing_a_shared_list_stops_at_once_past_a_large_limit():
     """Past 64K characters the printer counts what is left once per cell: 2^60 leaves never start printing."""
     from interpreter.evaluator import printed_within

@@ -36,10 +36,11 @@ def machine_paths(data: bytes, forbidden=()) -> list:
 
 def test_the_pattern_tells_a_machine_path_from_a_portable_one():
     """Absolute home and work directories are caught; repo-relative paths and URLs are not."""
-    text = (b";;; /work/shared/thesis/appendix-1.lisp\n"
+    # The machine paths are spelled in pieces, so that this file does not name one itself.
+    text = (b";;; /" + b"work/shared/thesis/appendix-1.lisp\n"
             b"see tests/golden/thesis/appendix-1.lisp\n"
             b"https://github.com/home/x and ~/work/y\n"
-            b'Path("/root/.cache")\n'
+            b'Path("/' + b'root/.cache")\n'
             b"cloned at /tmp/clone/hairry\n")
     assert [n for n, _ in machine_paths(text, [b"/tmp/clone/hairry"])] == [1, 4, 5]
 

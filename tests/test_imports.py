@@ -10,6 +10,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parent.parent
 PACKAGE = ROOT / "interpreter"
 TESTS = ROOT / "tests"
@@ -52,6 +54,7 @@ def test_the_module_list_holds_both_kinds():
     assert any((PACKAGE / Path(*n.split(".")[1:])).with_suffix(".hy").exists() for n in names)
 
 
+@pytest.mark.slow
 def test_every_project_module_imports_and_prints_nothing():
     """Each module under interpreter/, .py and .hy, imports in a fresh Python without a word on stdout."""
     names = project_modules()

@@ -95,6 +95,7 @@ def true_plan_replayed(fixture, replayer):
     return plan, export
 
 
+@pytest.mark.slow
 def test_true_plan_replays_in_simulator(small):
     plan, _ = true_plan_replayed(small, replay)
     assert len(plan) == 19  # the optimum: three doors to open, one to close
@@ -117,6 +118,7 @@ def free_space_plan(fixture):
     return solve(task), task, World.from_facts(opened, floor), floor
 
 
+@pytest.mark.slow
 def test_free_space_plan_replays_under_its_assumption(small):
     session, world_file, goals, export, out = small
     plan, task, assumed, floor = free_space_plan(small)
@@ -186,6 +188,7 @@ def test_cli_errors_are_messages(tmp_path, capsys, extra, message, status):
     assert not (tmp_path / "out").exists()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("options, costs", [([], None), (["--encoding", "strips"], None),
                                            (["--encoding", "flags"], True),
                                            (["--encoding", "flags", "--no-costs"], False)])
@@ -253,6 +256,7 @@ def small_flags(tmp_path_factory):
     return session, world, goals, export, tmp / "out"
 
 
+@pytest.mark.slow
 def test_flags_plan_replays_in_simulator(small_flags):
     export = small_flags[3]
     assert ":action-costs" not in export.domain and "release-nextto" in export.domain
@@ -262,6 +266,7 @@ def test_flags_plan_replays_in_simulator(small_flags):
     assert len(plan) - len(steps) <= 3
 
 
+@pytest.mark.slow
 def test_flags_free_space_plan_replays(small_flags):
     session, world_file, goals, export, out = small_flags
     plan, task, assumed, _ = free_space_plan(small_flags)
@@ -285,6 +290,7 @@ def test_flags_with_costs_and_state_atoms(small):
     assert "(none-nextto-box-anydoor crate1)" in atoms and "(none-nextto-box-anydoor crate2)" not in atoms
 
 
+@pytest.mark.slow
 def test_flags_encoding_stays_small_on_200_rooms(tmp_path):
     """The expanded encoding deletes (NEXTTO =?BX ?) per door; the flags encoding's actions do not grow with doors."""
     from interpreter.floorgen import generate

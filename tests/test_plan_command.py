@@ -14,6 +14,7 @@ def hairry(*args):
     return p.returncode, p.stdout, p.stderr
 
 
+@pytest.mark.slow
 def test_one_line_outline_in_thesis_format():
     status, out, err = hairry("plan", "--one-line", "(inroom box3 r5)")
     assert status == 0, err
@@ -22,6 +23,7 @@ def test_one_line_outline_in_thesis_format():
     assert out.rstrip().endswith("ACTION (PUSHTHRUDR BOX3 D5-6 R5)))))")
 
 
+@pytest.mark.slow
 def test_json_shape():
     status, out, err = hairry("plan", "--json", "(INROOM BOX6 R16)")
     assert status == 0, err
@@ -33,6 +35,7 @@ def test_json_shape():
     assert {a["type"] for a in plan["assumptions"]} == {"LINKAGE", "LOGIC", "DOMINANCE"}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("goal, message", [
     ("(INROOM BOX6", "<goal 1>:1:1: unclosed '('"),
     ("(INROOM BOX9 R16)", "unknown object BOX9"),

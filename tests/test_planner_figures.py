@@ -47,6 +47,7 @@ def without_shortcuts(x):
                              and type(e.cdr) is Cons and e.cdr.car == "IF"))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("goal, fig", [
     ("(INROOM BOX6 R16)", "figure-6-6.lisp"),
     ("(NEXTTO BOX6 BOX1)", "figure-9-1.lisp"),

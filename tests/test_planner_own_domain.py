@@ -23,6 +23,7 @@ def plan(session, text):
     return session.plan_goal(read_all(text)[0])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("goal, actions, link", [
     # Out of RA through DA-B (which opens into RA), then through DB-C (which opens into RC).
     ("(INROOM CRATE1 RC)", ["PUSHTHRUDR CRATE1 DA-B RB", "PUSHTHRUDR CRATE1 DB-C RC"],

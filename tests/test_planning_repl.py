@@ -66,6 +66,7 @@ def block(out, first, n):
 # ============================================================ through the command
 
 
+@pytest.mark.slow
 def test_hairry_alone_is_the_planning_repl(reference):
     """`python -m interpreter` alone: goals, typed answers, the run, help, Lisp; EOF exits 0."""
     answers, review = reference
@@ -83,6 +84,7 @@ def test_hairry_alone_is_the_planning_repl(reference):
     assert p.stdout.endswith("hairry> \n")
 
 
+@pytest.mark.slow
 def test_repl_command_with_world_option(monkeypatch, capsys):
     """`hairry repl --world FILE`: EOF ends the goal list, the world answers, the run executes."""
     from interpreter.cli import main
@@ -106,6 +108,7 @@ def test_missing_world_file_is_a_message():
 # ============================================================ runs
 
 
+@pytest.mark.slow
 def test_world_run_then_review_questions_plans(reference):
     """After a run with --world, review, questions and plans describe that run."""
     answers, review = reference
@@ -122,6 +125,7 @@ def test_world_run_then_review_questions_plans(reference):
     assert "ACTION (PUSHTHRUDR BOX3 D5-6 R5))" in plans
 
 
+@pytest.mark.slow
 def test_typed_answers_with_a_garbage_answer_asked_again(reference):
     """Without --world the person answers at >>> ; anything but yes/no is asked again."""
     answers, review = reference
@@ -165,6 +169,7 @@ def test_end_of_input_during_a_question():
     assert "Traceback" not in err
 
 
+@pytest.mark.slow
 def test_ctrl_c_during_a_run_restores_the_world(reference):
     """Ctrl-C at a question abandons the run: back at hairry>, no run kept, the world as before."""
     answers, review = reference
@@ -224,6 +229,7 @@ def test_lisp_forms_evaluate_in_the_session():
     assert "hairry> (WHERE-IS 'BOX3)\n(R6)\n" in out
 
 
+@pytest.mark.slow
 def test_world_history_reset_and_unknown_command():
     """world shows the model, history the lines typed, reset forgets the run; an unknown word is a message."""
     status, out, err = session(["(inroom box3 r5)", "go", "world box3", "frob", "reset",
@@ -240,6 +246,7 @@ def test_world_history_reset_and_unknown_command():
     assert "never read" not in out
 
 
+@pytest.mark.slow
 def test_goals_command_starts_a_new_list():
     """goals returns to >>> with the header; the new run is the one inspected."""
     status, out, err = session(["go", "goals", "(inroom box3 r6)", "go", "review", "plans"])
@@ -249,6 +256,7 @@ def test_goals_command_starts_a_new_list():
     assert "hairry> plans\nthe last run planned no main goal" in out
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("word", ["quit", "exit"])
 def test_quit(word):
     """quit leaves at once with status 0."""

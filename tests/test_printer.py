@@ -157,6 +157,7 @@ def _data():
     return st.recursive(atoms, lists, max_leaves=20)
 
 
+@pytest.mark.slow
 @settings(max_examples=300, deadline=None)
 @given(_data())
 def test_random_data_round_trip(datum):
@@ -165,6 +166,7 @@ def test_random_data_round_trip(datum):
     assert equal(back, datum)
 
 
+@pytest.mark.slow
 @settings(max_examples=100, deadline=None)
 @given(_data())
 def test_random_data_pretty_round_trip(datum):

@@ -34,6 +34,9 @@ from interpreter.reader import read_all
 from interpreter.run_command import solve
 from interpreter.world import World, initial_facts_from_forms, operators_from_forms
 
+# Whole runs on random worlds: left out of the quick loop (pytest -m "not slow"), run in full by .ci/run.
+pytestmark = pytest.mark.slow
+
 DOMAIN = os.path.join(repo_root(), "domains", "boxes-and-rooms.lisp")
 
 # ---------------------------------------------------------------------------

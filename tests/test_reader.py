@@ -342,6 +342,7 @@ def test_garbage_raises_only_syntax_errors(text):
         err.format()
 
 
+@pytest.mark.slow
 @settings(max_examples=300, deadline=None)
 @given(st.text(alphabet=st.sampled_from("()'.\"|#;\\ \n\tab1-?=é\x00\x7f`,"), max_size=30))
 def test_random_lisp_like_text(text):
@@ -354,6 +355,7 @@ def test_random_lisp_like_text(text):
         assert not err.message.startswith(("syntax error", "internal"))
 
 
+@pytest.mark.slow
 @settings(max_examples=200, deadline=None)
 @given(st.text(max_size=40))
 def test_random_unicode_text(text):
@@ -412,6 +414,7 @@ def test_deep_unbalanced_is_incomplete():
     assert (info.value.pos.line, info.value.pos.col) == (1, 1)
 
 
+@pytest.mark.slow
 def test_large_file_reads_whole():
     """A few thousand lines of plan outlines read as their 30 data (speed: bench/bench_read.py)."""
     one = open(f"{FIGURE_DIR}/figure-7-1.lisp").read()

@@ -166,6 +166,7 @@ def test_without_the_session_the_dominance_tags_are_the_same(planned, reasons):
     assert any(" SATISFY DOMINANCE (INROOM HAIRRY-REASONER R12) (NEXTTO BOX6 D12-16)" in r for r in bare)
 
 
+@pytest.mark.slow
 def test_plan_reasons_command():
     status, out, err = hairry("plan", "--reasons", "(INROOM BOX6 R16)")
     assert status == 0, err
@@ -179,6 +180,7 @@ def test_plan_reasons_command():
                for line in lines[start:])
 
 
+@pytest.mark.slow
 def test_plan_json_reasons_and_shortcuts():
     status, out, err = hairry("plan", "--json", "--reasons", "(INROOM BOX6 R16)")
     assert status == 0, err
@@ -193,6 +195,7 @@ def test_plan_json_reasons_and_shortcuts():
     assert "(PURPOSE A SATISFY LOGIC (INROOM HAIRRY-REASONER R11) (STATE D11-12 OPEN))" in shaped
 
 
+@pytest.mark.slow
 def test_plan_json_without_reasons_has_shortcuts_only():
     status, out, err = hairry("plan", "--json", "(INROOM BOX6 R16)")
     assert status == 0, err

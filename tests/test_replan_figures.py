@@ -47,6 +47,7 @@ def entries(x, out=None):
     return out
 
 
+@pytest.mark.slow
 def test_figure_7_1_replan_after_the_link_through_d4_11():
     """7.3: D4-11 seen open, the link to R11 breaks the LINKAID through D11-12; the replan
     pushes BOX6 by R15, with the old plan as shortcut SC592 and the new one through D15-16."""
@@ -55,11 +56,13 @@ def test_figure_7_1_replan_after_the_link_through_d4_11():
     assert shape(outline) == shape(figure("figure-7-1.lisp"))
 
 
+@pytest.mark.slow
 def test_figure_9_5_replan_of_example_2(example_2):
     (name, outline), = example_2.run.replans
     assert shape(outline) == shape(figure("figure-9-5.lisp"))
 
 
+@pytest.mark.slow
 def test_figure_9_4_replan_of_example_1(example_1):
     """Figure 9-4 up to one entry: it resumes the backpoint's frames, where (STATE D3-12 OPEN)
     was assumed (A90); we plan the part afresh, and by then D3-12 has been seen open."""
@@ -100,6 +103,7 @@ def first_class_plans():
     return session, r.planned
 
 
+@pytest.mark.slow
 def test_figure_9_3_plan_in_the_intermediate_model_of_mg132():
     """(NEXTTO BOX5 BOX2) is planned after each subplan of (NEXTTO BOX4 BOX2); the one after
     PCS136 wins, its facts tagged (MG132 PCS136), PCS139 is pruned, the shortcut goes by D3-12."""
@@ -114,6 +118,7 @@ def test_figure_9_3_plan_in_the_intermediate_model_of_mg132():
     assert shape(figure("figure-9-3.lisp")) in forms
 
 
+@pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="we also keep an equally long subplan through R11 and R4 "
                                        "that Figure 9-3 does not have (docs/fidelity.md)")
 def test_figure_9_3_is_the_only_subplan():

@@ -22,6 +22,7 @@ def actions(result):
     return [to_string(a) for a in result.run.review]
 
 
+@pytest.mark.slow
 def test_caveat_keeps_the_link_on_its_linkaid():
     """7.2: D2-3 is seen open in R3, but taking the link's shortcut through it would bring
     the robot into R2 other than through D2-12, which the plan's assumption needs."""
@@ -50,6 +51,7 @@ def test_a_goal_whose_truth_is_unknown_is_looked_at():
     assert rooms and rooms[0] in ("R6", "R7")
 
 
+@pytest.mark.slow
 def test_every_question_is_asked_once_and_in_its_room():
     goals, w = example_spec("1")
     r = solve(goals, None, w)
@@ -61,6 +63,7 @@ def test_every_question_is_asked_once_and_in_its_room():
             assert str(room) in ["R" + x for x in door[1:].split("-")], (room, to_string(fact))
 
 
+@pytest.mark.slow
 def test_json_of_example_1(capsys):
     assert main(["example", "1", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
@@ -94,6 +97,7 @@ def test_answer_script_rejects_a_word_that_is_not_yes_or_no(tmp_path, capsys):
     assert "bad.answers:2:1" in err and "maybe" in err
 
 
+@pytest.mark.slow
 def test_world_that_contradicts_the_floor_plan(tmp_path, capsys):
     bad = tmp_path / "bad.lisp"
     bad.write_text("(INROOM BOX3 R99)\n")
@@ -102,6 +106,7 @@ def test_world_that_contradicts_the_floor_plan(tmp_path, capsys):
     assert "bad.lisp" in err and "Traceback" not in err
 
 
+@pytest.mark.slow
 def test_clock_stamps_lines(capsys):
     assert main(["solve", "(inroom box3 r6)", "--world", world("example-1.lisp"), "--clock"]) == 0
     first = capsys.readouterr().out.splitlines()[0]
@@ -180,6 +185,7 @@ def test_the_robot_looks_its_way_down_a_corridor(tmp_path):
     assert [str(room) for room, _, _ in r.run.observer.questions] == ["R1", "R2", "R3", "R4", "R5"]
 
 
+@pytest.mark.slow
 def test_a_plan_that_would_shut_the_robot_in_waits(tmp_path):
     """Both doors open into R1 and R2: closing D1-2 from R1 (its plan needs no link) would
     leave the robot no way to R2, where D2-3 is closed, so that plan goes second."""
@@ -211,6 +217,7 @@ def test_a_plan_that_cuts_off_a_link_the_robot_could_take_goes_last(tmp_path):
     assert acts.index("(OPEN D2-3)") < acts.index("(CLOSE D1-2)")
 
 
+@pytest.mark.slow
 def test_a_saved_link_through_a_door_closed_since_is_planned_again(tmp_path):
     """A link is saved and reused (7.2) while none of its assumptions is known false; a door
     it found open in the real world and passed, closed since, makes it stale too."""
@@ -251,6 +258,7 @@ def test_a_planning_that_failed_is_not_searched_again_in_the_same_model():
     assert again == (None, planner, err) and not ex.searched
 
 
+@pytest.mark.slow
 def test_a_failed_planning_is_searched_again_when_the_protections_changed():
     """The memory of failed plannings keys the model by its contents, not by counts: one
     protection set aside and another added in between (as many as before) is a new model."""
@@ -271,6 +279,7 @@ def test_a_failed_planning_is_searched_again_when_the_protections_changed():
     assert ex.searched
 
 
+@pytest.mark.slow
 def test_plannings_tried_again_share_a_budget():
     """Not in the thesis: once the run's budget of search steps for plannings tried again
     (after a look, or with protections set aside) is spent, none is tried again, and the
@@ -354,6 +363,7 @@ def test_a_hypothetical_plan_is_kept_while_none_of_its_facts_is_found_false(tmp_
         executor.Planner = old
 
 
+@pytest.mark.slow
 def test_a_search_step_carries_on_the_last_steps_world_as_replay_would_build_it(monkeypatch):
     """Every local world a search step carries on from the alternative's last step has the
     facts, marks and order that replaying the plan from its root gives (Example I's run)."""
@@ -397,6 +407,7 @@ def test_a_trip_to_look_ends_once_what_it_went_for_is_known():
     assert done.value.trip is trip
 
 
+@pytest.mark.slow
 def test_a_goal_is_planned_in_the_model_of_the_chain_of_plans_before_it():
     """Not in the thesis's words (6.9.1): (NEXTTO BOX4 BOX3) is planned after (NEXTTO BOX6
     BOX3), which was planned after (INROOM BOX3 R14); the model it is planned in is the
@@ -438,6 +449,7 @@ def _r25_knowing(directory, robot_room, known):
     return domain
 
 
+@pytest.mark.slow
 def test_a_route_set_aside_on_a_backpoint_that_ends_shorter_is_taken(tmp_path):
     """Not in the thesis: with the robot in R7, D4-7 and D4-22 known open and D7-9 known
     closed, (INROOM BOX4 R22) from R19 is planned round a ring of nine doors, because the
@@ -465,6 +477,7 @@ def test_a_route_set_aside_on_a_backpoint_that_ends_shorter_is_taken(tmp_path):
                                  "(PUSHTHRUDR BOX4 D4-7 R4)", "(PUSHTHRUDR BOX4 D4-22 R22)"]
 
 
+@pytest.mark.slow
 def test_a_search_on_set_aside_routes_that_finds_nothing_shorter_leaves_no_trace(tmp_path):
     """When the routes set aside that could end shorter do not (here one, for (NEXTTO BOX5
     BOX1) with the robot in R15), the plan is the one found first, and the frame names the
@@ -501,6 +514,7 @@ def test_a_search_on_set_aside_routes_that_finds_nothing_shorter_leaves_no_trace
     assert runs[0] == runs[1]
 
 
+@pytest.mark.slow
 def test_a_goal_about_two_boxes_sees_each_where_its_last_plan_leaves_it(tmp_path):
     """Not in the thesis (6.9.1 names one earlier plan): in graph r14 s1 g10, (NEXTTO BOX3
     BOX1) comes after (NEXTTO BOX5 BOX1), the last plan to change BOX1, whose model has BOX3
@@ -518,6 +532,7 @@ def test_a_goal_about_two_boxes_sees_each_where_its_last_plan_leaves_it(tmp_path
     assert r.satisfied() and len(r.run.review) < 120
 
 
+@pytest.mark.slow
 def test_when_no_link_can_be_planned_a_goal_of_unknown_truth_is_looked_at_first(tmp_path):
     """Not in the thesis: in graph r25 s1 g5 the last goal, (STATE D8-17 OPEN), is planned by
     the door-state assumption (6.4.2) to be opened from R17, but no link from R22 to R17 can
@@ -532,6 +547,7 @@ def test_when_no_link_can_be_planned_a_goal_of_unknown_truth_is_looked_at_first(
     assert r.satisfied() and not r.run.unmet
 
 
+@pytest.mark.slow
 def test_the_hypothetical_plan_that_chooses_where_to_look_takes_a_shorter_route_set_aside(tmp_path):
     """Not in the thesis: the hypothetical planning (executor.hy hypotheses) searches on its
     set-aside routes too, so the robot looks along the shorter route; on this generated
@@ -544,6 +560,7 @@ def test_the_hypothetical_plan_that_chooses_where_to_look_takes_a_shorter_route_
     assert len(r.run.review) == 22
 
 
+@pytest.mark.slow
 def test_plannable_ends_its_search_at_the_first_completed_plan():
     """The linker's look-ahead (can-link?) asks only whether a link can be planned: the
     search stops with the round of the first completed plan (never later than plan) and

@@ -197,6 +197,7 @@ def test_allowed_roots_extend_where_lisp_may_load(lisp, tmp_path, cwd_apart):
     assert lisp.lookup("GIVEN") == "YES"
 
 
+@pytest.mark.slow
 def test_hairry_run_may_load_beside_its_file_but_not_above(tmp_path):
     """`hairry run FILE`: FILE's own directory is allowed, its parent is not (exit 70, no traceback)."""
     (tmp_path / "above.lisp").write_text("(PRINC 'ABOVE)")
@@ -374,6 +375,7 @@ def test_depth_limit_message(lisp):
     assert lisp.depth == 0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("source", [
     "(PROG () A (GO A))",
     "(DO () (NIL))",
@@ -485,6 +487,7 @@ def test_repl_refuses_an_open_form_that_grows_too_long():
     assert out.endswith("7\n")
 
 
+@pytest.mark.slow
 def test_repl_keeps_up_with_long_input(monkeypatch):
     """Thousands of entries, and one long open form, are read in linear time (no re-reading)."""
     from interpreter import reader

@@ -74,6 +74,7 @@ def test_review_is_the_executed_actions(example, count):
     assert len(executed) == count
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("example", [1, 2])
 def test_replay_reaches_the_goals(floor, operators, example):
     w = world(floor, example)
