@@ -1,7 +1,7 @@
 """Tests of the Lisp reader (interpreter/reader.py and grammar.lark)."""
 
 import glob
-from thesis_paths import THESIS_DIR
+from thesis_paths import FIGURES_DIR, THESIS_DIR
 
 import pytest
 from hypothesis import given, settings
@@ -13,6 +13,7 @@ from interpreter.printer import to_string
 from interpreter.reader import atom_value, read_all, read_forms_with_pos, read_one
 
 THESIS = str(THESIS_DIR)
+FIGURE_DIR = str(FIGURES_DIR)
 
 # ---------------------------------------------------------------------------
 # What reads as what: (source, the printed form of the data read)
@@ -341,6 +342,7 @@ def test_garbage_raises_only_syntax_errors(text):
         err.format()
 
 
+@pytest.mark.slow
 @settings(max_examples=300, deadline=None)
 @given(st.text(alphabet=st.sampled_from("()'.\"|#;\\ \n\tab1-?=é\x00\x7f`,"), max_size=30))
 def test_random_lisp_like_text(text):
@@ -353,6 +355,7 @@ def test_random_lisp_like_text(text):
         assert not err.message.startswith(("syntax error", "internal"))
 
 
+@pytest.mark.slow
 @settings(max_examples=200, deadline=None)
 @given(st.text(max_size=40))
 def test_random_unicode_text(text):
@@ -411,9 +414,10 @@ def test_deep_unbalanced_is_incomplete():
     assert (info.value.pos.line, info.value.pos.col) == (1, 1)
 
 
+@pytest.mark.slow
 def test_large_file_reads_whole():
     """A few thousand lines of plan outlines read as their 30 data (speed: bench/bench_read.py)."""
-    one = open(f"{THESIS}/figures/figure-7-1.lisp").read()
+    one = open(f"{FIGURE_DIR}/figure-7-1.lisp").read()
     forms = read_all(one * 30)  # ~2500 lines
     assert len(forms) == 30
     assert all(equal(f, forms[0]) for f in forms)
@@ -424,7 +428,7 @@ def test_large_file_reads_whole():
 # The thesis's listings
 # ---------------------------------------------------------------------------
 
-FIGURES = sorted(glob.glob(f"{THESIS}/figures/*.lisp"))
+FIGURES = sorted(glob.glob(f"{FIGURE_DIR}/*.lisp"))
 
 
 def test_there_are_figures():
@@ -445,7 +449,7 @@ def test_figure_reads_as_one_datum(path):
 
 def test_figure_6_4_content():
     """Figure 6-4's ranked entry reads `1.` as the integer 1."""
-    (plan,) = read_all(open(f"{THESIS}/figures/figure-6-4.lisp").read())
+    (plan,) = read_all(open(f"{FIGURE_DIR}/figure-6-4.lisp").read())
     text = to_string(plan)
     assert text.startswith("(MG1 PROG (EX4 PROG (PCS5 PROG (G9 FACT (CONNECTS D13-16 R16 R13) INITIAL)")
     assert "(1 (NEXTTO HAIRRY-REASONER BOX6))" in text
