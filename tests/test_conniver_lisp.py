@@ -210,3 +210,10 @@ def test_positioned_errors(lisp, src, fragment, at):
     assert fragment in e.value.message
     assert e.value.pos is not None and e.value.pos.file == "err.lisp"
     assert e.value.pos.col == src.index(at) + 1
+
+
+def test_fetch_fills_a_goal_variable_tied_to_a_structure(lisp):
+    # The method's ?X is bound after ?P is tied to (POS ?X 1): ?P still gets (POS 5 1).
+    lisp("(ADD '(IF-NEEDED M-AT (AT (POS ?X 1) ?X) ((?X))) 'TO)")
+    assert lisp("(CADDDR (CADR (FETCH '(AT ?P 5) INITIAL 'TO)))") == "((?P POS 5 1))"
+    assert lisp("(LIST (TRY-NEXT (FETCH '(AT ?P 5) INITIAL 'TO)) ?P)") == "(((5)) (POS 5 1))"

@@ -142,3 +142,45 @@ def test_two_way_keeps_sides_apart():
     mb, gb = match_two_way(R("(INROOM ?BX ?RX)"), R("(INROOM ?RX BOX1)"), {}, {}, ENV)
     assert _norm(mb) == {"RX": "BOX1", "BX": Link("goal", "RX")}
     assert _norm(gb) == {"RX": Link("method", "BX")}
+
+
+# Variables inside a structure that a variable is tied to are filled in at the end of the
+# match, whichever of them was bound first.
+FILLED = [
+    # method pattern, goal, expected method side, expected goal side
+    ("(AT (POS ?X 1) ?X)", "(AT ?P 5)", {"X": "5"}, {"P": "(POS 5 1)"}),
+    ("(AT ?X (POS ?X 1))", "(AT 5 ?P)", {"X": "5"}, {"P": "(POS 5 1)"}),        # the other order
+    ("(AT ?P 5)", "(AT (POS ?X 1) ?X)", {"P": "(POS 5 1)"}, {"X": "5"}),        # sides swapped
+    # chained across the sides: P holds the method's ?X, X holds the goal's ?Y, Y is bound last
+    ("(F (G ?X) ?X 7)", "(F ?P (H ?Y) ?Y)", {"X": "(H 7)"}, {"P": "(G (H 7))", "Y": "7"}),
+    # three levels, the innermost variable tied to another before either is bound
+    ("(F (A ?X) ?X ?Y ?Y)", "(F ?P (B ?Q) ?Q 0)", {"X": "(B 0)", "Y": "0"}, {"P": "(A (B 0))", "Q": "0"}),
+    ("(F (A ?X) ?X ?Y ?Y)", "(F ?P (B (C ?Q)) (D ?Q) (D 0))",
+     {"X": "(B (C 0))", "Y": "(D 0)"}, {"P": "(A (B (C 0)))", "Q": "0"}),
+    # the inner variable tied to a goal variable that a later position binds
+    ("(F (POS ?X) ?X)", "(F ?P ?Q)", {"X": Link("goal", "Q")}, {"P": "(POS ?X)", "Q": Link("method", "X")}),
+    ("(F (POS ?X) ?X ?X)", "(F ?P ?Q 3)", {"X": "3"}, {"P": "(POS 3)", "Q": "3"}),
+    # a variable tied to a structure of the other side is matched as that structure later
+    ("(F ?X ?X)", "(F (G ?Y) (G 3))", {"X": "(G 3)"}, {"Y": "3"}),
+    ("(F ?X ?X)", "(F (G ?Y) (H 3))", None, None),
+]
+
+
+@pytest.mark.parametrize("mpat,goal,em,eg", FILLED)
+def test_two_way_fills_structures_whatever_the_order(mpat, goal, em, eg):
+    r = match_two_way(R(mpat), R(goal), {}, {}, ENV)
+    if em is None:
+        assert r is None
+        return
+    mb, gout = r
+    assert _norm(mb) == em
+    assert _norm(gout) == eg
+
+
+@pytest.mark.parametrize("mpat,goal", [
+    ("(P ?X ?X)", "(P ?Y (F ?Y))"),             # X = Y = (F Y): no finite value
+    ("(P ?X (G ?X))", "(P (F ?Y) ?Y)"),         # X = (F Y), Y = (G X)
+    ("(P ?X ?X ?X)", "(P (F ?X) (F ?Y) ?Y)"),
+])
+def test_two_way_refuses_a_variable_inside_its_own_value(mpat, goal):
+    assert match_two_way(R(mpat), R(goal), {}, {}, ENV) is None

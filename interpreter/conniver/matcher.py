@@ -434,8 +434,24 @@ class Link:
 METHOD, GOAL = "method", "goal"
 
 
+class _Term:
+    """A variable's value that is a structure of one side: its variables are filled in at the end."""
+
+    __slots__ = ("term", "side")
+
+    def __init__(self, term: Cons, side: str) -> None:
+        self.term = term
+        self.side = side
+
+
 class _TwoWay:
-    """Unification state for one two-way match; variables are (side, name) keys."""
+    """Unification state for one two-way match; variables are (side, name) keys.
+
+    A variable tied to a structure holding variables keeps the structure with its side (a
+    _Term) and is filled in by `result`, once every variable is tied, so the order in which
+    the variables inside it are bound does not matter.  Binding a variable to a structure
+    that (through other bindings) holds that variable fails: it has no finite value.
+    """
 
     def __init__(self, mb: dict, gb: dict, env: MatchEnv) -> None:
         self.store: dict = {}
@@ -446,6 +462,7 @@ class _TwoWay:
         self.env = env
         self.checks: list = []
         self.seen: dict = {}
+        self.filled: dict = {}   # id(_Term) -> its filled-in value, each made once
 
     def deref(self, key: tuple):
         """Follow links; return (key, UNBOUND) for an unbound root or (None, value)."""
@@ -510,23 +527,21 @@ class _TwoWay:
                         self.store[ra] = rb
                     return True
                 if ra is not None:
-                    self.store[ra] = xb
-                    return True
+                    return self.bind(ra, xb)
                 if rb is not None:
-                    self.store[rb] = xa
-                    return True
-                return equal(xa, xb)
+                    return self.bind(rb, xa)
+                a, sa = _unpack(xa)   # both bound: unify their values
+                b, sb = _unpack(xb)
+                continue
             if ka == "var":
                 if ra is not None:
-                    self.store[ra] = self.ground(b, sb)
-                    return True
-                a, sa = xa, None     # bound: compare its value with b
+                    return self.bind(ra, self.value(b, sb))
+                a, sa = _unpack(xa)   # bound: unify its value with b
                 continue
             if kb == "var":
                 if rb is not None:
-                    self.store[rb] = self.ground(a, sa)
-                    return True
-                b, sb = xb, None
+                    return self.bind(rb, self.value(a, sa))
+                b, sb = _unpack(xb)
                 continue
             # Both constants (possibly structured, possibly with variables inside).
             if type(a) is Cons:
@@ -540,18 +555,104 @@ class _TwoWay:
                 return False
             return _atom_eq(a, b)
 
-    def ground(self, t: Any, side: Optional[str]) -> Any:
-        """The value a variable takes when tied to structure t (its bound variables filled in)."""
-        if side is None or type(t) is not Cons:
+    def value(self, t: Any, side: Optional[str]) -> Any:
+        """The value a variable takes when tied to t: t itself, or a _Term if t holds variables."""
+        if side is None or type(t) is not Cons or not has_vars(t):
             return t
-        b = {k[1]: v for k, v in self.store.items() if k[0] == side and type(v) is not tuple}
-        return _inst(t, b, NO_ENV)
+        return _Term(t, side)
+
+    def bind(self, root: tuple, v: Any) -> bool:
+        """Give the unbound variable `root` the value v; False if v holds root (no finite value)."""
+        if type(v) is _Term and self.occurs(root, v):
+            return False
+        self.store[root] = v
+        return True
+
+    def occurs(self, root: tuple, v: "_Term") -> bool:
+        """True when `root` is among the variables of v, following the values of bound ones."""
+        stack = [v]
+        walked = {id(v)}
+        while stack:
+            t = stack.pop()
+            cells = [t.term]
+            while cells:
+                y = cells.pop()
+                if type(y) is Cons:
+                    cells.append(y.car)
+                    cells.append(y.cdr)
+                    continue
+                key = self.var_key(y, t.side)
+                if key is None:
+                    continue
+                r, val = self.deref(key)
+                if r == root:
+                    return True
+                if type(val) is _Term and id(val) not in walked:
+                    walked.add(id(val))
+                    stack.append(val)
+        return False
+
+    def var_key(self, t: Any, side: str) -> Optional[tuple]:
+        """The key of variable symbol t of `side`, None for a non-variable or a =?X the environment gives."""
+        if type(t) is not Symbol:
+            return None
+        if t[:1] == "?":
+            return (side, t[1:]) if len(t) > 1 else None
+        if t[:2] == "=?" and len(t) > 2:
+            key = (side, t[2:])
+            if side == GOAL and key not in self.store and self.env.lookup(Symbol(t[2:])) is not UNBOUND:
+                return None
+            return key
+        return None
+
+    def resolve(self, v: Any) -> Any:
+        """A bound value with the variables of its structure filled in (unbound ones stay as written)."""
+        if type(v) is not _Term:
+            return v
+        done = self.filled.get(id(v))
+        if done is None:
+            done = self.filled[id(v)] = (self.fill(v.term, v.side),)
+        return done[0]
+
+    def fill(self, t: Any, side: str) -> Any:
+        """Term t of `side` with each bound variable replaced by its resolved value; shares unchanged parts."""
+        if type(t) is Symbol:
+            if t[:2] == "=?" and len(t) > 2 and side == GOAL and (side, t[2:]) not in self.store:
+                env_value = self.env.lookup(Symbol(t[2:]))
+                if env_value is not UNBOUND:
+                    return env_value
+            key = self.var_key(t, side)
+            if key is None:
+                return t
+            root, val = self.deref(key)
+            return t if root is not None else self.resolve(val)
+        if type(t) is not Cons:
+            return t
+        if type(t.car) is Symbol and t.car == BANG_R:
+            v, _ = restriction(t)
+            root, val = self.deref((side, v[1:]))
+            return t if root is not None else self.resolve(val)
+        cells = []               # along the cdr without recursion; only cars recurse
+        y = t
+        while type(y) is Cons and not (type(y.car) is Symbol and y.car == BANG_R and y is not t):
+            cells.append(y)
+            y = y.cdr
+        out = self.fill(y, side) if y is not None else None
+        changed = out is not y
+        for c in reversed(cells):
+            car = self.fill(c.car, side)
+            if changed or car is not c.car:
+                out = Cons(car, out, c.pos)
+                changed = True
+            else:
+                out = c
+        return out
 
     def result(self, mb: dict, gb: dict):
         """Check deferred restrictions, then build the two sides' binding dicts."""
         for key, pred, form in self.checks:
             root, val = self.deref(key)
-            if root is None and not self.env.test(pred, val):
+            if root is None and not self.env.test(pred, self.resolve(val)):
                 return None
         out_m, out_g = dict(mb), dict(gb)
         keys = list(self.store) + [k for k in self.seen if k not in self.store]
@@ -560,7 +661,7 @@ class _TwoWay:
             root, val = self.deref(key)
             target = out_m if side == METHOD else out_g
             if root is None:
-                target[Symbol(name)] = val
+                target[Symbol(name)] = self.resolve(val)
             elif root != key:
                 target[Symbol(name)] = Link(root[0], Symbol(root[1]))
                 # Show the tie on both sides: the root names one variable that shares it.
@@ -568,6 +669,11 @@ class _TwoWay:
                 if root[0] != side and root[1] not in back:
                     back[Symbol(root[1])] = Link(side, Symbol(name))
         return out_m, out_g
+
+
+def _unpack(v: Any):
+    """A bound value as a term to unify: (structure, its side) for a _Term, (v, None) for data."""
+    return (v.term, v.side) if type(v) is _Term else (v, None)
 
 
 def match_two_way(method_pattern: Any, goal: Any, method_bindings: Optional[dict] = None,
