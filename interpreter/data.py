@@ -71,16 +71,29 @@ class Cons:
         return equal(self, other)
 
     def __hash__(self) -> int:
-        items = []
-        cell = self
-        while type(cell) is Cons:
-            x = cell.car
-            items.append(hash(x) if type(x) is Cons else x)
-            cell = cell.cdr
-        return hash(tuple(items))
+        return _cons_hash(self, [HASH_CELLS], 0)
 
     def __repr__(self) -> str:
         return f"<Cons {to_str(self)}>"
+
+
+# A cons's hash reads at most this many cells, this many levels deep: a circular or huge
+# list hashes in bounded time (EQUAL lists read the same cells, so they hash alike).
+HASH_CELLS = 1_000
+HASH_DEPTH = 50
+
+
+def _cons_hash(cell: Any, budget: list, depth: int) -> int:
+    """The hash of a list: of the tuple of its elements' hashes, sublists' by this same function."""
+    items = []
+    while type(cell) is Cons:
+        budget[0] -= 1
+        if budget[0] < 0:
+            break
+        x = cell.car
+        items.append((_cons_hash(x, budget, depth + 1) if depth < HASH_DEPTH else 0) if type(x) is Cons else x)
+        cell = cell.cdr
+    return hash(tuple(items))
 
 
 def lisp_list(*items: Any) -> Any:
@@ -233,17 +246,72 @@ def equal_shared(a: Any, b: Any) -> bool:
     return True
 
 
-def to_str(x: Any) -> str:
-    """Short printed form for debugging (the real printer is interpreter.printer)."""
+TO_STR_LIMIT = 2_000  # characters of a datum in a message
+
+
+def to_str(x: Any, limit: int = TO_STR_LIMIT) -> str:
+    """Short printed form for messages (the real printer is interpreter.printer): at most about
+    `limit` characters, then "...", and a list inside itself shown as #<CIRCULAR>."""
+    out = []
+    size = 0
+    open_cells = set()     # ids of the cells of the lists being printed
+    todo: list = [x]       # data to print, str pieces, and sets of cell ids to close
+    while todo:
+        item = todo.pop()
+        if type(item) is set:
+            open_cells -= item
+            continue
+        if type(item) is _Piece:
+            piece = item.text
+        elif type(item) is Cons:
+            if id(item) in open_cells:
+                piece = CIRCULAR_MARK
+            else:
+                cells, elements = set(), []
+                cell = item
+                while type(cell) is Cons and id(cell) not in cells and id(cell) not in open_cells \
+                        and len(elements) <= limit:
+                    cells.add(id(cell))
+                    elements.append(cell.car)
+                    cell = cell.cdr
+                if cell is None:
+                    tail = ")"
+                elif type(cell) is not Cons:
+                    tail = " . " + _atom_str(cell) + ")"
+                else:
+                    tail = " ...)" if len(elements) > limit else " . " + CIRCULAR_MARK + ")"
+                open_cells |= cells
+                todo.append(cells)
+                todo.append(_Piece(tail))
+                for k in range(len(elements) - 1, -1, -1):
+                    todo.append(elements[k])
+                    if k:
+                        todo.append(_Piece(" "))
+                piece = "("
+        else:
+            piece = _atom_str(item)
+        out.append(piece)
+        size += len(piece)
+        if size > limit:
+            return "".join(out)[:limit] + "..."
+    return "".join(out)
+
+
+CIRCULAR_MARK = "#<CIRCULAR>"
+
+
+class _Piece:
+    """Text that to_str writes as it is (not a datum)."""
+
+    __slots__ = ("text",)
+
+    def __init__(self, text: str) -> None:
+        self.text = text
+
+
+def _atom_str(x: Any) -> str:
     if x is None:
         return "NIL"
-    if type(x) is Cons:
-        parts = []
-        while type(x) is Cons:
-            parts.append(to_str(x.car))
-            x = x.cdr
-        tail = "" if x is None else " . " + to_str(x)
-        return "(" + " ".join(parts) + tail + ")"
     if isinstance(x, Symbol):
         return str.__str__(x)
     if isinstance(x, str):

@@ -8,6 +8,7 @@ bindings and goal-alist the bindings the goal's own variables got from the metho
 
 from typing import Any, List, Optional, Tuple
 
+from ..builtins.lists import _elements
 from ..data import Cons, Symbol, from_iter, lisp_list, to_str
 from ..errors import LispRuntimeError
 from .contexts import ABSENT, NOKEY, Context, Layer, atom_key, item_key
@@ -54,7 +55,7 @@ class Database:
         """The context registered under `name` (INITIAL, PRESENT, ...)."""
         ctx = self.contexts.get(name)
         if ctx is None:
-            raise LispRuntimeError(f"no context named {name}", _pos(name))
+            raise LispRuntimeError(f"no context named {_show(name)}", _pos(name))
         return ctx
 
     def name_context(self, name: str, ctx: Context) -> Context:
@@ -298,7 +299,7 @@ class Database:
         a method runs (code) or returns its instantiated data body.  NIL when none is left."""
         if poss is None:
             return None
-        if type(poss) is not Cons or poss.car != POSSIBILITIES:
+        if type(poss) is not Cons or poss.car != POSSIBILITIES or not (poss.cdr is None or type(poss.cdr) is Cons):
             raise LispRuntimeError(f"{_show(poss)} is not a possibilities list", _pos(poss))
         entry = poss.cdr
         if entry is None:
@@ -307,10 +308,10 @@ class Database:
         entry = entry.car
         if setq is None:
             setq = self.interp.setq if self.interp is not None else (lambda s, v: None)
-        if type(entry) is not Cons or entry.car not in (FACT, METHOD) or type(entry.cdr) is not Cons:
+        parts = _elements("TRY-NEXT", entry) if type(entry) is Cons else ()
+        if len(parts) < 2 or entry.car not in (FACT, METHOD):
             raise LispRuntimeError(f"bad possibility {_show(entry)}: want (FACT item alist) "
                                    f"or (METHOD name alist)", _pos(entry))
-        parts = list(entry)
         alist = alist_to_dict(parts[2]) if len(parts) > 2 else {}
         if entry.car == FACT:
             for k, v in alist.items():

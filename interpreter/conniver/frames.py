@@ -9,6 +9,7 @@ properties are views of the frame's own fields: ALIST (the binding alist as
 from collections.abc import MutableMapping
 from typing import Any, Dict, Iterator, List, Optional
 
+from ..builtins.lists import _elements
 from ..data import Cons, Symbol, from_iter, to_str
 from ..errors import LispRuntimeError
 
@@ -28,7 +29,7 @@ def bare(var: Any) -> Symbol:
 def alist_to_dict(alist: Any) -> dict:
     """((?X . v) ...) -> {X: v}; entries that are not pairs are an error."""
     out: dict = {}
-    for pair in (alist if alist is not None else ()):
+    for pair in _elements("ALIST", alist):
         if type(pair) is not Cons or type(pair.car) is not Symbol:
             raise LispRuntimeError(f"bad alist entry {to_str(pair)}: want (?VAR . value)",
                                    getattr(alist, "pos", None))
@@ -150,17 +151,22 @@ class Frames:
             parent = self.get(value) if value is not None else None
             if value is not None and parent is None:
                 raise LispRuntimeError(f"PARENT of {frame.name} must be a frame, got {to_str(value)}")
+            if parent is not None:
+                _refuse_loop(parent, frame)
             frame.set_parent(parent)
         elif prop == PARTS:
+            names = _elements("PARTS", value)
+            for name in names:
+                if self.get(name) is None:
+                    raise LispRuntimeError(f"PARTS of {frame.name}: {to_str(name)} is not a frame")
+                _refuse_loop(frame, self.get(name))
             for p in list(frame.parts):
                 p.set_parent(None)
-            for name in (value if value is not None else ()):
-                part = self.get(name)
-                if part is None:
-                    raise LispRuntimeError(f"PARTS of {frame.name}: {to_str(name)} is not a frame")
-                part.set_parent(frame)
+            for name in names:
+                self.get(name).set_parent(frame)
         else:
-            frame.props[Symbol(str(prop))] = value
+            # The host passes Python strings; Lisp's own property names are kept as they are.
+            frame.props[Symbol(prop) if type(prop) is str else prop] = value
         return value
 
     def remprop(self, frame: Frame, prop: Any) -> Any:
@@ -173,6 +179,16 @@ class Frames:
         else:
             frame.props.pop(prop, None)
         return old
+
+
+def _refuse_loop(parent: Frame, part: Frame) -> None:
+    """An error if making `part` a part of `parent` would make a frame its own ancestor."""
+    up: Optional[Frame] = parent
+    while up is not None:
+        if up is part:
+            raise LispRuntimeError(f"{part.name} cannot be a part of {parent.name}: "
+                                   f"it would be its own ancestor")
+        up = up.parent
 
 
 class FramePlist(MutableMapping):

@@ -78,6 +78,7 @@
           ;; unknown facts the shortest plan would rest on (where to go and look)
           self.hypothesize (.get kw "hypothesize" False)
           self.current None          ; (alternative pcs entry world) being satisfied now
+          self.searching False       ; True while search-goals runs (the Lisp primitives may use current)
           self.group None            ; the SearchGroup whose round is being taken
           self.synced #(None None)   ; (current pcs) whose frame sync-frame last filled
           ;; Not in the thesis: after this many steps, routes reaching a condition
@@ -158,6 +159,7 @@
     ;; The session's Lisp primitives (LINKAID, FIRST-ACTION?, ...) work on the
     ;; planner that is running.
     (setv outer self.session.planner self.session.planner self
+          was-searching self.searching self.searching True
           start (time.process-time))
     (when (is self.started None) (setv self.started start))
     (try
@@ -172,7 +174,7 @@
           (break)))
       (when (and self.shorten (not first-only))
         (for [g groups] (.shorten-from-backpoints self g)))
-      (finally (setv self.session.planner outer)
+      (finally (setv self.session.planner outer self.searching was-searching)
                (+= self.session.planning-seconds (- (time.process-time) start))))
     ;; The paths set aside are kept: a replan may resume them, and what they rest on
     ;; may still be worth seeing.

@@ -10,10 +10,27 @@
         interpreter.conniver.matcher [match :as pmatch instantiate is-var]
         interpreter.conniver.contexts [item-key]
         interpreter.data [Cons Symbol from-iter lisp-list equal]
-        interpreter.evaluator [Interpreter]
+        interpreter.evaluator [Interpreter show]
+        interpreter.errors [LispRuntimeError]
+        interpreter.builtins.lists [_elements :as -elements]
         interpreter.paths [repo-root])
 
 (setv DEFAULT-DOMAIN ["domains/boxes-and-rooms.lisp" "domains/thesis-floor-plan.lisp"])
+
+(defn -lisp-error [message]
+  "A run-time error the evaluator positions at the calling form."
+  (setv err (LispRuntimeError message))
+  (setv err.named False)
+  err)
+
+(defn -frame-arg [interp name frame]
+  "A Lisp error unless frame is NIL or a frame (its name)."
+  (when (and (is-not frame None) (is (.get interp.db.frames frame) None))
+    (raise (-lisp-error f"{name}: {(show frame)} is not a frame"))))
+
+(defn -list-arg [name x]
+  "A Lisp error unless x is a proper list (NIL included)."
+  (-elements name x))
 
 (defclass Session []
   "One Lisp world with a domain loaded, and the planner working in it."
@@ -149,17 +166,32 @@
 
   (defn install-primitives [self]
     "Register PROTECTED?, WHERE-IS, LINKAID and the other planner primitives."
+    ;; Each checks its arguments first (-frame-arg, -list-arg) and those that work on the
+    ;; condition being satisfied ask for it with -current: called from a domain's Lisp at
+    ;; the wrong time or with the wrong data, they give a Lisp error, not a Python one.
     (setv d self.interp.defprimitive)
-    (d "PROTECTED?" (fn [i c [frame None]] (.protected? self c)) #(1 2))
-    (d "WHERE-IS" (fn [i box [frame None]] (.where-is self box)) #(1 2))
+    (d "PROTECTED?" (fn [i c [frame None]] (-frame-arg i "PROTECTED?" frame) (.protected? self c)) #(1 2))
+    (d "WHERE-IS" (fn [i box [frame None]] (-frame-arg i "WHERE-IS" frame) (.where-is self box)) #(1 2))
     (d "LINKAID" (fn [i prefix c doors atype frame aname]
+                   (-list-arg "LINKAID" prefix) (-list-arg "LINKAID" doors) (-frame-arg i "LINKAID" frame)
+                   (.current self "LINKAID")
                    (.linkaid self prefix c doors atype frame aname)) #(6 6))
-    (d "OPEN-DOOR-X?" (fn [i room door [frame None]] (.open-door self room door)) #(2 3))
+    (d "OPEN-DOOR-X?" (fn [i room door [frame None]] (-frame-arg i "OPEN-DOOR-X?" frame)
+                        (.open-door self room door)) #(2 3))
     (d "PROTECTED-NEXTTO?" (fn [i box] (.protected-nextto? self box)) #(1 1))
-    (d "DOMINATED?" (fn [i c frame] (.dominated? self c)) #(2 2))
-    (d "FIRST-ACTION?" (fn [i frame] (.first-action? self)) #(1 1))
+    (d "DOMINATED?" (fn [i c frame] (-frame-arg i "DOMINATED?" frame) (.current self "DOMINATED?")
+                      (.dominated? self c)) #(2 2))
+    (d "FIRST-ACTION?" (fn [i frame] (-frame-arg i "FIRST-ACTION?" frame) (.current self "FIRST-ACTION?")
+                         (.first-action? self)) #(1 1))
     (d "KNOWN-FALSE?" (fn [i c] (if (.known-false? self c) (S "T") None)) #(1 1))
     (d "PLANNING-PHASE" (fn [i] (S (if self.planner self.planner.phase "MAINGOAL"))) #(0 0)))
+
+  (defn current [self name]
+    "The (alternative pcs entry world) being satisfied; a Lisp error for `name` when no planning is at one."
+    (setv planner self.planner)
+    (when (or (is planner None) (not planner.searching) (is planner.current None))
+      (raise (-lisp-error f"{name} works only while a plan is being made (in an operator's or assumption's program)")))
+    planner.current)
 
   (defn protected? [self c]
     "(cond LEVEL) when c is protected in the planning environment, else NIL."
