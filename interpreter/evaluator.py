@@ -606,7 +606,10 @@ class Interpreter:
         """Evaluate each form of a Lisp list in turn; return the last value (NIL if none)."""
         result = None
         while type(body) is Cons:
-            result = self.eval(body.car)
+            form = body.car
+            if type(form) is not Cons:
+                self.charge(1)  # an atom is no counted step: a circular body of atoms must still end
+            result = self.eval(form)
             body = body.cdr
         return result
 

@@ -294,6 +294,8 @@ def prog_form(interp, form):
         while type(cell) is Cons:
             v = cell.car
             if type(v) is Cons:  # (var init), a later MACLISP extension
+                if v.cdr is not None and type(v.cdr) is not Cons:
+                    raise _runtime_error(f"bad PROG variable {show(v)}: want var or (var init)", form)
                 pairs.append((_require_symbol(v.car, "a PROG variable", form), interp.eval(v.cdr.car) if v.cdr else None))
             else:
                 pairs.append((_require_symbol(v, "a PROG variable", form), None))
