@@ -271,6 +271,7 @@ class Interpreter:
         self.plist_providers: List[Callable[[Any], Optional[dict]]] = []
         self.sources = SourceTable()
         self.gensym_counter = 0
+        self.mutations = 0  # in-place changes of list cells and function definitions (conniver/restrictions.py)
         self.gensym_prefix = "G"
         self.out = out  # None means "sys.stdout at the time of writing", so capture works
         self.depth = 0
@@ -369,6 +370,7 @@ class Interpreter:
         name = name.upper()
         b = Builtin(name, fn, nargs)
         self.functions[name] = b
+        self.mutations += 1
         self.specials.pop(name, None)
         return b
 
@@ -377,6 +379,7 @@ class Interpreter:
         name = name.upper()
         s = Special(name, fn, nargs, shape)
         self.specials[name] = s
+        self.mutations += 1
         return s
 
     def add_plist_provider(self, provider: Callable[[Any], Optional[dict]]) -> None:

@@ -427,6 +427,7 @@ def defun_form(interp, form):
     if kind != "EXPR" and (fn.min != 1 or fn.max != 1):
         raise _runtime_error(f"a {kind} takes exactly one parameter", form)
     interp.functions[name] = fn
+    interp.mutations += 1
     interp.specials.pop(name, None)  # the user's definition wins over a built-in form
     return name
 

@@ -186,6 +186,7 @@ def nconc(interp, *lists):
     Each list but the last is walked to its end before anything changes, and
     the last is not walked at all, so (NCONC X X) makes X circular, as in MACLISP.
     """
+    interp.mutations += 1
     result = None
     last = None
     final = len(lists) - 1
@@ -346,6 +347,7 @@ def _delete(name: str, x: Any, lst: Any, count: Any, same) -> Any:
 @primitive("DELQ", nargs=(2, 3))
 def delq(interp, x, lst, count=None):
     """The list without the elements EQ to x (destructive)."""
+    interp.mutations += 1
     return _delete("DELQ", x, lst, count, eq)
 
 
@@ -353,6 +355,7 @@ def delq(interp, x, lst, count=None):
 @primitive("DELETE", nargs=(2, 3))
 def delete(interp, x, lst, count=None):
     """The list without the elements EQUAL to x (destructive)."""
+    interp.mutations += 1
     return _delete("DELETE", x, lst, count, equal_checked)
 
 
@@ -392,6 +395,7 @@ def rplaca(interp, c, value):
     if type(c) is not Cons:
         raise _fail(f"RPLACA of a non-cons {_show(c)}")
     c.car = value
+    interp.mutations += 1
     return c
 
 
@@ -402,6 +406,7 @@ def rplacd(interp, c, value):
     if type(c) is not Cons:
         raise _fail(f"RPLACD of a non-cons {_show(c)}")
     c.cdr = value
+    interp.mutations += 1
     return c
 
 

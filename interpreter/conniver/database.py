@@ -177,7 +177,7 @@ class Database:
         else:
             mode = 1
         if self.reads is not None:
-            self.reads.note(ctx, _INDEX_OF_MODE[mode], pk if mode == 1 else k2 if mode > 1 else None)
+            self.reads.note(ctx, _INDEX_OF_MODE[mode], pk if mode == 1 else k2 if mode > 1 else None, pattern)
         for layer in layers:
             bucket = (layer.by_arg.get(k2) if mode == 2 else layer.by_pred.get(pk) if mode == 1
                       else layer.by_arg2.get(k2) if mode == 3 else layer.by_arg3.get(k2) if mode == 4
@@ -304,6 +304,8 @@ class Database:
         if entry is None:
             return None
         poss.cdr = entry.cdr
+        if self.interp is not None:
+            self.interp.mutations += 1
         entry = entry.car
         if setq is None:
             setq = self.interp.setq if self.interp is not None else (lambda s, v: None)
