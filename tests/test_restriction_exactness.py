@@ -165,3 +165,83 @@ def test_a_restriction_inside_the_predicates_pattern_is_tested_every_time(w):
     assert not w.agree("ANY?", "'Q")
     w("(DEFUN INNER? (Z) T)")
     assert w.agree("ANY?", "'Q")
+
+
+# ---------------------------------------------------------------------------
+# Random programs: lookups mixed with every kind of change
+
+SETUP = """
+(SETQ L1 (LIST 'A 'B)) (SETQ L2 (LIST 'C)) (SETQ V 'A) (SETQ CTX (PUSH-CONTEXT INITIAL))
+(SETQ PAT (LIST 'KIND '=?V)) (SETQ F1 (LIST 'KIND 'B)) (ADD F1 INITIAL) (ADD '(KIND A) CTX)
+(SETQ POSS (GETALL '(KIND ?Q) INITIAL)) (SETQ H '(LAMBDA (X) T))
+(DEFUN K () '(A))
+(DEFUN G (X) T)
+(DEFUN P-MEMQ (X) (MEMQ X L1))
+(DEFUN P-KIND (X) (HERE (LIST 'KIND X) CTX))
+(DEFUN P-CALL (X) (AND (G X) (NOT (NULL X))))
+(DEFUN P-VAR (X) (OR (EQ X V) (HERE '(KIND =?V) INITIAL)))
+(DEFUN P-OWN (X) (HERE '(KIND =?X) CTX))
+(DEFUN P-QUOTED (X) (MEMBER X (K)))
+(DEFUN P-PROP (X) (GET X 'COLOR))
+(DEFUN P-PAT (X) (HERE PAT INITIAL))
+(DEFUN P-IDENTITY (X) (EQ X (CAR L1)))
+(DEFUN P-NESTED (X) (HERE '(KIND (!R ?Y (LAMBDA (Z) (MEMQ Z L1)))) INITIAL))
+(DEFUN P-INNER (X) (HERE '(KIND (!R ?Y P-MEMQ)) CTX))
+(DEFUN P-PRESENT (X) (HERE (LIST 'KIND X)))
+(DEFUN P-POSS (X) (CDR POSS))
+(DEFUN P-HELD (X) (H X))
+(DEFUN P-COND (X) (COND ((EQ X 'A) (G X)) ((ASSQ X (LIST (CONS 'B V))) (MEMQ X L1)) (T (P-KIND X))))
+"""
+
+PREDICATES = ["P-MEMQ", "P-KIND", "P-CALL", "P-VAR", "P-OWN", "P-QUOTED", "P-PROP", "P-PAT", "P-IDENTITY",
+              "P-NESTED", "P-INNER", "P-PRESENT", "P-POSS", "P-HELD", "P-COND"]
+DATA = ["'A", "'B", "'C", "'=?V", "7", "L1", "L2", "(CAR L1)", "(LIST 'A)"]
+ATOM = st.sampled_from(["A", "B", "C"])
+BODIES = ["T", "NIL", "(EQ X V)", "(MEMQ X L1)", "(HERE (LIST 'KIND X) INITIAL)", "(MEMBER X (K))",
+          "(EQ X '{a})", "(P-KIND X)"]
+CHANGES = st.one_of(
+    ATOM.map(lambda a: f"(SETQ L1 (LIST '{a} 'C))"),
+    ATOM.map(lambda a: f"(SETQ L1 (NCONC L1 (LIST '{a})))"),
+    ATOM.map(lambda a: f"(IF L1 (RPLACA L1 '{a}))"),
+    ATOM.map(lambda a: f"(IF L1 (RPLACD L1 (LIST '{a})))"),
+    st.just("(IF L1 (RPLACD L1 NIL))"),
+    ATOM.map(lambda a: f"(SETQ L1 (DELQ '{a} L1))"),
+    ATOM.map(lambda a: f"(DELETE '{a} L1)"),
+    ATOM.map(lambda a: f"(MAPCAN (FUNCTION IDENTITY) (LIST L1 (LIST '{a})))"),
+    ATOM.map(lambda a: f"(RPLACA L2 '{a})"),
+    ATOM.map(lambda a: f"(NCONC (K) (LIST '{a}))"),
+    ATOM.map(lambda a: f"(RPLACA (CDR F1) '{a})"),
+    ATOM.map(lambda a: f"(PUTPROP '{a} T 'COLOR)"),
+    ATOM.map(lambda a: f"(REMPROP '{a} 'COLOR)"),
+    ATOM.map(lambda a: f"(DEFPROP {a} T COLOR)"),
+    st.tuples(st.sampled_from(BODIES), ATOM).map(lambda ba: f"(DEFUN G (X) {ba[0].format(a=ba[1])})"),
+    ATOM.map(lambda a: f"(SETQ V '{a})"),
+    ATOM.map(lambda a: f"(SET 'V '{a})"),
+    st.tuples(ATOM, st.sampled_from(["INITIAL", "CTX"]), st.sampled_from(["ADD", "REMOVE"])).map(
+        lambda t: f"({t[2]} (LIST 'KIND '{t[0]}) {t[1]})"),
+    st.just("(SETQ CTX (PUSH-CONTEXT CTX))"),
+    st.just("(IF (GREATERP (CONTEXT-LAYERS CTX) 1) (SETQ CTX (POP-CONTEXT CTX)))"),
+    st.just("(INSERT-LAYER CTX 0)"),
+    st.sampled_from(["(SETQ PRESENT CTX)", "(SETQ PRESENT INITIAL)"]),
+    ATOM.map(lambda a: f"(SETQ PAT (LIST 'KIND '{a}))"),
+    st.just("(SETQ PAT (LIST 'KIND '=?V))"),
+    st.just("(TRY-NEXT POSS)"),
+    st.just("(SETQ POSS (GETALL '(KIND ?Q) INITIAL))"),
+    st.sampled_from(["(SETQ H '(LAMBDA (X) T))", "(SETQ H '(LAMBDA (X) NIL))"]),
+)
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(st.sampled_from(PREDICATES), min_size=1, max_size=3, unique=True),
+       st.lists(st.sampled_from(DATA), min_size=1, max_size=2, unique=True),
+       st.lists(CHANGES, max_size=25))
+def test_every_lookup_agrees_with_a_direct_call_whatever_changed_before(preds, data, changes):
+    """Each of a few predicates on each of a few data, asked before the first change and after each."""
+    w = World()
+    w(SETUP)
+    for change in [None] + changes:
+        if change is not None:
+            w(change)
+        for pred in preds:
+            for datum in data:
+                w.agree(pred, datum)
