@@ -20,12 +20,14 @@ The answer is kept while
   function (DEFUN, a built-in) advances it, so the functions, their bodies and every
   list the run read are as they were;
 * every variable it read has the same value (the same object): its body's free
-  variables, and the =?X of each pattern its HERE searched with; and
+  variables, and the =?X of each pattern its HERE searched with (PRED's own parameters
+  excepted: the run gave them their values); and
 * every database bucket its HERE searched has had no mark since, in the same layers of
   the same context (Layer.bucket_marks).
 
-Those are all the run reads, so calling PRED again would give the kept answer.  Any
-other predicate or datum runs every time.
+Those are all the run reads (a property list, a frame or a function held as a variable's
+value is read only by a function that is not plain), so calling PRED again would give the
+kept answer.  Any other predicate or datum runs every time.
 """
 
 from typing import Any, Optional, Tuple
