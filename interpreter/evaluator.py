@@ -28,6 +28,28 @@ DEFAULT_MAX_DEPTH = 10000
 DEFAULT_MAX_STEPS = 10_000_000
 # Python frames used per level of Lisp nesting, with room to spare.
 _PY_FRAMES_PER_LEVEL = 6
+# C stack bytes one level of Lisp nesting may take.  Plain Lisp recursion takes
+# almost none (Python 3.11 runs Python-to-Python calls in one C frame), but a builtin
+# that calls back into Lisp (FUNCALL, APPLY, MAPCAR, EVAL, a method, a restriction)
+# re-enters the C interpreter: the worst such path found takes about 240 bytes a
+# level (an 8 MB stack overflows between 30,000 and 45,000 levels), so twice that.
+_C_STACK_BYTES_PER_LEVEL = 512
+# The C stack assumed when the process has no limit on it (Linux's usual 8 MB).
+_DEFAULT_C_STACK = 8 << 20
+
+
+def deepest_safe_depth() -> int:
+    """The deepest Lisp nesting this process's C stack holds on any path (the cap on max_depth)."""
+    stack = _DEFAULT_C_STACK
+    try:
+        import resource
+
+        soft = resource.getrlimit(resource.RLIMIT_STACK)[0]
+        if soft != resource.RLIM_INFINITY and soft > 0:
+            stack = soft
+    except (ImportError, ValueError, OSError):
+        pass
+    return max(100, stack // _C_STACK_BYTES_PER_LEVEL)
 
 
 class ControlSignal(BaseException):
@@ -313,12 +335,16 @@ class Interpreter:
 
     @property
     def max_depth(self) -> int:
-        """Deepest nesting of Lisp evaluation allowed before an error."""
+        """Deepest nesting of Lisp evaluation allowed before an error (what was asked, at most deepest_safe_depth())."""
         return self._max_depth
 
     @max_depth.setter
     def max_depth(self, n: int) -> None:
-        self._max_depth = n
+        # A deeper limit than the C stack holds would end the process with SIGSEGV
+        # instead of the depth error: such a request is capped, and the error says so.
+        cap = deepest_safe_depth()
+        self.depth_asked = n
+        self._max_depth = n = min(n, cap)
         # Our own counter must trip before Python's recursion limit does.
         need = n * _PY_FRAMES_PER_LEVEL + 2000
         if sys.getrecursionlimit() < need:
@@ -347,7 +373,8 @@ class Interpreter:
     def _depth_limit_error(self, form: Any = None, python_stack: bool = False) -> LispRuntimeError:
         """The error for nesting deeper than max_depth (or than Python's own stack); ERRSET catches it."""
         where = "Python stack; " if python_stack else ""
-        return self._limit_error(LispRuntimeError, f"evaluation too deep ({where}limit {self._max_depth}): "
+        capped = f", the most the C stack holds; {self.depth_asked} asked" if self.depth_asked > self._max_depth else ""
+        return self._limit_error(LispRuntimeError, f"evaluation too deep ({where}limit {self._max_depth}{capped}): "
                                  f"an endless recursion? (--max-depth N sets the limit)", form)
 
     @staticmethod
@@ -616,6 +643,18 @@ class Interpreter:
         """Apply a function designator (symbol, builtin, Lambda, LAMBDA list) to evaluated args."""
         if not self.depth:
             return self._outermost_apply(fn, args)
+        # A builtin calling a builtin (FUNCALL of FUNCALL, APPLY, MAPCAR, a restriction's
+        # predicate) nests on the C stack without evaluating a list form: count it here.
+        self.depth += 1
+        try:
+            if self.depth > self._max_depth:
+                raise self._depth_limit_error()
+            return self._apply(fn, args)
+        finally:
+            self.depth -= 1
+
+    def _apply(self, fn: Any, args: list) -> Any:
+        """`apply` once its nesting is counted."""
         t = type(fn)
         if t is Symbol:
             f = self.functions.get(fn)
