@@ -234,18 +234,7 @@ def equal_shared(a: Any, b: Any) -> bool:
 
 
 def to_str(x: Any) -> str:
-    """Short printed form for debugging (the real printer is interpreter.printer)."""
-    if x is None:
-        return "NIL"
-    if type(x) is Cons:
-        parts = []
-        while type(x) is Cons:
-            parts.append(to_str(x.car))
-            x = x.cdr
-        tail = "" if x is None else " . " + to_str(x)
-        return "(" + " ".join(parts) + tail + ")"
-    if isinstance(x, Symbol):
-        return str.__str__(x)
-    if isinstance(x, str):
-        return '"' + x.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    return str(x)
+    """The printed form of `x` for a message or a repr: the printer's bounded `show`."""
+    from .printer import show
+
+    return show(x)

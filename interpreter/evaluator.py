@@ -13,6 +13,8 @@ from typing import Any, Callable, Dict, Iterator, List, Optional, Tuple
 
 from .data import Cons, Symbol, T
 from .errors import HairryError, LispRuntimeError, LispThrow, SourceTable
+# The one bounded printer of error messages (re-exported: builtins and hosts import it from here).
+from .printer import printed_prefix, printed_within, show  # noqa: F401
 
 # ============================================================ values and signals
 
@@ -186,64 +188,6 @@ def _require_var(p: Any, fn: Lambda) -> None:
     """A parameter must be a symbol other than NIL and T."""
     if not isinstance(p, Symbol) or p == "T":
         raise LispRuntimeError(f"bad parameter {show(p)} in the lambda list of {fn.name}")
-
-
-def printed_within(x: Any, limit: Optional[int], readable: bool = True) -> Optional[str]:
-    """PRIN1's (or PRINC's) text of `x` if it has at most `limit` characters, else None.
-
-    The printer stops as soon as the text passes the limit, so a list sharing
-    structure exponentially (a DAG printed as a tree) costs no more than `limit`.
-    """
-    from . import printer
-
-    write = getattr(printer, "_write", None)
-    too_long = getattr(printer, "_TooLong", None)
-    if limit is None or write is None or too_long is None:
-        return printer.to_string(x) if readable else printer.to_display(x)
-    try:
-        text = write(x, readable, limit)
-    except too_long:
-        return None
-    return text if len(text) <= limit else None
-
-
-def printed_prefix(x: Any, limit: int) -> str:
-    """The start of to_string(x), at most `limit` characters, printing no further (a loop, a DAG)."""
-    from .printer import to_string
-
-    out: List[str] = []
-    size = 0
-    todo: List[Tuple[str, Any]] = [("datum", x)]
-    while todo and size <= limit:
-        kind, v = todo.pop()
-        if kind == "datum" and type(v) is Cons:
-            piece = "("
-            todo.append(("tail", v.cdr))
-            todo.append(("datum", v.car))
-        elif kind == "datum":
-            piece = to_string(v)
-        elif v is None:
-            piece = ")"
-        elif type(v) is Cons:
-            piece = " "
-            todo.append(("tail", v.cdr))
-            todo.append(("datum", v.car))
-        else:
-            piece = " . " + to_string(v) + ")"
-        out.append(piece)
-        size += len(piece)
-    return "".join(out)[:limit]
-
-
-def show(x: Any, limit: int = 70) -> str:
-    """Printed form of `x` for an error message, shortened if long."""
-    try:
-        text = printed_within(x, limit)
-        if text is None:
-            text = printed_prefix(x, limit + 1)
-    except Exception:  # the message must not fail because the printer did
-        text = repr(x)
-    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 def _runtime_error(message: str, form: Any = None) -> LispRuntimeError:

@@ -17,7 +17,7 @@ from typing import Any, List, Optional
 from .data import CircularList, Cons, Symbol, fold_cells
 from .reader import symbol_reads_back
 
-__all__ = ["to_string", "to_display", "pretty"]
+__all__ = ["to_string", "to_display", "pretty", "show", "printed_within", "printed_prefix"]
 
 CIRCULAR = "#<CIRCULAR>"
 
@@ -262,3 +262,65 @@ def _circular_or_flat(x: Any, open_cells: set) -> str:
     if type(x) is Cons and id(x) in open_cells:
         return CIRCULAR
     return to_string(x)
+
+
+# ---------------------------------------------------------------------------
+# Bounded printing: error messages and values too long to show
+# ---------------------------------------------------------------------------
+
+
+def printed_within(x: Any, limit: Optional[int], readable: bool = True) -> Optional[str]:
+    """PRIN1's (or PRINC's) text of `x` if it has at most `limit` characters, else None.
+
+    The printer stops as soon as the text passes the limit, so a list sharing
+    structure exponentially (a DAG printed as a tree) costs no more than `limit`.
+    """
+    if limit is None:
+        return _write(x, readable)
+    try:
+        text = _write(x, readable, limit)
+    except _TooLong:
+        return None
+    return text if len(text) <= limit else None
+
+
+def printed_prefix(x: Any, limit: int) -> str:
+    """The start of to_string(x), at most `limit` characters, printing no further (a loop, a DAG)."""
+    out: List[str] = []
+    size = 0
+    todo: List[tuple] = [("datum", x)]
+    while todo and size <= limit:
+        kind, v = todo.pop()
+        if kind == "datum" and type(v) is Cons:
+            piece = "("
+            todo.append(("tail", v.cdr))
+            todo.append(("datum", v.car))
+        elif kind == "datum":
+            piece = _atom(v, True)
+        elif v is None:
+            piece = ")"
+        elif type(v) is Cons:
+            piece = " "
+            todo.append(("tail", v.cdr))
+            todo.append(("datum", v.car))
+        else:
+            piece = " . " + _atom(v, True) + ")"
+        out.append(piece)
+        size += len(piece)
+    return "".join(out)[:limit]
+
+
+def show(x: Any, limit: int = 70, readable: bool = True) -> str:
+    """The printed form of `x` for an error message: at most `limit` characters, `...` where cut.
+
+    Every error message prints its data with this: a list that loops shows
+    #<CIRCULAR>, and one that is long or shares its parts costs no more than `limit`.
+    `readable` False prints as PRINC does (strings without quotes).
+    """
+    try:
+        text = printed_within(x, limit, readable)
+        if text is None:
+            text = printed_prefix(x, limit + 1)
+    except Exception:  # the message must not fail because the printer did
+        text = f"#<{type(x).__name__}>"
+    return text if len(text) <= limit else text[: limit - 3] + "..."

@@ -73,3 +73,73 @@ def test_funcall_chains_count_towards_max_depth():
     with pytest.raises(HairryErrorType) as e:
         interp.eval_text("(F 20)")
     assert "evaluation too deep (limit 40)" in e.value.message
+
+
+# ---------------------------------------------------------------- bounded error messages
+
+HANG_GUARD_SECONDS = 60
+SHARED_AND_LOOPED = ("(SETQ A 1) (DO ((I 0 (1+ I))) ((= I 40)) (SETQ A (LIST A A)))"
+                     " (SETQ C (LIST 1 2)) (RPLACD (CDR C) C) (SETQ K (LIST 1 2)) (RPLACA K K)")
+
+
+class Hung(BaseException):
+    """An evaluation that did not end (a BaseException: no `except Exception` takes it)."""
+
+
+@pytest.fixture
+def hang_guard():
+    """Turn an evaluation that would never end into a failure."""
+    import signal
+
+    def hung(signum, frame):
+        raise Hung(f"no answer within {HANG_GUARD_SECONDS} s")
+
+    old = signal.signal(signal.SIGALRM, hung)
+    signal.alarm(HANG_GUARD_SECONDS)
+    yield
+    signal.alarm(0)
+    signal.signal(signal.SIGALRM, old)
+
+
+def error_message(interp, text):
+    """The formatted error `text` raises."""
+    with pytest.raises(HairryErrorType) as e:
+        interp.eval_text(text, "msg.lisp")
+    return e.value.format(interp.sources)
+
+
+@pytest.mark.parametrize("form, shown", [
+    ("(ERROR A)", "((((((((((((((((((((((((((((((((((((((((1 1) (1 1))"),
+    ("(ERROR A C)", "..."),
+    ("(ERROR C)", "(1 2 . #<CIRCULAR>)"),
+    ("(ERROR 'TROUBLE K)", "TROUBLE (#<CIRCULAR> 2)"),
+    ("(ADD '(P 1) C)", "(1 2 . #<CIRCULAR>) is not a context"),
+    ("(HERE '(P 1) K)", "(#<CIRCULAR> 2) is not a context"),
+    ("(FACTS C)", "(1 2 . #<CIRCULAR>)"),
+    ("(REMOVE '(P 1) A)", "((((((((((((((((((((((((((((((((((((((((1 1) (1 1))"),
+    ("(ADD '(P 1) A)", "is not a context"),
+])
+def test_error_messages_print_looped_and_shared_data_bounded(hang_guard, form, shown):
+    """Every error message prints its data with one bounded printer: #<CIRCULAR> at a loop, ... past its size."""
+    interp = Interpreter()
+    interp.eval_text(SHARED_AND_LOOPED)
+    message = error_message(interp, form)
+    assert shown in message and len(message) < 3000, message[:3000]
+
+
+def test_the_bounded_printer_cuts_long_deep_looped_and_shared_data():
+    """printer.show: at most `limit` characters, `...` where cut; data.to_str and a Cons's repr use it."""
+    from interpreter.data import Cons, from_iter, to_str
+    from interpreter.printer import show
+
+    deep = None
+    for _ in range(100_000):
+        deep = Cons(deep, None)
+    shared = Cons(1, None)
+    for _ in range(60):
+        shared = Cons(shared, Cons(shared, None))
+    long = from_iter(range(1_000_000))
+    for x in (deep, shared, long):
+        for text in (show(x), to_str(x), repr(x)):
+            assert len(text) <= 80 and text.rstrip(">").endswith("..."), text
+    assert show(from_iter([1, 2])) == "(1 2)" and show("a b", readable=False) == "a b"

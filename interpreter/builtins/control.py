@@ -162,15 +162,20 @@ def return_(interp, value=None):
     raise ReturnSignal(value)
 
 
+# Most characters of ERROR's message, and of its irritant, that the error shows.
+ERROR_TEXT_LIMIT = 1000
+
+
 # (ERROR message [irritant])
 @primitive("ERROR", nargs=(0, None))
 def error(interp, message="error", *irritants):
     """Signal a Lisp error: the message, then the printed irritant(s)."""
-    from ..printer import to_display, to_string
+    from ..printer import show
 
-    text = to_display(message)
+    # Bounded like every error message: the irritant may loop or share its parts.
+    text = show(message, ERROR_TEXT_LIMIT, readable=False)
     if irritants:
-        text += " " + " ".join(to_string(x) for x in irritants[:1])
+        text += " " + show(irritants[0], ERROR_TEXT_LIMIT)
     err = LispThrow(text)
     err.lisp_message = message
     err.irritant = irritants[0] if irritants else None
