@@ -140,14 +140,15 @@ def equal(a: Any, b: Any) -> bool:
 
 
 def equal_within(a: Any, b: Any, left: int) -> int:
-    """What is left of `left` cells once a and b prove EQUAL, else -1; TooMuchToCompare past 0."""
+    """What is left of `left` cells once a and b prove EQUAL, else ~cells left (negative); TooMuchToCompare past 0."""
+    # A difference still tells how far the walk went (~left), for the step count of EQUAL.
     while True:
         if a is b:
             return left
         ta = type(a)
         if ta is Cons:
             if type(b) is not Cons:
-                return -1
+                return ~left
             left -= 1
             if left < 0:
                 raise TooMuchToCompare()
@@ -155,15 +156,15 @@ def equal_within(a: Any, b: Any, left: int) -> int:
             if type(x) is Cons:
                 left = equal_within(x, y, left)
                 if left < 0:
-                    return -1
+                    return left
             # Same type required: symbol FOO is not string "FOO", 1 is not 1.0.
             elif not (x is y or (type(x) is type(y) and x == y)):
-                return -1
+                return ~left
             a, b = a.cdr, b.cdr
             continue
         if type(b) is Cons:
-            return -1
-        return left if ta is type(b) and a == b else -1
+            return ~left
+        return left if ta is type(b) and a == b else ~left
 
 
 class CircularList(Exception):

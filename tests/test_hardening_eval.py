@@ -143,3 +143,90 @@ def test_the_bounded_printer_cuts_long_deep_looped_and_shared_data():
         for text in (show(x), to_str(x), repr(x)):
             assert len(text) <= 80 and text.rstrip(">").endswith("..."), text
     assert show(from_iter([1, 2])) == "(1 2)" and show("a b", readable=False) == "a b"
+
+
+# ---------------------------------------------------------------- work inside builtins counts as steps
+
+WALKS = [
+    "(LENGTH L)", "(EQUAL L M)", "(MEMBER 'Z L)", "(MEMQ 'Z L)", "(ASSOC 'Z P)", "(ASSQ 'Z P)",
+    "(NTH 49999 L)", "(NTHCDR 49999 L)", "(LAST L)", "(DELETE 'Z L)", "(DELQ 'Z L)",
+    "(APPLY 'LIST L)", "(MAPC 'ATOM L)", "(MAPCAR 'ATOM L)", "(MAPLIST 'ATOM L)", "(REVERSE L)",
+    "(APPEND L NIL)", "(SUBST 'Y 'Z L)", "(COPY L)", "(NCONC L NIL)", "(MEMBER M (LIST L L L))",
+]
+
+
+@pytest.mark.parametrize("walk", WALKS)
+def test_a_loop_over_a_walking_builtin_stops_at_the_step_limit(hang_guard, walk):
+    """Each builtin that walks a list counts the cells walked: 200 walks of 50,000 cells pass 1,000,000 steps."""
+    interp = Interpreter(max_steps=1_000_000)
+    interp.eval_text("(SETQ L NIL) (SETQ P NIL)"
+                     " (DO ((I 0 (1+ I))) ((= I 2000)) (SETQ L (CONS 1 L)) (SETQ P (CONS (CONS 1 I) P)))")
+    interp.max_steps = None
+    interp.eval_text("(SETQ L (APPLY 'APPEND (MAPCAR (FUNCTION (LAMBDA (X) L)) (NTHCDR 1975 L))))"
+                     " (SETQ M (COPY L)) (SETQ P (APPLY 'APPEND (MAPCAR (FUNCTION (LAMBDA (X) P)) (NTHCDR 1975 P))))")
+    interp.max_steps = 1_000_000
+    assert interp.eval_text("(LENGTH L)") == 50_000
+    with pytest.raises(HairryErrorType) as e:
+        interp.eval_text(f"(DO ((I 0 (1+ I))) ((= I 200)) {walk})")
+    assert "evaluation step limit of 1000000 reached" in e.value.message
+
+
+def test_nthcdr_of_a_huge_count_on_a_circular_list_stops():
+    """NTHCDR counts its CDRs in chunks: 10**18 of them round a loop end at the step limit."""
+    interp = Interpreter(max_steps=1_000_000)
+    interp.eval_text("(SETQ C (LIST 1 2)) (RPLACD (CDR C) C)")
+    with pytest.raises(HairryErrorType) as e:
+        interp.eval_text("(NTHCDR 1000000000000000000 C)")
+    assert "evaluation step limit" in e.value.message
+    assert interp.eval_text("(NTHCDR 1000000000000000000 '(1 2))") is None
+
+
+def test_short_walks_cost_only_their_own_step():
+    """A walk of up to FREE_CELLS cells is not charged: (LENGTH '(1 2 3)) is one step."""
+    interp = Interpreter(max_steps=3)
+    assert interp.eval_text("(LENGTH '(1 2 3 4 5 6 7 8 9 10))") == 10
+
+
+# ---------------------------------------------------------------- malformed special forms
+
+import io
+import itertools
+import re
+
+PARTS = ["1", "X", "NIL", '"s"', "(X . 1)", "((1 . 2))", "(1 2)", "((X 1) . 2)", "(X (Y . 3))", "(QUOTE . 1)"]
+PYTHON_NAMES = re.compile(r"\b(\w+Error|Exception|Traceback|internal error)\b")
+
+
+def malformed_forms(name):
+    """Forms of special form `name` built from odd parts, proper and dotted."""
+    for n in range(3):
+        for parts in itertools.product(PARTS, repeat=n):
+            body = " ".join(parts)
+            yield f"({name} {body})"
+            for tail in ("1", "X"):
+                yield f"({name} {body} . {tail})"
+
+
+def test_every_special_form_malformed_is_a_lisp_error():
+    """Every special form of the table, with dotted bodies and odd parts, gives a value or a positioned Lisp error."""
+    names = sorted(Interpreter().specials)
+    assert {"DEFUN", "PROG", "DO", "COND", "LET", "SETQ", "LAMBDA", "ERRSET"} <= set(names)
+    tried = 0
+    for name in names:
+        interp = Interpreter(max_depth=200, max_steps=20_000, out=io.StringIO())
+        for text in malformed_forms(name):
+            tried += 1
+            try:
+                interp.eval_text(text, "bad.lisp")
+            except HairryErrorType as e:
+                message = e.format(interp.sources)
+                assert not PYTHON_NAMES.search(message), (text, message)
+                assert e.pos is not None, (text, message)
+    assert tried > 5_000
+
+
+def test_a_dotted_defun_names_the_shape():
+    """(DEFUN F (X) . 1) is a malformed DEFUN, positioned, with DEFUN's shape."""
+    interp = Interpreter()
+    message = error_message(interp, "(DEFUN F (X) . 1)")
+    assert message.startswith("msg.lisp:1:1: malformed DEFUN (a dotted form); its shape is (DEFUN name params body ...)")

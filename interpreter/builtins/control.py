@@ -29,9 +29,11 @@ def apply_(interp, fn, args):
     """Call fn with the elements of the list args."""
     if args is not None and type(args) is not Cons:
         raise _fail(f"APPLY needs a list of arguments, not {_show(args)}")
-    from .lists import _elements
+    from .lists import _elements, charge_walk
 
-    return interp.apply(fn, _elements("APPLY", args))
+    args = _elements("APPLY", args)
+    charge_walk(interp, len(args))
+    return interp.apply(fn, args)
 
 
 # (FUNCALL fn arg ...)
@@ -79,31 +81,37 @@ def require_acyclic(name: str, form, message: str = "") -> None:
         done |= chain
 
 
-def _ends(lst) -> bool:
-    """True if the CDR chain of `lst` ends (in NIL or any atom); False if it loops."""
+def _length(lst):
+    """The number of cells of `lst`'s CDR chain, or None if it loops."""
     from .lists import cells
 
+    n = 0
     try:
-        for _ in cells("", lst):
+        for n, _ in enumerate(cells("", lst), 1):
             pass
     except LispRuntimeError:
-        return False
-    return True
+        return None
+    return n
 
 
-def _check_lists(name: str, lists: tuple) -> None:
-    """Raise unless every argument is a list and at least one of them ends."""
+def _check_lists(interp, name: str, lists: tuple) -> None:
+    """Raise unless every argument is a list and at least one of them ends; charge the walk."""
+    from .lists import charge_walk
+
     for lst in lists:
         if lst is not None and type(lst) is not Cons:
             raise _fail(f"{name} needs lists, not {_show(lst)}")
     # Mapping stops at the shortest list: one list that ends is enough.
-    if not any(_ends(lst) for lst in lists):
+    lengths = [n for n in map(_length, lists) if n is not None]
+    if not lengths:
         raise _fail(f"{name} of a circular list")
+    # A call of a builtin is no evaluation step: (MAPC 'CAR long-list) is work to count.
+    charge_walk(interp, min(lengths) * len(lists))
 
 
-def _columns(name: str, lists: tuple):
+def _columns(interp, name: str, lists: tuple):
     """The argument tuples for mapping over several lists (stops at the shortest)."""
-    _check_lists(name, lists)
+    _check_lists(interp, name, lists)
     cells = list(lists)
     while all(type(c) is Cons for c in cells):
         yield [c.car for c in cells]
@@ -122,7 +130,7 @@ def _tails(lists: tuple):
 @primitive("MAPCAR", nargs=(2, None))
 def mapcar(interp, fn, *lists):
     """The list of fn applied to successive elements."""
-    results = [interp.apply(fn, args) for args in _columns("MAPCAR", lists)]
+    results = [interp.apply(fn, args) for args in _columns(interp, "MAPCAR", lists)]
     interp.charge(len(results))
     return from_iter(results)
 
@@ -131,7 +139,7 @@ def mapcar(interp, fn, *lists):
 @primitive("MAPC", nargs=(2, None))
 def mapc(interp, fn, *lists):
     """Apply fn to successive elements for effect; returns the first list."""
-    for args in _columns("MAPC", lists):
+    for args in _columns(interp, "MAPC", lists):
         interp.apply(fn, args)
     return lists[0]
 
@@ -142,14 +150,14 @@ def mapcan(interp, fn, *lists):
     """NCONC of the results of fn on successive elements."""
     from .lists import nconc
 
-    return nconc(interp, *[interp.apply(fn, args) for args in _columns("MAPCAN", lists)])
+    return nconc(interp, *[interp.apply(fn, args) for args in _columns(interp, "MAPCAN", lists)])
 
 
 # (MAPLIST fn list ...)
 @primitive("MAPLIST", nargs=(2, None))
 def maplist(interp, fn, *lists):
     """The list of fn applied to successive tails."""
-    _check_lists("MAPLIST", lists)
+    _check_lists(interp, "MAPLIST", lists)
     return from_iter([interp.apply(fn, args) for args in _tails(lists)])
 
 

@@ -5,7 +5,7 @@ from typing import Any, Iterator
 
 from ..data import Cons, from_iter
 from ..errors import LispRuntimeError
-from .predicates import eq, equal_checked
+from .predicates import FREE_CELLS, eq, equal_checked
 from .registry import Registry, truth
 
 registry = Registry()
@@ -66,6 +66,12 @@ def cells(name: str, lst: Any) -> Iterator[Cons]:
             mark = cell
             power <<= 1
             lam = 0
+
+
+def charge_walk(interp: Any, n: int) -> None:
+    """Count a walk of `n` cells toward the step limit (a short one rides on its call's step)."""
+    if n > FREE_CELLS:
+        interp.charge(n)
 
 
 def require_int(name: str, x: Any) -> int:
@@ -199,8 +205,10 @@ def nconc(interp, *lists):
             continue
         end = None
         if i < final:
-            for end in cells("NCONC", lst):
+            n = 0
+            for n, end in enumerate(cells("NCONC", lst), 1):
                 pass
+            charge_walk(interp, n)
         if last is None:
             result = lst
         else:
@@ -232,7 +240,9 @@ def nreverse(interp, lst):
 @primitive("LENGTH", nargs=(1, 1))
 def length(interp, lst):
     """The number of elements."""
-    return len(_elements("LENGTH", lst))
+    n = len(_elements("LENGTH", lst))
+    charge_walk(interp, n)
+    return n
 
 
 # (NTH n list)
@@ -250,13 +260,18 @@ def nthcdr(interp, n, lst):
     require_int("NTHCDR", n)
     if n < 0:
         raise _fail(f"NTHCDR needs a non-negative count, not {n}")
-    for _ in range(n):
+    for i in range(n):
         if type(lst) is Cons:
             lst = lst.cdr
         elif lst is None:
-            return None
+            break
         else:
             raise _not_list("CDR", lst)
+        if not i & 0xFFFF and i:  # a count of 10**18 on a circular list must stop too
+            interp.charge(0x10000)
+    else:
+        i = n
+    charge_walk(interp, i & 0xFFFF)
     return lst
 
 
@@ -265,16 +280,21 @@ def nthcdr(interp, n, lst):
 def last(interp, lst):
     """The last cons of the list (NIL for NIL)."""
     require_list("LAST", lst)
-    for lst in cells("LAST", lst):
+    n = 0
+    for n, lst in enumerate(cells("LAST", lst), 1):
         pass
+    charge_walk(interp, n)
     return lst
 
 
-def _member(x: Any, lst: Any, same, name: str = "MEMBER") -> Any:
+def _member(interp: Any, x: Any, lst: Any, same, name: str = "MEMBER") -> Any:
     """The tail of lst starting with an element `same` as x, else NIL."""
-    for cell in cells(name, lst):
+    n = 0
+    for n, cell in enumerate(cells(name, lst), 1):
         if same(x, cell.car):
+            charge_walk(interp, n)
             return cell
+    charge_walk(interp, n)
     return None
 
 
@@ -282,22 +302,25 @@ def _member(x: Any, lst: Any, same, name: str = "MEMBER") -> Any:
 @primitive("MEMQ", nargs=(2, 2))
 def memq(interp, x, lst):
     """The tail of the list whose CAR is EQ to x."""
-    return _member(x, require_list("MEMQ", lst), eq, "MEMQ")
+    return _member(interp, x, require_list("MEMQ", lst), eq, "MEMQ")
 
 
 # (MEMBER x list)
 @primitive("MEMBER", nargs=(2, 2))
 def member(interp, x, lst):
     """The tail of the list whose CAR is EQUAL to x."""
-    return _member(x, require_list("MEMBER", lst), equal_checked, "MEMBER")
+    return _member(interp, x, require_list("MEMBER", lst), lambda a, b: equal_checked(a, b, interp), "MEMBER")
 
 
-def _assoc(x: Any, alist: Any, same, name: str = "ASSOC") -> Any:
+def _assoc(interp: Any, x: Any, alist: Any, same, name: str = "ASSOC") -> Any:
     """The first pair of alist whose CAR is `same` as x (non-pairs are skipped)."""
-    for cell in cells(name, alist):
+    n = 0
+    for n, cell in enumerate(cells(name, alist), 1):
         pair = cell.car
         if type(pair) is Cons and same(x, pair.car):
+            charge_walk(interp, n)
             return pair
+    charge_walk(interp, n)
     return None
 
 
@@ -305,17 +328,17 @@ def _assoc(x: Any, alist: Any, same, name: str = "ASSOC") -> Any:
 @primitive("ASSQ", nargs=(2, 2))
 def assq(interp, x, alist):
     """The pair of the alist whose key is EQ to x."""
-    return _assoc(x, require_list("ASSQ", alist), eq, "ASSQ")
+    return _assoc(interp, x, require_list("ASSQ", alist), eq, "ASSQ")
 
 
 # (ASSOC key alist)
 @primitive("ASSOC", nargs=(2, 2))
 def assoc(interp, x, alist):
     """The pair of the alist whose key is EQUAL to x."""
-    return _assoc(x, require_list("ASSOC", alist), equal_checked, "ASSOC")
+    return _assoc(interp, x, require_list("ASSOC", alist), lambda a, b: equal_checked(a, b, interp), "ASSOC")
 
 
-def _delete(name: str, x: Any, lst: Any, count: Any, same) -> Any:
+def _delete(interp: Any, name: str, x: Any, lst: Any, count: Any, same) -> Any:
     """Destructively remove elements `same` as x (at most `count` of them)."""
     require_list(name, lst)
     if count is not None:
@@ -333,6 +356,7 @@ def _delete(name: str, x: Any, lst: Any, count: Any, same) -> Any:
         else:
             kept.append(cell)
     else:
+        charge_walk(interp, len(kept))
         rest = cell.cdr if cell is not None else lst  # the list's own end: NIL or a dotted tail
     # Relink the kept cells (the same cells, as a destructive delete keeps them).
     result = rest
@@ -346,14 +370,14 @@ def _delete(name: str, x: Any, lst: Any, count: Any, same) -> Any:
 @primitive("DELQ", nargs=(2, 3))
 def delq(interp, x, lst, count=None):
     """The list without the elements EQ to x (destructive)."""
-    return _delete("DELQ", x, lst, count, eq)
+    return _delete(interp, "DELQ", x, lst, count, eq)
 
 
 # (DELETE x list [count])
 @primitive("DELETE", nargs=(2, 3))
 def delete(interp, x, lst, count=None):
     """The list without the elements EQUAL to x (destructive)."""
-    return _delete("DELETE", x, lst, count, equal_checked)
+    return _delete(interp, "DELETE", x, lst, count, lambda a, b: equal_checked(a, b, interp))
 
 
 # (SUBST new old tree)
@@ -363,13 +387,13 @@ def subst(interp, new, old, tree):
 
     def walk(x):
         """x with the replacements made (recursive on CARs, a loop along CDRs)."""
-        if equal_checked(x, old):
+        if equal_checked(x, old, interp):
             return new
         if type(x) is not Cons:
             return x
         head = tail = None
         for cell in cells("SUBST", x):
-            if head is not None and equal_checked(cell, old):
+            if head is not None and equal_checked(cell, old, interp):
                 tail.cdr = new
                 return head
             piece = Cons(walk(cell.car))

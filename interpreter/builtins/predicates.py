@@ -23,41 +23,51 @@ def eq(a: Any, b: Any) -> bool:
     return False
 
 
-def equal_checked(a: Any, b: Any) -> bool:
+# Cells a builtin may walk before the walk is charged to the step limit: the many
+# short walks of a planning cost no more than their own call's step.
+FREE_CELLS = 64
+
+
+def equal_checked(a: Any, b: Any, interp: Any = None) -> bool:
     """data.equal for the Lisp's EQUAL, MEMBER, ASSOC, ...: a circular list is an error.
 
     The same answers as data.equal (same structure, symbols and strings kept
     apart, 1 not EQUAL 1.0), but a loop in the CDRs of `a` is found as soon as
     the walk goes round it (Brent's test), where data.equal finds it only after
-    EQUAL_CELLS cells.
+    EQUAL_CELLS cells.  With `interp`, a walk past FREE_CELLS cells is charged to its steps.
     """
     try:
-        return _equal_checked(a, b)
+        same, used = _equal_checked(a, b)
     except (TooMuchToCompare, RecursionError):  # lists sharing parts: each pair of cells once
-        return equal_shared(a, b)
+        same, used = equal_shared(a, b), EQUAL_CELLS
+    if used > FREE_CELLS and interp is not None:
+        interp.charge(used)
+    return same
 
 
-def _equal_checked(a: Any, b: Any) -> bool:
-    """equal_checked's walk, within EQUAL_CELLS cells of nested lists."""
+def _equal_checked(a: Any, b: Any) -> tuple:
+    """equal_checked's walk, within EQUAL_CELLS cells of nested lists: (answer, cells walked)."""
     left = EQUAL_CELLS
     mark = a
     power = 1
     lam = 0
+    top = 0
     while True:
         if a is b:
-            return True
+            return True, top + EQUAL_CELLS - left
         ta, tb = type(a), type(b)
         if ta is Cons:
             if tb is not Cons:
-                return False
+                return False, top + EQUAL_CELLS - left
             car = a.car
             if type(car) is Cons:
                 left = equal_within(car, b.car, left)
                 if left < 0:
-                    return False
+                    return False, top + EQUAL_CELLS - ~left
             elif not (car is b.car or (type(car) is type(b.car) and car == b.car)):
-                return False
+                return False, top + EQUAL_CELLS - left
             a, b = a.cdr, b.cdr
+            top += 1
             if a is mark and type(a) is Cons:
                 from ..errors import LispRuntimeError
 
@@ -71,8 +81,8 @@ def _equal_checked(a: Any, b: Any) -> bool:
                 lam = 0
             continue
         if tb is Cons:
-            return False
-        return ta is tb and a == b
+            return False, top + EQUAL_CELLS - left
+        return ta is tb and a == b, top + EQUAL_CELLS - left
 
 
 def is_number(x: Any) -> bool:
@@ -92,7 +102,7 @@ def eq_(interp, a, b):
 @primitive("EQUAL", nargs=(2, 2))
 def equal_(interp, a, b):
     """T if a and b have the same structure."""
-    return truth(equal_checked(a, b))
+    return truth(equal_checked(a, b, interp))
 
 
 # (NULL x) / (NOT x)
