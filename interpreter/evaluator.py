@@ -549,7 +549,13 @@ class Interpreter:
             _locate(e, x)
             raise e from None
         except Exception as exc:
-            e = _runtime_error(_python_error_message(show(x.car), exc), x)
+            sp = self.specials.get(x.car) if type(x.car) is Symbol else None
+            if sp is not None:
+                # A special form's handler reads only the form: what it could not read is the
+                # form's own shape (a dotted body, a number for a parameter list, ...).
+                e = _runtime_error(_malformed_message(sp), x)
+            else:
+                e = _runtime_error(_python_error_message(show(x.car), exc), x)
             _locate(e, x)
             raise e from exc
         finally:
@@ -800,6 +806,11 @@ def _python_error_message(name: str, exc: Exception) -> str:
     return f"internal error in {name}: {type(exc).__name__}: {exc}"
 
 
+def _malformed_message(sp: "Special", why: str = "") -> str:
+    """The error for a special form whose parts are not of its shape."""
+    return f"malformed {sp.name}{why}" + (f"; its shape is {sp.shape}" if sp.shape else "")
+
+
 def _stray_signal(sig: "ControlSignal", form: Any) -> LispRuntimeError:
     """The error for a GO or RETURN that left the top-level form without finding its PROG."""
     if isinstance(sig, GoSignal):
@@ -839,6 +850,8 @@ def _check_special(sp: Special, form: Cons) -> None:
     while type(cell) is Cons:
         n += 1
         cell = cell.cdr
+    if cell is not None:  # (DEFUN F (X) . 1)
+        raise _runtime_error(_malformed_message(sp, " (a dotted form)"), form)
     if n < sp.min or (sp.max is not None and n > sp.max):
         msg = arity_message(sp.name, sp.min, sp.max, n)
         if sp.shape:
