@@ -230,3 +230,46 @@ def test_a_dotted_defun_names_the_shape():
     interp = Interpreter()
     message = error_message(interp, "(DEFUN F (X) . 1)")
     assert message.startswith("msg.lisp:1:1: malformed DEFUN (a dotted form); its shape is (DEFUN name params body ...)")
+
+
+# ---------------------------------------------------------------- method results the planner reads
+
+import os
+
+from interpreter.cli import main
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DEFAULT_DOMAIN = [os.path.join(ROOT, "domains", f) for f in ("boxes-and-rooms.lisp", "thesis-floor-plan.lisp")]
+WORLD = os.path.join(ROOT, "domains", "worlds", "d4-11-open.lisp")
+
+BAD_METHODS = {
+    "rank": ("(ADD '(IF-NEEDED RANK-ZZ (INROOM BOX3 ?) FOO) 'RANK)",
+             "extra.lisp:1:7: RANK method RANK-ZZ gives FOO: a rank must be a number from 1 to 5"),
+    "rank-code": ("(ADD '(IF-NEEDED RANK-ZZ (INROOM BOX3 ?) (PLUS 1 2)) 'RANK)",
+                  "extra.lisp:1:7: RANK method RANK-ZZ gives (PLUS 1 2): a rank must be a number"),
+    "denied": ("(ADD '(IF-NEEDED DENIED-ZZ (STATE ?D OPEN) (PROG () (RETURN 7))) 'DENIED)",
+               "extra.lisp:1:7: DENIED method DENIED-ZZ gives 7: it must give a list of facts, each a list"),
+    "denied-atoms": ("(ADD '(IF-NEEDED DENIED-ZZ (STATE ?D OPEN) (LIST 'A 'B)) 'DENIED)",
+                     "DENIED method DENIED-ZZ gives (A B): it must give a list of facts"),
+    "initial": ("(ADD 5 INITIAL)", "error: the initial model holds 5: a fact must be a list"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BAD_METHODS))
+@pytest.mark.parametrize("command", ["plan", "solve"])
+def test_a_method_result_the_planner_cannot_use_is_a_lisp_error(tmp_path, capsys, name, command):
+    """A RANK that is no number, a DENIED that gives no list of facts, a fact that is no list: exit 70, named."""
+    text, expected = BAD_METHODS[name]
+    (tmp_path / "extra.lisp").write_text(text + "\n")
+    argv = [command]
+    for f in DEFAULT_DOMAIN + [str(tmp_path / "extra.lisp")]:
+        argv += ["--domain", f]
+    if command == "solve":
+        argv += ["--world", WORLD]
+    status = main(argv + ["(inroom box3 r5)"])
+    err = capsys.readouterr().err
+    if command == "plan" and name.startswith("denied"):
+        assert status == 0, err  # planning asks no question: DENIED is read while executing
+        return
+    assert status == 70, err
+    assert expected in err and "internal error" not in err and "Traceback" not in err, err

@@ -7,8 +7,33 @@
         interpreter.data [Cons Symbol]
         interpreter.conniver.matcher [match :as pmatch is-var other-predicate]
         interpreter.conniver.contexts [item-key]
-        interpreter.errors [PlanningError]
+        interpreter.errors [LispRuntimeError PlanningError]
+        interpreter.printer [show]
         interpreter.world [operator-from-method])
+
+(defn method-error [m gives wants]
+  "The error for a method whose result the planner cannot use, at the method's form."
+  (LispRuntimeError f"{m.cls} method {m.name} gives {(show gives)}: {wants}"
+                    (getattr m.form "pos" None)))
+
+(defn number-body [m wants]
+  "The body of method m, which must be a number (a rank, an order)."
+  (setv b m.body)
+  (when (or (isinstance b bool) (not (isinstance b #(int float))))
+    (raise (method-error m b wants)))
+  b)
+
+(defn fact-list [m result]
+  "The facts of the list a method gave: a list of lists, else a positioned error."
+  (setv out [] cell result)
+  (while (isinstance cell Cons)
+    (when (not (isinstance cell.car Cons))
+      (raise (method-error m result "it must give a list of facts, each a list")))
+    (.append out cell.car)
+    (setv cell cell.cdr))
+  (when (is-not cell None)
+    (raise (method-error m result "it must give a list of facts, each a list")))
+  out)
 
 (defclass Domain []
   "The planner's view of the Lisp domain held in one interpreter's database."
@@ -22,7 +47,21 @@
           self.max-rank 5
           self.-rank-cache {}
           self.-by-predicate {}
-          self.-always-alterable {}))
+          self.-always-alterable {})
+    ;; What the planner reads of each method's body, checked once: a Lisp error at the
+    ;; method's form, not a Python one deep inside a planning.
+    (for [m (.methods self.db (S "RANK"))]
+      (number-body m "a rank must be a number from 1 to 5"))
+    (for [m (.methods self.db (S "GOAL-ORDER"))]
+      (number-body m "a goal order must be a number"))
+    (.check-initial self))
+
+  (defn check-initial [self]
+    "Raise unless every fact of the initial model is a list (ADD takes any datum)."
+    (for [f (.facts (.named self.db "INITIAL"))]
+      (when (not (isinstance f Cons))
+        (raise (LispRuntimeError f"the initial model holds {(show f)}: a fact must be a list"
+                                 (getattr f "pos" None))))))
 
   (defn operators-for [self goal]
     "Each operator whose pattern matches goal, with the operator-side bindings."
@@ -81,14 +120,17 @@
   (defn question [self fact]
     "The fact the robot asks about to learn fact, from the QUESTION methods; fact itself if none."
     (for [#(m mb) (.db.matching-methods self (S "QUESTION") fact {})]
-      (return (.db.run-method self m mb)))
+      (setv q (.db.run-method self m mb))
+      (when (not (isinstance q Cons))
+        (raise (method-error m q "a question must be a fact (a list)")))
+      (return q))
     fact)
 
   (defn denied [self fact]
     "The facts that a no to IS fact ? implies, from the DENIED methods."
     (setv out [])
     (for [#(m mb) (.db.matching-methods self (S "DENIED") fact {})]
-      (.extend out (lisp-items (.db.run-method self m mb))))
+      (.extend out (fact-list m (.db.run-method self m mb))))
     out)
 
   (defn always-alterable? [self head]
