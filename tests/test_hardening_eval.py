@@ -10,6 +10,8 @@ import sys
 import pytest
 
 from interpreter.errors import HairryError as HairryErrorType
+# The hang guard (SIGALRM, autouse) of the shared-structure tests guards these too.
+from test_hardening_shared import hang_guard  # noqa: F401
 from interpreter.evaluator import Interpreter, deepest_safe_depth
 
 # Programs that recurse for ever, each through another way Lisp re-enters evaluation.
@@ -77,28 +79,8 @@ def test_funcall_chains_count_towards_max_depth():
 
 # ---------------------------------------------------------------- bounded error messages
 
-HANG_GUARD_SECONDS = 60
 SHARED_AND_LOOPED = ("(SETQ A 1) (DO ((I 0 (1+ I))) ((= I 40)) (SETQ A (LIST A A)))"
                      " (SETQ C (LIST 1 2)) (RPLACD (CDR C) C) (SETQ K (LIST 1 2)) (RPLACA K K)")
-
-
-class Hung(BaseException):
-    """An evaluation that did not end (a BaseException: no `except Exception` takes it)."""
-
-
-@pytest.fixture
-def hang_guard():
-    """Turn an evaluation that would never end into a failure."""
-    import signal
-
-    def hung(signum, frame):
-        raise Hung(f"no answer within {HANG_GUARD_SECONDS} s")
-
-    old = signal.signal(signal.SIGALRM, hung)
-    signal.alarm(HANG_GUARD_SECONDS)
-    yield
-    signal.alarm(0)
-    signal.signal(signal.SIGALRM, old)
 
 
 def error_message(interp, text):
@@ -119,7 +101,7 @@ def error_message(interp, text):
     ("(REMOVE '(P 1) A)", "((((((((((((((((((((((((((((((((((((((((1 1) (1 1))"),
     ("(ADD '(P 1) A)", "is not a context"),
 ])
-def test_error_messages_print_looped_and_shared_data_bounded(hang_guard, form, shown):
+def test_error_messages_print_looped_and_shared_data_bounded(form, shown):
     """Every error message prints its data with one bounded printer: #<CIRCULAR> at a loop, ... past its size."""
     interp = Interpreter()
     interp.eval_text(SHARED_AND_LOOPED)
@@ -156,7 +138,7 @@ WALKS = [
 
 
 @pytest.mark.parametrize("walk", WALKS)
-def test_a_loop_over_a_walking_builtin_stops_at_the_step_limit(hang_guard, walk):
+def test_a_loop_over_a_walking_builtin_stops_at_the_step_limit(walk):
     """Each builtin that walks a list counts the cells walked: 200 walks of 50,000 cells pass 1,000,000 steps."""
     interp = Interpreter(max_steps=1_000_000)
     interp.eval_text("(SETQ L NIL) (SETQ P NIL)"
