@@ -153,14 +153,15 @@ def equal(a: Any, b: Any) -> bool:
 
 
 def equal_within(a: Any, b: Any, left: int) -> int:
-    """What is left of `left` cells once a and b prove EQUAL, else -1; TooMuchToCompare past 0."""
+    """What is left of `left` cells once a and b prove EQUAL, else ~cells left (negative); TooMuchToCompare past 0."""
+    # A difference still tells how far the walk went (~left), for the step count of EQUAL.
     while True:
         if a is b:
             return left
         ta = type(a)
         if ta is Cons:
             if type(b) is not Cons:
-                return -1
+                return ~left
             left -= 1
             if left < 0:
                 raise TooMuchToCompare()
@@ -168,15 +169,15 @@ def equal_within(a: Any, b: Any, left: int) -> int:
             if type(x) is Cons:
                 left = equal_within(x, y, left)
                 if left < 0:
-                    return -1
+                    return left
             # Same type required: symbol FOO is not string "FOO", 1 is not 1.0.
             elif not (x is y or (type(x) is type(y) and x == y)):
-                return -1
+                return ~left
             a, b = a.cdr, b.cdr
             continue
         if type(b) is Cons:
-            return -1
-        return left if ta is type(b) and a == b else -1
+            return ~left
+        return left if ta is type(b) and a == b else ~left
 
 
 class CircularList(Exception):
@@ -246,74 +247,8 @@ def equal_shared(a: Any, b: Any) -> bool:
     return True
 
 
-TO_STR_LIMIT = 2_000  # characters of a datum in a message
+def to_str(x: Any) -> str:
+    """The printed form of `x` for a message or a repr: the printer's bounded `show`."""
+    from .printer import show
 
-
-def to_str(x: Any, limit: int = TO_STR_LIMIT) -> str:
-    """Short printed form for messages (the real printer is interpreter.printer): at most about
-    `limit` characters, then "...", and a list inside itself shown as #<CIRCULAR>."""
-    out = []
-    size = 0
-    open_cells = set()     # ids of the cells of the lists being printed
-    todo: list = [x]       # data to print, str pieces, and sets of cell ids to close
-    while todo:
-        item = todo.pop()
-        if type(item) is set:
-            open_cells -= item
-            continue
-        if type(item) is _Piece:
-            piece = item.text
-        elif type(item) is Cons:
-            if id(item) in open_cells:
-                piece = CIRCULAR_MARK
-            else:
-                cells, elements = set(), []
-                cell = item
-                while type(cell) is Cons and id(cell) not in cells and id(cell) not in open_cells \
-                        and len(elements) <= limit:
-                    cells.add(id(cell))
-                    elements.append(cell.car)
-                    cell = cell.cdr
-                if cell is None:
-                    tail = ")"
-                elif type(cell) is not Cons:
-                    tail = " . " + _atom_str(cell) + ")"
-                else:
-                    tail = " ...)" if len(elements) > limit else " . " + CIRCULAR_MARK + ")"
-                open_cells |= cells
-                todo.append(cells)
-                todo.append(_Piece(tail))
-                for k in range(len(elements) - 1, -1, -1):
-                    todo.append(elements[k])
-                    if k:
-                        todo.append(_Piece(" "))
-                piece = "("
-        else:
-            piece = _atom_str(item)
-        out.append(piece)
-        size += len(piece)
-        if size > limit:
-            return "".join(out)[:limit] + "..."
-    return "".join(out)
-
-
-CIRCULAR_MARK = "#<CIRCULAR>"
-
-
-class _Piece:
-    """Text that to_str writes as it is (not a datum)."""
-
-    __slots__ = ("text",)
-
-    def __init__(self, text: str) -> None:
-        self.text = text
-
-
-def _atom_str(x: Any) -> str:
-    if x is None:
-        return "NIL"
-    if isinstance(x, Symbol):
-        return str.__str__(x)
-    if isinstance(x, str):
-        return '"' + x.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    return str(x)
+    return show(x)

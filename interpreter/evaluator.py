@@ -13,6 +13,8 @@ from typing import Any, Callable, Dict, Iterator, List, Optional, Tuple
 
 from .data import Cons, Symbol, T
 from .errors import HairryError, LispRuntimeError, LispThrow, SourceTable
+# The one bounded printer of error messages (re-exported: builtins and hosts import it from here).
+from .printer import printed_prefix, printed_within, show  # noqa: F401
 
 # ============================================================ values and signals
 
@@ -28,6 +30,28 @@ DEFAULT_MAX_DEPTH = 10000
 DEFAULT_MAX_STEPS = 10_000_000
 # Python frames used per level of Lisp nesting, with room to spare.
 _PY_FRAMES_PER_LEVEL = 6
+# C stack bytes one level of Lisp nesting may take.  Plain Lisp recursion takes
+# almost none (Python 3.11 runs Python-to-Python calls in one C frame), but a builtin
+# that calls back into Lisp (FUNCALL, APPLY, MAPCAR, EVAL, a method, a restriction)
+# re-enters the C interpreter: the worst such path found takes about 240 bytes a
+# level (an 8 MB stack overflows between 30,000 and 45,000 levels), so twice that.
+_C_STACK_BYTES_PER_LEVEL = 512
+# The C stack assumed when the process has no limit on it (Linux's usual 8 MB).
+_DEFAULT_C_STACK = 8 << 20
+
+
+def deepest_safe_depth() -> int:
+    """The deepest Lisp nesting this process's C stack holds on any path (the cap on max_depth)."""
+    stack = _DEFAULT_C_STACK
+    try:
+        import resource
+
+        soft = resource.getrlimit(resource.RLIMIT_STACK)[0]
+        if soft != resource.RLIM_INFINITY and soft > 0:
+            stack = soft
+    except (ImportError, ValueError, OSError):
+        pass
+    return max(100, stack // _C_STACK_BYTES_PER_LEVEL)
 
 
 class ControlSignal(BaseException):
@@ -166,64 +190,6 @@ def _require_var(p: Any, fn: Lambda) -> None:
         raise LispRuntimeError(f"bad parameter {show(p)} in the lambda list of {fn.name}")
 
 
-def printed_within(x: Any, limit: Optional[int], readable: bool = True) -> Optional[str]:
-    """PRIN1's (or PRINC's) text of `x` if it has at most `limit` characters, else None.
-
-    The printer stops as soon as the text passes the limit, so a list sharing
-    structure exponentially (a DAG printed as a tree) costs no more than `limit`.
-    """
-    from . import printer
-
-    write = getattr(printer, "_write", None)
-    too_long = getattr(printer, "_TooLong", None)
-    if limit is None or write is None or too_long is None:
-        return printer.to_string(x) if readable else printer.to_display(x)
-    try:
-        text = write(x, readable, limit)
-    except too_long:
-        return None
-    return text if len(text) <= limit else None
-
-
-def printed_prefix(x: Any, limit: int) -> str:
-    """The start of to_string(x), at most `limit` characters, printing no further (a loop, a DAG)."""
-    from .printer import to_string
-
-    out: List[str] = []
-    size = 0
-    todo: List[Tuple[str, Any]] = [("datum", x)]
-    while todo and size <= limit:
-        kind, v = todo.pop()
-        if kind == "datum" and type(v) is Cons:
-            piece = "("
-            todo.append(("tail", v.cdr))
-            todo.append(("datum", v.car))
-        elif kind == "datum":
-            piece = to_string(v)
-        elif v is None:
-            piece = ")"
-        elif type(v) is Cons:
-            piece = " "
-            todo.append(("tail", v.cdr))
-            todo.append(("datum", v.car))
-        else:
-            piece = " . " + to_string(v) + ")"
-        out.append(piece)
-        size += len(piece)
-    return "".join(out)[:limit]
-
-
-def show(x: Any, limit: int = 70) -> str:
-    """Printed form of `x` for an error message, shortened if long."""
-    try:
-        text = printed_within(x, limit)
-        if text is None:
-            text = printed_prefix(x, limit + 1)
-    except Exception:  # the message must not fail because the printer did
-        text = repr(x)
-    return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
 def _runtime_error(message: str, form: Any = None) -> LispRuntimeError:
     """A LispRuntimeError positioned at `form` when it carries a position."""
     # The message does not name a form yet: the innermost enclosing (compound)
@@ -314,12 +280,16 @@ class Interpreter:
 
     @property
     def max_depth(self) -> int:
-        """Deepest nesting of Lisp evaluation allowed before an error."""
+        """Deepest nesting of Lisp evaluation allowed before an error (what was asked, at most deepest_safe_depth())."""
         return self._max_depth
 
     @max_depth.setter
     def max_depth(self, n: int) -> None:
-        self._max_depth = n
+        # A deeper limit than the C stack holds would end the process with SIGSEGV
+        # instead of the depth error: such a request is capped, and the error says so.
+        cap = deepest_safe_depth()
+        self.depth_asked = n
+        self._max_depth = n = min(n, cap)
         # Our own counter must trip before Python's recursion limit does.
         need = n * _PY_FRAMES_PER_LEVEL + 2000
         if sys.getrecursionlimit() < need:
@@ -348,7 +318,8 @@ class Interpreter:
     def _depth_limit_error(self, form: Any = None, python_stack: bool = False) -> LispRuntimeError:
         """The error for nesting deeper than max_depth (or than Python's own stack); ERRSET catches it."""
         where = "Python stack; " if python_stack else ""
-        return self._limit_error(LispRuntimeError, f"evaluation too deep ({where}limit {self._max_depth}): "
+        capped = f", the most the C stack holds; {self.depth_asked} asked" if self.depth_asked > self._max_depth else ""
+        return self._limit_error(LispRuntimeError, f"evaluation too deep ({where}limit {self._max_depth}{capped}): "
                                  f"an endless recursion? (--max-depth N sets the limit)", form)
 
     @staticmethod
@@ -583,7 +554,13 @@ class Interpreter:
         except BrokenPipeError:  # the reader of the output has gone: the command ends, no Lisp error
             raise
         except Exception as exc:
-            e = _runtime_error(_python_error_message(show(x.car), exc), x)
+            sp = self.specials.get(x.car) if type(x.car) is Symbol else None
+            if sp is not None:
+                # A special form's handler reads only the form: what it could not read is the
+                # form's own shape (a dotted body, a number for a parameter list, ...).
+                e = _runtime_error(_malformed_message(sp), x)
+            else:
+                e = _runtime_error(_python_error_message(show(x.car), exc), x)
             _locate(e, x)
             raise e from exc
         finally:
@@ -624,6 +601,18 @@ class Interpreter:
         """Apply a function designator (symbol, builtin, Lambda, LAMBDA list) to evaluated args."""
         if not self.depth:
             return self._outermost_apply(fn, args)
+        # A builtin calling a builtin (FUNCALL of FUNCALL, APPLY, MAPCAR, a restriction's
+        # predicate) nests on the C stack without evaluating a list form: count it here.
+        self.depth += 1
+        try:
+            if self.depth > self._max_depth:
+                raise self._depth_limit_error()
+            return self._apply(fn, args)
+        finally:
+            self.depth -= 1
+
+    def _apply(self, fn: Any, args: list) -> Any:
+        """`apply` once its nesting is counted."""
         t = type(fn)
         if t is Symbol:
             f = self.functions.get(fn)
@@ -827,6 +816,11 @@ def _python_error_message(name: str, exc: Exception) -> str:
     return f"internal error in {name}: {type(exc).__name__}: {exc}"
 
 
+def _malformed_message(sp: "Special", why: str = "") -> str:
+    """The error for a special form whose parts are not of its shape."""
+    return f"malformed {sp.name}{why}" + (f"; its shape is {sp.shape}" if sp.shape else "")
+
+
 def _stray_signal(sig: "ControlSignal", form: Any) -> LispRuntimeError:
     """The error for a GO or RETURN that left the top-level form without finding its PROG."""
     if isinstance(sig, GoSignal):
@@ -866,6 +860,8 @@ def _check_special(sp: Special, form: Cons) -> None:
     while type(cell) is Cons:
         n += 1
         cell = cell.cdr
+    if cell is not None:  # (DEFUN F (X) . 1)
+        raise _runtime_error(_malformed_message(sp, " (a dotted form)"), form)
     if n < sp.min or (sp.max is not None and n > sp.max):
         msg = arity_message(sp.name, sp.min, sp.max, n)
         if sp.shape:
