@@ -1,7 +1,7 @@
 """Baselines for bench/run: Fast Downward (from PyPI's up-fast-downward) on hairry's PDDL export.
 
 No planner is written here.  Fast Downward does the planning; this module only
-writes the PDDL (interpreter/pddl.py's `export`, from the domain's own
+writes the PDDL (interpreter/export/pddl.py's `export`, from the domain's own
 operators), runs Fast Downward's driver in a subprocess, reads its plans back as
 hairry actions (`Export.action`) and executes them in hairry's World simulator.
 
@@ -56,16 +56,16 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
 
-from interpreter.data import Cons, Symbol, lisp_list
-from interpreter.pddl import export
-from interpreter.world import ActionRefused, World
+from interpreter.lisp.data import Cons, Symbol, lisp_list
+from interpreter.export.pddl import export
+from interpreter.world.simulator import ActionRefused, World
 
 ROBOT = Symbol("HAIRRY-REASONER")
 S_STATE, S_OPEN, S_CLOSED = Symbol("STATE"), Symbol("OPEN"), Symbol("CLOSED")
 S_INROOM, S_NEXTTO, S_CONNECTS, S_TYPE = Symbol("INROOM"), Symbol("NEXTTO"), Symbol("CONNECTS"), Symbol("TYPE")
 S_DOOR, S_OBJECT = Symbol("DOOR"), Symbol("OBJECT")
 
-# The export's encoding: "flags" keeps the grounding small (interpreter/pddl.py); Fast Downward
+# The export's encoding: "flags" keeps the grounding small (interpreter/export/pddl.py); Fast Downward
 # reads its :action-costs (release steps cost 0), so plan costs and A*'s bounds count hairry actions.
 ENCODING = "flags"
 

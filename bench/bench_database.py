@@ -12,7 +12,7 @@ import time
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 
 from interpreter.conniver import Context, Database  # noqa: E402
-from interpreter.data import Symbol, lisp_list  # noqa: E402
+from interpreter.lisp.data import Symbol, lisp_list  # noqa: E402
 
 LAYERS = 10
 
@@ -77,8 +77,8 @@ def main(n=100_000):
 def lisp_here(ctx, items, k):
     """Time k Lisp calls (HERE '(P A ?R) CTX) against a 10-layer context with the bench's facts."""
     try:
-        from interpreter.evaluator import Interpreter
-        from interpreter.reader import read_all
+        from interpreter.lisp.evaluator import Interpreter
+        from interpreter.lisp.reader import read_all
     except ImportError:
         return None, k
     interp = Interpreter()

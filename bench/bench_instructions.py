@@ -13,7 +13,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from interpreter import run_command  # noqa: E402
+from interpreter.cli import solve as run_command  # noqa: E402
 
 
 def main() -> None:

@@ -7,7 +7,7 @@ import sys
 import time
 
 from interpreter.planner.session import Session
-from interpreter.reader import read_all
+from interpreter.lisp.reader import read_all
 
 # The goals of Example I that plan from the initial model alone, and Figure 6-4's.
 GOALS = ["(INROOM BOX3 R5)", "(NEXTTO BOX6 BOX1)", "(NEXTTO BOX4 BOX2)",

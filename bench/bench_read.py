@@ -10,8 +10,8 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 
-from interpreter.paths import repo_root  # noqa: E402
-from interpreter.reader import read_all  # noqa: E402
+from interpreter.lisp.paths import repo_root  # noqa: E402
+from interpreter.lisp.reader import read_all  # noqa: E402
 
 
 def main(repeat=5):

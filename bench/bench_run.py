@@ -10,7 +10,7 @@ The thesis's MACLISP run took 775.814 s (Example I) and 726.2 s (Example II).
 import sys
 import time
 
-from interpreter.run_command import example_spec, solve
+from interpreter.cli.solve import example_spec, solve
 
 THESIS_SECONDS = {"1": 775.814, "2": 726.2}
 

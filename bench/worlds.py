@@ -1,6 +1,6 @@
 """The worlds bench/run measures: the thesis's Examples I and II, and seeded generated floor plans.
 
-A generated world is `interpreter.floorgen.generate(seed, rooms, boxes, layout)` with
+A generated world is `interpreter.world.floorgen.generate(seed, rooms, boxes, layout)` with
 `plan.goals(k)` (the thesis's three goal families: INROOM of a box, NEXTTO of two
 boxes, STATE of a door), written to floor.lisp and world.lisp.  The same Spec always
 gives the same files.  Whether its goals can be met in the true world is decided in
@@ -20,9 +20,9 @@ import os
 from dataclasses import dataclass
 from typing import List, Optional, Tuple
 
-from interpreter.floorgen import generate
-from interpreter.paths import repo_root
-from interpreter.run_command import example_spec
+from interpreter.world.floorgen import generate
+from interpreter.lisp.paths import repo_root
+from interpreter.cli.solve import example_spec
 
 DOMAIN = os.path.join(repo_root(), "domains", "boxes-and-rooms.lisp")
 THESIS_FLOOR = os.path.join(repo_root(), "domains", "thesis-floor-plan.lisp")

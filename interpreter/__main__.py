@@ -6,7 +6,7 @@ import sys
 def entry() -> int:
     """Import the command line and run it; a Ctrl-C while importing is status 130 and one line too."""
     try:
-        from .cli import entry as run
+        from interpreter.cli.main import entry as run
     except KeyboardInterrupt:
         import signal
         signal.signal(signal.SIGINT, signal.SIG_IGN)  # the process is ending: no traceback from a second one

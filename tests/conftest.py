@@ -4,8 +4,8 @@ import sys
 
 import pytest
 
-from interpreter.evaluator import Interpreter
-from interpreter.printer import to_string
+from interpreter.lisp.evaluator import Interpreter
+from interpreter.lisp.printer import to_string
 
 
 @pytest.fixture(scope="session")
@@ -48,7 +48,7 @@ def run(interp, source: str, file: str = "test.lisp") -> str:
 
 def error_of(interp, source: str, file: str = "test.lisp"):
     """Evaluate `source`, which must fail; return the error."""
-    from interpreter.errors import HairryError
+    from interpreter.lisp.errors import HairryError
 
     with pytest.raises(HairryError) as info:
         interp.eval_text(source, file)

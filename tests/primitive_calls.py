@@ -19,10 +19,10 @@ import re
 import sys
 from typing import Any, Callable, Dict, Iterator, List, Optional, Tuple
 
-from interpreter.data import Cons, Symbol, T, from_iter
-from interpreter.errors import HairryError
-from interpreter.evaluator import Builtin, Interpreter, Special, printed_within
-from interpreter.reader import read_all
+from interpreter.lisp.data import Cons, Symbol, T, from_iter
+from interpreter.lisp.errors import HairryError
+from interpreter.lisp.evaluator import Builtin, Interpreter, Special, printed_within
+from interpreter.lisp.reader import read_all
 
 # Bounds of one call: the interpreter's own limits, not a timer.
 MAX_STEPS = 20_000

@@ -16,8 +16,8 @@ import baselines  # noqa: E402
 import worlds  # noqa: E402
 
 from interpreter.planner.session import Session  # noqa: E402
-from interpreter.reader import read_all  # noqa: E402
-from interpreter.world import World  # noqa: E402
+from interpreter.lisp.reader import read_all  # noqa: E402
+from interpreter.world.simulator import World  # noqa: E402
 
 # Only after the project's modules, so that a broken one fails here rather than being skipped.
 pytest.importorskip("up_fast_downward")

@@ -18,7 +18,7 @@ import time
 
 import pytest
 
-from interpreter.cli import STATUSES, build_parser, main
+from interpreter.cli.main import STATUSES, build_parser, main
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 HAIRRY = [sys.executable, "-m", "interpreter"]
@@ -158,7 +158,7 @@ def test_an_open_form_in_a_loaded_file_does_not_swallow_the_lisp_repls_next_line
 
 def test_an_open_form_in_a_loaded_file_does_not_swallow_the_planning_repls_next_lines(tmp_path, monkeypatch):
     """The same at hairry>: the LOAD's error once, then each following line runs."""
-    from interpreter.planning_repl import PlanningRepl
+    from interpreter.cli.repl import PlanningRepl
 
     (tmp_path / "f.lisp").write_text("(PLUS 1\n")
     monkeypatch.chdir(tmp_path)
@@ -188,7 +188,7 @@ def test_a_goal_too_deep_or_too_long_is_refused_where_it_enters_the_planner(monk
 
 def test_a_goal_too_deep_is_refused_at_the_planning_repls_prompt():
     """At >>> the goal is reported and left out; the session goes on."""
-    from interpreter.planning_repl import PlanningRepl
+    from interpreter.cli.repl import PlanningRepl
 
     out, err = io.StringIO(), io.StringIO()
     assert PlanningRepl(stdin=io.StringIO(DEEP + "\ngo\n(PLUS 1 2)\n"), stdout=out, stderr=err).run() == 0
@@ -212,7 +212,7 @@ def test_solve_stops_a_run_at_its_cpu_time_bound(monkeypatch):
 
 def test_the_default_bound_on_a_run_grows_with_its_goals_and_is_in_the_help(capsys):
     """Without --run-seconds a run of many goals is still bounded; --help says how."""
-    from interpreter.run_command import default_run_seconds
+    from interpreter.cli.solve import default_run_seconds
     assert default_run_seconds(1) < default_run_seconds(10) <= default_run_seconds(1000) <= 1800
     assert main(["solve", "--help"]) == 0
     assert "--run-seconds S" in capsys.readouterr().out

@@ -4,10 +4,10 @@ import pytest
 
 from interpreter.conniver import Context, Database, Layer
 from interpreter.conniver.contexts import item_key
-from interpreter.data import Symbol
-from interpreter.printer import to_string
-from interpreter.errors import LispRuntimeError
-from interpreter.reader import read_all
+from interpreter.lisp.data import Symbol
+from interpreter.lisp.printer import to_string
+from interpreter.lisp.errors import LispRuntimeError
+from interpreter.lisp.reader import read_all
 
 
 def R(text):
@@ -135,7 +135,7 @@ LOOKUPS = [
 
 @pytest.mark.parametrize("pattern,bindings,expected", LOOKUPS)
 def test_getall(pattern, bindings, expected):
-    from interpreter.printer import to_string
+    from interpreter.lisp.printer import to_string
     db = Database()
     ctx = db.push_context(db.named("INITIAL"))
     for f in ["(INROOM BOX1 R1)", "(INROOM BOX2 R1)", "(TYPE BOX1 OBJECT)"]:
@@ -187,7 +187,7 @@ def test_fetch_and_try_next_from_python():
     db.add(R("(STATE D1 CLOSED)"), ctx)
     db.add(R("(IF-NEEDED TO-SDO (STATE ?DX OPEN) ((?RX) (ACTION (OPEN =?DX))))"), Symbol("TO"))
     poss = db.fetch(R("(STATE D1 ?S)"), ctx, Symbol("TO"))
-    from interpreter.printer import to_string
+    from interpreter.lisp.printer import to_string
     assert to_string(poss) == ("(POSSIBILITIES (FACT (STATE D1 CLOSED) ((?S . CLOSED))) "
                                "(METHOD TO-SDO ((?DX . D1)) ((?S . OPEN))))")
     set_ = {}

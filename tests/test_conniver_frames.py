@@ -4,9 +4,9 @@ import pytest
 
 from interpreter.conniver import Database, Frames
 from interpreter.conniver.frames import FramePlist, alist_to_dict, dict_to_alist
-from interpreter.data import Cons, Symbol, lisp_list
-from interpreter.errors import LispRuntimeError
-from interpreter.printer import to_string
+from interpreter.lisp.data import Cons, Symbol, lisp_list
+from interpreter.lisp.errors import LispRuntimeError
+from interpreter.lisp.printer import to_string
 
 
 def test_one_shared_counter_like_the_thesis():

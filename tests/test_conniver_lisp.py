@@ -2,7 +2,7 @@
 
 import pytest
 
-from interpreter.errors import LispRuntimeError
+from interpreter.lisp.errors import LispRuntimeError
 
 
 def test_thesis_6_29_to_6_32(lisp):

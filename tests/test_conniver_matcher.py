@@ -4,9 +4,9 @@ import pytest
 
 from interpreter.conniver.matcher import (Link, MatchEnv, instantiate, match, match_two_way,
                                           pattern_vars)
-from interpreter.data import Symbol
-from interpreter.errors import LispRuntimeError
-from interpreter.reader import read_all
+from interpreter.lisp.data import Symbol
+from interpreter.lisp.errors import LispRuntimeError
+from interpreter.lisp.reader import read_all
 
 
 def R(text):
@@ -16,7 +16,7 @@ def R(text):
 
 def syms(d):
     """Bindings as {str: printed value} for easy comparison."""
-    from interpreter.printer import to_string
+    from interpreter.lisp.printer import to_string
     return None if d is None else {str(k): (v if type(v) is Link else to_string(v)) for k, v in d.items()}
 
 
@@ -84,7 +84,7 @@ INST = [
 
 @pytest.mark.parametrize("pattern,bindings,expected", INST)
 def test_instantiate(pattern, bindings, expected):
-    from interpreter.printer import to_string
+    from interpreter.lisp.printer import to_string
     b = {Symbol(k): Symbol(v) for k, v in bindings.items()}
     assert to_string(instantiate(R(pattern), b, ENV)) == expected
 
@@ -120,7 +120,7 @@ TWO_WAY = [
 def _norm(d):
     if d is None:
         return None
-    from interpreter.printer import to_string
+    from interpreter.lisp.printer import to_string
     return {str(k): (v if type(v) is Link else to_string(v) if not isinstance(v, str) or type(v) is Symbol
                      else v) for k, v in d.items()}
 

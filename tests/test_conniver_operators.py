@@ -5,10 +5,10 @@ import os
 import pytest
 
 from interpreter.conniver.matcher import Link
-from interpreter.data import Symbol
-from interpreter.evaluator import Interpreter
-from interpreter.printer import to_string
-from interpreter.reader import read_all
+from interpreter.lisp.data import Symbol
+from interpreter.lisp.evaluator import Interpreter
+from interpreter.lisp.printer import to_string
+from interpreter.lisp.reader import read_all
 
 # The patterns of Appendix II (thesis lines 1860-1927), scan repairs as in the README:
 # HAIRRY-REA -> HAIRRY-REASONER (TO-NRB), ('R ...) -> (!R ...) (TO-NBB-2), ?EX -> ?BX (TO-NBD),

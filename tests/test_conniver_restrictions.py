@@ -5,8 +5,8 @@ import pytest
 from hypothesis import given, strategies as st
 
 from interpreter.conniver.matcher import has_vars, instantiate, is_ground, var_name
-from interpreter.data import Cons, Symbol, from_iter
-from interpreter.printer import to_string
+from interpreter.lisp.data import Cons, Symbol, from_iter
+from interpreter.lisp.printer import to_string
 
 
 def kept(lisp):
@@ -160,7 +160,7 @@ def test_instantiate_replaces_each_bound_variable(p, b):
 def test_ground_key_is_the_key_of_the_instantiated_condition_when_it_is_ground(p, b):
     """The observer's one walk (contexts.ground_key) agrees with instantiate, has_vars and item_key."""
     from interpreter.conniver.contexts import ground_key, item_key
-    from interpreter.errors import LispRuntimeError
+    from interpreter.lisp.errors import LispRuntimeError
     try:
         c = instantiate(p, b)
     except LispRuntimeError:  # a malformed (!R ...): the same error either way

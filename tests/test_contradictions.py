@@ -13,11 +13,11 @@ import random
 
 import pytest
 
-from interpreter.answers import EndOfAnswers, ScriptAnswers, TerminalAnswers, WorldAnswers
-from interpreter.printer import to_string
-from interpreter.reader import read_all
-from interpreter.run_command import example_spec, solve
-from interpreter.world import WorldError
+from interpreter.world.answers import EndOfAnswers, ScriptAnswers, TerminalAnswers, WorldAnswers
+from interpreter.lisp.printer import to_string
+from interpreter.lisp.reader import read_all
+from interpreter.cli.solve import example_spec, solve
+from interpreter.world.simulator import WorldError
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WORLD1 = os.path.join(REPO, "domains", "worlds", "example-1.lisp")
@@ -214,7 +214,7 @@ def test_the_examples_ask_only_about_unknown_facts(asked, example):
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", range(int(os.environ.get("HAIRRY_FUZZ_WORLDS", "40")) // 8))
 def test_random_worlds_ask_only_about_unknown_facts(asked, seed, tmp_path):
-    from interpreter.floorgen import generate
+    from interpreter.world.floorgen import generate
 
     rng = random.Random(f"test-contradictions:{seed}")
     plan = generate(seed, rooms=rng.randint(4, 7), boxes=rng.randint(1, 2),

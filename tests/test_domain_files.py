@@ -6,10 +6,10 @@ from pathlib import Path
 
 import pytest
 
-from interpreter.data import Cons, Symbol
-from interpreter.printer import to_string
-from interpreter.reader import read_all
-from interpreter.world import initial_facts_from_forms, operators_from_forms
+from interpreter.lisp.data import Cons, Symbol
+from interpreter.lisp.printer import to_string
+from interpreter.lisp.reader import read_all
+from interpreter.world.simulator import initial_facts_from_forms, operators_from_forms
 
 ROOT = Path(__file__).resolve().parent.parent
 FLOOR_PLAN = ROOT / "domains" / "thesis-floor-plan.lisp"
@@ -276,7 +276,7 @@ def test_sections_for_the_planner_owner():
 
 def new_interpreter():
     """A fresh Interpreter with the CONNIVER layer."""
-    from interpreter.evaluator import Interpreter
+    from interpreter.lisp.evaluator import Interpreter
 
     return Interpreter()
 

@@ -8,14 +8,14 @@ import xml.etree.ElementTree as ET
 import pytest
 
 import hy  # noqa: F401  -- the planning system is written in Hy
-from interpreter.cli import main
+from interpreter.cli.main import main
 from interpreter.draw import Floor, RunTrace, grid_layout, parse_outline, plan_tree_text, render_floor
 from interpreter.draw.floor import STATE_COLOURS, trace_moves
 from interpreter.draw.plantree import ASSUMPTION_COLOURS
 from interpreter.draw.svg import Canvas, dashed
-from interpreter.draw_command import draw_floor, draw_plans
-from interpreter.paths import domains_dir
-from interpreter.reader import read_all
+from interpreter.cli.draw import draw_floor, draw_plans
+from interpreter.lisp.paths import domains_dir
+from interpreter.lisp.reader import read_all
 
 DOMAINS = domains_dir()
 
@@ -97,7 +97,7 @@ def test_world_file_gives_the_doors_states():
 @pytest.fixture(scope="module")
 def example_1():
     """Example I run once: (RunResult, its JSON object)."""
-    from interpreter.run_command import example_spec, solve
+    from interpreter.cli.solve import example_spec, solve
     goals, world = example_spec("1")
     result = solve(goals, None, world, None, None)
     return result, result.as_json()
@@ -251,7 +251,7 @@ def box6_plan():
     """(canvas, text tree, outline datum) of the plan for (INROOM BOX6 R16)."""
     from interpreter.draw.plantree import frame_goals
     from interpreter.planner.session import Session
-    from interpreter.plan_command import parse_goals
+    from interpreter.cli.plan import parse_goals
     s = Session()
     alts = s.plan_goal(parse_goals(["(INROOM BOX6 R16)"])[0])
     outline = s.outline(alts)

@@ -3,7 +3,7 @@
 import pytest
 
 from conftest import error_of
-from interpreter.errors import LispRuntimeError, LispThrow
+from interpreter.lisp.errors import LispRuntimeError, LispThrow
 
 ERRORS = [
     ("(CAR X)", "unbound variable X in (CAR X)", "1:6"),

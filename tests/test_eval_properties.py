@@ -2,8 +2,8 @@
 
 from hypothesis import given, settings, strategies as st
 
-from interpreter.data import from_iter, to_pylist
-from interpreter.evaluator import Interpreter
+from interpreter.lisp.data import from_iter, to_pylist
+from interpreter.lisp.evaluator import Interpreter
 
 ints = st.integers(min_value=-10**6, max_value=10**6)
 INTERP = Interpreter(install_conniver=False)
@@ -50,7 +50,7 @@ def test_list_functions_agree_with_python(xs, ys):
 @given(st.lists(st.sampled_from(["A", "B", "C"]), max_size=10), st.sampled_from(["A", "B", "C"]))
 def test_delq_and_memq(names, target):
     """DELQ removes exactly the EQ elements; MEMQ finds the first."""
-    from interpreter.data import Symbol
+    from interpreter.lisp.data import Symbol
 
     INTERP.setq("L", from_iter(Symbol(n) for n in names))
     INTERP.setq("K", Symbol(target))

@@ -5,8 +5,8 @@ import os
 import pytest
 
 from conftest import error_of, run
-from interpreter.data import Cons, Symbol, lisp_list
-from interpreter.errors import LispRuntimeError
+from interpreter.lisp.data import Cons, Symbol, lisp_list
+from interpreter.lisp.errors import LispRuntimeError
 
 # ============================================================ dynamic scope
 
@@ -117,7 +117,7 @@ def test_plist_provider_gives_frames_their_own_plist(interp):
 
 def test_gensym_counter_is_per_interpreter(interp):
     """Each Lisp world counts its own gensyms."""
-    from interpreter.evaluator import Interpreter
+    from interpreter.lisp.evaluator import Interpreter
 
     other = Interpreter(install_conniver=False)
     assert run(interp, "(GENSYM)") == "G0001"
@@ -127,7 +127,7 @@ def test_gensym_counter_is_per_interpreter(interp):
 def test_functions_print_as_objects(interp):
     """Builtins, special forms and lambdas print as #<KIND name>."""
     assert run(interp, "(DEFUN F (X) X) (LIST (FUNCTION (LAMBDA (X) X)))") == "(#<EXPR LAMBDA>)"
-    from interpreter.printer import to_string
+    from interpreter.lisp.printer import to_string
 
     assert to_string(interp.functions["CAR"]) == "#<SUBR CAR>"
     assert to_string(interp.functions["F"]) == "#<EXPR F>"
@@ -136,7 +136,7 @@ def test_functions_print_as_objects(interp):
 
 def test_conniver_layer_installed_when_present():
     """Interpreter() gives the CONNIVER layer its chance to install (interp.db)."""
-    from interpreter.evaluator import Interpreter
+    from interpreter.lisp.evaluator import Interpreter
 
     assert hasattr(Interpreter(), "db")
 
@@ -169,7 +169,7 @@ def test_load_via_eval_text_of_a_real_file(interp, tmp_path):
 
 def to_s(x):
     """PRIN1 form."""
-    from interpreter.printer import to_string
+    from interpreter.lisp.printer import to_string
 
     return to_string(x)
 

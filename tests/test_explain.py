@@ -12,10 +12,10 @@ import re
 
 import pytest
 
-from interpreter.cli import main
+from interpreter.cli.main import main
 from interpreter.conniver.matcher import instantiate
-from interpreter.planning_repl import PlanningRepl
-from interpreter.printer import to_string
+from interpreter.cli.repl import PlanningRepl
+from interpreter.lisp.printer import to_string
 from tests.test_reasons import q
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -393,7 +393,7 @@ def test_repl_before_any_run():
 @pytest.mark.slow
 def test_repl_example_1_shortcut_through_d3_12():
     """Example I: BOX5's plan (MG233 in the thesis) has the shortcut through D3-12, seen from R12."""
-    from interpreter.run_command import example_spec
+    from interpreter.cli.solve import example_spec
     goals, world = example_spec("1")
     status, out, err = repl(goals + ["go", "unknowns", "why PUSHTHRUDR BOX5 D3-12 R3"], world_file=world)
     assert status == 0, err

@@ -20,10 +20,10 @@ from fuzzing import fuzz, time_limit
 from hypothesis import given
 from hypothesis import strategies as st
 
-from interpreter.data import Symbol, from_iter
-from interpreter.errors import HairryError
-from interpreter.evaluator import Interpreter
-from interpreter.printer import pretty, to_string
+from interpreter.lisp.data import Symbol, from_iter
+from interpreter.lisp.errors import HairryError
+from interpreter.lisp.evaluator import Interpreter
+from interpreter.lisp.printer import pretty, to_string
 
 # Fuzzing: left out of the quick loop (pytest -m "not slow"), run in full by .ci/run.
 # Hypothesis lowers Python's recursion limit around each example; an Interpreter raises

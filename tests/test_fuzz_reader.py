@@ -21,10 +21,10 @@ from fuzzing import fuzz, time_limit
 from hypothesis import given
 from hypothesis import strategies as st
 
-from interpreter.data import Cons, Symbol, equal, from_iter
-from interpreter.errors import IncompleteInput, LispSyntaxError
-from interpreter.printer import pretty, to_string
-from interpreter.reader import read_all, read_forms_with_pos
+from interpreter.lisp.data import Cons, Symbol, equal, from_iter
+from interpreter.lisp.errors import IncompleteInput, LispSyntaxError
+from interpreter.lisp.printer import pretty, to_string
+from interpreter.lisp.reader import read_all, read_forms_with_pos
 
 # Fuzzing: left out of the quick loop (pytest -m "not slow"), run in full by .ci/run.
 pytestmark = pytest.mark.slow

@@ -10,7 +10,7 @@ import os
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from interpreter.planning_repl import PlanningRepl
+from interpreter.cli.repl import PlanningRepl
 from tests.test_planning_repl import WORLD1, Input
 
 # Fuzzing: left out of the quick loop (pytest -m "not slow"), run in full by .ci/run.

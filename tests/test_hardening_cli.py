@@ -5,9 +5,9 @@ import shutil
 
 import pytest
 
-from interpreter import sandbox
-from interpreter.cli import build_parser, main
-from interpreter.evaluator import Interpreter
+from interpreter.lisp import sandbox
+from interpreter.cli.main import build_parser, main
+from interpreter.lisp.evaluator import Interpreter
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LOOP = "(PROG () TOP (GO TOP))"
@@ -104,7 +104,7 @@ def test_the_command_line_roots_last_only_while_the_command_runs(tmp_path, capsy
         lisp.eval_text(f'(LOAD "{a / "marker.lisp"}")')
         return 0
 
-    from interpreter import cli
+    from interpreter.cli import main as cli
 
     cli.COMMANDS["spy-roots"] = cli.Command("test only", lambda p: None, spy)
     try:
@@ -147,7 +147,7 @@ def option_words(options):
 @pytest.mark.parametrize("where", ["before", "after"])
 def test_shared_options_count_before_and_after_the_subcommand(name, where):
     """`hairry OPTIONS COMMAND` means what `hairry COMMAND OPTIONS` does: no subcommand default overwrites them."""
-    from interpreter.cli import parse_args
+    from interpreter.cli.main import parse_args
 
     words, rest, options = SHARING[name]
     opts = option_words(options)
@@ -160,8 +160,8 @@ def test_shared_options_count_before_and_after_the_subcommand(name, where):
 @pytest.mark.parametrize("name", sorted(SHARING))
 def test_shared_options_left_out_keep_their_defaults(name):
     """Without the options, each command sees the top-level defaults (no domain, 20000 planner steps)."""
-    from interpreter.cli import make_interpreter, parse_args
-    from interpreter.evaluator import DEFAULT_MAX_DEPTH, DEFAULT_MAX_STEPS
+    from interpreter.cli.main import make_interpreter, parse_args
+    from interpreter.lisp.evaluator import DEFAULT_MAX_DEPTH, DEFAULT_MAX_STEPS
 
     words, rest, options = SHARING[name]
     args = parse_args([*words, *rest])
@@ -176,7 +176,7 @@ def test_shared_options_left_out_keep_their_defaults(name):
 
 def test_domains_before_and_after_the_subcommand_are_all_loaded():
     """--domain is repeatable on both sides of the subcommand: the files are taken in command-line order."""
-    from interpreter.cli import parse_args
+    from interpreter.cli.main import parse_args
 
     args = parse_args(["--domain", "a.lisp", "plan", "--domain", "b.lisp", "(G)", "--domain", "c.lisp"])
     assert args.domain == ["a.lisp", "b.lisp", "c.lisp"]
@@ -186,7 +186,7 @@ def test_domains_before_and_after_the_subcommand_are_all_loaded():
 
 def test_the_subcommand_s_value_of_a_single_option_wins():
     """`hairry --max-steps 5 plan --max-steps 7`: the later, the subcommand's, as with any option given twice."""
-    from interpreter.cli import parse_args
+    from interpreter.cli.main import parse_args
 
     assert parse_args(["--max-steps", "5", "plan", "--max-steps", "7", "(G)"]).max_steps == 7
 

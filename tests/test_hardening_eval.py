@@ -9,10 +9,10 @@ import sys
 
 import pytest
 
-from interpreter.errors import HairryError as HairryErrorType
+from interpreter.lisp.errors import HairryError as HairryErrorType
 # The hang guard (SIGALRM, autouse) of the shared-structure tests guards these too.
 from test_hardening_shared import hang_guard  # noqa: F401
-from interpreter.evaluator import Interpreter, deepest_safe_depth
+from interpreter.lisp.evaluator import Interpreter, deepest_safe_depth
 
 # Programs that recurse for ever, each through another way Lisp re-enters evaluation.
 ENDLESS = {
@@ -30,8 +30,8 @@ ENDLESS = {
 
 RUN_AT_DEPTH = """
 import sys
-from interpreter.errors import HairryError
-from interpreter.evaluator import Interpreter
+from interpreter.lisp.errors import HairryError
+from interpreter.lisp.evaluator import Interpreter
 interp = Interpreter(max_depth=int(sys.argv[1]))
 try:
     interp.eval_text(sys.argv[2], "deep.lisp")
@@ -111,8 +111,8 @@ def test_error_messages_print_looped_and_shared_data_bounded(form, shown):
 
 def test_the_bounded_printer_cuts_long_deep_looped_and_shared_data():
     """printer.show: at most `limit` characters, `...` where cut; data.to_str and a Cons's repr use it."""
-    from interpreter.data import Cons, from_iter, to_str
-    from interpreter.printer import show
+    from interpreter.lisp.data import Cons, from_iter, to_str
+    from interpreter.lisp.printer import show
 
     deep = None
     for _ in range(100_000):
@@ -218,7 +218,7 @@ def test_a_dotted_defun_names_the_shape():
 
 import os
 
-from interpreter.cli import main
+from interpreter.cli.main import main
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_DOMAIN = [os.path.join(ROOT, "domains", f) for f in ("boxes-and-rooms.lisp", "thesis-floor-plan.lisp")]

@@ -4,8 +4,8 @@ import pytest
 
 from interpreter.conniver import contexts
 from interpreter.conniver.contexts import Layer, item_key
-from interpreter.data import Cons, Symbol, from_iter, lisp_list
-from interpreter.errors import LispRuntimeError
+from interpreter.lisp.data import Cons, Symbol, from_iter, lisp_list
+from interpreter.lisp.errors import LispRuntimeError
 from tests.test_hardening_shared import dag, hang_guard, lisp  # noqa: F401  -- the fixtures are used here
 
 

@@ -10,11 +10,11 @@ import signal
 
 import pytest
 
-from interpreter import data
-from interpreter.data import Cons, Symbol, equal, equal_shared, from_iter, lisp_list
-from interpreter.errors import HairryError, LispRuntimeError
-from interpreter.evaluator import Interpreter
-from interpreter.repl import Repl
+from interpreter.lisp import data
+from interpreter.lisp.data import Cons, Symbol, equal, equal_shared, from_iter, lisp_list
+from interpreter.lisp.errors import HairryError, LispRuntimeError
+from interpreter.lisp.evaluator import Interpreter
+from interpreter.lisp.repl import Repl
 
 T = Symbol("T")
 HANG_GUARD_SECONDS = 120
@@ -155,8 +155,8 @@ def test_the_bare_repl_on_shared_lists(capsys):
 @pytest.mark.slow
 def test_printing_a_shared_list_stops_at_once_past_a_large_limit():
     """Past 64K characters the printer counts what is left once per cell: 2^60 leaves never start printing."""
-    from interpreter.evaluator import printed_within
-    from interpreter.printer import to_string
+    from interpreter.lisp.evaluator import printed_within
+    from interpreter.lisp.printer import to_string
 
     assert printed_within(dag(60), 10**9) is None
     assert printed_within(dag(3), 10**9) == to_string(dag(3)) == "((((1) (1)) ((1) (1))) (((1) (1)) ((1) (1))))"

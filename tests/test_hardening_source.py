@@ -4,10 +4,10 @@ import io
 
 import pytest
 
-from interpreter.cli import main
-from interpreter.errors import HairryError, SourceTable, source_lines
-from interpreter.evaluator import Interpreter
-from interpreter.repl import Repl
+from interpreter.cli.main import main
+from interpreter.lisp.errors import HairryError, SourceTable, source_lines
+from interpreter.lisp.evaluator import Interpreter
+from interpreter.lisp.repl import Repl
 
 # The characters str.splitlines() breaks at that the reader keeps inside a line.
 OTHER_BREAKS = ["\x0b", "\x0c", "\x1c", "\x1d", "\x1e", "\x85", "\u2028", "\u2029"]

@@ -50,7 +50,7 @@ def project_modules() -> list:
 def test_the_module_list_holds_both_kinds():
     """The walk finds Python modules and the planner's Hy modules."""
     names = project_modules()
-    assert "interpreter.evaluator" in names and "interpreter.cli" in names
+    assert "interpreter.lisp.evaluator" in names and "interpreter.cli.main" in names
     assert any((PACKAGE / Path(*n.split(".")[1:])).with_suffix(".hy").exists() for n in names)
 
 
@@ -86,9 +86,9 @@ def _skips_on_import(tree: ast.AST):
 
 def test_the_checker_sees_a_hidden_import_failure():
     """The scan below flags both ways a test could skip over a broken project module."""
-    text = ("import pytest\nm = pytest.importorskip('interpreter.evaluator')\n"
+    text = ("import pytest\nm = pytest.importorskip('interpreter.lisp.evaluator')\n"
             "pytest.importorskip('PIL')\ntry:\n    import x\nexcept (OSError, ModuleNotFoundError):\n    pass\n")
-    assert _skips_on_import(ast.parse(text)) == [(2, "importorskip('interpreter.evaluator')"),
+    assert _skips_on_import(ast.parse(text)) == [(2, "importorskip('interpreter.lisp.evaluator')"),
                                                  (6, "except ModuleNotFoundError")]
 
 

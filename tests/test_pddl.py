@@ -6,13 +6,13 @@ from pathlib import Path
 import hy  # noqa: F401  -- the planning system is written in Hy
 import pytest
 
-from interpreter.cli import main
-from interpreter.paths import repo_root
-from interpreter.pddl import PddlError, export_session
-from interpreter.pddl import export as export_pddl
+from interpreter.cli.main import main
+from interpreter.lisp.paths import repo_root
+from interpreter.export.pddl import PddlError, export_session
+from interpreter.export.pddl import export as export_pddl
 from interpreter.planner.session import Session
-from interpreter.reader import read_all
-from interpreter.world import ActionRefused, World
+from interpreter.lisp.reader import read_all
+from interpreter.world.simulator import ActionRefused, World
 
 pyperplan = pytest.importorskip("pyperplan")
 from pyperplan import grounding, search  # noqa: E402
@@ -293,7 +293,7 @@ def test_flags_with_costs_and_state_atoms(small):
 @pytest.mark.slow
 def test_flags_encoding_stays_small_on_200_rooms(tmp_path):
     """The expanded encoding deletes (NEXTTO =?BX ?) per door; the flags encoding's actions do not grow with doors."""
-    from interpreter.floorgen import generate
+    from interpreter.world.floorgen import generate
     plan = generate(1, rooms=200, boxes=6, layout="grid")
     floor_file, world_file = plan.write(str(tmp_path))
     session = Session([SMALL[0], floor_file])

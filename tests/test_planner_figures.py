@@ -3,8 +3,8 @@
 import re
 import pytest
 
-from interpreter.data import Cons, Symbol, from_iter
-from interpreter.reader import read_all
+from interpreter.lisp.data import Cons, Symbol, from_iter
+from interpreter.lisp.reader import read_all
 from tests.thesis_paths import FIGURES_DIR
 
 GOLDEN = FIGURES_DIR
@@ -66,7 +66,7 @@ def test_figure_6_4_is_figure_6_6_before_its_shortcut(session):
 
 def test_no_shortcut_through_d15_16(session):
     """(STATE D15-16 OPEN) cannot be observed before the goal is reached (6.7.2, (6-23))."""
-    from interpreter.printer import to_string
+    from interpreter.lisp.printer import to_string
     text = to_string(plan(session, "(INROOM BOX6 R16)"))
     assert "IF (STATE D12-16 OPEN)" in text
     assert "IF (STATE D15-16 OPEN)" not in text
@@ -79,7 +79,7 @@ def test_figure_6_4_linkcondition_and_linkaid(session):
     alts = session.plan_goal(read_all("(INROOM BOX6 R16)")[0])
     (alt,) = alts
     links = [(c, e) for (_, c, t, e) in plan_assumptions(alt.root, instantiate) if t == "LINKAGE"]
-    from interpreter.printer import to_string
+    from interpreter.lisp.printer import to_string
     assert [to_string(c) for c, _ in links] == ["(INROOM HAIRRY-REASONER R11)"]
     (_, entry), = links
     doors = [ld.cdr.cdr.car for ld in entry.linkaids]

@@ -5,10 +5,10 @@ from pathlib import Path
 import pytest
 
 from interpreter.conniver.matcher import instantiate
-from interpreter.errors import PlanningError
+from interpreter.lisp.errors import PlanningError
 from interpreter.planner.plan import plan_actions, plan_assumptions
-from interpreter.printer import to_string
-from interpreter.reader import read_all
+from interpreter.lisp.printer import to_string
+from interpreter.lisp.reader import read_all
 
 DOMAINS = Path(__file__).parent.parent / "domains"
 

@@ -7,7 +7,7 @@ import sys
 
 import pytest
 
-from interpreter.planning_repl import PlanningRepl
+from interpreter.cli.repl import PlanningRepl
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WORLD1 = os.path.join(REPO, "domains", "worlds", "example-1.lisp")
@@ -18,7 +18,7 @@ GOAL = "(inroom box3 r5)"
 @pytest.fixture(scope="module")
 def reference():
     """The reference run of GOAL in Example I's world (solve, no REPL): its answers and review lines."""
-    from interpreter.run_command import solve
+    from interpreter.cli.solve import solve
 
     run = solve([GOAL], world_file=WORLD1).run
     answers = ["yes" if a else "no" for _, _, a in run.observer.questions]
@@ -87,7 +87,7 @@ def test_hairry_alone_is_the_planning_repl(reference):
 @pytest.mark.slow
 def test_repl_command_with_world_option(monkeypatch, capsys):
     """`hairry repl --world FILE`: EOF ends the goal list, the world answers, the run executes."""
-    from interpreter.cli import main
+    from interpreter.cli.main import main
 
     monkeypatch.setattr("sys.stdin", io.StringIO(GOAL + "\n"))
     assert main(["repl", "--world", WORLD1]) == 0

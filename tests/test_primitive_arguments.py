@@ -11,7 +11,7 @@ every call (no timer): a call that loops ends with the step limit's positioned e
 import pytest
 
 import primitive_calls as pc
-from interpreter.evaluator import Interpreter
+from interpreter.lisp.evaluator import Interpreter
 
 _BARE = pc.primitives(pc.new_interpreter())
 
@@ -83,7 +83,7 @@ def test_planner_primitives_outside_a_planning(planner_primitives):
     ("(WHERE-IS 'BOX1 '(NOT A FRAME))", "is not a frame"),
 ])
 def test_planner_primitive_errors_are_positioned(src, fragment):
-    from interpreter.errors import LispRuntimeError
+    from interpreter.lisp.errors import LispRuntimeError
 
     interp = _session().interp
     with pytest.raises(LispRuntimeError) as e:

@@ -1,4 +1,4 @@
-"""Tests of the Lisp printer (interpreter/printer.py): PRIN1, PRINC, pretty."""
+"""Tests of the Lisp printer (interpreter/lisp/printer.py): PRIN1, PRINC, pretty."""
 
 import glob
 from thesis_paths import FIGURES_DIR, THESIS_DIR
@@ -8,9 +8,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from interpreter.data import T, Cons, Symbol, equal, from_iter, lisp_list, sym
-from interpreter.printer import pretty, to_display, to_string
-from interpreter.reader import read_all
+from interpreter.lisp.data import T, Cons, Symbol, equal, from_iter, lisp_list, sym
+from interpreter.lisp.printer import pretty, to_display, to_string
+from interpreter.lisp.reader import read_all
 
 THESIS = str(THESIS_DIR)
 FIGURES = str(FIGURES_DIR)

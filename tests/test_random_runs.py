@@ -1,4 +1,4 @@
-"""Whole runs on random floor plans (interpreter.floorgen): properties every run must have.
+"""Whole runs on random floor plans (interpreter.world.floorgen): properties every run must have.
 
 For each seed a small plan (4-9 rooms, 1-3 boxes) and 1-3 random goals are drawn, and
 `solve` runs them against the plan's true world.  Then:
@@ -26,13 +26,13 @@ from typing import Dict, FrozenSet, List, NamedTuple, Optional, Tuple
 
 import pytest
 
-from interpreter.errors import HairryError, PlanningError
-from interpreter.floorgen import ROBOT, FloorPlan, generate
-from interpreter.paths import repo_root
-from interpreter.printer import to_string
-from interpreter.reader import read_all
-from interpreter.run_command import solve
-from interpreter.world import World, initial_facts_from_forms, operators_from_forms
+from interpreter.lisp.errors import HairryError, PlanningError
+from interpreter.world.floorgen import ROBOT, FloorPlan, generate
+from interpreter.lisp.paths import repo_root
+from interpreter.lisp.printer import to_string
+from interpreter.lisp.reader import read_all
+from interpreter.cli.solve import solve
+from interpreter.world.simulator import World, initial_facts_from_forms, operators_from_forms
 
 # Whole runs on random worlds: left out of the quick loop (pytest -m "not slow"), run in full by .ci/run.
 pytestmark = pytest.mark.slow
@@ -60,7 +60,7 @@ class Case(NamedTuple):
     def reproduction(self) -> str:
         """The commands that reproduce the run."""
         o = self.opts
-        return (f"reproduce: .venv/bin/python -m interpreter.floorgen {self.seed} --rooms {o['rooms']} "
+        return (f"reproduce: .venv/bin/python -m interpreter.world.floorgen {self.seed} --rooms {o['rooms']} "
                 f"--boxes {o['boxes']} --layout {o['layout']} --goals {self.k} --out /tmp/hairry-{self.name}"
                 f"  (it prints the hairry solve command to run), or: .venv/bin/python -m pytest -q "
                 f"tests/test_random_runs.py -k '{self.name}]'")

@@ -1,4 +1,4 @@
-"""Tests of the Lisp reader (interpreter/reader.py and grammar.lark)."""
+"""Tests of the Lisp reader (interpreter/lisp/reader.py and grammar.lark)."""
 
 import glob
 from thesis_paths import FIGURES_DIR, THESIS_DIR
@@ -7,10 +7,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from interpreter.data import Cons, Pos, Symbol, equal, lisp_list, sym
-from interpreter.errors import IncompleteInput, LispSyntaxError
-from interpreter.printer import to_string
-from interpreter.reader import atom_value, read_all, read_forms_with_pos, read_one
+from interpreter.lisp.data import Cons, Pos, Symbol, equal, lisp_list, sym
+from interpreter.lisp.errors import IncompleteInput, LispSyntaxError
+from interpreter.lisp.printer import to_string
+from interpreter.lisp.reader import atom_value, read_all, read_forms_with_pos, read_one
 
 THESIS = str(THESIS_DIR)
 FIGURE_DIR = str(FIGURES_DIR)
@@ -311,7 +311,7 @@ def test_no_lark_objects_escape():
     assert info.value.__cause__ is None and info.value.__suppress_context__
     for datum in read_all("(a \"s\" 4 . b) x"):
         for x in _atoms(datum):
-            assert type(x).__module__ in ("builtins", "interpreter.data")
+            assert type(x).__module__ in ("builtins", "interpreter.lisp.data")
 
 
 def _atoms(x):

@@ -5,9 +5,9 @@ import json
 import pytest
 
 from interpreter.conniver.matcher import instantiate
-from interpreter.data import Symbol, from_iter
-from interpreter.printer import to_string
-from interpreter.reader import read_all
+from interpreter.lisp.data import Symbol, from_iter
+from interpreter.lisp.printer import to_string
+from interpreter.lisp.reader import read_all
 from tests.test_plan_command import hairry
 from tests.test_planner_figures import shape
 

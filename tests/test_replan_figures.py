@@ -2,8 +2,8 @@
 
 import pytest
 
-from interpreter.data import Cons, Symbol
-from interpreter.reader import read_all
+from interpreter.lisp.data import Cons, Symbol
+from interpreter.lisp.reader import read_all
 from tests.test_planner_figures import figure, shape
 
 WORLDS = "domains/worlds"
@@ -12,20 +12,20 @@ WORLDS = "domains/worlds"
 def run(goals, world):
     """A whole run, quietly: the RunResult (world: a path from the top directory, or absolute)."""
     import os
-    from interpreter.paths import repo_root
-    from interpreter.run_command import solve
+    from interpreter.lisp.paths import repo_root
+    from interpreter.cli.solve import solve
     return solve(goals, None, os.path.join(repo_root(), world))
 
 
 @pytest.fixture(scope="module")
 def example_1():
-    from interpreter.run_command import example_spec
+    from interpreter.cli.solve import example_spec
     return run(*example_spec("1"))
 
 
 @pytest.fixture(scope="module")
 def example_2():
-    from interpreter.run_command import example_spec
+    from interpreter.cli.solve import example_spec
     return run(*example_spec("2"))
 
 
@@ -82,12 +82,12 @@ class Planned(Exception):
 
 def first_class_plans():
     """The main-goal plans of Example I's first class, before any linking."""
-    from interpreter.answers import WorldAnswers
+    from interpreter.world.answers import WorldAnswers
     from interpreter.planner.controller import Run
     from interpreter.planner.session import Session
     from interpreter.planner.transcript import Transcript
-    from interpreter.run_command import example_spec
-    from interpreter.world import World
+    from interpreter.cli.solve import example_spec
+    from interpreter.world.simulator import World
     goals, world_file = example_spec("1")
     session = Session()
     world = World.from_file(world_file, list(session.initial().facts()))
@@ -110,7 +110,7 @@ def test_figure_9_3_plan_in_the_intermediate_model_of_mg132():
     from interpreter.planner.plan import node_form
     from interpreter.conniver.matcher import instantiate
     session, mgs = first_class_plans()
-    from interpreter.printer import to_string
+    from interpreter.lisp.printer import to_string
     by_goal = {to_string(mg.goal): mg for mg in mgs}
     mg132, mg233 = by_goal["(NEXTTO BOX4 BOX2)"], by_goal["(NEXTTO BOX5 BOX2)"]
     assert len(mg132.alts) == 1 and mg233.deps == [mg132]
@@ -123,6 +123,6 @@ def test_figure_9_3_plan_in_the_intermediate_model_of_mg132():
                                        "that Figure 9-3 does not have (docs/fidelity.md)")
 def test_figure_9_3_is_the_only_subplan():
     session, mgs = first_class_plans()
-    from interpreter.printer import to_string
+    from interpreter.lisp.printer import to_string
     mg233 = [mg for mg in mgs if to_string(mg.goal) == "(NEXTTO BOX5 BOX2)"][0]
     assert len(mg233.alts) == 1

@@ -8,8 +8,8 @@ after each change to what PRED reads.
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from interpreter.evaluator import Interpreter
-from interpreter.printer import to_string
+from interpreter.lisp.evaluator import Interpreter
+from interpreter.lisp.printer import to_string
 
 
 class World:

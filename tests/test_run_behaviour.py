@@ -5,11 +5,11 @@ import os
 
 import pytest
 
-from interpreter.cli import main
-from interpreter.errors import HairryError, PlanningError
-from interpreter.paths import repo_root
-from interpreter.printer import to_string
-from interpreter.run_command import example_spec, solve
+from interpreter.cli.main import main
+from interpreter.lisp.errors import HairryError, PlanningError
+from interpreter.lisp.paths import repo_root
+from interpreter.lisp.printer import to_string
+from interpreter.cli.solve import example_spec, solve
 
 ROOT = repo_root()
 
@@ -146,7 +146,7 @@ def corridor(tmp_path, n, into, open_doors, known=()):
     """Rooms R1..Rn in a row, the robot in R1; door Di-(i+1) opens into the higher room when
     into[i-1] is 'b', else into the lower one; the doors of open_doors are open in the true
     world, the facts of known are known from the start.  The domain files and the world file."""
-    from interpreter.floorgen import Door, FloorPlan
+    from interpreter.world.floorgen import Door, FloorPlan
 
     rooms = [f"R{i}" for i in range(1, n + 1)]
     doors = [Door(f"D{i}-{i + 1}", f"R{i}", f"R{i + 1}", f"R{i + 1}" if into[i - 1] == "b" else f"R{i}")
@@ -201,7 +201,7 @@ def test_a_plan_that_cuts_off_a_link_the_robot_could_take_goes_last(tmp_path):
     which the robot could reach now; every plan "strands" it, since no link to R5 can be
     planned before or after (D4-5 opens towards it, unseen), so the plan that cuts off only
     that blind link, opening D2-3, goes before the one that closes a way for good."""
-    from interpreter.floorgen import Door, FloorPlan
+    from interpreter.world.floorgen import Door, FloorPlan
 
     doors = [Door("D1-2", "R1", "R2", "R1"), Door("D2-3", "R2", "R3", "R3"), Door("D1-4", "R1", "R4", "R4"),
              Door("D4-5", "R4", "R5", "R4"), Door("D5-6", "R5", "R6", "R5")]
@@ -223,7 +223,7 @@ def test_a_saved_link_through_a_door_closed_since_is_planned_again(tmp_path):
     it found open in the real world and passed, closed since, makes it stale too."""
     import hy  # noqa: F401
     from interpreter.planner.search import Planner
-    from interpreter.reader import read_all
+    from interpreter.lisp.reader import read_all
 
     domain, w = corridor(tmp_path, 3, "bb", ["D1-2", "D2-3"], ["(STATE D1-2 OPEN)", "(STATE D2-3 OPEN)"])
     r = solve(["(state d1-2 open)"], domain, w)
@@ -248,7 +248,7 @@ def test_a_planning_that_failed_is_not_searched_again_in_the_same_model():
     """Not in the thesis: planning during execution that failed is remembered with the
     model it failed in (its contents and the protections); tried again in that model,
     it fails at once, without a search."""
-    from interpreter.reader import read_all
+    from interpreter.lisp.reader import read_all
     r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
     ex = r.run.executor
     goal = read_all("(inroom box1 r14)")[0]
@@ -262,7 +262,7 @@ def test_a_planning_that_failed_is_not_searched_again_in_the_same_model():
 def test_a_failed_planning_is_searched_again_when_the_protections_changed():
     """The memory of failed plannings keys the model by its contents, not by counts: one
     protection set aside and another added in between (as many as before) is a new model."""
-    from interpreter.reader import read_all
+    from interpreter.lisp.reader import read_all
     r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
     ex, session = r.run.executor, r.run.session
     goal = read_all("(inroom box1 r14)")[0]
@@ -285,7 +285,7 @@ def test_plannings_tried_again_share_a_budget():
     (after a look, or with protections set aside) is spent, none is tried again, and the
     goal's failure says so."""
     from interpreter.planner.executor import ExecutionError
-    from interpreter.reader import read_all
+    from interpreter.lisp.reader import read_all
     r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
     ex = r.run.executor
     assert ex.retry_budget == 2 * r.run.max_steps and 0 <= ex.retry_spent <= ex.retry_budget
@@ -303,7 +303,7 @@ def test_a_hypothetical_plan_names_the_unknown_facts_it_rests_on(tmp_path):
     from interpreter.planner.search import Planner
     from interpreter.planner.session import Session
     from interpreter.conniver.matcher import instantiate
-    from interpreter.reader import read_all
+    from interpreter.lisp.reader import read_all
 
     domain, _ = corridor(tmp_path, 4, "aaa", [])
     s = Session(domain)
@@ -320,14 +320,14 @@ def test_a_hypothetical_plan_is_kept_while_none_of_its_facts_is_found_false(tmp_
     plan are used again while each is true or still unknown and some are unknown; once one
     is found false, or all are known, the goal is planned hypothetically again."""
     import hy  # noqa: F401
-    from interpreter.answers import WorldAnswers
+    from interpreter.world.answers import WorldAnswers
     from interpreter.planner import executor
     from interpreter.planner.controller import Run
     from interpreter.planner.search import Planner
     from interpreter.planner.session import Session
     from interpreter.planner.transcript import Transcript
-    from interpreter.reader import read_all
-    from interpreter.world import World
+    from interpreter.lisp.reader import read_all
+    from interpreter.world.simulator import World
 
     domain, w = corridor(tmp_path, 4, "aaa", [])
     s = Session(domain)
@@ -393,7 +393,7 @@ def test_a_trip_to_look_ends_once_what_it_went_for_is_known():
     """Not in the thesis: a trip to look (look-for) is unwound when one of its facts is
     known, wherever the robot is then; a trip whose facts are all still unknown goes on."""
     from interpreter.planner.executor import LookDone
-    from interpreter.reader import read_all
+    from interpreter.lisp.reader import read_all
     r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
     ex = r.run.executor
     known, unknown = read_all("(state d6-7 closed)")[0], read_all("(nextto box1 d1-2)")[0]
@@ -461,7 +461,7 @@ def test_a_route_set_aside_on_a_backpoint_that_ends_shorter_is_taken(tmp_path):
     from interpreter.planner.plan import plan_actions
     from interpreter.planner.search import Planner
     from interpreter.planner.session import Session
-    from interpreter.reader import read_all
+    from interpreter.lisp.reader import read_all
 
     domain = _r25_knowing(tmp_path, "R7", "(STATE D4-7 OPEN) (STATE D4-22 OPEN) (STATE D2-4 OPEN) "
                           "(STATE D7-9 CLOSED) (STATE D7-15 CLOSED)")
@@ -486,7 +486,7 @@ def test_a_search_on_set_aside_routes_that_finds_nothing_shorter_leaves_no_trace
     from interpreter.planner import search
     from interpreter.planner.search import Planner
     from interpreter.planner.session import Session
-    from interpreter.reader import read_all
+    from interpreter.lisp.reader import read_all
 
     domain = _r25_knowing(tmp_path, "R15", "(STATE D1-18 CLOSED) (STATE D1-21 CLOSED) (STATE D1-25 OPEN) "
                           "(STATE D1-3 CLOSED) (STATE D1-5 OPEN) (STATE D11-23 OPEN) (STATE D13-22 OPEN) "
@@ -552,7 +552,7 @@ def test_the_hypothetical_plan_that_chooses_where_to_look_takes_a_shorter_route_
     """Not in the thesis: the hypothetical planning (executor.hy hypotheses) searches on its
     set-aside routes too, so the robot looks along the shorter route; on this generated
     world (bench/bench_actions.py's mid set) the run takes 22 actions instead of 27."""
-    from interpreter.floorgen import generate
+    from interpreter.world.floorgen import generate
     plan = generate(1051, rooms=12, boxes=3, layout="grid")
     floor, w = plan.write(str(tmp_path))
     r = solve(plan.goals(2), [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w)
@@ -568,7 +568,7 @@ def test_plannable_ends_its_search_at_the_first_completed_plan():
     import hy  # noqa: F401
     from interpreter.planner.search import Planner
     from interpreter.planner.session import Session
-    from interpreter.reader import read_all
+    from interpreter.lisp.reader import read_all
 
     s = Session()
     goal = read_all("(nextto hairry-reasoner box3)")[0]

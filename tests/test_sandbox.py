@@ -1,7 +1,7 @@
 """The sandbox and the limits: what Lisp code cannot reach, and how runaway input and code stop.
 
 Lisp reaches the file system only through LOAD of .lisp files under the loading
-file's directory, lib/, domains/ and Interpreter.allowed_roots (interpreter/sandbox.py).
+file's directory, lib/, domains/ and Interpreter.allowed_roots (interpreter/lisp/sandbox.py).
 It has no function that runs a command, opens a socket or writes a file, and no way
 to a Python object's attributes.  Each attempt below is made from Lisp and refused
 with a positioned Lisp error.  The limits (evaluation depth, evaluation steps, input
@@ -15,9 +15,9 @@ import sys
 
 import pytest
 
-from interpreter.data import Cons, Symbol
-from interpreter.errors import HairryError, LispRuntimeError, LispSyntaxError
-from interpreter.evaluator import (
+from interpreter.lisp.data import Cons, Symbol
+from interpreter.lisp.errors import HairryError, LispRuntimeError, LispSyntaxError
+from interpreter.lisp.evaluator import (
     DEFAULT_MAX_DEPTH,
     DEFAULT_MAX_STEPS,
     Builtin,
@@ -25,10 +25,10 @@ from interpreter.evaluator import (
     Lambda,
     LimitError,
 )
-from interpreter.paths import repo_root
-from interpreter.printer import to_string
-from interpreter.reader import DEFAULT_MAX_INPUT, read_all
-from interpreter.repl import Repl
+from interpreter.lisp.paths import repo_root
+from interpreter.lisp.printer import to_string
+from interpreter.lisp.reader import DEFAULT_MAX_INPUT, read_all
+from interpreter.lisp.repl import Repl
 
 REPO = repo_root()
 
@@ -260,7 +260,7 @@ def test_the_function_table_holds_no_such_thing():
         for name in table:
             assert not any(w in name for w in words), name
         # LOAD is the one primitive that reads a file
-        assert table["LOAD"].fn.__module__ == "interpreter.builtins.io"
+        assert table["LOAD"].fn.__module__ == "interpreter.lisp.builtins.io"
 
 
 def test_apply_of_a_non_function_is_refused(lisp):
@@ -490,7 +490,7 @@ def test_repl_refuses_an_open_form_that_grows_too_long():
 @pytest.mark.slow
 def test_repl_keeps_up_with_long_input(monkeypatch):
     """Thousands of entries, and one long open form, are read in linear time (no re-reading)."""
-    from interpreter import reader
+    from interpreter.lisp import reader
 
     # Counted, not timed (its speed is bench/bench_sizes.py's): each entry reaches the reader once.
     calls, chars = [0], [0]

@@ -5,7 +5,7 @@ import re
 
 import pytest
 
-from interpreter.goldens import golden_path, run_scenario, scenarios
+from interpreter.cli.goldens import golden_path, run_scenario, scenarios
 from tests.thesis_paths import THESIS_DIR
 
 SCENARIOS = scenarios()
@@ -14,7 +14,7 @@ DIFFS = golden_path("x").parent / "thesis-differences"
 
 @pytest.mark.parametrize("name, argv", SCENARIOS, ids=[n for n, _ in SCENARIOS])
 def test_golden_transcript(name, argv):
-    """The run prints exactly its golden file (regenerate: python -m interpreter.goldens NAME)."""
+    """The run prints exactly its golden file (regenerate: python -m interpreter.cli.goldens NAME)."""
     status, text = run_scenario(argv)
     assert status == 0, text[-2000:]
     golden = golden_path(name).read_text(encoding="utf-8")

@@ -6,10 +6,10 @@ from pathlib import Path
 
 import pytest
 
-from interpreter.errors import HairryError
-from interpreter.printer import to_string
-from interpreter.reader import read_all
-from interpreter.world import (ActionRefused, World, WorldError, initial_facts_from_forms,
+from interpreter.lisp.errors import HairryError
+from interpreter.lisp.printer import to_string
+from interpreter.lisp.reader import read_all
+from interpreter.world.simulator import (ActionRefused, World, WorldError, initial_facts_from_forms,
                                operators_from_forms)
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -305,7 +305,7 @@ def test_malformed_operator(text, message):
 
 def test_pattern_restrictions_with_an_interpreter(floor, operators):
     # With the domain loaded, the goal pattern's restrictions such as (!R ?BX BOX?) are checked.
-    from interpreter.evaluator import Interpreter
+    from interpreter.lisp.evaluator import Interpreter
 
     interp = Interpreter()
     interp.load(str(DOMAINS / "thesis-floor-plan.lisp"))
@@ -338,8 +338,8 @@ def test_a_door_state_the_floor_plan_gives_is_kept():
 def test_restrictions_in_preconditions_and_deletions_with_an_interpreter():
     """A domain of one's own may restrict a precondition's or a deletion's variable, (!R ?X THING?):
     with the interpreter holding the predicate the simulator checks it; without, it is a Lisp error."""
-    from interpreter.errors import LispRuntimeError
-    from interpreter.evaluator import Interpreter
+    from interpreter.lisp.errors import LispRuntimeError
+    from interpreter.lisp.evaluator import Interpreter
     interp = Interpreter()
     interp.eval_text("(DEFUN THING? (X) (MEMQ X '(A B)))")
     (op,) = operators_from_forms(read_all(

@@ -5,7 +5,7 @@
 ;;; times the PDP-10 clock).  The world lies on top of the floor plan of
 ;;; domains/thesis-floor-plan.lisp.  A door whose STATE is not listed is CLOSED
 ;;; (every "no" answer, and every door never asked about); a NEXTTO not listed is
-;;; false.  Plain data, one fact a form; interpreter/world.py reads it.
+;;; false.  Plain data, one fact a form; interpreter/world/simulator.py reads it.
 
 ;;; ==================================================================
 ;;; Doors found open

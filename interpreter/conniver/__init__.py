@@ -12,11 +12,11 @@ Choices the thesis leaves open (see each module for details):
 - HERE / GETALL / FETCH / REMOVE take an optional context: the value of PRESENT.
 """
 
-from .contexts import Context, Layer, item_key
-from .database import Database
-from .frames import Frame, Frames
-from .matcher import UNBOUND, Link, MatchEnv, instantiate, match, match_two_way
-from .methods import Method
+from interpreter.conniver.contexts import Context, Layer, item_key
+from interpreter.conniver.database import Database
+from interpreter.conniver.frames import Frame, Frames
+from interpreter.conniver.matcher import UNBOUND, Link, MatchEnv, instantiate, match, match_two_way
+from interpreter.conniver.methods import Method
 
 __all__ = ["Context", "Layer", "Database", "Frame", "Frames", "Method", "MatchEnv", "Link",
            "UNBOUND", "instantiate", "match", "match_two_way", "item_key", "install"]
@@ -24,5 +24,5 @@ __all__ = ["Context", "Layer", "Database", "Frame", "Frames", "Method", "MatchEn
 
 def install(interp) -> None:
     """Give `interp` its CONNIVER database (`interp.db`) and register the Lisp primitives."""
-    from .primitives import install as _install
+    from interpreter.conniver.primitives import install as _install
     _install(interp)

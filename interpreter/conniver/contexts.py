@@ -9,9 +9,9 @@ never scan the database.  Pushing a context shares the older layer objects.
 
 from typing import Any, Iterator, List, Optional
 
-from ..data import CircularList, Cons, Symbol, equal, fold_cells
-from ..errors import LispRuntimeError
-from .matcher import NO_ENV, UNBOUND, bare_name, has_vars, instantiate, var_value
+from interpreter.lisp.data import CircularList, Cons, Symbol, equal, fold_cells
+from interpreter.lisp.errors import LispRuntimeError
+from interpreter.conniver.matcher import NO_ENV, UNBOUND, bare_name, has_vars, instantiate, var_value
 
 # Tags that keep keys apart which Python would confuse: "FOO" vs FOO, 1 vs 1.0.
 _STR, _FLOAT, _DOT = object(), object(), object()

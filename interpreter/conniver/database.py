@@ -8,14 +8,14 @@ bindings and goal-alist the bindings the goal's own variables got from the metho
 
 from typing import Any, List, Optional, Tuple
 
-from ..builtins.lists import _elements
-from ..data import Cons, Symbol, from_iter, lisp_list, to_str
-from ..errors import LispRuntimeError
-from .contexts import ABSENT, NOKEY, Context, Layer, atom_key, item_key
-from .frames import Frames, alist_to_dict, dict_to_alist
-from .matcher import UNBOUND, Link, MatchEnv, _m, check_pattern, instantiate, is_ground, interp_env, match, \
+from interpreter.lisp.builtins.lists import _elements
+from interpreter.lisp.data import Cons, Symbol, from_iter, lisp_list, to_str
+from interpreter.lisp.errors import LispRuntimeError
+from interpreter.conniver.contexts import ABSENT, NOKEY, Context, Layer, atom_key, item_key
+from interpreter.conniver.frames import Frames, alist_to_dict, dict_to_alist
+from interpreter.conniver.matcher import UNBOUND, Link, MatchEnv, _m, check_pattern, instantiate, is_ground, interp_env, match, \
     match_two_way
-from .methods import Method, MethodTable, is_method_form
+from interpreter.conniver.methods import Method, MethodTable, is_method_form
 
 POSSIBILITIES, FACT, METHOD = Symbol("POSSIBILITIES"), Symbol("FACT"), Symbol("METHOD")
 

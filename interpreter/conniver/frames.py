@@ -9,9 +9,9 @@ properties are views of the frame's own fields: ALIST (the binding alist as
 from collections.abc import MutableMapping
 from typing import Any, Dict, Iterator, List, Optional
 
-from ..builtins.lists import _elements
-from ..data import Cons, Symbol, from_iter, to_str
-from ..errors import LispRuntimeError
+from interpreter.lisp.builtins.lists import _elements
+from interpreter.lisp.data import Cons, Symbol, from_iter, to_str
+from interpreter.lisp.errors import LispRuntimeError
 
 ALIST, TYPE, PARENT, PARTS = Symbol("ALIST"), Symbol("TYPE"), Symbol("PARENT"), Symbol("PARTS")
 

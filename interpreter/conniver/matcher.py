@@ -11,8 +11,8 @@ Bindings are dicts keyed by the bare variable name as a Symbol ("X" for ?X).
 
 from typing import Any, Callable, Dict, Optional
 
-from ..data import CircularList, Cons, Symbol, equal, fold_cells, to_str
-from ..errors import LispRuntimeError
+from interpreter.lisp.data import CircularList, Cons, Symbol, equal, fold_cells, to_str
+from interpreter.lisp.errors import LispRuntimeError
 
 BANG_R = "!R"
 
@@ -141,7 +141,7 @@ def env_for(interp: Any) -> MatchEnv:
 
 def interp_env(interp: Any) -> MatchEnv:
     """A MatchEnv reading dynamic variables of, and calling predicates through, `interp`."""
-    from ..errors import HairryError
+    from interpreter.lisp.errors import HairryError
 
     if type(getattr(interp, "values", None)) is dict:
         # The evaluator's shallow-binding table: one dict probe, no exception on unbound.
@@ -153,7 +153,7 @@ def interp_env(interp: Any) -> MatchEnv:
                 return interp.lookup(name)
             except HairryError:
                 return UNBOUND
-    from .restrictions import RestrictionMemo
+    from interpreter.conniver.restrictions import RestrictionMemo
 
     return MatchEnv(lookup=lookup, apply=interp.apply, memo=RestrictionMemo(interp))
 

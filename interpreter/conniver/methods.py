@@ -6,10 +6,10 @@ theorems under UNKNOWN) and indexed by kind, class and the predicate of their pa
 
 from typing import Any, Dict, List, Optional
 
-from ..data import Cons, Symbol, to_str
-from ..errors import LispRuntimeError
-from .contexts import NOKEY, atom_key
-from .matcher import check_pattern, env_var_names, is_var, pattern_vars
+from interpreter.lisp.data import Cons, Symbol, to_str
+from interpreter.lisp.errors import LispRuntimeError
+from interpreter.conniver.contexts import NOKEY, atom_key
+from interpreter.conniver.matcher import check_pattern, env_var_names, is_var, pattern_vars
 
 KINDS = ("IF-NEEDED", "IF-ADDED", "IF-REMOVED")
 

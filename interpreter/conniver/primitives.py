@@ -2,12 +2,12 @@
 
 from typing import Any
 
-from ..data import Cons, Symbol, T, from_iter, to_str
-from ..errors import LispRuntimeError
-from .contexts import Context, Layer
-from .database import Database
-from .frames import Frame, FramePlist, bare
-from .matcher import instantiate
+from interpreter.lisp.data import Cons, Symbol, T, from_iter, to_str
+from interpreter.lisp.errors import LispRuntimeError
+from interpreter.conniver.contexts import Context, Layer
+from interpreter.conniver.database import Database
+from interpreter.conniver.frames import Frame, FramePlist, bare
+from interpreter.conniver.matcher import instantiate
 
 
 def install(interp: Any) -> None:
@@ -101,7 +101,7 @@ def _add(interp, item, *where):
 
 
 def _default_where(interp, item):
-    from .methods import is_method_form
+    from interpreter.conniver.methods import is_method_form
     return None if is_method_form(item) else interp.lookup(Symbol("PRESENT"))
 
 

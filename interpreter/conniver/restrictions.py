@@ -32,8 +32,8 @@ kept answer.  Any other predicate or datum runs every time.
 
 from typing import Any, Optional, Tuple
 
-from ..data import Cons, Symbol
-from .matcher import UNBOUND, var_name
+from interpreter.lisp.data import Cons, Symbol
+from interpreter.conniver.matcher import UNBOUND, var_name
 
 PURE_FUNCTIONS = ("HERE", "LIST", "CONS", "CAR", "CDR", "CAAR", "CADR", "CDAR", "CDDR",
                   "CADDR", "EQ", "EQUAL", "NULL", "NOT", "ATOM", "MEMQ", "MEMBER", "ASSQ",
@@ -160,7 +160,7 @@ class RestrictionMemo:
     def pure_builtins(self) -> dict:
         """The Builtins of PURE_FUNCTIONS as this interpreter installed them."""
         if self.pure is None:
-            from ..evaluator import Builtin
+            from interpreter.lisp.evaluator import Builtin
 
             self.pure = {n: f for n in PURE_FUNCTIONS
                          if type(f := self.interp.functions.get(Symbol(n))) is Builtin}
@@ -189,7 +189,7 @@ class _Analysis:
         return frozenset(self.reads), frozenset(fn.required)
 
     def _function(self, fn: Any, visiting: set) -> None:
-        from ..evaluator import Lambda
+        from interpreter.lisp.evaluator import Lambda
 
         if type(fn) is not Lambda or fn.kind != "EXPR" or not fn.simple or id(fn) in visiting:
             raise _NotPlain()

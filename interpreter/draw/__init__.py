@@ -5,9 +5,9 @@ plantree.py draws a plan outline as a tree and prints it as an indented text tre
 svg.py is the canvas both draw on, written as SVG (standard library) or PNG (Pillow).
 """
 
-from .floor import Floor, RunTrace, grid_layout, render_floor
-from .plantree import frame_goals, parse_outline, plan_tree_text, render_plans
-from .svg import Canvas
+from interpreter.draw.floor import Floor, RunTrace, grid_layout, render_floor
+from interpreter.draw.plantree import frame_goals, parse_outline, plan_tree_text, render_plans
+from interpreter.draw.svg import Canvas
 
 __all__ = ["Canvas", "Floor", "RunTrace", "frame_goals", "grid_layout", "parse_outline", "plan_tree_text",
            "render_floor", "render_plans"]

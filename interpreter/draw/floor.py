@@ -32,8 +32,8 @@ from collections import deque
 from dataclasses import dataclass, field
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
 
-from .items import items as _items
-from .svg import Canvas
+from interpreter.draw.items import items as _items
+from interpreter.draw.svg import Canvas
 
 ROBOT = "HAIRRY-REASONER"
 

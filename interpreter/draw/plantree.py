@@ -23,8 +23,8 @@ Assumptions are coloured by type (ASSUMPTION_COLOURS).
 import re
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
-from .items import items as _items
-from .svg import Canvas
+from interpreter.draw.items import items as _items
+from interpreter.draw.svg import Canvas
 
 # The colours of assumptions by type; a (1 cond) entry -- a precondition of low rank,
 # left for execution by the criticality levels -- is drawn as CRITICALITY.
@@ -81,7 +81,7 @@ class PlanNode:
 
 
 def _show(x: Any) -> str:
-    from ..printer import to_string
+    from interpreter.lisp.printer import to_string
     return to_string(x)
 
 
@@ -171,7 +171,7 @@ def _entry(datum: Any, goals: Dict[str, str]) -> PlanNode:
 
 def frame_goals(alts: Sequence[Any]) -> Dict[str, Any]:
     """The condition of each goal frame (MG, PC, LINK ...) of planned alternatives, by frame name."""
-    from ..conniver.matcher import instantiate
+    from interpreter.conniver.matcher import instantiate
     goals: Dict[str, Any] = {}
 
     def walk_ex(ex: Any) -> None:

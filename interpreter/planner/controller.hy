@@ -13,9 +13,9 @@
         interpreter.planner.linker [Linker Choice]
         interpreter.planner.replan [replan-alternative]
         interpreter.conniver.matcher [instantiate]
-        interpreter.data [Symbol lisp-list]
-        interpreter.errors [PlanningError]
-        interpreter.printer [to-string])
+        interpreter.lisp.data [Symbol lisp-list]
+        interpreter.lisp.errors [PlanningError]
+        interpreter.lisp.printer [to-string])
 
 (setv ROBOT "HAIRRY-REASONER")
 

@@ -1,15 +1,15 @@
 ;;; The domain as the planner sees it: operators filed under TO (parsed, with their
-;;; clauses checked, by interpreter.world's operator-from-method), ranks filed under
+;;; clauses checked, by interpreter.world.simulator's operator-from-method), ranks filed under
 ;;; RANK, unknown theorems under UNKNOWN and assumption programs under ASSUMPTION.
 ;;; All of them are CONNIVER methods written in Lisp in domains/ and lib/.
 
 (import interpreter.planner.lisp [car cdr S lisp-items]
-        interpreter.data [Cons Symbol]
+        interpreter.lisp.data [Cons Symbol]
         interpreter.conniver.matcher [match :as pmatch is-var other-predicate]
         interpreter.conniver.contexts [item-key]
-        interpreter.errors [LispRuntimeError PlanningError]
-        interpreter.printer [show]
-        interpreter.world [operator-from-method])
+        interpreter.lisp.errors [LispRuntimeError PlanningError]
+        interpreter.lisp.printer [show]
+        interpreter.world.simulator [operator-from-method])
 
 (defn method-error [m gives wants]
   "The error for a method whose result the planner cannot use, at the method's form."

@@ -7,10 +7,10 @@
         interpreter.planner.plan [SUB SHORTCUT executes-ex conclusive-rooms hypothesized]
         interpreter.planner.search [Planner]
         interpreter.conniver.matcher [instantiate has-vars is-ground]
-        interpreter.data [lisp-list]
-        interpreter.errors [HairryError PlanningError]
-        interpreter.world [ActionRefused]
-        interpreter.printer [to-string])
+        interpreter.lisp.data [lisp-list]
+        interpreter.lisp.errors [HairryError PlanningError]
+        interpreter.world.simulator [ActionRefused]
+        interpreter.lisp.printer [to-string])
 
 (defclass ExecutionError [HairryError]
   "An action that cannot be carried out, or a condition that cannot be planned for.")

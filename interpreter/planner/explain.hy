@@ -29,10 +29,10 @@
         interpreter.planner.reasons [plan-reasons fetch-reasons]
         interpreter.planner.shortcuts [find-node observation-point]
         interpreter.conniver.matcher [instantiate]
-        interpreter.data [Symbol from-iter equal]   ; Symbol and from-iter: what lq expands to
-        interpreter.errors [PlanningError]
-        interpreter.printer [to-string]
-        interpreter.reader [read-all])
+        interpreter.lisp.data [Symbol from-iter equal]   ; Symbol and from-iter: what lq expands to
+        interpreter.lisp.errors [PlanningError]
+        interpreter.lisp.printer [to-string]
+        interpreter.lisp.reader [read-all])
 
 (defclass UnknownStep [PlanningError]
   "A step that names no frame and no action of the plan.")

@@ -8,9 +8,9 @@
         interpreter.planner.plan [walk-entries plan-actions SUB FACT ASSUMPTION SHORTCUT]
         interpreter.planner.search [Planner]
         interpreter.conniver.matcher [instantiate]
-        interpreter.data [Cons Symbol from-iter lisp-list equal]
-        interpreter.errors [PlanningError]
-        interpreter.printer [to-string])
+        interpreter.lisp.data [Cons Symbol from-iter lisp-list equal]
+        interpreter.lisp.errors [PlanningError]
+        interpreter.lisp.printer [to-string])
 
 (defclass Choice []
   "The main goal linked next: its chosen subplan and the link plan to run first (or None)."

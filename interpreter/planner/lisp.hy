@@ -1,8 +1,8 @@
 ;;; Lisp data from Hy: a quasiquote that builds Cons lists, and list helpers.
-;;; The planner's plans and reasons are Lisp data (interpreter.data), so that
+;;; The planner's plans and reasons are Lisp data (interpreter.lisp.data), so that
 ;;; the Lisp layer, the printer and the thesis's own code read them as printed.
 
-(import interpreter.data [Cons Symbol from-iter lisp-list equal])
+(import interpreter.lisp.data [Cons Symbol from-iter lisp-list equal])
 
 (defn -template [x]
   "Compile one element of an lq template into code yielding a Lisp datum."

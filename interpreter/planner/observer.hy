@@ -6,9 +6,9 @@
         interpreter.planner.plan [walk-entries conclusive-rooms CondNode FACT ASSUMPTION PENDING SHORTCUT]
         interpreter.conniver.matcher [instantiate has-vars]
         interpreter.conniver.contexts [ground-key]
-        interpreter.data [Cons lisp-list]
-        interpreter.printer [to-string]
-        interpreter.answers [question])
+        interpreter.lisp.data [Cons lisp-list]
+        interpreter.lisp.printer [to-string]
+        interpreter.world.answers [question])
 
 (defclass Observer []
   "Asks the answer source about facts, and puts each answer into the real-world model."

@@ -9,7 +9,7 @@
 
 (require interpreter.planner.lisp [lq])
 (import interpreter.planner.lisp [S lisp-items]
-        interpreter.data [Symbol from-iter lisp-list])
+        interpreter.lisp.data [Symbol from-iter lisp-list])
 
 (setv PENDING "PENDING" FACT "FACT" ASSUMPTION "ASSUMPTION" SUB "SUB" SHORTCUT "SHORTCUT")
 

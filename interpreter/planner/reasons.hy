@@ -43,7 +43,7 @@
 (import interpreter.planner.lisp [S lisp-items]
         interpreter.planner.plan [walk-entries FACT ASSUMPTION SUB SHORTCUT PENDING]
         interpreter.conniver.matcher [match :as pmatch]
-        interpreter.data [Symbol from-iter equal])
+        interpreter.lisp.data [Symbol from-iter equal])
 
 (setv KIND-WORDS {"MG" "MAINGOAL" "PC" "PRECONDITION" "LINK" "LINKCONDITION" "SC" "SHORTCUT"})
 

@@ -10,8 +10,8 @@
         interpreter.planner.search [Planner]
         interpreter.planner.shortcuts [add-shortcuts]
         interpreter.conniver.matcher [instantiate]
-        interpreter.data [equal]
-        interpreter.errors [PlanningError])
+        interpreter.lisp.data [equal]
+        interpreter.lisp.errors [PlanningError])
 
 (defn broken-entry [alt broken]
   "(pcs entry) of the first ASSUMPTION of alt whose condition is among broken, or None."

@@ -15,8 +15,8 @@
         interpreter.planner.plan [Entry PcsNode ExNode CondNode walk-entries first-pending executes
                                   PENDING FACT ASSUMPTION SUB]
         interpreter.conniver.matcher [match :as pmatch instantiate has-vars is-ground UNBOUND]
-        interpreter.data [Cons Symbol lisp-list from-iter equal]
-        interpreter.errors [PlanningError])
+        interpreter.lisp.data [Cons Symbol lisp-list from-iter equal]
+        interpreter.lisp.errors [PlanningError])
 
 (defclass Alternative []
   "One candidate plan for a goal: its tree, its rank threshold and its unknown-failures."
@@ -600,5 +600,5 @@
 
   (defn show [self x]
     "The printed form of a datum."
-    (import interpreter.printer [to-string])
+    (import interpreter.lisp.printer [to-string])
     (to-string x)))

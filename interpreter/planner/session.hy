@@ -9,11 +9,11 @@
         interpreter.planner.plan [walk-entries alternatives-form outline-text SUB PENDING executes]
         interpreter.conniver.matcher [match :as pmatch instantiate is-var]
         interpreter.conniver.contexts [item-key]
-        interpreter.data [Cons Symbol from-iter lisp-list equal]
-        interpreter.evaluator [Interpreter show]
-        interpreter.errors [LispRuntimeError]
-        interpreter.builtins.lists [_elements :as -elements]
-        interpreter.paths [repo-root])
+        interpreter.lisp.data [Cons Symbol from-iter lisp-list equal]
+        interpreter.lisp.evaluator [Interpreter show]
+        interpreter.lisp.errors [LispRuntimeError]
+        interpreter.lisp.builtins.lists [_elements :as -elements]
+        interpreter.lisp.paths [repo-root])
 
 (setv DEFAULT-DOMAIN ["domains/boxes-and-rooms.lisp" "domains/thesis-floor-plan.lisp"])
 
@@ -158,7 +158,7 @@
 
   (defn outline-text [self alts [one-line False]]
     "The outline as text: one line as the thesis prints it, or indented for people."
-    (import interpreter.printer [pretty to-string])
+    (import interpreter.lisp.printer [pretty to-string])
     (outline-text (.outline self alts) (if one-line to-string pretty)))
 
   ;; ------------------------------------------------------------------

@@ -12,9 +12,9 @@
 (import interpreter.planner.lisp [car cdr cadr S lisp-items]
         interpreter.planner.plan [Entry CondNode walk-entries executes conclusive-rooms SUB FACT ASSUMPTION SHORTCUT]
         interpreter.conniver.matcher [instantiate]
-        interpreter.data [equal]
-        interpreter.errors [PlanningError]
-        interpreter.printer [to-string])
+        interpreter.lisp.data [equal]
+        interpreter.lisp.errors [PlanningError]
+        interpreter.lisp.printer [to-string])
 
 (defn add-shortcuts [planner alt]
   "Insert into alt every shortcut its planner's unknown-failures allow."

@@ -1,0 +1,1 @@
+"""The Lisp: reader, printer, evaluator, special forms and built-ins."""
