@@ -1,35 +1,17 @@
-;;; The CONTROLLER (chapter 8): divides the main goals into classes, and for each
-;;; class plans every goal (in the intermediate models of the goals planned
-;;; before it, 6.9.1), then links and executes the plans one at a time, until
-;;; every goal holds; it ends with the REVIEW OF PLAN EXECUTED and the statistics.
+;;; The CONTROLLER (chapters 4 and 8): divides the main goals into classes, and for
+;;; each class has the MAINGOAL planner (maingoal.hy) satisfy every goal, then links
+;;; (linker.hy) and executes (executor.hy) the plans one at a time, replanning a
+;;; goal whose plan a link breaks (7.3), until every goal holds; it ends with the
+;;; REVIEW OF PLAN EXECUTED and the statistics.
 
-(require interpreter.planner.lisp [lq])
 (import time
-        interpreter.planner.lisp [car cdr S lisp-items]
-        interpreter.planner.plan [plan-actions]
-        interpreter.planner.search [Planner]
+        interpreter.planner.lisp [lisp-items]
+        interpreter.planner.maingoal [MainGoalPlanner]
         interpreter.planner.observer [Observer]
         interpreter.planner.executor [Executor ExecutionError]
         interpreter.planner.linker [Linker Choice]
         interpreter.planner.replan [replan-alternative]
-        interpreter.conniver.matcher [instantiate]
-        interpreter.lisp.data [Symbol lisp-list]
-        interpreter.lisp.errors [PlanningError]
         interpreter.lisp.printer [to-string])
-
-(setv ROBOT "HAIRRY-REASONER")
-
-(defclass MainGoal []
-  "One main goal of a run: its MG frame name, its plan's subplans and its state."
-  (defn __init__ [self name goal alts]
-    (setv self.name name self.goal goal self.alts alts
-          self.deps []             ; main goals whose plans must be executed first (6-34)
-          self.set-aside []        ; alternatives pruned or left on backpoints
-          self.planner None        ; the Planner that made (or last replanned) the plan
-          self.model None          ; the intermediate model it was planned in (None: the initial)
-          self.labels {}           ; that model's labels (fact -> the plan that put it there)
-          self.executed False self.failed False self.replanned False)
-    None))
 
 (defclass Stats []
   "The counts the REVIEW ends with."
@@ -50,21 +32,13 @@
           self.link-roots []         ; the link plans made (for observation)
           self.goals []              ; the main goals of the run, as typed
           self.replans []            ; (MG-name outline) of each replanned plan (7.3)
-          self.set-aside []          ; the last main-goal planning's backpoint alternatives
-          self.planner None          ; the last main-goal planning's Planner
-          self.no-plan None          ; (MG-name error) of the last main goal that found no plan
-          ;; Not in the thesis: the search steps the run may spend on main-goal plannings
-          ;; tried again after a look that fail (plan-or-look), and the looks each goal may
-          ;; take at most; the steps, not the looks, are what runs out on a large floor plan.
-          self.main-retry-budget (* 2 max-steps)
-          self.main-retry-spent 0
-          self.max-main-looks 64
           ;; Not in the thesis: a main goal's plan is replaced by a route set aside on a
           ;; backpoint that ends with at least this many fewer actions (search.hy).
           self.shorten 2
           self.unmet [])             ; goals left unsatisfied, with why
     (setv self.observer (Observer session answers transcript)
           self.executor (Executor self)
+          self.maingoal (MainGoalPlanner self)
           self.linker (Linker self))
     None)
 
@@ -107,11 +81,9 @@
       (.extend seen members)
       (setv planned [])
       (for [goal members]
-        (if (= (.session.known self goal) "TRUE")
-            (do (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")
-                (.session.protect self goal "MAINGOAL"))
-            (do (setv mg (.plan-or-look self goal planned))
-                (when mg (.append planned mg)))))
+        (setv #(mg why) (.maingoal.satisfy self goal planned))
+        (when mg (.append self.mgs mg) (.append planned mg))
+        (when why (.append self.unmet #(goal why))))
       (.execute-class self planned)
       (.restore-goals self seen))
     ;; A goal given up on for a while and met later (restore-goals) is not unmet.
@@ -149,162 +121,6 @@
       #((- (.rank d g)) (.goal-order d g) (- i)))
     (lfor k (sorted groups)
           #(k (lfor #(i g) (sorted (get groups k) :key key) g))))
-
-  ;; ------------------------------------------------------------------
-  ;; Planning main goals, in the intermediate models of earlier plans (6.9.1)
-
-  (defn plan-or-look [self goal earlier]
-    "Plan goal; if that fails for want of facts (its own truth among them), go and look, then again."
-    (setv mg (.plan-main-goal self goal earlier :report False) kept {})
-    (for [_ (range self.max-main-looks)]
-      (when mg (return mg))
-      (when (>= self.main-retry-spent self.main-retry-budget) (break))
-      ;; Not in the thesis: what the planning lacked is looked for -- the goal itself
-      ;; if its truth is unknown, else the facts its unknown-failures name -- by going
-      ;; where they can be seen (chapter 5: observing is asking).
-      (setv wanted (+ (if (= (.session.known self goal) "UNKNOWN") [goal] [])
-                      (if self.planner (lfor f self.planner.failures f.cond) [])))
-      (setv planner self.planner)
-      (when (not (.executor.look-for self wanted 0
-                                     (when planner (fn [] (.executor.hypotheses self planner goal kept)))))
-        (break))
-      (when (= (.session.known self goal) "TRUE")
-        (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")
-        (.session.protect self goal "MAINGOAL")
-        (return None))
-      (setv mg (.plan-main-goal self goal earlier :report False))
-      (when (and (not mg) self.planner) (+= self.main-retry-spent self.planner.steps)))
-    (when (not mg)
-      (setv #(name err) self.no-plan)
-      (.say self f"NO PLAN FOUND FOR {name} {(.show self goal)}")
-      (.append self.unmet #(goal err.message)))
-    mg)
-
-  (defn plan-main-goal [self goal earlier [report True]]
-    "Plan goal as a main goal; None (and, if report, the reason noted) when no plan is found."
-    (setv name (.session.cgen self "MG"))
-    (.say self f"INITIATING PLANNING {name} {(.show self goal)}")
-    (setv prior (.prior-plan self goal earlier)
-          others (if prior (.others-last self goal prior earlier) []))
-    (try
-      (if prior
-          (setv #(alt alts model labels) (.plan-after self name goal prior earlier others))
-          (setv alt None model None labels {}
-                alts (.plan self name goal (.session.initial self) {} earlier)))
-      (except [err PlanningError]
-        (setv self.no-plan #(name err))
-        (when report
-          (.say self f"NO PLAN FOUND FOR {name} {(.show self goal)}")
-          (.append self.unmet #(goal err.message)))
-        (return None)))
-    (setv mg (MainGoal name goal alts))
-    (setv mg.set-aside self.set-aside mg.planner self.planner mg.model model mg.labels labels)
-    (when prior
-      ;; The plan uses the other plan's output: that one goes first, and its other
-      ;; subplans are pruned (9.1, 6:38:42).
-      (.append mg.deps prior)
-      (.extend prior.set-aside (lfor a prior.alts :if (is-not a alt) a))
-      (setv prior.alts [alt]))
-    (for [#(_ o) others]
-      ;; So do the plans that last moved the goal's other objects (overlay).
-      (when (not-in o mg.deps) (.append mg.deps o))
-      (.extend o.set-aside (cut o.alts 1 None))
-      (setv o.alts [(get o.alts 0)]))
-    (.append self.mgs mg)
-    (.say self f"FINISHED PLANNING {name} {(.show self goal)}")
-    mg)
-
-  (defn plan [self name goal world labels [earlier []]]
-    "The subplans of goal planned as main goal name from world, earlier plans' goals protected."
-    (setv protect (lfor mg earlier (lisp-list mg.goal (S "MAINGOAL"))))
-    (setv planner (Planner self.session :max_steps self.max-steps :labels labels :protect protect
-                           :shorten self.shorten)
-          self.planner planner)
-    (try (setv done (.plan planner "MG" goal world name))
-         (except [err PlanningError]
-           (when (not protect) (raise))
-           ;; The goals may conflict: plan this one on its own, as if alone.
-           (setv planner (Planner self.session :max_steps self.max-steps :labels labels
-                                  :shorten self.shorten)
-                 self.planner planner)
-           (setv done (.plan planner "MG" goal world name))))
-    (setv self.set-aside planner.set-aside self.planner planner)
-    done)
-
-  (defn objects [self goal]
-    "The objects a goal is about, other than the robot: those the initial model gives a TYPE."
-    ;; A value such as CLOSED in (STATE D1-3 CLOSED) names no object: two doors'
-    ;; states are about different doors (Appendix I types every box, door and room).
-    (setv initial (.session.initial self))
-    (lfor x (lisp-items (cdr goal))
-          :if (and (isinstance x Symbol) (!= x ROBOT)
-                   (.session.interp.db.here-item self (lisp-list (S "TYPE") x (S "?")) initial))
-          x))
-
-  (defn prior-plan [self goal earlier]
-    "The last earlier plan that changes a fact about goal's objects, or None."
-    (setv objs (.objects self goal))
-    (for [mg (reversed earlier)]
-      (when (any (gfor alt mg.alts (get (.output-model self mg alt objs) 2)))
-        (return mg)))
-    None)
-
-  (defn output-model [self mg alt objs]
-    "The model mg was planned in, the facts about objs as alt leaves them: (context labels changed?)."
-    ;; Not in the thesis's words: mg's own intermediate model is the base, so that a
-    ;; chain of plans (a box moved by one, pushed to another by the next) is followed.
-    (setv base (or mg.model (.session.initial self)))
-    (setv planner (Planner self.session))
-    (setv final (.push base) added (set))
-    (.replay planner alt.root final added None None)
-    (setv about (fn [f] (any (gfor x (lisp-items (cdr f)) (in x objs)))))
-    (setv model (.push base) labels (dict mg.labels) own 0
-          tag (lisp-list (S mg.name) (S alt.root.ex.pcs.name)))
-    (for [f (list (.facts base))]
-      (when (and (about f) (not (.contains final f)))
-        (.remove model f) (setv (get labels f) tag) (+= own 1)))
-    (for [f added]
-      (when (and (about f) (not (.contains base f)))
-        (.add model f) (setv (get labels f) tag) (+= own 1)))
-    #(model labels (> own 0)))
-
-  (defn others-last [self goal prior earlier]
-    "[(object plan) ...]: each of goal's objects prior leaves alone, with the last earlier plan that moves it."
-    (setv out [])
-    (for [x (.objects self goal)]
-      (when (not (any (gfor alt prior.alts (get (.output-model self prior alt [x]) 2))))
-        (for [mg (reversed earlier)]
-          (when (and (is-not mg prior) (get (.output-model self mg (get mg.alts 0) [x]) 2))
-            (.append out #(x mg))
-            (break)))))
-    out)
-
-  (defn overlay [self model labels mg x]
-    "Put into model (and labels) the facts about x as mg's first subplan leaves them."
-    ;; Not in the thesis: 6.9.1 names one earlier plan; a goal about two boxes last
-    ;; moved by different plans must see each where its own last plan leaves it.
-    (setv #(out out-labels _) (.output-model self mg (get mg.alts 0) [x]))
-    (setv about (fn [f] (in x (lisp-items (cdr f)))))
-    (for [f (list (.facts model))]
-      (when (and (about f) (not (.contains out f))) (.remove model f)))
-    (for [f (list (.facts out))]
-      (when (and (about f) (not (.contains model f)))
-        (.add model f)
-        (when (in f out-labels) (setv (get labels f) (get out-labels f))))))
-
-  (defn plan-after [self name goal prior earlier others]
-    "Plan goal once after each subplan of prior; keep the best: (prior-subplan alts)."
-    (setv best None objs (.objects self goal) err None)
-    (for [alt prior.alts]
-      (setv #(model labels _) (.output-model self prior alt objs))
-      (for [#(x mg) others] (.overlay self model labels mg x))
-      (try (setv alts (.plan self name goal model labels earlier))
-           (except [e PlanningError] (setv err e) (continue)))
-      (setv cost (len (plan-actions (. (get alts 0) root) instantiate)))
-      (when (or (is best None) (< cost (get best 0)))
-        (setv best #(cost alt alts model labels))))
-    (when (is best None) (raise err))
-    (cut best 1 None))
 
   ;; ------------------------------------------------------------------
   ;; Linking and executing a class
