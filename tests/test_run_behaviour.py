@@ -287,7 +287,7 @@ def test_plannings_tried_again_share_a_budget():
     from interpreter.planner.executor import ExecutionError
     from interpreter.lisp.reader import read_all
     r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
-    ex = r.run.executor
+    ex = r.run.looker
     assert ex.retry_budget == 2 * r.run.max_steps and 0 <= ex.retry_spent <= ex.retry_budget
     ex.retry_spent = ex.retry_budget
     with pytest.raises(ExecutionError, match="budget of .* search steps for plannings tried again is spent"):
@@ -321,7 +321,7 @@ def test_a_hypothetical_plan_is_kept_while_none_of_its_facts_is_found_false(tmp_
     is found false, or all are known, the goal is planned hypothetically again."""
     import hy  # noqa: F401
     from interpreter.world.answers import WorldAnswers
-    from interpreter.planner import executor
+    from interpreter.planner import looking
     from interpreter.planner.controller import Run
     from interpreter.planner.search import Planner
     from interpreter.planner.session import Session
@@ -332,7 +332,7 @@ def test_a_hypothetical_plan_is_kept_while_none_of_its_facts_is_found_false(tmp_
     domain, w = corridor(tmp_path, 4, "aaa", [])
     s = Session(domain)
     world = World.from_file(w, list(s.initial().facts()))
-    ex = Run(s, WorldAnswers(world), Transcript(None, False), world, 20000).executor
+    ex = Run(s, WorldAnswers(world), Transcript(None, False), world, 20000).looker
     goal = read_all("(inroom hairry-reasoner r4)")[0]
     planner = Planner(s, phase="EXECUTION", min_rank=1)
     with pytest.raises(PlanningError):
@@ -344,7 +344,7 @@ def test_a_hypothetical_plan_is_kept_while_none_of_its_facts_is_found_false(tmp_
             made.append(kw.get("hypothesize"))
             super().__init__(*args, **kw)
 
-    old, executor.Planner = executor.Planner, Counting
+    old, looking.Planner = looking.Planner, Counting
     try:
         kept = {}
         names = lambda hs: [to_string(h) for h in hs]
@@ -360,7 +360,7 @@ def test_a_hypothetical_plan_is_kept_while_none_of_its_facts_is_found_false(tmp_
         ex.hypotheses(planner, goal, {})     # a loop of its own keeps nothing from another
         assert made == [True, True, True]
     finally:
-        executor.Planner = old
+        looking.Planner = old
 
 
 @pytest.mark.slow
@@ -392,10 +392,10 @@ def test_a_search_step_carries_on_the_last_steps_world_as_replay_would_build_it(
 def test_a_trip_to_look_ends_once_what_it_went_for_is_known():
     """Not in the thesis: a trip to look (look-for) is unwound when one of its facts is
     known, wherever the robot is then; a trip whose facts are all still unknown goes on."""
-    from interpreter.planner.executor import LookDone
+    from interpreter.planner.looking import LookDone
     from interpreter.lisp.reader import read_all
     r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
-    ex = r.run.executor
+    ex = r.run.looker
     known, unknown = read_all("(state d6-7 closed)")[0], read_all("(nextto box1 d1-2)")[0]
     assert ex.known(known) == "TRUE" and ex.known(unknown) == "UNKNOWN"
     trip = object()
@@ -549,7 +549,7 @@ def test_when_no_link_can_be_planned_a_goal_of_unknown_truth_is_looked_at_first(
 
 @pytest.mark.slow
 def test_the_hypothetical_plan_that_chooses_where_to_look_takes_a_shorter_route_set_aside(tmp_path):
-    """Not in the thesis: the hypothetical planning (executor.hy hypotheses) searches on its
+    """Not in the thesis: the hypothetical planning (looking.hy hypotheses) searches on its
     set-aside routes too, so the robot looks along the shorter route; on this generated
     world (bench/bench_actions.py's mid set) the run takes 22 actions instead of 27."""
     from interpreter.world.floorgen import generate

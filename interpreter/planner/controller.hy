@@ -9,6 +9,7 @@
         interpreter.planner.maingoal [MainGoalPlanner]
         interpreter.planner.observer [Observer]
         interpreter.planner.executor [Executor ExecutionError]
+        interpreter.planner.looking [Looker]
         interpreter.planner.linker [Linker Choice]
         interpreter.planner.replan [replan-alternative]
         interpreter.lisp.printer [to-string])
@@ -38,6 +39,7 @@
           self.unmet [])             ; goals left unsatisfied, with why
     (setv self.observer (Observer session answers transcript)
           self.executor (Executor self)
+          self.looker (Looker self)
           self.maingoal (MainGoalPlanner self)
           self.linker (Linker self))
     None)
@@ -142,8 +144,8 @@
           (setv mg.failed True))
         (break))
       (setv choice (.linker.choose self avail source :pending pending))
-      (when (and (or (is choice None) choice.look-first) (< looks self.executor.max-looks)
-                 (.executor.look-for self (+ (.unknown-goals self avail) self.linker.wanted) 0))
+      (when (and (or (is choice None) choice.look-first) (< looks self.looker.max-looks)
+                 (.looker.look-for self (+ (.unknown-goals self avail) self.linker.wanted) 0))
         ;; Not in the thesis: no link could be planned for want of facts the robot
         ;; cannot see from here; it has gone where one can be seen, and links again.
         (+= looks 1)

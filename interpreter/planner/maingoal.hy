@@ -63,7 +63,7 @@
 
   (defn plan-or-look [self goal earlier]
     "Plan goal; if that fails for want of facts (its own truth among them), go and look, then again."
-    (setv mg (.plan-main-goal self goal earlier) kept {} looker self.run.executor)
+    (setv mg (.plan-main-goal self goal earlier) kept {} looker self.run.looker)
     (for [_ (range self.max-looks)]
       (when mg (return #(mg None)))
       (when (>= self.retry-spent self.retry-budget) (break))

@@ -1,0 +1,224 @@
+;;; Going to look (not in the thesis): when a planning fails for want of facts the
+;;; robot cannot see from where it is, it plans a route to a room they can be seen
+;;; from (their CONCLUSIVE environments, 6.3), goes there as EXECUTION PLANNING,
+;;; asks, and the planning is tried again.  Chapter 5 makes observing asking; the
+;;; thesis's runs never need to move to learn a fact, larger floor plans do.
+
+(import interpreter.planner.lisp [car]
+        interpreter.planner.plan [conclusive-rooms hypothesized]
+        interpreter.planner.search [Planner]
+        interpreter.planner.executor [ExecutionError]
+        interpreter.conniver.matcher [instantiate]
+        interpreter.lisp.errors [PlanningError]
+        interpreter.lisp.printer [to-string])
+
+(defclass LookDone [Exception]
+  "Unwinds a trip to look (look-for) once a fact it went for has been learned on the way."
+  (defn __init__ [self trip]
+    (.__init__ (super) "look done")
+    (setv self.trip trip)
+    None))
+
+(defclass Looker []
+  "Goes where the facts a planning lacks can be seen, and plans again with what it learns."
+  (defn __init__ [self run]
+    (setv self.run run
+          self.session run.session
+          self.transcript run.transcript
+          self.observer run.observer
+          self.executor run.executor
+          self.stats run.stats
+          self.max-looks 12         ; times planning may go and look for missing facts
+          self.looking 0            ; how deep in going to look we are
+          self.max-look-depth 2     ; looking while going to look, this deep at most
+          self.max-look-rounds 8    ; rings of rooms tried outwards when going to look
+          self.trips []             ; (trip facts) of the trips to look under way, outermost first
+          self.no-hypotheses {}     ; goal (printed) -> its hypothetical plannings failed in a row
+          self.hypotheses-kept 0    ; times a hypothetical plan's facts were used again, not planned
+          ;; The search steps the run may spend on plannings during execution that are
+          ;; tried again (after a look, or with protections set aside) and fail; once
+          ;; spent, such a planning is not tried again.
+          self.retry-budget (* 2 run.max-steps)
+          self.retry-spent 0)
+    None)
+
+  (defn known [self c]
+    "TRUE, FALSE or UNKNOWN in the real-world model."
+    (.session.known self c))
+
+  (defn show [self x]
+    "The printed form of a datum."
+    (to-string x))
+
+  ;; ------------------------------------------------------------------
+  ;; Planning during execution, looking when facts are missing
+
+  (defn plan-or-look [self c depth]
+    "Plan c; when that fails for want of facts, look for them and try again (not in the thesis)."
+    ;; What the satisfied goals protect may be what stands in the way: if no plan
+    ;; keeps them all, the least critical protections are set aside first (6.1:
+    ;; rank is criticality), then all; the CONTROLLER plans again for a goal undone.
+    ;; At each of these, what is missing is looked for before going on: with it
+    ;; known, the plan may keep more.  Every look learns a fact, so this ends; the
+    ;; plannings tried again share the run's retry budget, so it ends soon.
+    (setv looks 0 first-err None spent False kept {})
+    (for [level (+ [False] (.relaxations self))]
+      (while True
+        (setv tried (if (is first-err None)
+                        (.executor.plan-for self c :ignore-protection level)
+                        (.retry self c level)))
+        (when (is tried None) (setv spent True) (break))
+        (setv #(alts planner err) tried)
+        (when alts (return alts))
+        (when (is first-err None) (setv first-err err))
+        (when (or (>= looks self.max-looks) (>= self.looking self.max-look-depth)
+                  (not (.look-for self (lfor f planner.failures f.cond) depth
+                                  (fn [] (.hypotheses self planner c kept)))))
+          (break))
+        (+= looks 1))
+      (when spent (break)))
+    (setv err (ExecutionError (+ f"cannot satisfy {(.show self c)}: " first-err.message
+                                 (if spent
+                                     f" (the run's budget of {self.retry-budget} search steps for plannings tried again is spent)"
+                                     ""))))
+    (setv err.cond c)
+    (raise err))
+
+  (defn retry [self c level]
+    "Plan c again (after a look, or with protections set aside), within the run's retry budget."
+    ;; A failing planning here may spend its whole step limit every time, and on a
+    ;; large floor plan going to look may go on for long; the steps spent on retries
+    ;; that fail are counted, and once the budget is spent none is tried.
+    (setv left (- self.retry-budget self.retry-spent))
+    (when (<= left 0) (return None))
+    (setv #(alts planner err) (.executor.plan-for self c :ignore-protection level
+                                                  :max-steps (when (< left self.run.max-steps) left)))
+    (when (and (not alts) self.executor.searched) (+= self.retry-spent planner.steps))
+    #(alts planner err))
+
+  (defn relaxations [self]
+    "The ways to set protections aside, least first: rank thresholds, then True (all)."
+    (if self.session.protected
+        (+ (cut (sorted (set (gfor p self.session.protected
+                                   (.session.domain.rank self (car p)))))
+                1 None)
+           [True])
+        []))
+
+  (defn hypotheses [self planner c [kept None]]
+    "The unknown facts the shortest plan for c would rest on, in execution order, were they true."
+    ;; Planned like planner planned c, taking every unknown fact as true (and asking
+    ;; nothing); the plan is not executed, only read for where to look.  Its search is
+    ;; cut short at a tenth of the step limit: taking everything unknown as true opens
+    ;; every route, and a long search here would cost more than a look.  A goal whose
+    ;; hypothetical planning failed twice running is not planned so again.
+    ;; kept: a dict the caller's loop of looks keeps; the last plan's facts are used
+    ;; again while none has been found false and some are still unknown (the robot
+    ;; keeps to its hypothesis; only looking was done in between).
+    (setv key (.show self c))
+    (when (>= (.get self.no-hypotheses key 0) 2) (return []))
+    (setv mark #(key planner.phase planner.min-rank (str planner.ignore-protection)
+                 (tuple (lfor f planner.forbid (.show self f)))
+                 (tuple (lfor p planner.protect (.show self p)))))
+    (when (and kept (= (get kept "mark") mark) (is (get kept "world") planner.world))
+      (setv hs (get kept "facts") ks (lfor h hs (.known self h)))
+      (when (and (not-in "FALSE" ks) (in "UNKNOWN" ks))
+        (+= self.hypotheses-kept 1)
+        (return (lfor #(h k) (zip hs ks) :if (= k "UNKNOWN") h))))
+    (setv h (Planner self.session :phase planner.phase :min_rank planner.min-rank
+                     :max_steps (// planner.max-steps 10) :labels planner.labels :protect planner.protect
+                     :ignore-protection planner.ignore-protection :forbid planner.forbid
+                     :hypothesize True :shorten self.run.shorten))
+    (try (setv done (.plan h "MG" c planner.world))
+         (except [PlanningError]
+           (setv (get self.no-hypotheses key) (+ (.get self.no-hypotheses key 0) 1))
+           (return [])))
+    (setv (get self.no-hypotheses key) 0)
+    (setv hs (hypothesized (. (get done 0) root) instantiate))
+    (when (is-not kept None)
+      (.update kept {"mark" mark "world" planner.world "facts" hs}))
+    hs)
+
+  ;; ------------------------------------------------------------------
+  ;; Going to look
+
+  (defn look-for [self facts depth [guess None]]
+    "Learn one of the facts planning wanted: ask if it is visible here, else go where it is."
+    ;; guess: a function giving the unknown facts the shortest plan would rest on were
+    ;; they true (hypotheses); before going anywhere, those are looked for first, in the
+    ;; order that plan would meet them.
+    (setv facts (.distinct self facts))
+    (for [f facts]
+      (when (.observer.observe-if-possible self f) (return True)))
+    (when (and guess (.viewpoints self facts #{(.session.robot-room self)}))
+      (setv hs (lfor h (guess) :if (= (.known self h) "UNKNOWN") h))
+      (for [h hs]
+        (when (.observer.observe-if-possible self h) (return True)))
+      (setv facts (.distinct self (+ hs facts))))
+    (setv before (len self.observer.asked) tried #{(.session.robot-room self)} seen (set facts))
+    (+= self.looking 1)
+    (try
+      ;; Each room the facts can be seen from (their CONCLUSIVE environments) in turn,
+      ;; as EXECUTION PLANNING.  When no route to any of them can be planned for want
+      ;; of facts, the rooms those can be seen from are tried next, and so on outwards
+      ;; from the robot; the caller plans again with what it has learned.
+      (for [_ (range self.max-look-rounds)]
+        (setv rooms (.viewpoints self facts tried) wanted [] done False)
+        (when (not rooms) (break))
+        (for [r rooms]
+          (when (in r tried) (continue))
+          (.add tried r)
+          (setv goal (.session.robot-in self r))
+          (+= self.stats.planned 1)
+          (.say self.transcript f"EXECUTION PLANNING BEGINNING {(.show self goal)}")
+          (setv #(alts planner err) (.executor.plan-for self goal))
+          (when (not alts) (.skip-unreachable self planner err rooms tried))
+          (if alts
+              (do (setv root (. (get alts 0) root))
+                  (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self goal)}")
+                  (.append self.executor.open root)
+                  (setv trip (object))
+                  (.append self.trips #(trip (lfor f seen :if (= (.known self f) "UNKNOWN") f)))
+                  (try (.executor.execute-node self root (+ depth 1))
+                       (except [ExecutionError] (continue))
+                       (except [d LookDone] (when (is-not d.trip trip) (raise)))
+                       (finally (.remove self.executor.open root) (.pop self.trips)))
+                  (setv done True))
+              (.extend wanted (lfor f planner.failures f.cond)))
+          ;; Something was seen while planning or going: the caller plans again.
+          (when (or done (> (len self.observer.asked) before)) (setv done True) (break)))
+        (when done (break))
+        (setv facts (lfor f (.distinct self wanted) :if (not-in f seen) f))
+        (.update seen facts))
+      (for [f facts] (.observer.observe-if-possible self f))
+      (finally (-= self.looking 1)))
+    (> (len self.observer.asked) before))
+
+  (defn check-trips [self]
+    "End the outermost trip to look whose facts have one now known: the caller plans again."
+    ;; The rest of the way to the viewpoint was for facts now known.
+    (for [#(trip facts) self.trips]
+      (when (any (gfor f facts (!= (.known self f) "UNKNOWN")))
+        (raise (LookDone trip)))))
+
+  (defn skip-unreachable [self planner err rooms tried]
+    "Mark tried the rooms of rooms that the failed route planning passed through: no route reaches them either."
+    ;; A route to room A that failed, searched to the end, planned getting to B by an
+    ;; action on the way; from here, in this model, a route to B could then be carried
+    ;; on to A, so there is none, and B is not planned again.
+    (when (getattr err "limit" None) (return))
+    (for [r rooms]
+      (when (in (.show self (.session.robot-in self r)) planner.acted-on) (.add tried r))))
+
+  (defn distinct [self xs]
+    "xs without repeats, in order."
+    (lfor #(k x) (enumerate xs) :if (not-in x (cut xs 0 k)) x))
+
+  (defn viewpoints [self facts tried]
+    "The rooms, not in tried, from which one of facts can be seen (CONCLUSIVE), in order."
+    (setv rooms [])
+    (for [f facts]
+      (setv #(missing env) (.session.unknown-env self f))
+      (for [r (or (and missing (conclusive-rooms env)) [])]
+        (when (and (not-in r tried) (not-in r rooms)) (.append rooms r))))
+    rooms))
