@@ -9,7 +9,7 @@ import pytest
 from interpreter.lisp.data import Cons, Symbol
 from interpreter.lisp.printer import to_string
 from interpreter.lisp.reader import read_all
-from interpreter.world.simulator import initial_facts_from_forms, operators_from_forms
+from interpreter.planner.operators import initial_facts_from_forms, operators_from_forms
 
 ROOT = Path(__file__).resolve().parent.parent
 FLOOR_PLAN = ROOT / "domains" / "thesis-floor-plan.lisp"

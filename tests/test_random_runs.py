@@ -32,7 +32,8 @@ from interpreter.lisp.paths import repo_root
 from interpreter.lisp.printer import to_string
 from interpreter.lisp.reader import read_all
 from interpreter.cli.solve import solve
-from interpreter.world.simulator import World, initial_facts_from_forms, operators_from_forms
+from interpreter.planner.operators import initial_facts_from_forms, operators_from_forms
+from interpreter.world.simulator import World
 
 # Whole runs on random worlds: left out of the quick loop (pytest -m "not slow"), run in full by .ci/run.
 pytestmark = pytest.mark.slow

@@ -9,8 +9,8 @@ import pytest
 from interpreter.lisp.errors import HairryError
 from interpreter.lisp.printer import to_string
 from interpreter.lisp.reader import read_all
-from interpreter.world.simulator import (ActionRefused, World, WorldError, initial_facts_from_forms,
-                               operators_from_forms)
+from interpreter.planner.operators import OperatorError, initial_facts_from_forms, operators_from_forms
+from interpreter.world.simulator import ActionRefused, World, WorldError
 
 ROOT = Path(__file__).resolve().parent.parent
 DOMAINS = ROOT / "domains"
@@ -299,7 +299,7 @@ def test_a_domain_of_lamps():
     ("(ADD '(IF-NEEDED TO-X (X)) 'TO)", "malformed operator"),
 ])
 def test_malformed_operator(text, message):
-    with pytest.raises(WorldError, match=re.escape(message)):
+    with pytest.raises(OperatorError, match=re.escape(message)):
         operators_from_forms(read_all(text))
 
 

@@ -1,5 +1,5 @@
 ;;; The domain as the planner sees it: operators filed under TO (parsed, with their
-;;; clauses checked, by interpreter.world.simulator's operator-from-method), ranks filed under
+;;; clauses checked, by operators.py's operator-from-method), ranks filed under
 ;;; RANK, unknown theorems under UNKNOWN and assumption programs under ASSUMPTION.
 ;;; All of them are CONNIVER methods written in Lisp in domains/ and lib/.
 
@@ -9,7 +9,7 @@
         interpreter.conniver.contexts [item-key]
         interpreter.lisp.errors [LispRuntimeError PlanningError]
         interpreter.lisp.printer [show]
-        interpreter.world.simulator [operator-from-method])
+        interpreter.planner.operators [operator-from-method])
 
 (defn method-error [m gives wants]
   "The error for a method whose result the planner cannot use, at the method's form."

@@ -10,7 +10,7 @@
         interpreter.planner.search [Planner]
         interpreter.conniver.matcher [instantiate has-vars is-ground]
         interpreter.lisp.errors [HairryError PlanningError]
-        interpreter.world.simulator [ActionRefused]
+        interpreter.planner.operators [ActionRefused]
         interpreter.lisp.printer [to-string])
 
 (defclass ExecutionError [HairryError]

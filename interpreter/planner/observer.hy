@@ -7,8 +7,11 @@
         interpreter.conniver.matcher [instantiate has-vars]
         interpreter.conniver.contexts [ground-key]
         interpreter.lisp.data [Cons lisp-list]
-        interpreter.lisp.printer [to-string]
-        interpreter.world.answers [question])
+        interpreter.lisp.printer [to-string])
+
+(defn question [fact]
+  "The robot's question about fact, as the transcript shows it: IS (STATE D4-11 OPEN) ?"
+  f"IS {(to-string fact)} ?")
 
 (defclass Observer []
   "Asks the answer source about facts, and puts each answer into the real-world model."
@@ -66,13 +69,13 @@
 
   (defn ask [self c]
     "Ask IS c ? in the thesis's words, and incorporate the answer the model allows."
-    (setv room (.session.robot-room self) key (to-string c))
+    (setv room (.session.robot-room self) key (to-string c) line (question c))
     (.add self.asked c)
     (.say self.transcript f"HAIRRY-REASONER IN ROOM {room}")
-    (.say self.transcript (question c))
+    (.say self.transcript line)
     ;; An answer contradicting the model is refused before anything is learned from it;
     ;; the source asks again (a person, a script) or stops the run (the world).
-    (setv yes (.answers.answer self c self.transcript.say
+    (setv yes (.answers.answer self c line self.transcript.say
                                (fn [value] (.contradiction self c value))))
     (.append self.questions #(room c yes))
     (if yes

@@ -1,7 +1,8 @@
 """Where the robot's answers come from (chapter 5: observing is asking).
 
 Three sources answer the question "IS fact ?": a simulated real world read from a
-world file, a script of yes/no answers, and a person at the terminal.  Each
+world file, a script of yes/no answers, and a person at the terminal.  The observer
+(interpreter.planner.observer) words the question and passes it with the fact.  Each
 returns True or False; each echoes the answer in the transcript as the person's
 line ``>>> yes`` would appear.
 
@@ -15,7 +16,6 @@ from typing import Callable, Iterable, List, Optional
 
 from interpreter.lisp.data import Pos
 from interpreter.lisp.errors import HairryError, InputDataError
-from interpreter.lisp.printer import to_string
 
 # check(value) is None when the answer may go into the model, else the refusal to say.
 Check = Optional[Callable[[bool], Optional[str]]]
@@ -33,18 +33,13 @@ YES = ("yes", "y", "t")
 NO = ("no", "n", "nil")
 
 
-def question(fact) -> str:
-    """The robot's question about fact, as the transcript shows it: IS (STATE D4-11 OPEN) ?"""
-    return f"IS {to_string(fact)} ?"
-
-
-def refused(fact, value: bool, check: Check, say: Callable[..., None]) -> bool:
+def refused(question: str, value: bool, check: Check, say: Callable[..., None]) -> bool:
     """True when check refuses the answer value; then the refusal and the question are said again."""
     refusal = check(value) if check is not None else None
     if refusal is None:
         return False
     say(refusal)
-    say(question(fact))
+    say(question)
     return True
 
 
@@ -64,15 +59,15 @@ class WorldAnswers:
     def __init__(self, world) -> None:
         self.world = world
 
-    def answer(self, fact, say: Callable[[str], None], check: Check = None) -> bool:
-        """The world's answer to IS fact ?, echoed as the person's line; WorldError if check refuses it."""
+    def answer(self, fact, question: str, say: Callable[[str], None], check: Check = None) -> bool:
+        """The world's answer to question (IS fact ?), echoed as the person's line; WorldError if check refuses it."""
         value = self.world.observe(fact)
         say(">>> " + ("yes" if value else "no"))
         refusal = check(value) if check is not None else None
         if refusal is not None:
             # The world file disagrees with the model built from it and the robot's actions.
             from interpreter.world.simulator import WorldError
-            raise WorldError(f"the world file answers {'yes' if value else 'no'} to {question(fact)}: {refusal}")
+            raise WorldError(f"the world file answers {'yes' if value else 'no'} to {question}: {refusal}")
         return value
 
 
@@ -102,8 +97,8 @@ class ScriptAnswers:
             words.append(word)
         return cls(words, source)
 
-    def answer(self, fact, say: Callable[[str], None], check: Check = None) -> bool:
-        """The script's next answer, echoed as the person's line; a refused one is passed over."""
+    def answer(self, fact, question: str, say: Callable[[str], None], check: Check = None) -> bool:
+        """The script's next answer to question (IS fact ?), echoed as the person's line; a refused one is passed over."""
         self.questions += 1
         while True:
             if self.used >= len(self.words):
@@ -112,7 +107,7 @@ class ScriptAnswers:
             self.used += 1
             say(">>> " + word.lower())
             value = bool(parse_answer(word))
-            if not refused(fact, value, check, say):
+            if not refused(question, value, check, say):
                 return value
 
 
@@ -123,7 +118,7 @@ class TerminalAnswers:
         self.read = read
         self.write = write
 
-    def answer(self, fact, say: Callable[..., None], check: Check = None) -> bool:
+    def answer(self, fact, question: str, say: Callable[..., None], check: Check = None) -> bool:
         """Read yes or no, asking again after a refused answer; at end of input raise EndOfAnswers."""
         while True:
             try:
@@ -135,5 +130,5 @@ class TerminalAnswers:
                 self.write("PLEASE ANSWER yes OR no\n")
                 continue
             say(">>> " + text.strip().lower(), echo=False)
-            if not refused(fact, value, check, say):
+            if not refused(question, value, check, say):
                 return value

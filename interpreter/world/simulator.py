@@ -14,12 +14,13 @@ the closed-world defaults, name the domain's predicates (TYPE, CONNECTS, STATE,
 INROOM, NEXTTO), because that is what "contradicts the floor plan" means.
 """
 
-from dataclasses import dataclass
-from types import MappingProxyType
 from typing import Any, Dict, Iterable, Iterator, List, NamedTuple, Optional, Tuple
 
 from interpreter.lisp.data import Cons, Symbol, lisp_list
-from interpreter.lisp.errors import HairryError, InputDataError
+from interpreter.lisp.errors import InputDataError
+# The operators and the refusal of an action are the planner's: the world carries
+# out the actions of the operators the planner reads from the domain.
+from interpreter.planner.operators import ActionRefused, Operator, elements as _elements, is_sym as _is_sym
 
 # ---------------------------------------------------------------------------
 # Errors
@@ -27,99 +28,7 @@ from interpreter.lisp.errors import HairryError, InputDataError
 
 
 class WorldError(InputDataError):
-    """A world file or operator that cannot be used: malformed, or contradicting the floor plan (exit 65)."""
-
-
-class ActionRefused(HairryError):
-    """An action the world cannot carry out (no operator, or a precondition false); nothing changed."""
-
-
-# ---------------------------------------------------------------------------
-# Operators (Appendix II's IF-NEEDED methods filed under TO)
-# ---------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class Operator:
-    """One operator: method name, goal pattern, local variables, ACTION form and ranked clauses."""
-
-    # `vars` are bare names ("RX" for ?RX); preconditions, deletions and additions
-    # are tuples of (rank, form) in the order the method prints them.
-    name: Symbol
-    pattern: Any
-    vars: Tuple[str, ...]
-    action: Any
-    preconditions: Tuple[Tuple[int, Any], ...]
-    deletions: Tuple[Tuple[int, Any], ...]
-    additions: Tuple[Tuple[int, Any], ...]
-
-
-# The clause of a method body that fills each Operator field (read-only).
-_CLAUSES = MappingProxyType({"PRECONDITIONS": "preconditions", "DELETION": "deletions", "ADDITION": "additions"})
-
-
-def operators_from_forms(forms: Iterable[Any], cls: str = "TO") -> List[Operator]:
-    """The operators of every (ADD '(IF-NEEDED name pattern body) 'cls) form; other forms are skipped."""
-    return [operator_from_method(item) for item in (_filed_method(f, cls) for f in forms) if item is not None]
-
-
-def _filed_method(form: Any, cls: str) -> Optional[Cons]:
-    """The (IF-NEEDED ...) item that `form` files under `cls`, else None."""
-    items = _elements(form)
-    if items is None or len(items) != 3 or not _is_sym(items[0], "ADD"):
-        return None
-    item, where = _unquote(items[1]), _unquote(items[2])
-    head = _elements(item)
-    if not _is_sym(where, cls) or not head or not _is_sym(head[0], "IF-NEEDED"):
-        return None
-    return item
-
-
-def operator_from_method(item: Cons) -> Operator:
-    """Parse (IF-NEEDED name pattern ((vars) (ACTION a) (PRECONDITIONS ...) ...)) into an Operator."""
-    parts = _elements(item)
-    if len(parts) != 4 or type(parts[1]) is not Symbol or _elements(parts[3]) is None:
-        raise WorldError("malformed operator: want (IF-NEEDED name pattern ((vars) clause ...))", item.pos)
-    name, pattern, body = parts[1], parts[2], _elements(parts[3])
-    if not body or _elements(body[0]) is None:
-        raise WorldError(f"operator {name}: its body must start with the list of its variables", item.pos)
-    fields: Dict[str, Any] = {"action": None, "preconditions": (), "deletions": (), "additions": ()}
-    for clause in body[1:]:
-        elems = _elements(clause)
-        if not elems or type(elems[0]) is not Symbol:
-            raise WorldError(f"operator {name}: malformed clause", getattr(clause, "pos", item.pos))
-        if elems[0] == "ACTION" and len(elems) == 2:
-            fields["action"] = elems[1]
-        elif elems[0] in _CLAUSES:
-            fields[_CLAUSES[elems[0]]] = tuple(_ranked(name, e) for e in elems[1:])
-        else:
-            raise WorldError(f"operator {name}: unknown clause {elems[0]}", clause.pos)
-    if fields["action"] is None:
-        raise WorldError(f"operator {name} has no (ACTION ...) clause", item.pos)
-    vars_ = tuple(str(v).lstrip("?") for v in _elements(body[0]))
-    return Operator(name, pattern, vars_, **fields)
-
-
-def _ranked(name: Symbol, entry: Any) -> Tuple[int, Any]:
-    """(rank. form) as the pair (rank, form)."""
-    elems = _elements(entry)
-    if not elems or len(elems) != 2 or type(elems[0]) is not int:
-        raise WorldError(f"operator {name}: want (rank. condition)", getattr(entry, "pos", None))
-    return elems[0], elems[1]
-
-
-def initial_facts_from_forms(forms: Iterable[Any], context: str = "INITIAL") -> List[Any]:
-    """The facts that (ADD-FACTS context '(fact ...)) and (ADD 'fact context) forms file in `context`."""
-    facts: List[Any] = []
-    for form in forms:
-        items = _elements(form)
-        if not items or len(items) != 3:
-            continue
-        if _is_sym(items[0], "ADD-FACTS") and _is_sym(items[1], context):
-            facts.extend(_elements(_unquote(items[2])) or [])
-        elif _is_sym(items[0], "ADD") and _is_sym(items[2], context):
-            facts.append(_unquote(items[1]))
-    return facts
+    """A world file that cannot be used: malformed, or contradicting the floor plan (exit 65)."""
 
 
 # ---------------------------------------------------------------------------
@@ -391,32 +300,6 @@ def _bind_action(op: Operator, action: Any, interp: Any) -> Optional[dict]:
     if not _is_ground(goal) or _match(op.pattern, goal, {}, interp) is not None:
         return bindings
     return None
-
-
-def _elements(x: Any) -> Optional[list]:
-    """The elements of a proper list (NIL gives []), or None for anything else."""
-    if x is None:
-        return []
-    if type(x) is not Cons:
-        return None
-    items = []
-    while type(x) is Cons:
-        items.append(x.car)
-        x = x.cdr
-    return items if x is None else None
-
-
-def _unquote(x: Any) -> Any:
-    """X from (QUOTE X); anything else as it is."""
-    items = _elements(x)
-    if items and len(items) == 2 and _is_sym(items[0], "QUOTE"):
-        return items[1]
-    return x
-
-
-def _is_sym(x: Any, name: str) -> bool:
-    """True if `x` is the symbol `name` (a Lisp string of that text is not)."""
-    return type(x) is Symbol and x == name
 
 
 def _is_variable(x: Any) -> bool:
