@@ -1,8 +1,8 @@
 ;;; Going to look (not in the thesis): when a planning fails for want of facts the
 ;;; robot cannot see from where it is, it plans a route to a room they can be seen
 ;;; from (their CONCLUSIVE environments, 6.3), goes there as EXECUTION PLANNING,
-;;; asks, and the planning is tried again.  Chapter 5 makes observing asking; the
-;;; thesis's runs never need to move to learn a fact, larger floor plans do.
+;;; asks, and the planning is tried again (chapter 5: observing is asking).  Used by
+;;; the EXECUTOR's planning during execution, the MAINGOAL planner and the CONTROLLER.
 
 (import interpreter.planner.lisp [car]
         interpreter.planner.plan [conclusive-rooms hypothesized]
