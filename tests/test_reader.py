@@ -7,8 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from interpreter.lisp.data import Cons, Pos, Symbol, equal, lisp_list, sym
-from interpreter.lisp.errors import IncompleteInput, LispSyntaxError
+from interpreter.lisp.data import Cons, Symbol, equal, lisp_list, sym
+from interpreter.lisp.errors import IncompleteInput, LispSyntaxError, Pos
 from interpreter.lisp.printer import to_string
 from interpreter.lisp.reader import atom_value, read_all, read_forms_with_pos, read_one
 

@@ -1,4 +1,4 @@
-"""The Lisp data model: symbols, cons cells, NIL and T, source positions.
+"""The Lisp data model: symbols, cons cells, NIL and T (each read datum keeps its errors.Pos).
 
 NIL is Python's None (the empty list and false); every other object is true,
 0 included.  Symbols are upper-case `str` subclasses compared by name, lists are
@@ -6,18 +6,9 @@ chains of `Cons` cells ending in None, numbers are `int` / `float`, strings are
 plain `str`.
 """
 
-from typing import Any, Callable, Iterable, Iterator, NamedTuple, Optional
+from typing import Any, Callable, Iterable, Iterator, Optional
 
-
-class Pos(NamedTuple):
-    """Where a datum was read: file name (or "<stdin>"), 1-based line and column."""
-
-    file: str
-    line: int
-    col: int
-
-    def __str__(self) -> str:
-        return f"{self.file}:{self.line}:{self.col}"
+from interpreter.lisp.errors import LispRuntimeError, Pos
 
 
 class Symbol(str):
@@ -231,8 +222,6 @@ def equal_shared(a: Any, b: Any) -> bool:
                 return False
             continue
         if id(x) in path:
-            from interpreter.lisp.errors import LispRuntimeError
-
             err = LispRuntimeError("EQUAL of a circular list")
             err.named = False  # the evaluator names the form and its position
             raise err

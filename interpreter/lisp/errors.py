@@ -1,8 +1,18 @@
-"""One error hierarchy with one format: `file:line:col: message`, the line, a caret."""
+"""Source positions, and one error hierarchy with one format: `file:line:col: message`, the line, a caret."""
 
-from typing import Dict, List, Optional
+from typing import Dict, List, NamedTuple, Optional
 
-from interpreter.lisp.data import Pos
+
+class Pos(NamedTuple):
+    """Where a datum was read: file name (or "<stdin>"), 1-based line and column."""
+
+    file: str
+    line: int
+    col: int
+
+    def __str__(self) -> str:
+        return f"{self.file}:{self.line}:{self.col}"
+
 
 # The characters besides \n that str.splitlines() breaks lines at.  The reader (lark)
 # counts lines at \n only, so these stay inside a line; shown under a message they

@@ -24,8 +24,8 @@ from typing import Any, List, Optional, Tuple
 from lark import Lark
 from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedInput
 
-from interpreter.lisp.data import QUOTE, Cons, Pos, Symbol
-from interpreter.lisp.errors import IncompleteInput, LispSyntaxError, source_lines
+from interpreter.lisp.data import QUOTE, Cons, Symbol
+from interpreter.lisp.errors import IncompleteInput, LispSyntaxError, Pos, source_lines
 
 __all__ = ["read_all", "read_forms_with_pos", "read_one", "atom_value", "symbol_reads_back", "DEFAULT_MAX_INPUT"]
 
