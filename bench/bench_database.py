@@ -77,7 +77,7 @@ def main(n=100_000):
 def lisp_here(ctx, items, k):
     """Time k Lisp calls (HERE '(P A ?R) CTX) against a 10-layer context with the bench's facts."""
     try:
-        from interpreter.lisp.evaluator import Interpreter
+        from interpreter.conniver import Interpreter
         from interpreter.lisp.reader import read_all
     except ImportError:
         return None, k

@@ -39,7 +39,7 @@ def drawing(path):
 
 def repl():
     """The bare REPL over REPL_TEXT."""
-    interp = Interpreter(install_conniver=False)
+    interp = Interpreter()
     out = io.StringIO()
     interp.out = out
     Repl(interp, io.StringIO(REPL_TEXT), out, io.StringIO()).run()

@@ -4,7 +4,8 @@ import sys
 
 import pytest
 
-from interpreter.lisp.evaluator import Interpreter
+from interpreter.conniver import Interpreter
+from interpreter.lisp.evaluator import Interpreter as LispInterpreter
 from interpreter.lisp.printer import to_string
 
 
@@ -27,7 +28,7 @@ def python_recursion_limit(interpreter_recursion_limit):
 @pytest.fixture
 def interp():
     """A bare Lisp world (no CONNIVER layer), so these tests exercise only the evaluator."""
-    return Interpreter(install_conniver=False)
+    return LispInterpreter()
 
 
 @pytest.fixture

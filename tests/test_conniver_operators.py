@@ -6,7 +6,7 @@ import pytest
 
 from interpreter.conniver.matcher import Link
 from interpreter.lisp.data import Symbol
-from interpreter.lisp.evaluator import Interpreter
+from interpreter.conniver import Interpreter
 from interpreter.lisp.printer import to_string
 from interpreter.lisp.reader import read_all
 

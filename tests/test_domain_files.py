@@ -276,7 +276,7 @@ def test_sections_for_the_planner_owner():
 
 def new_interpreter():
     """A fresh Interpreter with the CONNIVER layer."""
-    from interpreter.lisp.evaluator import Interpreter
+    from interpreter.conniver import Interpreter
 
     return Interpreter()
 

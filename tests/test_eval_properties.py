@@ -6,7 +6,7 @@ from interpreter.lisp.data import from_iter, to_pylist
 from interpreter.lisp.evaluator import Interpreter
 
 ints = st.integers(min_value=-10**6, max_value=10**6)
-INTERP = Interpreter(install_conniver=False)
+INTERP = Interpreter()
 
 
 @settings(max_examples=60, deadline=None)

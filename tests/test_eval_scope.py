@@ -119,7 +119,7 @@ def test_gensym_counter_is_per_interpreter(interp):
     """Each Lisp world counts its own gensyms."""
     from interpreter.lisp.evaluator import Interpreter
 
-    other = Interpreter(install_conniver=False)
+    other = Interpreter()
     assert run(interp, "(GENSYM)") == "G0001"
     assert run(other, "(GENSYM)") == "G0001"
 
@@ -134,11 +134,14 @@ def test_functions_print_as_objects(interp):
     assert to_string(interp.specials["COND"]) == "#<FSUBR COND>"
 
 
-def test_conniver_layer_installed_when_present():
-    """Interpreter() gives the CONNIVER layer its chance to install (interp.db)."""
-    from interpreter.lisp.evaluator import Interpreter
+def test_the_conniver_layer_installs_itself_above_the_bare_lisp():
+    """conniver.Interpreter() has the CONNIVER database (interp.db) and primitives; the evaluator's is the bare Lisp."""
+    from interpreter.conniver import Interpreter
+    from interpreter.lisp.evaluator import Interpreter as LispInterpreter
 
-    assert hasattr(Interpreter(), "db")
+    world, bare = Interpreter(), LispInterpreter()
+    assert hasattr(world, "db") and "FETCH" in world.functions
+    assert not hasattr(bare, "db") and "FETCH" not in bare.functions
 
 
 # ============================================================ LOAD

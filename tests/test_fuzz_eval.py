@@ -22,7 +22,7 @@ from hypothesis import strategies as st
 
 from interpreter.lisp.data import Symbol, from_iter
 from interpreter.lisp.errors import HairryError
-from interpreter.lisp.evaluator import Interpreter
+from interpreter.conniver import Interpreter
 from interpreter.lisp.printer import pretty, to_string
 
 # Fuzzing: left out of the quick loop (pytest -m "not slow"), run in full by .ci/run.

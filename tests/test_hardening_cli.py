@@ -7,7 +7,7 @@ import pytest
 
 from interpreter.lisp import sandbox
 from interpreter.cli.main import build_parser, main
-from interpreter.lisp.evaluator import Interpreter
+from interpreter.conniver import Interpreter
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LOOP = "(PROG () TOP (GO TOP))"

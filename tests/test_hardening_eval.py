@@ -12,7 +12,8 @@ import pytest
 from interpreter.lisp.errors import HairryError as HairryErrorType
 # The hang guard (SIGALRM, autouse) of the shared-structure tests guards these too.
 from test_hardening_shared import hang_guard  # noqa: F401
-from interpreter.lisp.evaluator import Interpreter, deepest_safe_depth
+from interpreter.conniver import Interpreter
+from interpreter.lisp.evaluator import deepest_safe_depth
 
 # Programs that recurse for ever, each through another way Lisp re-enters evaluation.
 ENDLESS = {
@@ -31,7 +32,7 @@ ENDLESS = {
 RUN_AT_DEPTH = """
 import sys
 from interpreter.lisp.errors import HairryError
-from interpreter.lisp.evaluator import Interpreter
+from interpreter.conniver import Interpreter
 interp = Interpreter(max_depth=int(sys.argv[1]))
 try:
     interp.eval_text(sys.argv[2], "deep.lisp")

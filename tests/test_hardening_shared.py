@@ -13,7 +13,7 @@ import pytest
 from interpreter.lisp import data
 from interpreter.lisp.data import Cons, Symbol, equal, equal_shared, from_iter, lisp_list
 from interpreter.lisp.errors import HairryError, LispRuntimeError
-from interpreter.lisp.evaluator import Interpreter
+from interpreter.conniver import Interpreter
 from interpreter.lisp.repl import Repl
 
 T = Symbol("T")

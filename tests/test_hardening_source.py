@@ -6,7 +6,7 @@ import pytest
 
 from interpreter.cli.main import main
 from interpreter.lisp.errors import HairryError, SourceTable, source_lines
-from interpreter.lisp.evaluator import Interpreter
+from interpreter.conniver import Interpreter
 from interpreter.lisp.repl import Repl
 
 # The characters str.splitlines() breaks at that the reader keeps inside a line.

@@ -11,7 +11,7 @@ every call (no timer): a call that loops ends with the step limit's positioned e
 import pytest
 
 import primitive_calls as pc
-from interpreter.lisp.evaluator import Interpreter
+from interpreter.conniver import Interpreter
 
 _BARE = pc.primitives(pc.new_interpreter())
 

@@ -8,7 +8,7 @@ after each change to what PRED reads.
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from interpreter.lisp.evaluator import Interpreter
+from interpreter.conniver import Interpreter
 from interpreter.lisp.printer import to_string
 
 

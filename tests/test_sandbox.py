@@ -21,10 +21,11 @@ from interpreter.lisp.evaluator import (
     DEFAULT_MAX_DEPTH,
     DEFAULT_MAX_STEPS,
     Builtin,
-    Interpreter,
     Lambda,
     LimitError,
 )
+from interpreter.lisp.evaluator import Interpreter as LispInterpreter
+from interpreter.conniver import Interpreter
 from interpreter.lisp.paths import repo_root
 from interpreter.lisp.printer import to_string
 from interpreter.lisp.reader import DEFAULT_MAX_INPUT, read_all
@@ -355,11 +356,11 @@ def test_circular_lists_are_refused_not_looped_on(lisp):
 
 def test_defaults_of_the_limits():
     """Each limit has a default; the Interpreter carries it and may change it."""
-    interp = Interpreter(install_conniver=False)
+    interp = LispInterpreter()
     assert interp.max_depth == DEFAULT_MAX_DEPTH == 10000
     assert interp.max_steps == DEFAULT_MAX_STEPS == 10_000_000
     assert interp.max_input == DEFAULT_MAX_INPUT == 4 * 1024 * 1024
-    small = Interpreter(max_depth=100, max_steps=1000, max_input=50, install_conniver=False)
+    small = LispInterpreter(max_depth=100, max_steps=1000, max_input=50)
     assert (small.max_depth, small.max_steps, small.max_input) == (100, 1000, 50)
     small.max_steps = None
     assert small.max_steps is None
@@ -408,7 +409,7 @@ def test_step_limit_is_not_caught_by_errset():
 
 def test_a_hosts_apply_is_one_evaluation_with_one_budget():
     """Interpreter.apply called by the host (the planner) is bounded like a typed form."""
-    interp = Interpreter(max_steps=2_000, install_conniver=False)
+    interp = LispInterpreter(max_steps=2_000)
     interp.eval_text("(DEFUN SQ (X) (TIMES X X))")
     numbers = interp.eval_text("(DO ((I 0 (1+ I)) (L NIL (CONS I L))) ((= I 300) L))")
     assert interp.apply(Symbol("LENGTH"), [numbers]) == 300
@@ -420,7 +421,7 @@ def test_a_hosts_apply_is_one_evaluation_with_one_budget():
 
 def test_step_limit_can_be_lifted():
     """max_steps = None: no limit (a long loop then runs to its end)."""
-    interp = Interpreter(max_steps=100, install_conniver=False)
+    interp = LispInterpreter(max_steps=100)
     fails(interp, "(DO ((I 0 (1+ I))) ((= I 1000) I))")
     interp.max_steps = None
     assert interp.eval_text("(DO ((I 0 (1+ I))) ((= I 1000) I))") == 1000
@@ -428,7 +429,7 @@ def test_step_limit_can_be_lifted():
 
 def test_huge_numbers_are_refused():
     """Squaring a number in a loop would fill memory: results past about a million bits are an error."""
-    interp = Interpreter(install_conniver=False)
+    interp = LispInterpreter()
     for source in ("(EXPT 2 2000000)", "(EXPT (EXPT 9 99999) 99999)",
                    "(PROG (X) (SETQ X 3) A (SETQ X (TIMES X X)) (GO A))"):
         assert "result too large" in fails(interp, source).message, source
@@ -455,7 +456,7 @@ def test_input_size_limit_in_the_reader():
 
 def test_input_size_limit_in_eval_text_and_load(tmp_path):
     """Interpreter.max_input bounds eval_text and LOAD (a file is read no further than the limit)."""
-    interp = Interpreter(max_input=1000, install_conniver=False)
+    interp = LispInterpreter(max_input=1000)
     with pytest.raises(LispSyntaxError, match="input too long"):
         interp.eval_text("(QUOTE " + "X " * 600 + ")", "big.lisp")
     (tmp_path / "big.lisp").write_text("(SETQ A 1)\n" * 200)
@@ -466,7 +467,7 @@ def test_input_size_limit_in_eval_text_and_load(tmp_path):
 
 def run_repl(text, max_input=None):
     """The bare REPL (no CONNIVER) on `text`, which must end with status 0: (stdout, stderr)."""
-    interp = Interpreter(max_input=max_input, install_conniver=False)
+    interp = LispInterpreter(max_input=max_input)
     out, err = io.StringIO(), io.StringIO()
     interp.out = out
     assert Repl(interp, io.StringIO(text), out, err).run() == 0
@@ -502,7 +503,7 @@ def test_repl_keeps_up_with_long_input(monkeypatch):
         return read_all(text, *rest, **kw)
 
     monkeypatch.setattr(reader, "read_all", counting_read_all)
-    interp = Interpreter(install_conniver=False)
+    interp = LispInterpreter()
     text = "".join(f"(SETQ X{i} {i})\n" for i in range(5000)) + "(LIST\n" + " 1\n" * 5000 + ")\n"
     out, err = io.StringIO(), io.StringIO()
     interp.out = out

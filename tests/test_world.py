@@ -305,7 +305,7 @@ def test_malformed_operator(text, message):
 
 def test_pattern_restrictions_with_an_interpreter(floor, operators):
     # With the domain loaded, the goal pattern's restrictions such as (!R ?BX BOX?) are checked.
-    from interpreter.lisp.evaluator import Interpreter
+    from interpreter.conniver import Interpreter
 
     interp = Interpreter()
     interp.load(str(DOMAINS / "thesis-floor-plan.lisp"))
@@ -339,7 +339,7 @@ def test_restrictions_in_preconditions_and_deletions_with_an_interpreter():
     """A domain of one's own may restrict a precondition's or a deletion's variable, (!R ?X THING?):
     with the interpreter holding the predicate the simulator checks it; without, it is a Lisp error."""
     from interpreter.lisp.errors import LispRuntimeError
-    from interpreter.lisp.evaluator import Interpreter
+    from interpreter.conniver import Interpreter
     interp = Interpreter()
     interp.eval_text("(DEFUN THING? (X) (MEMQ X '(A B)))")
     (op,) = operators_from_forms(read_all(

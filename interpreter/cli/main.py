@@ -87,7 +87,7 @@ def check_readable(paths, what: str) -> None:
 
 def make_interpreter(args: argparse.Namespace):
     """A fresh Lisp world configured from the common options."""
-    from interpreter.lisp.evaluator import Interpreter
+    from interpreter.conniver import Interpreter
 
     interp = Interpreter()
     depth = getattr(args, "max_depth", None)

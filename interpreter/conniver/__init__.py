@@ -17,12 +17,21 @@ from interpreter.conniver.database import Database
 from interpreter.conniver.frames import Frame, Frames
 from interpreter.conniver.matcher import UNBOUND, Link, MatchEnv, instantiate, match, match_two_way
 from interpreter.conniver.methods import Method
+from interpreter.lisp.evaluator import Interpreter as LispInterpreter
 
 __all__ = ["Context", "Layer", "Database", "Frame", "Frames", "Method", "MatchEnv", "Link",
-           "UNBOUND", "instantiate", "match", "match_two_way", "item_key", "install"]
+           "UNBOUND", "instantiate", "match", "match_two_way", "item_key", "install", "Interpreter"]
 
 
 def install(interp) -> None:
     """Give `interp` its CONNIVER database (`interp.db`) and register the Lisp primitives."""
     from interpreter.conniver.primitives import install as _install
     _install(interp)
+
+
+class Interpreter(LispInterpreter):
+    """A Lisp world with the CONNIVER layer installed: the database `db` and its primitives."""
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        install(self)

@@ -160,7 +160,7 @@ class RestrictionMemo:
     def pure_builtins(self) -> dict:
         """The Builtins of PURE_FUNCTIONS as this interpreter installed them."""
         if self.pure is None:
-            from interpreter.lisp.evaluator import Builtin
+            from interpreter.lisp.runtime import Builtin
 
             self.pure = {n: f for n in PURE_FUNCTIONS
                          if type(f := self.interp.functions.get(Symbol(n))) is Builtin}
@@ -189,7 +189,7 @@ class _Analysis:
         return frozenset(self.reads), frozenset(fn.required)
 
     def _function(self, fn: Any, visiting: set) -> None:
-        from interpreter.lisp.evaluator import Lambda
+        from interpreter.lisp.runtime import Lambda
 
         if type(fn) is not Lambda or fn.kind != "EXPR" or not fn.simple or id(fn) in visiting:
             raise _NotPlain()

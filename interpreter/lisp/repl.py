@@ -271,7 +271,7 @@ class Repl:
 
     def _print_value(self, value: Any) -> None:
         """Show a value the way PRIN1 would (its start only, if it is longer than the input limit)."""
-        from interpreter.lisp.evaluator import printed_prefix, printed_within
+        from interpreter.lisp.printer import printed_prefix, printed_within
 
         limit = getattr(self.interp, "max_input", None)
         text = printed_within(value, limit)

@@ -8,16 +8,9 @@ evaluator checks the count before calling the handler.
 from typing import Any, Dict, List, Optional, Tuple
 
 from interpreter.lisp.data import Cons, Symbol, T
-from interpreter.lisp.evaluator import (
-    LAMBDA,
-    GoSignal,
-    Lambda,
-    LimitError,
-    ReturnSignal,
-    _runtime_error,
-    show,
-)
 from interpreter.lisp.errors import LispRuntimeError
+from interpreter.lisp.printer import show
+from interpreter.lisp.runtime import LAMBDA, GoSignal, Lambda, LimitError, ReturnSignal, _runtime_error
 
 # (name, handler, (min, max) arguments, shape) collected at import; installed per Interpreter.
 _REGISTRY: List[Tuple[str, Any, Tuple[int, Optional[int]], str]] = []

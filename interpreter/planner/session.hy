@@ -10,7 +10,8 @@
         interpreter.conniver.matcher [match :as pmatch instantiate is-var]
         interpreter.conniver.contexts [item-key]
         interpreter.lisp.data [Cons Symbol from-iter lisp-list equal]
-        interpreter.lisp.evaluator [Interpreter show]
+        interpreter.conniver [Interpreter]
+        interpreter.lisp.evaluator [show]
         interpreter.lisp.errors [LispRuntimeError]
         interpreter.lisp.builtins.lists [_elements :as -elements]
         interpreter.lisp.paths [repo-root])

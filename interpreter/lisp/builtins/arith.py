@@ -34,7 +34,7 @@ def num(name: str, x: Any) -> Any:
     """x if it is a number, else an error naming the function."""
     if type(x) is int or type(x) is float:
         return x
-    from interpreter.lisp.evaluator import show
+    from interpreter.lisp.printer import show
 
     raise _fail(f"{name} of a non-number {show(x)}")
 

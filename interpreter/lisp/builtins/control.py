@@ -2,7 +2,7 @@
 
 from interpreter.lisp.data import Cons, Symbol, from_iter
 from interpreter.lisp.errors import LispRuntimeError, LispThrow
-from interpreter.lisp.evaluator import ReturnSignal
+from interpreter.lisp.runtime import ReturnSignal
 from interpreter.lisp.builtins.registry import Registry
 
 registry = Registry()
@@ -18,7 +18,7 @@ def _fail(message: str) -> LispRuntimeError:
 
 def _show(x):
     """Printed form for messages."""
-    from interpreter.lisp.evaluator import show
+    from interpreter.lisp.printer import show
 
     return show(x)
 

@@ -21,7 +21,7 @@ def _text(interp, name: str, x, readable: bool = True) -> str:
     A list that shares its parts (made by a loop of (LIST X X)) can have a
     printed form far too long to write; printing stops at the limit instead.
     """
-    from interpreter.lisp.evaluator import printed_within
+    from interpreter.lisp.printer import printed_within
 
     text = printed_within(x, interp.max_input, readable)
     if text is None:
@@ -82,7 +82,7 @@ def load(interp, path):
     directories the command line named (interpreter/sandbox.py).
     """
     if not isinstance(path, str):
-        from interpreter.lisp.evaluator import show
+        from interpreter.lisp.printer import show
 
         err = LispRuntimeError(f"LOAD needs a file name, not {show(path)}")
         err.named = False

@@ -14,7 +14,7 @@ primitive = registry.primitive
 
 def _show(x: Any) -> str:
     """Printed form for messages."""
-    from interpreter.lisp.evaluator import show
+    from interpreter.lisp.printer import show
 
     return show(x)
 

@@ -56,7 +56,7 @@ def gensym(interp, prefix=None):
 def set_(interp, s, value):
     """Set the variable that the (evaluated) symbol names."""
     if not isinstance(s, Symbol):
-        from interpreter.lisp.evaluator import show
+        from interpreter.lisp.printer import show
 
         err = LispRuntimeError(f"SET needs a symbol, not {show(s)}")
         err.named = False
