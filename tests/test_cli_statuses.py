@@ -18,7 +18,8 @@ import time
 
 import pytest
 
-from interpreter.cli.main import STATUSES, build_parser, main
+from interpreter.cli.main import build_parser, main
+from interpreter.cli.options import STATUSES
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 HAIRRY = [sys.executable, "-m", "interpreter"]

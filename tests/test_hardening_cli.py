@@ -105,8 +105,9 @@ def test_the_command_line_roots_last_only_while_the_command_runs(tmp_path, capsy
         return 0
 
     from interpreter.cli import main as cli
+    from interpreter.cli.options import Command
 
-    cli.COMMANDS["spy-roots"] = cli.Command("test only", lambda p: None, spy)
+    cli.COMMANDS["spy-roots"] = Command("test only", lambda p: None, spy)
     try:
         assert main(["--domain", str(a / "marker.lisp"), "spy-roots"]) == 0
     finally:
@@ -160,7 +161,8 @@ def test_shared_options_count_before_and_after_the_subcommand(name, where):
 @pytest.mark.parametrize("name", sorted(SHARING))
 def test_shared_options_left_out_keep_their_defaults(name):
     """Without the options, each command sees the top-level defaults (no domain, 20000 planner steps)."""
-    from interpreter.cli.main import make_interpreter, parse_args
+    from interpreter.cli.main import parse_args
+    from interpreter.cli.options import make_interpreter
     from interpreter.lisp.evaluator import DEFAULT_MAX_DEPTH, DEFAULT_MAX_STEPS
 
     words, rest, options = SHARING[name]

@@ -12,7 +12,7 @@ import argparse
 import os
 import sys
 
-from interpreter.cli.main import add_domain_option, add_lisp_limits, add_number, add_search_limit, check_readable, command, make_interpreter
+from interpreter.cli.options import Command, add_domain_option, add_lisp_limits, add_number, add_search_limit, check_readable, make_interpreter
 from interpreter.lisp.errors import HairryError, PlanningError
 
 
@@ -128,7 +128,6 @@ def draw_plans(goal_texts, domain=None, max_steps=20000, interp=None):
     return render_plans(plans, "plans"), texts
 
 
-@command("draw", "draw the floor plan (with a run) or plans as SVG: draw floor | draw plan", _configure)
 def draw_command(args: argparse.Namespace) -> int:
     """Draw a floor plan or plans."""
     texts = []
@@ -141,3 +140,7 @@ def draw_command(args: argparse.Namespace) -> int:
     if getattr(args, "text", False):
         print("\n\n".join(texts), file=sys.stderr if args.out == "-" else sys.stdout)
     return 0
+
+
+DRAW = Command("draw the floor plan (with a run) or plans as SVG: draw floor | draw plan",
+                _configure, draw_command)

@@ -3,7 +3,7 @@
 import argparse
 import os
 
-from interpreter.cli.main import add_domain_option, check_readable, add_lisp_limits, command, make_interpreter
+from interpreter.cli.options import Command, add_domain_option, check_readable, add_lisp_limits, make_interpreter
 from interpreter.lisp.errors import PlanningError
 
 
@@ -39,7 +39,6 @@ def _outdir_and_goals(args: argparse.Namespace):
     return outdir, goals
 
 
-@command("export-pddl", "write the domain and a world as STRIPS PDDL (domain.pddl, problem.pddl)", _configure)
 def export_pddl_command(args: argparse.Namespace) -> int:
     """Export, and print the paths of the files written."""
     import hy  # noqa: F401  -- the planning system is written in Hy
@@ -56,3 +55,7 @@ def export_pddl_command(args: argparse.Namespace) -> int:
     for path in export.write(outdir):
         print(path)
     return 0
+
+
+EXPORT_PDDL = Command("write the domain and a world as STRIPS PDDL (domain.pddl, problem.pddl)",
+                       _configure, export_pddl_command)

@@ -1,214 +1,49 @@
-"""The `hairry` command: subcommands registered in a table, one exit-status policy.
+"""The `hairry` command: parse the command line, run the subcommand it names from one table, one exit-status policy.
 
-Every command ends with a status of STATUSES, and `exit_status` is the one place that
-maps an error to its status.  No traceback reaches the user: `main` turns every
-HairryError into its message, and Ctrl-C, a closed pipe or a bug into one line.
+No traceback reaches the user: `main` turns every HairryError into its message
+(its status from options.exit_status), and Ctrl-C, a closed pipe or a bug into one line.
 """
 
 import argparse
 import os
 import sys
-from typing import Callable, Dict, List, NamedTuple, Optional
+from typing import Dict, List, Optional
 
-from interpreter.world.answers import EndOfAnswers
-from interpreter.lisp.errors import HairryError, InputDataError, InputFileError, LispSyntaxError
+from interpreter.cli import draw, export_pddl, lisp, plan, repl, solve
+from interpreter.cli.options import EX_INTERRUPTED, EX_OK, EX_SOFTWARE, EX_USAGE, Command, add_lisp_limits, exit_status
+from interpreter.lisp.errors import HairryError
 from interpreter.lisp.interrupts import escaping_cause
-from interpreter.lisp.paths import read_input
 
-EX_OK = 0
-EX_UNMET = 1
-EX_USAGE = 64
-EX_DATAERR = 65
-EX_NOINPUT = 66
-EX_SOFTWARE = 70
-EX_INTERRUPTED = 130
-
-# The exit statuses of every command (sysexits.h's numbers where it has one); README.md shows this table.
-STATUSES = (
-    (EX_OK, "done: the program ran, every goal holds (or --help)"),
-    (EX_UNMET, "a goal is left unmet: the run ended without it, ran out of answers, or reached --run-seconds"),
-    (EX_USAGE, "usage: an unknown command or option, or an option's value out of its range"),
-    (EX_DATAERR, "bad input data: a syntax error in Lisp, a malformed world or answers file"),
-    (EX_NOINPUT, "cannot open input: a file named on the command line is missing, unreadable or not UTF-8"),
-    (EX_SOFTWARE, "error in the Lisp program or the planning: a run-time error, a bad goal, a search limit"),
-    (EX_INTERRUPTED, "interrupted by Ctrl-C"),
-)
-
-class RunLimitError(HairryError):
-    """A whole run reached its --run-seconds bound; its goals are left unmet (exit 1)."""
-
-
-# Error kind -> status, the first that matches; any other HairryError is EX_SOFTWARE.
-_ERROR_STATUS = (
-    (InputFileError, EX_NOINPUT),
-    (LispSyntaxError, EX_DATAERR),
-    (InputDataError, EX_DATAERR),
-    (EndOfAnswers, EX_UNMET),
-    (RunLimitError, EX_UNMET),
-)
-
-
-class Command(NamedTuple):
-    """One subcommand: its help line, how to add its arguments, and what it runs."""
-
-    help: str
-    configure: Callable[[argparse.ArgumentParser], None]
-    run: Callable[[argparse.Namespace], int]
-
-
-# The subcommand table: the planner layer adds `plan`, `solve`, `example` with `command`.
-COMMANDS: Dict[str, Command] = {}
-
-
-def command(name: str, help: str, configure: Callable[[argparse.ArgumentParser], None] = lambda p: None):
-    """Register the decorated `run(args) -> exit status` as subcommand `name`."""
-
-    def register(run: Callable[[argparse.Namespace], int]):
-        COMMANDS[name] = Command(help, configure, run)
-        return run
-
-    return register
-
-
-def exit_status(err: HairryError) -> int:
-    """The exit status for an error a user caused."""
-    for kind, status in _ERROR_STATUS:
-        if isinstance(err, kind):
-            return status
-    return EX_SOFTWARE
-
-
-def check_readable(paths, what: str) -> None:
-    """InputFileError (exit 66) unless every path (None ones skipped) is a readable UTF-8 file."""
-    for path in paths or ():
-        if path is not None:
-            read_input(path, what)
-
-
-def make_interpreter(args: argparse.Namespace):
-    """A fresh Lisp world configured from the common options."""
-    from interpreter.conniver import Interpreter
-
-    interp = Interpreter()
-    depth = getattr(args, "max_depth", None)
-    if depth is not None:
-        interp.max_depth = depth
-    steps = getattr(args, "max_eval_steps", None)
-    if steps is not None:
-        interp.max_steps = steps
-    return interp
-
-
-def _number(kind: type, low, high) -> Callable[[str], object]:
-    """An argparse type: a number of `kind` (int or float) from low to high, else a usage error."""
-    what = ("a positive whole number" if low == 1 else "a whole number") if kind is int else "a number"
-
-    def parse(text: str):
-        try:
-            n = kind(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r} is not {what}") from None
-        if not low <= n <= high:  # also refuses nan
-            raise argparse.ArgumentTypeError(f"{text} is out of range: give {what} from {low} to {high}")
-        return n
-
-    return parse
-
-
-def add_number(p, flag: str, kind: type, low, high, help: str, default=argparse.SUPPRESS, metavar: str = "N",
-               shown_default=None) -> None:
-    """Add a numeric option whose range (and default) its help states; a value outside it is a usage error."""
-    shown = default if shown_default is None else shown_default
-    tail = f"{low} to {high}" + ("" if shown is argparse.SUPPRESS else f"; default {shown}")
-    p.add_argument(flag, type=_number(kind, low, high), default=default, metavar=metavar,
-                   help=f"{help} ({metavar} from {tail})")
-
-
-def add_search_limit(p: argparse.ArgumentParser, each: str = "") -> None:
-    """--max-steps N, the planner's search limit in steps."""
-    add_number(p, "--max-steps", int, 1, 100_000_000, f"the planner's search limit in steps{each}",
-               default=20000)
-
-
-def add_domain_option(p: argparse.ArgumentParser) -> None:
-    """Add --domain FILE (repeatable), the domain files a command loads instead of the default."""
-    p.add_argument("--domain", action="append", metavar="FILE",
-                   help="a domain file to load (repeatable; replaces the default "
-                        "domains/boxes-and-rooms.lisp + domains/thesis-floor-plan.lisp)")
-
-
-def add_lisp_limits(p: argparse.ArgumentParser) -> None:
-    """--max-depth N and --max-eval-steps N, the Lisp evaluation limits (read them with make_interpreter)."""
-    from interpreter.lisp.evaluator import DEFAULT_MAX_DEPTH, DEFAULT_MAX_STEPS
-
-    # SUPPRESS: a subcommand's parser must not overwrite `hairry --max-depth N cmd` with None.
-    add_number(p, "--max-depth", int, 1, 100_000, "limit on the depth of Lisp evaluation",
-               shown_default=DEFAULT_MAX_DEPTH)
-    add_number(p, "--max-eval-steps", int, 1, 10**12, "limit on the steps of each top-level Lisp evaluation",
-               shown_default=DEFAULT_MAX_STEPS)
-
-
-# ============================================================ subcommands
-
-
-def _configure_lisp(p: argparse.ArgumentParser) -> None:
-    """Arguments of `hairry lisp`."""
-    add_lisp_limits(p)
-
-
-@command("lisp", "a read-eval-print loop for the bare Lisp (Ctrl-D leaves)", _configure_lisp)
-def lisp_command(args: argparse.Namespace) -> int:
-    """Run the REPL on stdin."""
-    from interpreter.lisp.repl import Repl
-
-    return Repl(make_interpreter(args)).run()
-
-
-def _configure_run(p: argparse.ArgumentParser) -> None:
-    """Arguments of `hairry run`."""
-    p.add_argument("file", metavar="FILE.lisp", help="the Lisp file to evaluate")
-    add_lisp_limits(p)
-
-
-@command("run", "evaluate a Lisp file (exit 65 on a syntax error, 66 if unreadable, 70 on a run-time error)",
-         _configure_run)
-def run_command(args: argparse.Namespace) -> int:
-    """Evaluate every form of a file."""
-    from interpreter.lisp.repl import run_source
-
-    text = read_input(args.file, "file")
-    interp = make_interpreter(args)
-    try:
-        run_source(interp, text, args.file)
-    except HairryError as err:
-        sys.stdout.flush()
-        print(err.format(interp.sources), file=sys.stderr)
-        return exit_status(err)
-    sys.stdout.flush()
-    return EX_OK
+# The subcommands, in the order `hairry --help` lists them.
+COMMANDS: Dict[str, Command] = {
+    "lisp": lisp.LISP,
+    "run": lisp.RUN,
+    "draw": draw.DRAW,
+    "export-pddl": export_pddl.EXPORT_PDDL,
+    "plan": plan.PLAN,
+    "repl": repl.REPL,
+    "solve": solve.SOLVE,
+    "example": solve.EXAMPLE,
+}
 
 
 def default_command(args: argparse.Namespace) -> int:
     """What `hairry` with no subcommand does: the planning REPL on the default domain."""
-    from interpreter.cli.repl import repl_command
-
-    return repl_command(args)
+    return repl.repl_command(args)
 
 
 # ============================================================ main
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The argument parser with one subparser per registered command."""
-    from interpreter.cli import draw as draw_command, export_pddl as pddl_command, plan as plan_command, repl as planning_repl, solve as run_command  # noqa: F401  -- they register commands
-
+    """The argument parser with one subparser per command of COMMANDS."""
     parser = argparse.ArgumentParser(
         prog="hairry",
         description="Weissman's 1976 planner (HAIRRY-REASONER) and its CONNIVER-style Lisp.",
     )
     add_lisp_limits(parser)
     # `hairry` alone is the planning REPL, so it takes the REPL's options too.
-    planning_repl.configure(parser)
+    repl.configure(parser)
     shared = {a.dest for a in parser._actions if a.option_strings}
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name, cmd in COMMANDS.items():

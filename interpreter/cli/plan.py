@@ -3,7 +3,7 @@
 import argparse
 import json
 
-from interpreter.cli.main import add_domain_option, check_readable, add_lisp_limits, add_search_limit, command, make_interpreter
+from interpreter.cli.options import Command, add_domain_option, check_readable, add_lisp_limits, add_search_limit, make_interpreter
 from interpreter.lisp.errors import PlanningError
 from interpreter.lisp.interrupts import pass_on
 from interpreter.lisp.printer import pretty, to_string
@@ -183,7 +183,6 @@ def _plan_one(session, goal, max_steps):
                             f"{type(exc).__name__}: {exc}", getattr(goal, "pos", None))
 
 
-@command("plan", "plan main goals from the initial world and print their outlines", _configure)
 def plan_command(args: argparse.Namespace) -> int:
     """Plan each goal, print the outlines (or JSON)."""
     from interpreter.planner.session import Session
@@ -206,3 +205,6 @@ def plan_command(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps({"plans": objects}, indent=1))
     return 0
+
+
+PLAN = Command("plan main goals from the initial world and print their outlines", _configure, plan_command)

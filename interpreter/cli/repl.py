@@ -14,7 +14,7 @@ import argparse
 from typing import Any, Callable, List, Optional, TextIO
 
 from interpreter.world.answers import ScriptAnswers, TerminalAnswers
-from interpreter.cli.main import EX_OK, add_lisp_limits, exit_status, add_search_limit, check_readable, command, make_interpreter
+from interpreter.cli.options import EX_OK, Command, add_lisp_limits, exit_status, add_search_limit, check_readable, make_interpreter
 from interpreter.lisp.data import Cons
 from interpreter.lisp.errors import HairryError, IncompleteInput
 from interpreter.lisp.interrupts import pass_on
@@ -489,5 +489,5 @@ def _configure_repl(p: argparse.ArgumentParser) -> None:
     add_lisp_limits(p)
 
 
-command("repl", "the planning REPL: type goals, answer the robot, look at the run (what `hairry` alone starts)",
-        _configure_repl)(repl_command)
+REPL = Command("the planning REPL: type goals, answer the robot, look at the run (what `hairry` alone starts)",
+               _configure_repl, repl_command)

@@ -14,7 +14,7 @@ import time
 from typing import List, Optional
 
 from interpreter.world.answers import ScriptAnswers, TerminalAnswers, WorldAnswers
-from interpreter.cli.main import RunLimitError, add_domain_option, check_readable, add_lisp_limits, add_number, add_search_limit, command, make_interpreter
+from interpreter.cli.options import Command, RunLimitError, add_domain_option, check_readable, add_lisp_limits, add_number, add_search_limit, make_interpreter
 from interpreter.lisp.errors import HairryError, PlanningError
 from interpreter.lisp.interrupts import RunTimeUp, cpu_time_bound, pass_on
 from interpreter.lisp.paths import read_input, repo_root
@@ -194,7 +194,6 @@ def _finish(result: RunResult, args: argparse.Namespace) -> int:
     return 0 if result.satisfied() else 1
 
 
-@command("solve", "plan, link and execute goals, answering the robot from a world, a script or you", _configure_solve)
 def solve_command(args: argparse.Namespace) -> int:
     """Run the goals; exit 0 when all hold at the end."""
     answers = _answers_from(args.answers) if args.answers else None
@@ -204,7 +203,6 @@ def solve_command(args: argparse.Namespace) -> int:
     return _finish(result, args)
 
 
-@command("example", "re-run the thesis's Example I or II against its real world", _configure_example)
 def example_command(args: argparse.Namespace) -> int:
     """Replay Example I or II."""
     if args.domain:  # only `hairry --domain F example N` can give one, and the example ignores it
@@ -214,3 +212,9 @@ def example_command(args: argparse.Namespace) -> int:
     result = solve(goals, None, world, None, out, args.clock, args.max_steps, args.max_seconds,
                    make_interpreter(args), args.run_seconds)
     return _finish(result, args)
+
+
+SOLVE = Command("plan, link and execute goals, answering the robot from a world, a script or you",
+                 _configure_solve, solve_command)
+EXAMPLE = Command("re-run the thesis's Example I or II against its real world",
+                   _configure_example, example_command)
