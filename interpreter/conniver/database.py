@@ -16,6 +16,7 @@ from interpreter.conniver.frames import Frames, alist_to_dict, dict_to_alist
 from interpreter.conniver.matcher import UNBOUND, Link, MatchEnv, _m, check_pattern, instantiate, is_ground, interp_env, match, \
     match_two_way
 from interpreter.conniver.methods import Method, MethodTable, is_method_form
+from interpreter.conniver.restrictions import RestrictionMemo
 
 POSSIBILITIES, FACT, METHOD = Symbol("POSSIBILITIES"), Symbol("FACT"), Symbol("METHOD")
 
@@ -40,7 +41,7 @@ class Database:
         self.interp = interp
         # While a restriction test runs to be kept (restrictions.py): what it reads.
         self.reads = None
-        self.env = interp_env(interp) if interp is not None else MatchEnv(preds=preds)
+        self.env = interp_env(interp, RestrictionMemo(interp)) if interp is not None else MatchEnv(preds=preds)
         if preds and interp is not None:
             self.env.preds.update(preds)
         self.contexts: dict = {}

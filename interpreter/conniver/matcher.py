@@ -133,14 +133,14 @@ def match(pattern: Any, datum: Any, bindings: Optional[dict] = None, env: Any = 
 
 
 def env_for(interp: Any) -> MatchEnv:
-    """The MatchEnv of an interpreter (its CONNIVER database's), built once."""
+    """The MatchEnv of an interpreter: its CONNIVER database's (which keeps restriction answers), else a plain one."""
     db = getattr(interp, "db", None)
     env = getattr(db, "env", None)
     return env if env is not None else interp_env(interp)
 
 
-def interp_env(interp: Any) -> MatchEnv:
-    """A MatchEnv reading dynamic variables of, and calling predicates through, `interp`."""
+def interp_env(interp: Any, memo: Any = None) -> MatchEnv:
+    """A MatchEnv reading dynamic variables of, and calling predicates through, `interp` (kept answers in `memo`)."""
     from interpreter.lisp.errors import HairryError
 
     if type(getattr(interp, "values", None)) is dict:
@@ -153,9 +153,7 @@ def interp_env(interp: Any) -> MatchEnv:
                 return interp.lookup(name)
             except HairryError:
                 return UNBOUND
-    from interpreter.conniver.restrictions import RestrictionMemo
-
-    return MatchEnv(lookup=lookup, apply=interp.apply, memo=RestrictionMemo(interp))
+    return MatchEnv(lookup=lookup, apply=interp.apply, memo=memo)
 
 
 def _m(p: Any, d: Any, b: dict, env: MatchEnv) -> bool:
