@@ -28,8 +28,8 @@ def test_thesis_6_29_to_6_32_from_python():
 
 def test_first_layer_that_mentions_decides():
     old, mid, new = Layer([R("(A 1)"), R("(A 2)")]), Layer(absent=[R("(A 1)")]), Layer([R("(A 1)")])
-    assert [str(x) for x in Context([mid, old]).facts()] == ["<Cons (A 2)>"]
-    assert sorted(repr(x) for x in Context([new, mid, old]).facts()) == ["<Cons (A 1)>", "<Cons (A 2)>"]
+    assert [to_string(x) for x in Context([mid, old]).facts()] == ["(A 2)"]
+    assert sorted(to_string(x) for x in Context([new, mid, old]).facts()) == ["(A 1)", "(A 2)"]
     assert R("(A 1)") not in Context([mid, old])
     assert R("(A 1)") in Context([new, mid, old])
 
@@ -48,7 +48,7 @@ def test_pop_shares_layers():
     ctx.add(R("(Q 2)"))
     popped = ctx.pop()
     assert popped.layers[0] is ctx.layers[1]
-    assert [repr(x) for x in popped.facts()] == ["<Cons (Q 1)>"]
+    assert [to_string(x) for x in popped.facts()] == ["(Q 1)"]
 
 
 def test_add_then_remove_in_same_layer_and_readd():
@@ -77,7 +77,7 @@ def test_index_by_predicate_and_first_argument():
     assert len(layer.by_pred[Symbol("INROOM")]) == 2
     assert len(layer.by_arg[(Symbol("INROOM"), Symbol("BOX1"))]) == 1
     ctx = Context([layer])
-    assert [repr(x) for x in ctx.candidates(Symbol("INROOM"), Symbol("BOX2"))] == ["<Cons (INROOM BOX2 R1)>"]
+    assert [to_string(x) for x in ctx.candidates(Symbol("INROOM"), Symbol("BOX2"))] == ["(INROOM BOX2 R1)"]
     db = Database()
     assert db.getall(R("((ODD) ?X)"), ctx) == [(R("((ODD) ITEM)"), {"X": "ITEM"})]   # unindexed: scanned
 

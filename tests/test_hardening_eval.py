@@ -111,8 +111,8 @@ def test_error_messages_print_looped_and_shared_data_bounded(form, shown):
 
 
 def test_the_bounded_printer_cuts_long_deep_looped_and_shared_data():
-    """printer.show: at most `limit` characters, `...` where cut; data.to_str and a Cons's repr use it."""
-    from interpreter.lisp.data import Cons, from_iter, to_str
+    """printer.show: at most `limit` characters, `...` where cut; a Cons's Python repr stays short too."""
+    from interpreter.lisp.data import Cons, from_iter
     from interpreter.lisp.printer import show
 
     deep = None
@@ -123,8 +123,9 @@ def test_the_bounded_printer_cuts_long_deep_looped_and_shared_data():
         shared = Cons(shared, Cons(shared, None))
     long = from_iter(range(1_000_000))
     for x in (deep, shared, long):
-        for text in (show(x), to_str(x), repr(x)):
-            assert len(text) <= 80 and text.rstrip(">").endswith("..."), text
+        text = show(x)
+        assert len(text) <= 80 and text.endswith("..."), text
+        assert len(repr(x)) <= 80
     assert show(from_iter([1, 2])) == "(1 2)" and show("a b", readable=False) == "a b"
 
 

@@ -9,7 +9,8 @@ bindings and goal-alist the bindings the goal's own variables got from the metho
 from typing import Any, List, Optional, Tuple
 
 from interpreter.lisp.builtins.lists import _elements
-from interpreter.lisp.data import Cons, Symbol, from_iter, lisp_list, to_str
+from interpreter.lisp.data import Cons, Symbol, from_iter, lisp_list
+from interpreter.lisp.printer import show as to_str
 from interpreter.lisp.errors import LispRuntimeError
 from interpreter.conniver.contexts import ABSENT, NOKEY, Context, Layer, atom_key, item_key
 from interpreter.conniver.frames import Frames, alist_to_dict, dict_to_alist

@@ -10,7 +10,8 @@ from collections.abc import MutableMapping
 from typing import Any, Dict, Iterator, List, Optional
 
 from interpreter.lisp.builtins.lists import _elements
-from interpreter.lisp.data import Cons, Symbol, from_iter, to_str
+from interpreter.lisp.data import Cons, Symbol, from_iter
+from interpreter.lisp.printer import show as to_str
 from interpreter.lisp.errors import LispRuntimeError
 
 ALIST, TYPE, PARENT, PARTS = Symbol("ALIST"), Symbol("TYPE"), Symbol("PARENT"), Symbol("PARTS")

@@ -11,7 +11,8 @@ Bindings are dicts keyed by the bare variable name as a Symbol ("X" for ?X).
 
 from typing import Any, Callable, Dict, Optional
 
-from interpreter.lisp.data import CircularList, Cons, Symbol, equal, fold_cells, to_str
+from interpreter.lisp.data import CircularList, Cons, Symbol, equal, fold_cells
+from interpreter.lisp.printer import show as to_str
 from interpreter.lisp.errors import LispRuntimeError
 
 BANG_R = "!R"

@@ -6,7 +6,8 @@ theorems under UNKNOWN) and indexed by kind, class and the predicate of their pa
 
 from typing import Any, Dict, List, Optional
 
-from interpreter.lisp.data import Cons, Symbol, to_str
+from interpreter.lisp.data import Cons, Symbol
+from interpreter.lisp.printer import show as to_str
 from interpreter.lisp.errors import LispRuntimeError
 from interpreter.conniver.contexts import NOKEY, atom_key
 from interpreter.conniver.matcher import check_pattern, env_var_names, is_var, pattern_vars

@@ -2,7 +2,8 @@
 
 from typing import Any
 
-from interpreter.lisp.data import Cons, Symbol, T, from_iter, to_str
+from interpreter.lisp.data import Cons, Symbol, T, from_iter
+from interpreter.lisp.printer import show as to_str
 from interpreter.lisp.errors import LispRuntimeError
 from interpreter.conniver.contexts import Context, Layer
 from interpreter.conniver.database import Database

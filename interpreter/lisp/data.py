@@ -64,9 +64,6 @@ class Cons:
     def __hash__(self) -> int:
         return _cons_hash(self, [HASH_CELLS], 0)
 
-    def __repr__(self) -> str:
-        return f"<Cons {to_str(self)}>"
-
 
 # A cons's hash reads at most this many cells, this many levels deep: a circular or huge
 # list hashes in bounded time (EQUAL lists read the same cells, so they hash alike).
@@ -234,10 +231,3 @@ def equal_shared(a: Any, b: Any) -> bool:
         todo.append((x.cdr, y.cdr, False))
         todo.append((x.car, y.car, False))
     return True
-
-
-def to_str(x: Any) -> str:
-    """The printed form of `x` for a message or a repr: the printer's bounded `show`."""
-    from interpreter.lisp.printer import show
-
-    return show(x)
