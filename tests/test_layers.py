@@ -152,14 +152,25 @@ def test_every_module_sits_in_a_layer():
     assert stray == []
 
 
+def upward_edges(graph: Dict[str, List[str]]) -> List[str]:
+    """Each import of a module in a layer above the importer's, as "a -> b"."""
+    return sorted(f"{m} -> {d}" for m, deps in graph.items() for d in deps if layer(d) > layer(m))
+
+
+def cycle_edges(graph: Dict[str, List[str]]) -> List[str]:
+    """Each import that lies on a cycle (both ends in one strongly connected component), as "a -> b"."""
+    return sorted(f"{m} -> {d}" for component in cycles(graph) for m in component
+                  for d in graph.get(m, []) if d in component)
+
+
 def test_no_module_imports_a_layer_above_its_own():
-    graph = import_graph()
-    upward = [f"{m} -> {d}" for m, deps in graph.items() for d in deps if layer(d) > layer(m)]
-    assert upward == []
+    upward = upward_edges(import_graph())
+    assert not upward, "imports of a layer above:\n  " + "\n  ".join(upward)
 
 
 def test_no_import_cycle():
-    assert cycles(import_graph()) == []
+    on_cycles = cycle_edges(import_graph())
+    assert not on_cycles, "imports on a cycle:\n  " + "\n  ".join(on_cycles)
 
 
 def test_the_graph_reader_sees_function_level_and_hy_imports(tmp_path):
@@ -169,4 +180,12 @@ def test_the_graph_reader_sees_function_level_and_hy_imports(tmp_path):
     hyf.write_text("(defn f [] (import interpreter.lisp.printer [to-string]) (require interpreter.planner.lisp [lq]))\n")
     assert python_imports(py, "interpreter.lisp") == {"interpreter.lisp.x.y", "interpreter.lisp.data"}
     assert hy_imports(hyf) == {"interpreter.lisp.printer", "interpreter.planner.lisp"}
-    assert cycles({"a": ["b"], "b": ["c"], "c": ["a"], "d": ["a"]}) == [["a", "b", "c"]]
+    graph = {"a": ["b"], "b": ["c"], "c": ["a"], "d": ["a"]}
+    assert cycles(graph) == [["a", "b", "c"]]
+    assert cycle_edges(graph) == ["a -> b", "b -> c", "c -> a"]
+
+
+def test_the_layer_check_names_each_upward_edge():
+    graph = {"interpreter.lisp.evaluator": ["interpreter.conniver", "interpreter.lisp.data"],
+             "interpreter.cli.main": ["interpreter.lisp.data"], "interpreter.lisp.data": []}
+    assert upward_edges(graph) == ["interpreter.lisp.evaluator -> interpreter.conniver"]
