@@ -22,7 +22,8 @@ from typing import Any, Callable, Dict, Iterator, List, Optional, Tuple
 from interpreter.lisp.data import Cons, Symbol, T, from_iter
 from interpreter.lisp.errors import HairryError
 from interpreter.conniver import Interpreter
-from interpreter.lisp.evaluator import Builtin, Special, printed_within
+from interpreter.lisp.printer import printed_within
+from interpreter.lisp.runtime import Builtin, Special
 from interpreter.lisp.reader import read_all
 
 # Bounds of one call: the interpreter's own limits, not a timer.

@@ -155,7 +155,7 @@ def test_the_bare_repl_on_shared_lists(capsys):
 @pytest.mark.slow
 def test_printing_a_shared_list_stops_at_once_past_a_large_limit():
     """Past 64K characters the printer counts what is left once per cell: 2^60 leaves never start printing."""
-    from interpreter.lisp.evaluator import printed_within
+    from interpreter.lisp.printer import printed_within
     from interpreter.lisp.printer import to_string
 
     assert printed_within(dag(60), 10**9) is None

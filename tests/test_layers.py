@@ -173,6 +173,14 @@ def test_no_import_cycle():
     assert not on_cycles, "imports on a cycle:\n  " + "\n  ".join(on_cycles)
 
 
+def test_no_module_imports_by_a_name_computed_at_run_time():
+    """importlib or __import__ would hide an edge from the graph this file checks."""
+    hidden = [str(p.relative_to(ROOT)) for p in PACKAGE.rglob("*") if p.suffix in (".py", ".hy")
+              and "__pycache__" not in p.parts
+              and any(word in p.read_text(encoding="utf-8") for word in ("importlib", "__import__", "import-module"))]
+    assert hidden == []
+
+
 def test_the_graph_reader_sees_function_level_and_hy_imports(tmp_path):
     py = tmp_path / "m.py"
     py.write_text("def f():\n    from .x import y\n    import interpreter.lisp.data\n")

@@ -17,13 +17,8 @@ import pytest
 
 from interpreter.lisp.data import Cons, Symbol
 from interpreter.lisp.errors import HairryError, LispRuntimeError, LispSyntaxError
-from interpreter.lisp.evaluator import (
-    DEFAULT_MAX_DEPTH,
-    DEFAULT_MAX_STEPS,
-    Builtin,
-    Lambda,
-    LimitError,
-)
+from interpreter.lisp.evaluator import DEFAULT_MAX_DEPTH, DEFAULT_MAX_STEPS
+from interpreter.lisp.runtime import Builtin, Lambda, LimitError
 from interpreter.lisp.evaluator import Interpreter as LispInterpreter
 from interpreter.conniver import Interpreter
 from interpreter.lisp.paths import repo_root

@@ -16,16 +16,14 @@ from typing import Any, Callable, Dict, Iterator, List, Optional, Tuple
 from interpreter.lisp import builtins, specials
 from interpreter.lisp.data import Cons, Symbol, T
 from interpreter.lisp.errors import HairryError, LispRuntimeError, LispThrow, SourceTable
-# The one bounded printer of error messages (re-exported: builtins and hosts import it from here).
-from interpreter.lisp.printer import printed_prefix, printed_within, show  # noqa: F401
-from interpreter.lisp.runtime import (  # noqa: F401  -- Builtin, Lambda, LimitError: hosts import them from here too
+from interpreter.lisp.printer import show
+from interpreter.lisp.runtime import (
     LAMBDA,
     Builtin,
     ControlSignal,
     GoSignal,
     Lambda,
     LimitError,
-    ReturnSignal,
     Special,
     _runtime_error,
     arity_message,

@@ -11,7 +11,7 @@
         interpreter.conniver.contexts [item-key]
         interpreter.lisp.data [Cons Symbol from-iter lisp-list equal]
         interpreter.conniver [Interpreter]
-        interpreter.lisp.evaluator [show]
+        interpreter.lisp.printer [show]
         interpreter.lisp.errors [LispRuntimeError]
         interpreter.lisp.builtins.lists [_elements :as -elements]
         interpreter.lisp.paths [repo-root])
