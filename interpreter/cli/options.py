@@ -10,7 +10,6 @@ from typing import Callable, NamedTuple
 
 from interpreter.world.answers import EndOfAnswers
 from interpreter.lisp.errors import HairryError, InputDataError, InputFileError, LispSyntaxError
-from interpreter.lisp.interrupts import escaping_cause
 from interpreter.lisp.paths import read_input
 
 EX_OK = 0
