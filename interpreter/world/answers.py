@@ -13,7 +13,8 @@ so a world that contradicts what was seen is an error.
 """
 from typing import Callable, Iterable, List, Optional
 
-from interpreter.lisp.errors import HairryError, InputDataError, Pos
+from interpreter.lisp.data import Pos
+from interpreter.lisp.errors import HairryError, InputDataError
 from interpreter.lisp.printer import to_string
 
 # check(value) is None when the answer may go into the model, else the refusal to say.
