@@ -9,13 +9,15 @@ bindings and goal-alist the bindings the goal's own variables got from the metho
 from typing import Any, List, Optional, Tuple
 
 from interpreter.lisp.builtins.lists import _elements
-from interpreter.lisp.data import Cons, Symbol, from_iter, lisp_list, to_str
+from interpreter.lisp.data import Cons, Symbol, from_iter, lisp_list
+from interpreter.lisp.printer import show as to_str
 from interpreter.lisp.errors import LispRuntimeError
 from interpreter.conniver.contexts import ABSENT, NOKEY, Context, Layer, atom_key, item_key
 from interpreter.conniver.frames import Frames, alist_to_dict, dict_to_alist
 from interpreter.conniver.matcher import UNBOUND, Link, MatchEnv, _m, check_pattern, instantiate, is_ground, interp_env, match, \
     match_two_way
 from interpreter.conniver.methods import Method, MethodTable, is_method_form
+from interpreter.conniver.restrictions import RestrictionMemo
 
 POSSIBILITIES, FACT, METHOD = Symbol("POSSIBILITIES"), Symbol("FACT"), Symbol("METHOD")
 
@@ -40,7 +42,7 @@ class Database:
         self.interp = interp
         # While a restriction test runs to be kept (restrictions.py): what it reads.
         self.reads = None
-        self.env = interp_env(interp) if interp is not None else MatchEnv(preds=preds)
+        self.env = interp_env(interp, RestrictionMemo(interp)) if interp is not None else MatchEnv(preds=preds)
         if preds and interp is not None:
             self.env.preds.update(preds)
         self.contexts: dict = {}

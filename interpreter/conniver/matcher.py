@@ -11,7 +11,8 @@ Bindings are dicts keyed by the bare variable name as a Symbol ("X" for ?X).
 
 from typing import Any, Callable, Dict, Optional
 
-from interpreter.lisp.data import CircularList, Cons, Symbol, equal, fold_cells, to_str
+from interpreter.lisp.data import CircularList, Cons, Symbol, equal, fold_cells
+from interpreter.lisp.printer import show as to_str
 from interpreter.lisp.errors import LispRuntimeError
 
 BANG_R = "!R"
@@ -133,14 +134,14 @@ def match(pattern: Any, datum: Any, bindings: Optional[dict] = None, env: Any = 
 
 
 def env_for(interp: Any) -> MatchEnv:
-    """The MatchEnv of an interpreter (its CONNIVER database's), built once."""
+    """The MatchEnv of an interpreter: its CONNIVER database's (which keeps restriction answers), else a plain one."""
     db = getattr(interp, "db", None)
     env = getattr(db, "env", None)
     return env if env is not None else interp_env(interp)
 
 
-def interp_env(interp: Any) -> MatchEnv:
-    """A MatchEnv reading dynamic variables of, and calling predicates through, `interp`."""
+def interp_env(interp: Any, memo: Any = None) -> MatchEnv:
+    """A MatchEnv reading dynamic variables of, and calling predicates through, `interp` (kept answers in `memo`)."""
     from interpreter.lisp.errors import HairryError
 
     if type(getattr(interp, "values", None)) is dict:
@@ -153,9 +154,7 @@ def interp_env(interp: Any) -> MatchEnv:
                 return interp.lookup(name)
             except HairryError:
                 return UNBOUND
-    from interpreter.conniver.restrictions import RestrictionMemo
-
-    return MatchEnv(lookup=lookup, apply=interp.apply, memo=RestrictionMemo(interp))
+    return MatchEnv(lookup=lookup, apply=interp.apply, memo=memo)
 
 
 def _m(p: Any, d: Any, b: dict, env: MatchEnv) -> bool:
