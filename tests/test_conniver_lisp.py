@@ -200,6 +200,11 @@ ERRORS = [
     ("(FVAL '?X 'NOT-A-FRAME)", "not a frame", "NOT-A-FRAME"),
     ("(CGEN 3)", "not a symbol", "(CGEN"),
     ("(FETCH '(A ?X) INITIAL 3)", "class 3 is not a symbol", "(FETCH"),
+    # A database item is a list (thesis 6.9: facts such as (JOHN IS AT WORK)).
+    ("(ADD 5 INITIAL)", "a database item must be a list, not 5", "(ADD"),
+    ("(ADD 'FOO)", "a database item must be a list, not FOO", "(ADD"),
+    ("(ADD \"S\" INITIAL)", "a database item must be a list", "(ADD"),
+    ("(ADD NIL INITIAL)", "a database item must be a list, not NIL", "(ADD"),
 ]
 
 

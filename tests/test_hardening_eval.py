@@ -233,7 +233,7 @@ BAD_METHODS = {
                "extra.lisp:1:7: DENIED method DENIED-ZZ gives 7: it must give a list of facts, each a list"),
     "denied-atoms": ("(ADD '(IF-NEEDED DENIED-ZZ (STATE ?D OPEN) (LIST 'A 'B)) 'DENIED)",
                      "DENIED method DENIED-ZZ gives (A B): it must give a list of facts"),
-    "initial": ("(ADD 5 INITIAL)", "error: the initial model holds 5: a fact must be a list"),
+    "initial": ("(ADD 5 INITIAL)", "extra.lisp:1:1: ADD: a database item must be a list, not 5 in (ADD 5 INITIAL)"),
 }
 
 

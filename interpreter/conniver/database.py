@@ -92,6 +92,9 @@ class Database:
                     f"got {_show(where) if where is not None else 'none'}", item.pos)
             self.file_method(item, where)
             return item
+        if type(item) is not Cons:
+            # Facts are lists (thesis 6.9); an atom would be kept but no pattern could find it.
+            raise LispRuntimeError(f"ADD: a database item must be a list, not {_show(item)}")  # at the ADD form
         ctx = self.context(where, item)
         key = item_key(item)
         if ctx.contains_key(key):
