@@ -5,6 +5,7 @@ import io
 import pytest
 
 from interpreter.cli.main import main
+from interpreter.lisp.data import Pos
 from interpreter.lisp.errors import HairryError, SourceTable, source_lines
 from interpreter.lisp.evaluator import Interpreter
 from interpreter.lisp.repl import Repl
@@ -71,3 +72,33 @@ def test_source_lines_split_at_newline_only():
     assert (table.line("t", 1), table.line("t", 2), table.line("t", 4)) == ("one\x85two", "three", None)
     table.add("t", "new\n")  # a later text replaces the earlier one
     assert table.line("t", 1) == "new"
+
+
+def test_a_long_line_is_shown_around_the_error_column():
+    """Under a 40,000-character line the caret stands under the form in a cut of 80 characters either side."""
+    text = "(LIST " + "1 " * 20000 + "(CAR 'X) " + "2 " * 20000 + ")"
+    err = error_text(Interpreter(), text)
+    head, line, caret = err.split("\n")
+    col = text.index("(CAR") + 1
+    assert head == f"f.lisp:1:{col}: CAR of a non-list X in (CAR (QUOTE X))"
+    assert line == "  ..." + text[col - 81:col + 80] + "..."
+    assert line[len(caret) - 1:].startswith("(CAR 'X)") and caret.strip() == "^"
+
+
+@pytest.mark.parametrize("col", [1, 5, 150, 299, 300, 301])
+def test_the_cut_keeps_the_caret_under_its_character(col):
+    """At the start, the end and past the end of a 300-character line, the caret points where the column is."""
+    line = "".join(chr(ord("a") + i % 26) for i in range(300))
+    err = HairryError("m", Pos("f", 1, col), line).format()
+    _, shown, caret = err.split("\n")
+    assert len(shown) <= 2 + 3 + 161 + 3
+    if col <= 300:
+        assert shown[len(caret) - 1] == line[col - 1]
+    else:
+        assert len(caret) - 1 == len(shown) and shown.endswith(line[-80:])  # just after the line's end
+
+
+def test_a_short_line_is_shown_whole():
+    """A line of SHOWN_LINE characters or fewer is shown as it is."""
+    line = "x" * 200
+    assert HairryError("m", Pos("f", 1, 200), line).format() == f"f:1:200: m\n  {line}\n  {' ' * 199}^"

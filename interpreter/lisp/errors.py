@@ -40,6 +40,22 @@ class SourceTable:
         return lines[lineno - 1]
 
 
+# A source line longer than this is shown as the part around the error's column (a
+# 40,000-character REPL entry or goal would otherwise be printed whole under its message).
+SHOWN_LINE = 200
+SHOWN_EACH_SIDE = 80
+
+
+def _around(text: str, col: int):
+    """`text` and the caret's column `col`, cut to the SHOWN_EACH_SIDE characters either side of it when too long."""
+    if len(text) <= SHOWN_LINE:
+        return text, col
+    start = max(0, col - 1 - SHOWN_EACH_SIDE)
+    end = min(len(text), col + SHOWN_EACH_SIDE)
+    head = "..." if start else ""
+    return head + text[start:end] + ("..." if end < len(text) else ""), col - start + len(head)
+
+
 class HairryError(Exception):
     """Base of every error a user can cause; never shown as a traceback."""
 
@@ -59,7 +75,8 @@ class HairryError(Exception):
             text = sources.line(self.pos.file, self.pos.line)
         if text is None:
             return head
-        caret = " " * (self.pos.col - 1) + "^"
+        text, col = _around(text, self.pos.col)
+        caret = " " * (col - 1) + "^"
         return f"{head}\n  {text.translate(_OTHER_LINE_BREAKS)}\n  {caret}"
 
     def __str__(self) -> str:
