@@ -102,3 +102,19 @@ def test_a_short_line_is_shown_whole():
     """A line of SHOWN_LINE characters or fewer is shown as it is."""
     line = "x" * 200
     assert HairryError("m", Pos("f", 1, 200), line).format() == f"f:1:200: m\n  {line}\n  {' ' * 199}^"
+
+
+@pytest.mark.parametrize("text,start", [("A" * 180_000, "f.lisp:1:1: unbound variable AAAA"),
+                                        ("(" + "A" * 180_000 + ")", "f.lisp:1:1: undefined function AAAA")])
+def test_a_message_naming_a_huge_symbol_is_cut(text, start):
+    """A 180,000-character name in a message: its first 3,000 and last 1,000 characters of message are shown."""
+    err = error_text(Interpreter(), text)
+    head = err.split("\n")[0]
+    assert head.startswith(start) and len(head) == len("f.lisp:1:1: ") + 3000 + 3 + 1000
+    assert head[len("f.lisp:1:1: ") + 3000:].startswith("...A")
+    assert len(err) < 4400
+
+
+def test_a_message_of_ordinary_length_is_whole():
+    """A message of SHOWN_MESSAGE characters is not cut."""
+    assert HairryError("m" * 4000).format() == "error: " + "m" * 4000

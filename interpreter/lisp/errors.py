@@ -56,6 +56,19 @@ def _around(text: str, col: int):
     return head + text[start:end] + ("..." if end < len(text) else ""), col - start + len(head)
 
 
+# Data in messages are printed with printer.show, which cuts them; a name is not (a
+# 180,000-character symbol made "unbound variable AAA..." as long).  Past this length a
+# message keeps its start and its end (the form it names), "..." between.
+SHOWN_MESSAGE = 4000
+
+
+def _cut_message(message: str) -> str:
+    """`message`, or its first 3,000 and last 1,000 characters when it is longer than SHOWN_MESSAGE."""
+    if len(message) <= SHOWN_MESSAGE:
+        return message
+    return message[:3000] + "..." + message[-1000:]
+
+
 class HairryError(Exception):
     """Base of every error a user can cause; never shown as a traceback."""
 
@@ -67,9 +80,10 @@ class HairryError(Exception):
 
     def format(self, sources: Optional[SourceTable] = None) -> str:
         """The one message format: position, message, source line and caret."""
+        message = _cut_message(self.message)
         if self.pos is None:
-            return f"error: {self.message}"
-        head = f"{self.pos}: {self.message}"
+            return f"error: {message}"
+        head = f"{self.pos}: {message}"
         text = self.line_text
         if text is None and sources is not None:
             text = sources.line(self.pos.file, self.pos.line)
