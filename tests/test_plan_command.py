@@ -46,3 +46,16 @@ def test_bad_goal_gets_a_message_not_a_traceback(goal, message):
     assert status in (65, 70)
     assert message in err
     assert "Traceback" not in err
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("goal, message", [
+    ("((GLOW) BOX6)", "<goal 1>:1:1: unknown predicate (GLOW) in goal"),
+    ('"f.lisp"', 'a goal must be a list such as (INROOM BOX1 R2), not "f.lisp"'),
+])
+def test_a_goal_of_odd_data_is_named_as_lisp_prints_it(capsys, goal, message):
+    """A list where the predicate goes, or a string for a goal, is shown as Lisp data, never a Python repr."""
+    from interpreter.cli.main import main
+    assert main(["plan", goal]) == 70
+    err = capsys.readouterr().err
+    assert message in err and "<Cons" not in err, err

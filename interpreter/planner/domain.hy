@@ -160,13 +160,13 @@
   (defn check-goal [self goal]
     "Raise PlanningError unless goal is a condition some rank or operator knows."
     (when (not (isinstance goal Cons))
-      (raise (PlanningError f"a goal must be a list such as (INROOM BOX1 R2), not {goal}"
+      (raise (PlanningError f"a goal must be a list such as (INROOM BOX1 R2), not {(show goal)}"
                             (getattr goal "pos" None))))
     (setv pred (car goal))
     (setv known (set (lfor op self.operators (car op.pattern))))
     (for [m (.methods self.db (S "RANK"))] (.add known (car m.pattern)))
     (when (not-in pred known)
-      (raise (PlanningError f"unknown predicate {pred} in goal" (getattr goal "pos" None))))
+      (raise (PlanningError f"unknown predicate {(show pred)} in goal" (getattr goal "pos" None))))
     (for [x (lisp-items (cdr goal))]
       (when (and (isinstance x Symbol) (.startswith x "?"))
         (raise (PlanningError f"a main goal must be ground; {x} is a variable" (getattr goal "pos" None))))
