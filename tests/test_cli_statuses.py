@@ -20,6 +20,9 @@ import pytest
 
 from interpreter.cli.main import STATUSES, build_parser, main
 
+# Subprocesses, whole plannings and thousands of generated calls: out of the quick loop.
+pytestmark = pytest.mark.slow
+
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 HAIRRY = [sys.executable, "-m", "interpreter"]
 GOAL = "(INROOM BOX3 R5)"

@@ -14,6 +14,9 @@ from interpreter.lisp.errors import HairryError as HairryErrorType
 from test_hardening_shared import hang_guard  # noqa: F401
 from interpreter.lisp.evaluator import Interpreter, deepest_safe_depth
 
+# Subprocesses, whole plannings and thousands of generated calls: out of the quick loop.
+pytestmark = pytest.mark.slow
+
 # Programs that recurse for ever, each through another way Lisp re-enters evaluation.
 ENDLESS = {
     "funcall-funcall": "(DEFUN F () (FUNCALL 'FUNCALL 'FUNCALL 'F)) (F)",

@@ -13,6 +13,9 @@ import pytest
 import primitive_calls as pc
 from interpreter.lisp.evaluator import Interpreter
 
+# Subprocesses, whole plannings and thousands of generated calls: out of the quick loop.
+pytestmark = pytest.mark.slow
+
 _BARE = pc.primitives(pc.new_interpreter())
 
 

@@ -231,6 +231,7 @@ CHANGES = st.one_of(
 )
 
 
+@pytest.mark.slow
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.sampled_from(PREDICATES), min_size=1, max_size=3, unique=True),
        st.lists(st.sampled_from(DATA), min_size=1, max_size=2, unique=True),
