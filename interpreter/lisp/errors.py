@@ -50,6 +50,35 @@ class SourceTable:
         return lines[lineno - 1]
 
 
+# A source line longer than this is shown as the part around the error's column (a
+# 40,000-character REPL entry or goal would otherwise be printed whole under its message).
+SHOWN_LINE = 200
+SHOWN_EACH_SIDE = 80
+
+
+def _around(text: str, col: int):
+    """`text` and the caret's column `col`, cut to the SHOWN_EACH_SIDE characters either side of it when too long."""
+    if len(text) <= SHOWN_LINE:
+        return text, col
+    start = max(0, col - 1 - SHOWN_EACH_SIDE)
+    end = min(len(text), col + SHOWN_EACH_SIDE)
+    head = "..." if start else ""
+    return head + text[start:end] + ("..." if end < len(text) else ""), col - start + len(head)
+
+
+# Data in messages are printed with printer.show, which cuts them; a name is not (a
+# 180,000-character symbol made "unbound variable AAA..." as long).  Past this length a
+# message keeps its start and its end (the form it names), "..." between.
+SHOWN_MESSAGE = 4000
+
+
+def _cut_message(message: str) -> str:
+    """`message`, or its first 3,000 and last 1,000 characters when it is longer than SHOWN_MESSAGE."""
+    if len(message) <= SHOWN_MESSAGE:
+        return message
+    return message[:3000] + "..." + message[-1000:]
+
+
 class HairryError(Exception):
     """Base of every error a user can cause; never shown as a traceback."""
 
@@ -61,15 +90,17 @@ class HairryError(Exception):
 
     def format(self, sources: Optional[SourceTable] = None) -> str:
         """The one message format: position, message, source line and caret."""
+        message = _cut_message(self.message)
         if self.pos is None:
-            return f"error: {self.message}"
-        head = f"{self.pos}: {self.message}"
+            return f"error: {message}"
+        head = f"{self.pos}: {message}"
         text = self.line_text
         if text is None and sources is not None:
             text = sources.line(self.pos.file, self.pos.line)
         if text is None:
             return head
-        caret = " " * (self.pos.col - 1) + "^"
+        text, col = _around(text, self.pos.col)
+        caret = " " * (col - 1) + "^"
         return f"{head}\n  {text.translate(_OTHER_LINE_BREAKS)}\n  {caret}"
 
     def __str__(self) -> str:
