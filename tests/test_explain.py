@@ -243,7 +243,7 @@ def test_unknowns_without_the_shortcut_fall_to_condition_3(planned):
     """The verdict logic: with the SC entry taken out, D12-16 passes 1 and 2, so 3 must have failed."""
     from interpreter.planner.explain import explain_unknowns
     from interpreter.planner.plan import walk_entries
-    from interpreter.planner.search import Alternative
+    from interpreter.planner.hierarchical_planner import Alternative
     planner, (alt,) = planned
     root = alt.root.clone()
     for pcs in {id(p): p for (p, _, _) in walk_entries(root)}.values():

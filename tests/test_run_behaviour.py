@@ -222,7 +222,7 @@ def test_a_saved_link_through_a_door_closed_since_is_planned_again(tmp_path):
     """A link is saved and reused (7.2) while none of its assumptions is known false; a door
     it found open in the real world and passed, closed since, makes it stale too."""
     import hy  # noqa: F401
-    from interpreter.planner.search import Planner
+    from interpreter.planner.hierarchical_planner import Planner
     from interpreter.lisp.reader import read_all
 
     domain, w = corridor(tmp_path, 3, "bb", ["D1-2", "D2-3"], ["(STATE D1-2 OPEN)", "(STATE D2-3 OPEN)"])
@@ -300,7 +300,7 @@ def test_a_hypothetical_plan_names_the_unknown_facts_it_rests_on(tmp_path):
     open (HYPOTHESIS), and those are what the robot goes to look at first, in route order."""
     import hy  # noqa: F401
     from interpreter.planner.plan import hypothesized
-    from interpreter.planner.search import Planner
+    from interpreter.planner.hierarchical_planner import Planner
     from interpreter.planner.session import Session
     from interpreter.conniver.matcher import instantiate
     from interpreter.lisp.reader import read_all
@@ -323,7 +323,7 @@ def test_a_hypothetical_plan_is_kept_while_none_of_its_facts_is_found_false(tmp_
     from interpreter.world.answers import WorldAnswers
     from interpreter.planner import executor
     from interpreter.planner.controller import Run
-    from interpreter.planner.search import Planner
+    from interpreter.planner.hierarchical_planner import Planner
     from interpreter.planner.session import Session
     from interpreter.planner.transcript import Transcript
     from interpreter.lisp.reader import read_all
@@ -368,10 +368,10 @@ def test_a_search_step_carries_on_the_last_steps_world_as_replay_would_build_it(
     """Every local world a search step carries on from the alternative's last step has the
     facts, marks and order that replaying the plan from its root gives (Example I's run)."""
     import hy  # noqa: F401
-    from interpreter.planner import search
+    from interpreter.planner.hierarchical_planner import Planner
 
     carried = []
-    orig = search.Planner.carry_world
+    orig = Planner.carry_world
 
     def checked(self, alt, pcs, i):
         w = orig(self, alt, pcs, i)
@@ -383,7 +383,7 @@ def test_a_search_step_carries_on_the_last_steps_world_as_replay_would_build_it(
             carried.append(i)
         return w
 
-    monkeypatch.setattr(search.Planner, "carry_world", checked)
+    monkeypatch.setattr(Planner, "carry_world", checked)
     goals, w = example_spec("1")
     r = solve(goals, None, w)
     assert r.satisfied() and len(carried) > 100
@@ -459,7 +459,7 @@ def test_a_route_set_aside_on_a_backpoint_that_ends_shorter_is_taken(tmp_path):
     import hy  # noqa: F401
     from interpreter.conniver.matcher import instantiate
     from interpreter.planner.plan import plan_actions
-    from interpreter.planner.search import Planner
+    from interpreter.planner.hierarchical_planner import Planner
     from interpreter.planner.session import Session
     from interpreter.lisp.reader import read_all
 
@@ -483,8 +483,7 @@ def test_a_search_on_set_aside_routes_that_finds_nothing_shorter_leaves_no_trace
     BOX1) with the robot in R15), the plan is the one found first, and the frame names the
     extra search took are given out again: the run's names are those of the plans it keeps."""
     import hy  # noqa: F401
-    from interpreter.planner import search
-    from interpreter.planner.search import Planner
+    from interpreter.planner.hierarchical_planner import Planner
     from interpreter.planner.session import Session
     from interpreter.lisp.reader import read_all
 
@@ -494,7 +493,7 @@ def test_a_search_on_set_aside_routes_that_finds_nothing_shorter_leaves_no_trace
                           "(STATE D4-7 CLOSED) (STATE D8-17 CLOSED) (STATE D8-22 OPEN) (STATE D8-25 OPEN)")
     goal = read_all("(nextto box5 box1)")[0]
     searched = []
-    shorten = search.Planner.shorten_from_backpoints
+    shorten = Planner.shorten_from_backpoints
 
     def spy(self, g):
         steps = self.steps
@@ -504,11 +503,11 @@ def test_a_search_on_set_aside_routes_that_finds_nothing_shorter_leaves_no_trace
     runs = []
     for kw in ({}, {"shorten": 2}):
         s = Session(domain)
-        search.Planner.shorten_from_backpoints = spy
+        Planner.shorten_from_backpoints = spy
         try:
             done = Planner(s, **kw).plan("MG", goal, s.initial())
         finally:
-            search.Planner.shorten_from_backpoints = shorten
+            Planner.shorten_from_backpoints = shorten
         runs.append((s.outline_text(done), s.interp.db.frames.counter))
     assert searched[-1] > 0            # the set-aside routes were searched on
     assert runs[0] == runs[1]
@@ -566,7 +565,7 @@ def test_plannable_ends_its_search_at_the_first_completed_plan():
     search stops with the round of the first completed plan (never later than plan) and
     makes no shortcuts; a goal no plan reaches is no."""
     import hy  # noqa: F401
-    from interpreter.planner.search import Planner
+    from interpreter.planner.hierarchical_planner import Planner
     from interpreter.planner.session import Session
     from interpreter.lisp.reader import read_all
 

@@ -7,7 +7,7 @@
 (import time
         interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [plan-actions]
-        interpreter.planner.search [Planner]
+        interpreter.planner.hierarchical_planner [Planner]
         interpreter.planner.observer [Observer]
         interpreter.planner.executor [Executor ExecutionError]
         interpreter.planner.linker [Linker Choice]

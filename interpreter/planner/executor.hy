@@ -5,7 +5,7 @@
 
 (import interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [SUB SHORTCUT executes-ex conclusive-rooms hypothesized]
-        interpreter.planner.search [Planner]
+        interpreter.planner.hierarchical_planner [Planner]
         interpreter.conniver.matcher [instantiate has-vars is-ground]
         interpreter.lisp.data [lisp-list]
         interpreter.lisp.errors [HairryError PlanningError]

@@ -6,7 +6,7 @@
 (require interpreter.planner.lisp [lq])
 (import interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [walk-entries plan-actions SUB FACT ASSUMPTION SHORTCUT]
-        interpreter.planner.search [Planner]
+        interpreter.planner.hierarchical_planner [Planner]
         interpreter.conniver.matcher [instantiate]
         interpreter.lisp.data [Cons Symbol from-iter lisp-list equal]
         interpreter.lisp.errors [PlanningError]

@@ -5,7 +5,7 @@
 (import os
         interpreter.planner.lisp [car cdr cadr S lisp-items]
         interpreter.planner.domain [Domain]
-        interpreter.planner.search [Planner]
+        interpreter.planner.hierarchical_planner [Planner]
         interpreter.planner.plan [walk-entries alternatives-form outline-text SUB PENDING executes]
         interpreter.conniver.matcher [match :as pmatch instantiate is-var]
         interpreter.conniver.contexts [item-key]

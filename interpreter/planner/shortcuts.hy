@@ -71,7 +71,7 @@
   (setv #(k evs) point #(_ pcs i e) (get evs k))
   (setv left (len (lfor ev (cut evs (+ k 1) None) :if (= (get ev 0) "action") ev)))
   (setv #(ctx added) (.local-world planner alt pcs (+ i 1)))
-  (import interpreter.planner.search [Planner])
+  (import interpreter.planner.hierarchical_planner [Planner])
   (setv sub (Planner planner.session :phase "SHORTCUT" :observed [f.cond]
                      :labels (dfor a added a "PRESENT") :protect planner.protect
                      :max_steps planner.max-steps))
