@@ -38,7 +38,7 @@ def planned():
 @pytest.fixture(scope="module")
 def frames(planned):
     """The frame names the assertions need, looked up in the plan's tree."""
-    from interpreter.planner.shortcuts import find_node
+    from interpreter.planner.shortcut_generator import find_node
     _, (alt,) = planned
     root = alt.root
     pc13 = find_node(root, q("(INROOM BOX6 R13)"))

@@ -19,7 +19,7 @@
 ;;;
 ;;; Each function takes a main goal's alternatives (one subplan, or several under OR)
 ;;; and returns lines of text.  The verdicts on unknown-failures are worked out here
-;;; with shortcuts.hy's own tests (find-node, observation-point) and the SC entries
+;;; with shortcut_generator.hy's own tests (find-node, observation-point) and the SC entries
 ;;; of the plan, not by running the generator again.
 
 (require interpreter.planner.lisp [lq])
@@ -27,7 +27,7 @@
         interpreter.planner.lisp [S lisp-items]
         interpreter.planner.plan [walk-entries conclusive-rooms FACT ASSUMPTION SUB SHORTCUT PENDING]
         interpreter.planner.reasons [plan-reasons fetch-reasons]
-        interpreter.planner.shortcuts [find-node observation-point]
+        interpreter.planner.shortcut_generator [find-node observation-point]
         interpreter.conniver.matcher [instantiate]
         interpreter.lisp.data [Symbol from-iter equal]   ; Symbol and from-iter: what lq expands to
         interpreter.lisp.errors [PlanningError]

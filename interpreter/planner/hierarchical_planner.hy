@@ -134,7 +134,7 @@
   (defn shortcuts [self done]
     "Give completed plans their shortcuts (6.7.2), in the phases that make them."
     (when (and done (in self.phase #("MAINGOAL" "LINK")))
-      (import interpreter.planner.shortcuts [add-shortcuts])
+      (import interpreter.planner.shortcut_generator [add-shortcuts])
       (for [alt done] (add-shortcuts self alt))))
 
   (defn search-roots [self roots]

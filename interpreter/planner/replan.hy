@@ -8,7 +8,7 @@
 (import interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [walk-entries ASSUMPTION SUB PENDING SHORTCUT]
         interpreter.planner.hierarchical_planner [Planner]
-        interpreter.planner.shortcuts [add-shortcuts]
+        interpreter.planner.shortcut_generator [add-shortcuts]
         interpreter.conniver.matcher [instantiate]
         interpreter.lisp.data [equal]
         interpreter.lisp.errors [PlanningError])
