@@ -1,6 +1,7 @@
-;;; The HIERARCHICAL-PLANNER (chapter 6): rank passes, APPROACH-LISTs, the
-;;; UNKNOWN-TESTER, the ASSUMPTION-MAKER, and the breadth-first search over
-;;; alternatives with backpoints (6.8).
+;;; The HIERARCHICAL-PLANNER (chapter 6): rank passes, APPROACH-LISTs, and the
+;;; breadth-first search over alternatives with backpoints (6.8).  It holds the
+;;; UNKNOWN-TESTER (unknown_tester.hy) it asks when no database has a condition, and
+;;; the ASSUMPTION-MAKER.
 ;;;
 ;;; An alternative is one whole plan tree.  Every step, each live alternative
 ;;; satisfies its next pending precondition (the first, in execution order, whose
@@ -14,6 +15,7 @@
         interpreter.planner.lisp [car cdr cadr caddr S lisp-items]
         interpreter.planner.plan [Entry PcsNode ExNode CondNode walk-entries first-pending executes
                                   PENDING FACT ASSUMPTION SUB]
+        interpreter.planner.unknown_tester [MISSING PROTECTED]
         interpreter.conniver.matcher [match :as pmatch instantiate has-vars is-ground UNBOUND]
         interpreter.lisp.data [Cons Symbol lisp-list from-iter equal]
         interpreter.lisp.errors [PlanningError])
@@ -53,6 +55,7 @@
           self.interp session.interp
           self.db session.interp.db
           self.domain session.domain
+          self.unknown-tester session.unknown-tester
           self.min-rank (.get kw "min_rank" 2)
           self.max-steps (.get kw "max_steps" 20000)
           ;; max_seconds: a limit on one planning's CPU time (None: no limit)
@@ -276,14 +279,13 @@
         (do (setv hits (.find-facts self cond world))
             (when hits (return (.use-facts self alt pcs i e hits)))
             (setv missing (.unknown self cond pcs))
-            (when (and (get missing 0) (!= (get missing 0) "PROTECTED") self.observe
-                       (self.observe cond (get missing 1)))
+            (when (and (is missing.verdict MISSING) self.observe (self.observe cond missing.result))
               ;; Just observed: the answer is in the real-world model now.
               (setv hits (.find-facts self cond world))
               (when hits (return (.use-facts self alt pcs i e hits)))
               (setv missing (.unknown self cond pcs)))
-            (when (= (get missing 0) "PROTECTED") (return []))
-            (when (get missing 0)
+            (when (is missing.verdict PROTECTED) (return []))
+            (when (is missing.verdict MISSING)
               ;; 6.2: no ACTION when information is missing and no assumption applies
               (setv approaches (lfor a approaches :if (!= a "ACTION") a))))
         (= approach "ASSUMPTION")
@@ -292,12 +294,12 @@
         (= approach "ACTION")
         (when (not (.unbound-vars? self cond))
           (return (.use-operators self alt pcs i e cond)))))
-    (when (and missing (get missing 0) self.hypothesize)
+    (when (and missing (is missing.verdict MISSING) self.hypothesize)
       (setv e.kind ASSUMPTION e.cond cond e.name (.cgen self "A") e.atype "HYPOTHESIS"
-            e.missing (get missing 1))
+            e.missing missing.result)
       (return [#("db" alt)]))
-    (when (and missing (get missing 0))
-      (setv failure (UnknownFailure cond (get missing 1) pcs.name
+    (when (and missing (is missing.verdict MISSING))
+      (setv failure (UnknownFailure cond missing.result pcs.name
                                     (.pcs-goal self alt pcs) pcs.op (dict pcs.bindings)))
       (.append alt.failures failure)
       (.append self.failures failure))
@@ -346,19 +348,10 @@
       (.append results #("db" target)))
     results)
 
-  ;; ------------------------------------------------------------------
-  ;; The UNKNOWN-TESTER (6.3)
-
   (defn unknown [self cond pcs]
-    "Run the UNKNOWN theorems: (NIL) known, (T env) missing, (PROTECTED x) a violation."
-    (for [#(m mb) (.db.matching-methods self (S "UNKNOWN") cond {})]
-      (setv r (.run-lisp-method self m mb pcs))
-      (cond
-        (is r None) (return [None None])
-        (and (isinstance r Cons) (in (car r) #("CONCLUSIVE" "INCONCLUSIVE")))
-        (return [True r])
-        True (return ["PROTECTED" r])))
-    [None None])
+    "The UNKNOWN-TESTER's verdict (6.3) on cond, a precondition of pcs, in this step's world."
+    (.sync-frame self pcs)
+    (.test self.unknown-tester cond (S pcs.name) (get self.current 3)))
 
   ;; ------------------------------------------------------------------
   ;; The ASSUMPTION-MAKER (6.4, 6.5)
@@ -373,7 +366,7 @@
         (setv te (get pcs.entries (.entry-index self pcs e)))
         (setv te.kind ASSUMPTION te.cond cond
               te.name (str (car r)) te.atype (str (cadr r))
-              te.missing (when missing (get missing 1)))
+              te.missing (when missing missing.result))
         (return True)))
     False)
 

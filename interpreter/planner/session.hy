@@ -6,6 +6,7 @@
         interpreter.planner.lisp [car cdr cadr S lisp-items]
         interpreter.planner.domain [Domain]
         interpreter.planner.hierarchical_planner [Planner]
+        interpreter.planner.unknown_tester [UnknownTester]
         interpreter.planner.plan [walk-entries alternatives-form outline-text SUB PENDING executes]
         interpreter.conniver.matcher [match :as pmatch instantiate is-var]
         interpreter.conniver.contexts [item-key]
@@ -41,6 +42,7 @@
     (for [f (or domain-files (lfor f DEFAULT-DOMAIN (os.path.join root f)))]
       (.load self.interp f))
     (setv self.domain (Domain self.interp)
+          self.unknown-tester (UnknownTester self.interp.db)
           self.planner None
           self.planning-seconds 0.0  ; CPU time spent searching for plans
           self.max-seconds None      ; a CPU limit for each planning, if any (--max-seconds)
