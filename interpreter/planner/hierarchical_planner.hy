@@ -1,7 +1,7 @@
 ;;; The HIERARCHICAL-PLANNER (chapter 6): rank passes, APPROACH-LISTs, and the
 ;;; breadth-first search over alternatives with backpoints (6.8).  It holds the
 ;;; UNKNOWN-TESTER (unknown_tester.hy) it asks when no database has a condition, and
-;;; the ASSUMPTION-MAKER.
+;;; the ASSUMPTION-MAKER (assumption_maker.hy) it asks to take one as satisfied.
 ;;;
 ;;; An alternative is one whole plan tree.  Every step, each live alternative
 ;;; satisfies its next pending precondition (the first, in execution order, whose
@@ -10,14 +10,14 @@
 ;;; latter are set aside as a backpoint (6.8.2).  When an alternative has nothing
 ;;; left at its threshold, the threshold is lowered, down to the phase's minimum.
 
-(require interpreter.planner.lisp [lq])
 (import time
-        interpreter.planner.lisp [car cdr cadr caddr S lisp-items]
+        interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [Entry PcsNode ExNode CondNode walk-entries first-pending executes
                                   PENDING FACT ASSUMPTION SUB]
         interpreter.planner.unknown_tester [MISSING PROTECTED]
+        interpreter.planner.assumption_maker [AssumptionMaker]
         interpreter.conniver.matcher [match :as pmatch instantiate has-vars is-ground UNBOUND]
-        interpreter.lisp.data [Cons Symbol lisp-list from-iter equal]
+        interpreter.lisp.data [Symbol from-iter equal]
         interpreter.lisp.errors [PlanningError])
 
 (defclass Alternative []
@@ -96,7 +96,8 @@
           self.set-aside []          ; the alternatives left on backpoints by the last search
           self.dominated {}          ; DOMINATED?'s answers in this planning (session.hy)
           self.started None          ; when this planner began searching (CPU seconds)
-          self.steps 0))             ; steps taken, against max-steps
+          self.steps 0)              ; steps taken, against max-steps
+    (setv self.assumption-maker (AssumptionMaker self)))
 
   ;; ------------------------------------------------------------------
   ;; Entry point
@@ -268,7 +269,7 @@
     (setv self.current #(alt pcs e (get world 0)))
     (when (any (gfor o self.observed (equal o cond)))
       ;; A shortcut's condition: it will have been seen true when the plan runs.
-      (setv e.kind ASSUMPTION e.cond cond e.name (.cgen self "A") e.atype "OBSERVATION")
+      (.take self.assumption-maker e cond "OBSERVATION")
       (return [#("db" alt)]))
     (setv approaches (.approach-list self cond e))
     (setv missing None)
@@ -289,14 +290,13 @@
               ;; 6.2: no ACTION when information is missing and no assumption applies
               (setv approaches (lfor a approaches :if (!= a "ACTION") a))))
         (= approach "ASSUMPTION")
-        (do (setv made (.assume self alt pcs i e cond missing))
+        (do (setv made (.assume self.assumption-maker pcs e cond missing))
             (when made (return [#("db" alt)])))
         (= approach "ACTION")
         (when (not (.unbound-vars? self cond))
           (return (.use-operators self alt pcs i e cond)))))
     (when (and missing (is missing.verdict MISSING) self.hypothesize)
-      (setv e.kind ASSUMPTION e.cond cond e.name (.cgen self "A") e.atype "HYPOTHESIS"
-            e.missing missing.result)
+      (.take self.assumption-maker e cond "HYPOTHESIS" missing.result)
       (return [#("db" alt)]))
     (when (and missing (is missing.verdict MISSING))
       (setv failure (UnknownFailure cond missing.result pcs.name
@@ -352,37 +352,6 @@
     "The UNKNOWN-TESTER's verdict (6.3) on cond, a precondition of pcs, in this step's world."
     (.sync-frame self pcs)
     (.test self.unknown-tester cond (S pcs.name) (get self.current 3)))
-
-  ;; ------------------------------------------------------------------
-  ;; The ASSUMPTION-MAKER (6.4, 6.5)
-
-  (defn assume [self alt pcs i e cond missing]
-    "Try the assumption programs on cond; record an ASSUMPTION entry if one applies."
-    (when (any (gfor f self.forbid (equal f cond))) (return False))
-    (for [#(m mb) (.db.matching-methods self (S "ASSUMPTION") cond {})]
-      (setv r (.run-lisp-method self m mb pcs))
-      (when (is-not r None)
-        ;; An assumption program returns (name TYPE frame).
-        (setv te (get pcs.entries (.entry-index self pcs e)))
-        (setv te.kind ASSUMPTION te.cond cond
-              te.name (str (car r)) te.atype (str (cadr r))
-              te.missing (when missing missing.result))
-        (return True)))
-    False)
-
-  (defn run-lisp-method [self m mb pcs]
-    "Run a Lisp method with its bindings and FRAME bound to the PCS frame's name."
-    (.sync-frame self pcs)
-    (setv #(_ _ e world) self.current)
-    (.db.run-method self m mb {(S "FRAME") (S pcs.name)
-                               (S "PRESENT") world
-                               (S "CONDITION") (instantiate e.cond pcs.bindings)}))
-
-  (defn entry-index [self pcs e]
-    "Where entry e stands now in pcs (LINKAID may have moved entries)."
-    (for [#(k x) (enumerate pcs.entries)]
-      (when (is x e) (return k)))
-    (raise (PlanningError "internal: entry lost from its PCS frame")))
 
   ;; ------------------------------------------------------------------
   ;; ACTION: operators

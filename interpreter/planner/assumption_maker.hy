@@ -1,0 +1,57 @@
+;;; The ASSUMPTION-MAKER (6.4, 6.5): whether a precondition the databases do not
+;;; hold may be taken as satisfied, its planning deferred.  The domain's assumption
+;;; programs decide (filed under ASSUMPTION, pattern-invoked by the precondition:
+;;; CRITICALITY, LOGIC, DOMINANCE, LINKAGE, 6.4.1-6.4.4); the first that returns
+;;; (name TYPE frame) makes the precondition an ASSUMPTION entry of its PCS frame
+;;; (6.6), resting on the observation environments the UNKNOWN-TESTER found.  A
+;;; program may add preconditions to the assumption (LINKAID moves them before it,
+;;; 6.5) -- through the session's primitives, on the frame the planner is at.
+;;;
+;;; Two assumptions are made without a program: a shortcut's condition, taken as
+;;; observed (OBSERVATION, 6.7.2), and the planner's hypotheses (HYPOTHESIS, not in
+;;; the thesis: a plan made only to read which unknown facts it rests on).
+
+(import interpreter.planner.lisp [S car cadr]
+        interpreter.planner.plan [ASSUMPTION]
+        interpreter.conniver.matcher [instantiate]
+        interpreter.lisp.data [equal]
+        interpreter.lisp.errors [PlanningError])
+
+(setv -ASSUMPTION (S "ASSUMPTION") -FRAME (S "FRAME") -PRESENT (S "PRESENT") -CONDITION (S "CONDITION"))
+
+(defn entry-index [pcs e]
+  "Where entry e stands now in pcs (LINKAID may have moved entries)."
+  (for [#(k x) (enumerate pcs.entries)]
+    (when (is x e) (return k)))
+  (raise (PlanningError "internal: entry lost from its PCS frame")))
+
+(defclass AssumptionMaker []
+  "Makes the assumptions of one planner's search."
+  (defn __init__ [self planner]
+    ;; planner: its forbid (conditions not to be assumed), the step it is at
+    ;; (current), its frames (sync-frame) and names (cgen)
+    (setv self.planner planner self.db planner.db))
+
+  (defn assume [self pcs e cond missing]
+    "Try the assumption programs on cond, entry e of pcs; True when one made it an ASSUMPTION."
+    ;; missing: the UNKNOWN-TESTER's verdict on cond
+    (setv planner self.planner)
+    (when (any (gfor f planner.forbid (equal f cond))) (return False))
+    (for [#(m mb) (.matching-methods self.db -ASSUMPTION cond {})]
+      (.sync-frame planner pcs)
+      (setv r (.run-method self.db m mb {-FRAME (S pcs.name) -PRESENT (get planner.current 3)
+                                         -CONDITION (instantiate e.cond pcs.bindings)}))
+      (when (is-not r None)
+        ;; An assumption program returns (name TYPE frame).
+        (.record self (get pcs.entries (entry-index pcs e)) cond (str (car r)) (str (cadr r))
+                 (when missing missing.result))
+        (return True)))
+    False)
+
+  (defn take [self e cond atype [missing None]]
+    "Make entry e an assumption of cond of type atype (OBSERVATION, HYPOTHESIS) in a new A frame."
+    (.record self e cond (.cgen self.planner "A") atype missing))
+
+  (defn record [self e cond name atype missing]
+    "Make entry e the ASSUMPTION name of type atype on cond, resting on the observation environments missing."
+    (setv e.kind ASSUMPTION e.cond cond e.name name e.atype atype e.missing missing)))
