@@ -6,7 +6,7 @@
         interpreter.planner.lisp [car cdr cadr S lisp-items]
         interpreter.planner.domain [Domain]
         interpreter.planner.hierarchical_planner [Planner]
-        interpreter.planner.unknown_tester [UnknownTester]
+        interpreter.planner.unknown_tester [UnknownTester MISSING]
         interpreter.planner.plan [walk-entries alternatives-form outline-text SUB PENDING executes]
         interpreter.conniver.matcher [match :as pmatch instantiate is-var]
         interpreter.conniver.contexts [item-key]
@@ -100,16 +100,9 @@
     index)
 
   (defn unknown-env [self c [present None]]
-    "Run the UNKNOWN theorems on c in the real-world model: [missing? env-or-result]."
-    (setv present (or present (.initial self)))
-    (for [#(m mb) (.interp.db.matching-methods self (S "UNKNOWN") c {})]
-      (setv r (.interp.db.run-method self m mb {(S "FRAME") None (S "PRESENT") present
-                                                (S "CONDITION") c}))
-      (cond
-        (is r None) (return [False None])
-        (and (isinstance r Cons) (in (car r) #("CONCLUSIVE" "INCONCLUSIVE"))) (return [True r])
-        True (return [False r])))
-    [False None])
+    "The UNKNOWN-TESTER on c in the real-world model, outside planning: [missing? env-or-result]."
+    (setv t (.test self.unknown-tester c None (or present (.initial self))))
+    [(is t.verdict MISSING) t.result])
 
   (defn learn [self fact]
     "Make fact true in the real-world model (and forget that it was false)."
