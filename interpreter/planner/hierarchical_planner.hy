@@ -16,9 +16,11 @@
                                   PENDING FACT ASSUMPTION SUB]
         interpreter.planner.unknown_tester [MISSING PROTECTED]
         interpreter.planner.assumption_maker [AssumptionMaker]
+        interpreter.planner.shortcut_generator [add-shortcuts]
         interpreter.conniver.matcher [match :as pmatch instantiate has-vars is-ground UNBOUND]
         interpreter.lisp.data [Symbol from-iter equal]
-        interpreter.lisp.errors [PlanningError])
+        interpreter.lisp.errors [PlanningError]
+        interpreter.lisp.printer [to-string])
 
 (defclass Alternative []
   "One candidate plan for a goal: its tree, its rank threshold and its unknown-failures."
@@ -138,8 +140,11 @@
   (defn shortcuts [self done]
     "Give completed plans their shortcuts (6.7.2), in the phases that make them."
     (when (and done (in self.phase #("MAINGOAL" "LINK")))
-      (import interpreter.planner.shortcut_generator [add-shortcuts])
       (for [alt done] (add-shortcuts self alt))))
+
+  (defn sub-planner [self #** kw]
+    "A new planner in the same session with these options (the SHORTCUT-GENERATOR's plans)."
+    (Planner self.session #** kw))
 
   (defn search-roots [self roots]
     "Search from these plan roots; the completed alternatives."
@@ -562,5 +567,4 @@
 
   (defn show [self x]
     "The printed form of a datum."
-    (import interpreter.lisp.printer [to-string])
     (to-string x)))

@@ -14,7 +14,8 @@
         interpreter.lisp.evaluator [Interpreter show]
         interpreter.lisp.errors [LispRuntimeError]
         interpreter.lisp.builtins.lists [_elements :as -elements]
-        interpreter.lisp.paths [repo-root])
+        interpreter.lisp.paths [repo-root]
+        interpreter.lisp.printer [pretty to-string])
 
 (setv DEFAULT-DOMAIN ["domains/boxes-and-rooms.lisp" "domains/thesis-floor-plan.lisp"])
 
@@ -153,7 +154,6 @@
 
   (defn outline-text [self alts [one-line False]]
     "The outline as text: one line as the thesis prints it, or indented for people."
-    (import interpreter.lisp.printer [pretty to-string])
     (outline-text (.outline self alts) (if one-line to-string pretty)))
 
   ;; ------------------------------------------------------------------

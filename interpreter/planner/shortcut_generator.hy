@@ -8,6 +8,10 @@
 ;;;     room of the fact's CONCLUSIVE observation environment.
 ;;;  3. Improvement: with the fact assumed seen there, the failed operator plans
 ;;;     from the world of that point with fewer actions than the node has left.
+;;;
+;;; The HIERARCHICAL-PLANNER applies it to the plans it completes (and replan.hy to
+;;; the plans it remakes); the shortcut's own plan is made by a planner the given
+;;; one makes (its sub-planner), so that this module does not import the search.
 
 (import interpreter.planner.lisp [car cdr cadr S lisp-items]
         interpreter.planner.plan [Entry CondNode walk-entries executes conclusive-rooms SUB FACT ASSUMPTION SHORTCUT]
@@ -71,10 +75,11 @@
   (setv #(k evs) point #(_ pcs i e) (get evs k))
   (setv left (len (lfor ev (cut evs (+ k 1) None) :if (= (get ev 0) "action") ev)))
   (setv #(ctx added) (.local-world planner alt pcs (+ i 1)))
-  (import interpreter.planner.hierarchical_planner [Planner])
-  (setv sub (Planner planner.session :phase "SHORTCUT" :observed [f.cond]
-                     :labels (dfor a added a "PRESENT") :protect planner.protect
-                     :max_steps planner.max-steps))
+  ;; The planner that met the failure makes the shortcut's planner: the search
+  ;; depends on this module, not this module on the search.
+  (setv sub (.sub-planner planner :phase "SHORTCUT" :observed [f.cond]
+                          :labels (dfor a added a "PRESENT") :protect planner.protect
+                          :max_steps planner.max-steps))
   (setv sub.world ctx)
   (setv root (CondNode "SC" (.cgen planner "SC") f.goal (.make-ex sub f.op f.bindings)))
   (try (setv done (.search-roots sub [root]))
