@@ -156,7 +156,7 @@
   out)
 
 (defn hypothesized [node inst]
-  "The conditions a plan takes as true by HYPOTHESIS (search.hy's hypothesize), by their actions' order."
+  "The conditions a plan takes as true by HYPOTHESIS (hierarchical_planner.hy's hypothesize), by their actions' order."
   ;; Each is needed at the action of its own frame, which comes after that frame's
   ;; subplans: the route to a door comes before the door's state.
   (lfor ex (executes node) e ex.pcs.entries
