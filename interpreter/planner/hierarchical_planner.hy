@@ -355,8 +355,7 @@
 
   (defn unknown [self cond pcs]
     "The UNKNOWN-TESTER's verdict (6.3) on cond, a precondition of pcs, in this step's world."
-    (.sync-frame self pcs)
-    (.test self.unknown-tester cond (S pcs.name) (get self.current 3)))
+    (.test self.unknown-tester cond (S pcs.name) (get self.current 3) (fn [] (.sync-frame self pcs))))
 
   ;; ------------------------------------------------------------------
   ;; ACTION: operators

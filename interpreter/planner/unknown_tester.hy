@@ -37,11 +37,13 @@
   (defn __init__ [self db]
     (setv self.db db))
 
-  (defn test [self cond frame present]
+  (defn test [self cond frame present [prepare None]]
     "The verdict of the first UNKNOWN theorem matching cond, run with FRAME and PRESENT bound."
     ;; FRAME: the PCS frame being planned (NIL outside planning); PRESENT: the world
-    ;; model the condition is asked of.
+    ;; model the condition is asked of; prepare: called before a theorem runs (the
+    ;; planner fills the frame it reads only then: most conditions have no theorem).
     (for [#(m mb) (.matching-methods self.db -UNKNOWN cond {})]
+      (when prepare (prepare))
       (setv r (.run-method self.db m mb {-FRAME frame -PRESENT present -CONDITION cond}))
       (return
         (cond
