@@ -34,7 +34,7 @@
           self.goals []              ; the main goals of the run, as typed
           self.replans []            ; (MG-name outline) of each replanned plan (7.3)
           ;; Not in the thesis: a main goal's plan is replaced by a route set aside on a
-          ;; backpoint that ends with at least this many fewer actions (search.hy).
+          ;; backpoint that ends with at least this many fewer actions (hierarchical_planner.hy).
           self.shorten 2
           self.unmet [])             ; goals left unsatisfied, with why
     (setv self.observer (Observer session answers transcript)

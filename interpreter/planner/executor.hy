@@ -7,7 +7,7 @@
 
 (import interpreter.planner.lisp [lisp-items]
         interpreter.planner.plan [SUB SHORTCUT executes-ex]
-        interpreter.planner.search [Planner]
+        interpreter.planner.hierarchical_planner [Planner]
         interpreter.conniver.matcher [instantiate has-vars is-ground]
         interpreter.lisp.errors [HairryError PlanningError]
         interpreter.planner.operators [ActionRefused]

@@ -6,7 +6,7 @@
 
 (import interpreter.planner.lisp [car]
         interpreter.planner.plan [conclusive-rooms hypothesized]
-        interpreter.planner.search [Planner]
+        interpreter.planner.hierarchical_planner [Planner]
         interpreter.planner.executor [ExecutionError]
         interpreter.conniver.matcher [instantiate]
         interpreter.lisp.errors [PlanningError]

@@ -5,7 +5,7 @@
 
 (import interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [plan-actions]
-        interpreter.planner.search [Planner]
+        interpreter.planner.hierarchical_planner [Planner]
         interpreter.conniver.matcher [instantiate]
         interpreter.lisp.data [Symbol lisp-list]
         interpreter.lisp.errors [PlanningError]

@@ -5,7 +5,8 @@
 (import os
         interpreter.planner.lisp [car cdr cadr S lisp-items]
         interpreter.planner.domain [Domain]
-        interpreter.planner.search [Planner]
+        interpreter.planner.hierarchical_planner [Planner]
+        interpreter.planner.unknown_tester [UnknownTester MISSING]
         interpreter.planner.plan [walk-entries alternatives-form outline-text SUB PENDING executes]
         interpreter.conniver.matcher [match :as pmatch instantiate is-var]
         interpreter.conniver.contexts [item-key]
@@ -14,7 +15,8 @@
         interpreter.lisp.printer [show]
         interpreter.lisp.errors [LispRuntimeError]
         interpreter.lisp.builtins.lists [_elements :as -elements]
-        interpreter.lisp.paths [repo-root])
+        interpreter.lisp.paths [repo-root]
+        interpreter.lisp.printer [pretty to-string])
 
 (setv DEFAULT-DOMAIN ["domains/boxes-and-rooms.lisp" "domains/thesis-floor-plan.lisp"])
 
@@ -42,6 +44,7 @@
     (for [f (or domain-files (lfor f DEFAULT-DOMAIN (os.path.join root f)))]
       (.load self.interp f))
     (setv self.domain (Domain self.interp)
+          self.unknown-tester (UnknownTester self.interp.db)
           self.planner None
           self.planning-seconds 0.0  ; CPU time spent searching for plans
           self.max-seconds None      ; a CPU limit for each planning, if any (--max-seconds)
@@ -99,16 +102,9 @@
     index)
 
   (defn unknown-env [self c [present None]]
-    "Run the UNKNOWN theorems on c in the real-world model: [missing? env-or-result]."
-    (setv present (or present (.initial self)))
-    (for [#(m mb) (.interp.db.matching-methods self (S "UNKNOWN") c {})]
-      (setv r (.interp.db.run-method self m mb {(S "FRAME") None (S "PRESENT") present
-                                                (S "CONDITION") c}))
-      (cond
-        (is r None) (return [False None])
-        (and (isinstance r Cons) (in (car r) #("CONCLUSIVE" "INCONCLUSIVE"))) (return [True r])
-        True (return [False r])))
-    [False None])
+    "The UNKNOWN-TESTER on c in the real-world model, outside planning: [missing? env-or-result]."
+    (setv t (.test self.unknown-tester c None (or present (.initial self))))
+    [(is t.verdict MISSING) t.result])
 
   (defn learn [self fact]
     "Make fact true in the real-world model (and forget that it was false)."
@@ -159,7 +155,6 @@
 
   (defn outline-text [self alts [one-line False]]
     "The outline as text: one line as the thesis prints it, or indented for people."
-    (import interpreter.lisp.printer [pretty to-string])
     (outline-text (.outline self alts) (if one-line to-string pretty)))
 
   ;; ------------------------------------------------------------------
