@@ -123,7 +123,14 @@ def test_box_by_a_door_is_planned_before_boxes_together():
     assert r.satisfied()
 
 
-def test_planning_stops_at_its_cpu_limit():
+def test_planning_stops_at_its_cpu_limit(monkeypatch):
+    # A clock that moves a second a reading: the limit is past at the first check, whatever
+    # the machine's load (with the real clock, a fast first planning could end before it).
+    import itertools
+    import time
+
+    ticks = itertools.count()
+    monkeypatch.setattr(time, "process_time", lambda: float(next(ticks)))
     r = solve(["(nextto box5 box2)"], None, world("example-1.lisp"), max_seconds=0.0001)
     assert not r.ok
     (goal, why), = r.run.unmet
