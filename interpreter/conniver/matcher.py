@@ -30,17 +30,25 @@ class _Unbound:
 UNBOUND = _Unbound()
 
 
+DESCENTS = 1024  # sublist descents of the matcher paid to the step limit at once
+
+
 class MatchEnv:
     """What a match needs from the outside world: dynamic values and predicate calls."""
 
     def __init__(self, lookup: Optional[Callable[[Symbol], Any]] = None,
                  preds: Optional[Dict[str, Callable[[Any], Any]]] = None,
-                 apply: Optional[Callable[[Any, list], Any]] = None, memo: Any = None) -> None:
+                 apply: Optional[Callable[[Any, list], Any]] = None, memo: Any = None,
+                 charge: Optional[Callable[[int], None]] = None) -> None:
         self._lookup = lookup
         self.preds = preds if preds is not None else {}
         self._apply = apply
         self.memo = memo                     # a RestrictionMemo: Lisp predicates' kept answers
         self.names: Dict[str, Symbol] = {}   # ?X / =?X -> X, so matching makes no new Symbols
+        # Descents into sublists, paid to the interpreter's step limit DESCENTS at a time: a
+        # pattern that shares its parts is walked as a tree, and would otherwise be unbounded.
+        self.charge = charge
+        self.descents = 0
 
     def lookup(self, name: Symbol) -> Any:
         """The dynamic value of `name`, or UNBOUND."""
@@ -154,7 +162,7 @@ def interp_env(interp: Any, memo: Any = None) -> MatchEnv:
                 return interp.lookup(name)
             except HairryError:
                 return UNBOUND
-    return MatchEnv(lookup=lookup, apply=interp.apply, memo=memo)
+    return MatchEnv(lookup=lookup, apply=interp.apply, memo=memo, charge=getattr(interp, "charge", None))
 
 
 def _m(p: Any, d: Any, b: dict, env: MatchEnv) -> bool:
@@ -182,6 +190,11 @@ def _m(p: Any, d: Any, b: dict, env: MatchEnv) -> bool:
                     return False
                 dc = d.car
                 if tc is Cons:
+                    if env.charge is not None:
+                        env.descents += 1
+                        if env.descents == DESCENTS:
+                            env.descents = 0
+                            env.charge(DESCENTS)
                     if not _m(car, dc, b, env):
                         return False
                 elif not (car is dc or (type(dc) is tc and car == dc)):
