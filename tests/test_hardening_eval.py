@@ -262,11 +262,15 @@ def test_a_method_result_the_planner_cannot_use_is_a_lisp_error(tmp_path, capsys
     assert expected in err and "internal error" not in err and "Traceback" not in err, err
 
 
-def test_a_search_with_a_pattern_that_shares_its_parts_stops_at_the_step_limit():
-    """The matcher walks a shared pattern as a tree: 2**30 leaves against a fact of the same parts pay steps."""
+@pytest.mark.parametrize("call", ["(HERE (LIST 'P (LIST A 'Y)) INITIAL)", "(FETCH (LIST 'P (LIST A 'Y)))",
+                                  "(PRESENT (LIST 'P (LIST A 'Y)))", "(GETALL (LIST 'P (LIST A 'Y)))",
+                                  "(FETCH (LIST 'P (LIST A '?Y)))"])
+def test_a_search_with_a_pattern_that_shares_its_parts_is_bounded(call):
+    """A pattern of 2**30 leaves as a tree, against a fact of the same parts: a value, or the step limit."""
     interp = Interpreter(max_steps=200_000)
     interp.eval_text("(SETQ A 'X) (DO ((I 0 (1+ I))) ((= I 30)) (SETQ A (LIST A A)))"
                      " (ADD (LIST 'P (LIST A A)) INITIAL)")
-    with pytest.raises(HairryErrorType) as e:
-        interp.eval_text("(HERE (LIST 'P (LIST A 'Y)) INITIAL)")
-    assert "evaluation step limit of 200000 reached" in e.value.message
+    try:
+        interp.eval_text(call)
+    except HairryErrorType as e:
+        assert "evaluation step limit of 200000 reached" in e.message

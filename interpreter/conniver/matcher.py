@@ -90,7 +90,10 @@ def is_var(x: Any) -> bool:
 def is_ground(x: Any) -> bool:
     """True if `x` holds no pattern variable (?X, =?X, a lone ?) and no (!R ...) restriction."""
     # is_var inline, along each list's cdr: the planner asks this of every goal it matches.
+    # Past PATTERN_CELLS sublists, each shared cell is walked once (a shared pattern's tree
+    # can be exponentially larger than its cells).
     stack = [x]
+    pushed = 0
     while stack:
         y = stack.pop()
         while type(y) is Cons:
@@ -102,10 +105,34 @@ def is_ground(x: Any) -> bool:
                     return False
             elif ta is Cons:
                 stack.append(a)
+                pushed += 1
+                if pushed == PATTERN_CELLS:
+                    return not _any_atom(x, _unground_atom)
             y = y.cdr
         if type(y) is Symbol and (y[:1] == "?" or y[:2] == "=?"):
             return False
     return True
+
+
+def _unground_atom(a: Any) -> bool:
+    """True for an atom that makes a pattern not ground: a variable or !R."""
+    return type(a) is Symbol and (a[:1] == "?" or a[:2] == "=?" or a == "!R")
+
+
+def _any_atom(x: Any, test: Callable[[Any], bool]) -> bool:
+    """True when `test` holds of some atom of `x`, each shared cell walked once (a DAG, not a tree)."""
+    seen = set()
+    stack = [x]
+    while stack:
+        y = stack.pop()
+        if type(y) is Cons:
+            if id(y) not in seen:
+                seen.add(id(y))
+                stack.append(y.cdr)
+                stack.append(y.car)
+        elif y is not None and test(y):
+            return True
+    return False
 
 
 def restriction(p: Cons):
@@ -350,8 +377,9 @@ def _names_var(x: Any) -> bool:
 def has_vars(x: Any) -> bool:
     """True when pattern_vars(x) would name a variable: some ?X or =?X occurs (a lone ? does not count)."""
     # pattern_vars without the dict and the Symbols, _names_var inline: the planner asks
-    # this of every condition.
+    # this of every condition.  Past PATTERN_CELLS sublists, as in is_ground.
     stack = [x]
+    pushed = 0
     while stack:
         y = stack.pop()
         while type(y) is Cons:
@@ -363,6 +391,9 @@ def has_vars(x: Any) -> bool:
                     return True
             elif ta is Cons:
                 stack.append(a)
+                pushed += 1
+                if pushed == PATTERN_CELLS:
+                    return _any_atom(x, _names_var)
             y = y.cdr
         if _names_var(y):
             return True
