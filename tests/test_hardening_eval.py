@@ -264,7 +264,7 @@ def test_a_method_result_the_planner_cannot_use_is_a_lisp_error(tmp_path, capsys
 
 @pytest.mark.parametrize("call", ["(HERE (LIST 'P (LIST A 'Y)) INITIAL)", "(FETCH (LIST 'P (LIST A 'Y)))",
                                   "(PRESENT (LIST 'P (LIST A 'Y)))", "(GETALL (LIST 'P (LIST A 'Y)))",
-                                  "(FETCH (LIST 'P (LIST A '?Y)))"])
+                                  "(FETCH (LIST 'P (LIST A '?Y)))", "(!= (LIST 'P (LIST A '?Y)))"])
 def test_a_search_with_a_pattern_that_shares_its_parts_is_bounded(call):
     """A pattern of 2**30 leaves as a tree, against a fact of the same parts: a value, or the step limit."""
     interp = Interpreter(max_steps=200_000)

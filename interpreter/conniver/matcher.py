@@ -323,6 +323,11 @@ def _inst(p: Any, b: dict, env: MatchEnv) -> Any:
         c = car[:1]
         new_car = _inst_var(car, b, env) if c == "?" or c == "=" else car
     elif tc is Cons:
+        if env.charge is not None:   # paid to the step limit, as in _m
+            env.descents += 1
+            if env.descents == DESCENTS:
+                env.descents = 0
+                env.charge(DESCENTS)
         new_car = _inst(car, b, env)
     else:
         new_car = car
