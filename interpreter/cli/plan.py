@@ -127,7 +127,7 @@ def _check_found(plans, args, found):
 
 
 def _plan_json(session, alts, reasons=False, args=None, found=None):
-    """The JSON object of one planned goal (issue 4's shape); its reasons and explanations if asked."""
+    """The JSON object of one planned goal; its reasons and explanations if asked."""
     from interpreter.planner.plan import plan_actions, plan_assumptions, plan_shortcuts
     from interpreter.conniver.matcher import instantiate
 

@@ -76,7 +76,7 @@ class RunResult:
         return self.ok
 
     def as_json(self) -> dict:
-        """The object `--json` prints (issue 5's shape)."""
+        """The object `--json` prints."""
         r = self.run
         return {
             "goals": [to_string(g) for g in self.goals],
