@@ -189,14 +189,15 @@ class PlanningRepl(Repl):
     def _open(self) -> None:
         """Load the domain and read the world and answers files (InputFileError if one cannot be read)."""
         check_readable(self.domain, "domain file")
-        check_readable([self.world_file], "world file")
-        check_readable([self.answers_file], "answers file")
+        # Read before the session is made, so that an unreadable file is reported first.
+        world_text = None if self.world_file is None else read_input(self.world_file, "world file")
+        answers_text = None if self.answers_file is None else read_input(self.answers_file, "answers file")
         self._fresh()
-        if self.world_file is not None:
+        if world_text is not None:
             from interpreter.world.simulator import World
-            World.from_file(self.world_file, list(self.planning.initial().facts()))  # its errors, now
-        if self.answers_file is not None:
-            self.script = ScriptAnswers.from_text(read_input(self.answers_file, "answers file"), self.answers_file)
+            World.from_text(world_text, list(self.planning.initial().facts()), self.world_file)  # its errors, now
+        if answers_text is not None:
+            self.script = ScriptAnswers.from_text(answers_text, self.answers_file)
 
     # ---------------------------------------------------------- the loop
 
