@@ -129,3 +129,22 @@ def add_lisp_limits(p: argparse.ArgumentParser) -> None:
                shown_default=DEFAULT_MAX_DEPTH)
     add_number(p, "--max-eval-steps", int, 1, 10**12, "limit on the steps of each top-level Lisp evaluation",
                shown_default=DEFAULT_MAX_STEPS)
+
+
+def add_planning_options(p: argparse.ArgumentParser) -> None:
+    """--thesis and --trace N, the planning system's policy and trace (read them with planning_options)."""
+    # SUPPRESS: a subcommand's parser must not overwrite `hairry --thesis cmd` with its default.
+    p.add_argument("--thesis", action="store_true", default=argparse.SUPPRESS,
+                   help="run the thesis's own system: every extension of the policy off (docs/fidelity.md)")
+    add_number(p, "--trace", int, 0, 3,
+               "write what each component does to stderr: 1 its decisions, 2 the search's steps, "
+               "3 every database lookup", shown_default=0)
+
+
+def planning_options(args: argparse.Namespace) -> dict:
+    """The policy and trace of the options, as Session keywords."""
+    from interpreter.planner.policy import Policy
+    from interpreter.planner.trace import Trace
+
+    policy = Policy.thesis() if getattr(args, "thesis", False) else Policy()
+    return {"policy": policy, "trace": Trace(getattr(args, "trace", 0))}

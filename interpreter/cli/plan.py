@@ -3,7 +3,8 @@
 import argparse
 import json
 
-from interpreter.cli.options import Command, add_domain_option, check_readable, add_lisp_limits, add_search_limit, make_interpreter
+from interpreter.cli.options import (Command, add_domain_option, check_readable, add_lisp_limits, add_planning_options,
+                                     add_search_limit, make_interpreter, planning_options)
 from interpreter.lisp.errors import PlanningError
 from interpreter.lisp.interrupts import pass_on
 from interpreter.lisp.printer import pretty, to_string
@@ -25,6 +26,7 @@ def _configure(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--one-line", action="store_true", help="print each outline on one line, as the thesis does")
     add_search_limit(p)
+    add_planning_options(p)
     add_lisp_limits(p)
 
 
@@ -188,7 +190,7 @@ def plan_command(args: argparse.Namespace) -> int:
     from interpreter.planner.session import Session
     goals = parse_goals(args.goals)
     check_readable(args.domain, "domain file")
-    session = Session(args.domain, make_interpreter(args))
+    session = Session(args.domain, make_interpreter(args), **planning_options(args))
     plans, objects, found = [], [], set()
     for g in goals:
         alts = _plan_one(session, g, args.max_steps)

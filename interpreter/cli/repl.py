@@ -14,7 +14,8 @@ import argparse
 from typing import Any, Callable, List, Optional, TextIO
 
 from interpreter.world.answers import ScriptAnswers, TerminalAnswers
-from interpreter.cli.options import EX_OK, Command, add_lisp_limits, exit_status, add_search_limit, check_readable, make_interpreter
+from interpreter.cli.options import (EX_OK, Command, add_lisp_limits, add_planning_options, exit_status, add_search_limit,
+                                     check_readable, make_interpreter, planning_options)
 from interpreter.lisp.data import Cons
 from interpreter.lisp.errors import HairryError, IncompleteInput
 from interpreter.lisp.interrupts import pass_on
@@ -66,6 +67,7 @@ def configure(p: argparse.ArgumentParser) -> None:
                         help="answer the robot from this script of yes/no lines (used up across runs)")
     p.add_argument("--clock", action="store_true", help="stamp each transcript line with the clock")
     add_search_limit(p, ", per planning")
+    add_planning_options(p)
 
 
 class _AfterHeader:
@@ -97,10 +99,13 @@ class PlanningRepl(Repl):
     def __init__(self, domain: Optional[List[str]] = None, world_file: Optional[str] = None,
                  answers_file: Optional[str] = None, stdin: TextIO = None, stdout: TextIO = None,
                  stderr: TextIO = None, max_steps: int = 20000, clock: bool = False,
-                 make_interp: Optional[Callable[[], Any]] = None) -> None:
+                 make_interp: Optional[Callable[[], Any]] = None,
+                 planning: Optional[Callable[[], dict]] = None) -> None:
         super().__init__(None, stdin, stdout, stderr)
         # Each session gets a fresh Interpreter from make_interp (the Lisp limits); None: the defaults.
         self.make_interp = make_interp or (lambda: None)
+        # ... and its policy and trace from planning (Session keywords); None: the defaults.
+        self.planning_options = planning or (lambda: {})
         self.domain, self.world_file, self.answers_file = domain, world_file, answers_file
         self.max_steps, self.clock = max_steps, clock
         self.own_output = stdout is not None  # Lisp output goes to the given stream too
@@ -181,7 +186,7 @@ class PlanningRepl(Repl):
         import hy  # noqa: F401  -- the planning system is written in Hy
         from interpreter.planner.session import Session
 
-        self._adopt(Session(self.domain, self.make_interp()))
+        self._adopt(Session(self.domain, self.make_interp(), **self.planning_options()))
         self.last = None
         if self.script is not None:
             self.script.rewind()
@@ -295,7 +300,8 @@ class PlanningRepl(Repl):
         out = _AfterHeader(self.stdout, 1 + len(goals))  # the header and goals are on the screen
         try:
             result = solve([to_string(g) for g in goals], self.domain, self.world_file, answers,
-                           out, self.clock, self.max_steps, interp=self.make_interp())
+                           out, self.clock, self.max_steps, interp=self.make_interp(),
+                           **self.planning_options())
         except KeyboardInterrupt:
             self.stdout.write("\n")
             self.complain("interrupted: the run is abandoned; the world is as it was before it")
@@ -481,7 +487,8 @@ def repl_command(args: argparse.Namespace) -> int:
     """Start the planning REPL with the options in args (absent ones take their defaults)."""
     return PlanningRepl(getattr(args, "domain", None), getattr(args, "world", None),
                         getattr(args, "answers", None), max_steps=getattr(args, "max_steps", 20000),
-                        clock=getattr(args, "clock", False), make_interp=lambda: make_interpreter(args)).run()
+                        clock=getattr(args, "clock", False), make_interp=lambda: make_interpreter(args),
+                        planning=lambda: planning_options(args)).run()
 
 
 def _configure_repl(p: argparse.ArgumentParser) -> None:

@@ -14,7 +14,7 @@ import time
 from typing import List, Optional
 
 from interpreter.world.answers import ScriptAnswers, TerminalAnswers, WorldAnswers
-from interpreter.cli.options import Command, RunLimitError, add_domain_option, check_readable, add_lisp_limits, add_number, add_search_limit, make_interpreter
+from interpreter.cli.options import Command, RunLimitError, add_domain_option, check_readable, add_lisp_limits, add_number, add_planning_options, add_search_limit, make_interpreter, planning_options
 from interpreter.lisp.errors import HairryError, PlanningError
 from interpreter.lisp.interrupts import RunTimeUp, cpu_time_bound, pass_on
 from interpreter.lisp.paths import read_input, repo_root
@@ -46,6 +46,7 @@ def _common(p: argparse.ArgumentParser) -> None:
                "the bound on the whole run's CPU seconds; reaching it ends the run, its goals unmet (exit 1)",
                default=None, metavar="S",
                shown_default=f"{RUN_SECONDS_BASE:g} + {RUN_SECONDS_PER_GOAL:g} per goal, at most {RUN_SECONDS_MOST:g}")
+    add_planning_options(p)
     add_lisp_limits(p)
 
 
@@ -95,8 +96,11 @@ class RunResult:
 
 def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file: Optional[str] = None,
           answers=None, out=None, clock: bool = False, max_steps: int = 20000,
-          max_seconds: Optional[float] = 60.0, interp=None, run_seconds: Optional[float] = None) -> RunResult:
+          max_seconds: Optional[float] = 60.0, interp=None, run_seconds: Optional[float] = None,
+          policy=None, trace=None) -> RunResult:
     """Run the goals on a fresh session (in interp, if given); answers default to the world file's.
+
+    policy and trace are the Session's (None: the default policy, no trace).
 
     The run stops with RunLimitError after run_seconds of CPU time (None: default_run_seconds).
     """
@@ -109,7 +113,7 @@ def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file:
     start = time.perf_counter()
     goals = parse_goals(goal_texts)
     check_readable(domain, "domain file")
-    session = Session(domain or None, interp)
+    session = Session(domain or None, interp, policy, trace)
     session.max_seconds = max_seconds
     world = None
     if world_file is not None:
@@ -199,7 +203,7 @@ def solve_command(args: argparse.Namespace) -> int:
     answers = _answers_from(args.answers) if args.answers else None
     out = None if args.json else sys.stdout
     result = solve(args.goals, args.domain, args.world, answers, out, args.clock, args.max_steps,
-                   args.max_seconds, make_interpreter(args), args.run_seconds)
+                   args.max_seconds, make_interpreter(args), args.run_seconds, **planning_options(args))
     return _finish(result, args)
 
 
@@ -210,7 +214,7 @@ def example_command(args: argparse.Namespace) -> int:
     goals, world = example_spec(args.number)
     out = None if args.json else sys.stdout
     result = solve(goals, None, world, None, out, args.clock, args.max_steps, args.max_seconds,
-                   make_interpreter(args), args.run_seconds)
+                   make_interpreter(args), args.run_seconds, **planning_options(args))
     return _finish(result, args)
 
 

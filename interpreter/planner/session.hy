@@ -5,6 +5,8 @@
 (import os
         interpreter.planner.lisp [car cdr cadr S lisp-items]
         interpreter.planner.domain [Domain]
+        interpreter.planner.policy [Policy]
+        interpreter.planner.trace [Trace]
         interpreter.planner.hierarchical_planner [Planner]
         interpreter.planner.unknown_tester [UnknownTester MISSING]
         interpreter.planner.plan [walk-entries alternatives-form outline-text SUB PENDING executes]
@@ -37,8 +39,10 @@
 
 (defclass Session []
   "One Lisp world with a domain loaded, and the planner working in it."
-  (defn __init__ [self [domain-files None] [interp None]]
-    (setv self.interp (or interp (Interpreter)))
+  (defn __init__ [self [domain-files None] [interp None] [policy None] [trace None]]
+    (setv self.interp (or interp (Interpreter))
+          self.policy (or policy (Policy))   ; what the system does beyond the thesis
+          self.trace (or trace (Trace)))     ; what each component says on stderr (--trace)
     (setv root (repo-root))
     ;; Each domain file LOADs the lib/ files it needs, relative to itself.
     (for [f (or domain-files (lfor f DEFAULT-DOMAIN (os.path.join root f)))]
