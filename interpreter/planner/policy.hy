@@ -43,7 +43,7 @@
            "Going to look")
     (Field "retry_budget" 2 0
            "search steps, in step limits, that a run's failed plannings during execution after a look may spend"
-           "Going to look")
+           "Planning that failed is not repeated, and retries are budgeted")
     (Field "hypothesize_where_to_look" True False
            "look first for the facts a hypothetical plan (every unknown taken as true) rests on"
            "Where to look: the facts a hypothetical plan rests on")
@@ -58,7 +58,7 @@
            "Where to look: the facts a hypothetical plan rests on")
     (Field "avoid_stranding" True False
            "a plan after which no link to another plan of its class could be planned waits"
-           "Looking before a plan that strands the robot")
+           "Not shutting itself in")
     (Field "look_before_stranding" True False
            "look for the facts the other links lack before running a plan that strands the robot"
            "Looking before a plan that strands the robot")
@@ -70,46 +70,46 @@
            "A saved link is stale when a fact it found is false now")
     (Field "link_not_assuming_own_goal" True False
            "a link into a plan may not assume that plan's own goal holds"
-           "Links")
+           "Not shutting itself in")
     (Field "prefer_fewest_known_actions" True False
            "among the shortest links, prefer the subplan with the fewest actions as far as the world is known now"
-           "Links")
+           "Among the shortest links, the fewest actions as the world is known now")
     (Field "chain_intermediate_models" True False
            "the model left by an earlier plan is built on the model that plan was planned in"
            "Intermediate models of a chain of plans")
     (Field "overlay_objects" True False
            "each object of a goal stands where its own last plan leaves it"
-           "Intermediate models of a chain of plans")
+           "Each object where its own last plan leaves it")
     (Field "backpoint_shortening" 2 None
            "after a plan is found, search the routes set aside on backpoints that could end this many operators shorter (None: not)"
-           "Routes set aside on a backpoint")
+           "Routes set aside on a backpoint that end shorter")
     (Field "transpose_after" 500 None
            "after this many search steps, drop routes that reach a condition another route has planned (None: never)"
-           "Transposed routes")
+           "Transposed routes are dropped in a large search")
     (Field "look_at_unknown_goals" True False
            "when no link can be planned, look first at a goal of unknown truth"
-           "Goals of unknown truth")
+           "A goal of unknown truth is looked at when no link can be planned")
     (Field "relax_protections" True False
            "when no plan keeps every satisfied goal's protection, set them aside, least critical first, then all"
-           "Protections set aside during execution")
+           "Protection set aside during execution")
     (Field "restore_rounds" 3 0
            "rounds of planning again, after each class, for goals that no longer hold"
-           "Goals undone are planned again")
+           "Protection set aside during execution")
     (Field "remember_failed_plannings" True False
            "a planning during execution that failed is not repeated in the same model"
-           "Failed plannings are not repeated")
+           "Planning that failed is not repeated, and retries are budgeted")
     (Field "forbid_unmakeable_assumptions" True False
            "an assumption known false that no plan can make true is not made again"
-           "Failed plannings are not repeated")
+           "An assumption that cannot be made good is not made again")
     (Field "link_rounds" 3 3
            "linking rounds a main goal may take, replanned once for a link"
-           "Bounds" "bound")
+           "Bounded linking" "bound")
     (Field "max_execution_depth" 8 8
            "how deep plannings during execution may nest"
-           "Bounds" "bound")
+           "Bounded execution planning" "bound")
     (Field "max_precondition_rounds" 8 8
            "attempts to meet an action's preconditions"
-           "Bounds" "bound")))
+           "Bounded execution planning" "bound")))
 
 (setv NAMES (tuple (gfor f FIELDS f.name)))
 
@@ -141,7 +141,7 @@
     (Policy #** (| (dfor n NAMES n (getattr self n)) values)))
 
   (defn off [self]
-    "The extensions this policy turns off, by name."
+    "Bounded execution planning"
     (lfor f FIELDS :if (and (= f.kind "extension") (= (getattr self f.name) f.thesis)) f.name))
 
   (defn __eq__ [self other]

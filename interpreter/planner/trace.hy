@@ -16,7 +16,7 @@
     ;; out: where the lines go (None: sys.stderr at the time of writing, so that a
     ;; test's capture or a redirected stderr gets them)
     (when (not-in level LEVELS)
-      (raise (ValueError f"trace level {level!r}: give one of 0, 1, 2, 3")))
+      (raise (ValueError f"trace level {(repr level)}: give one of 0, 1, 2, 3")))
     (setv self.level level self.out out self.depth 0)
     None)
 
@@ -27,7 +27,7 @@
   (defn say [self level tag text]
     "Write text as a line of tag's at this level, when the trace goes that deep."
     (when (>= self.level level)
-      (when (not-in tag TAGS) (raise (ValueError f"trace tag {tag!r} is not one of {TAGS}")))
+      (when (not-in tag TAGS) (raise (ValueError f"trace tag {(repr tag)} is not one of {TAGS}")))
       (.write (or self.out sys.stderr)
               (+ (.ljust tag TAG-WIDTH) " " (* "  " self.depth) text "\n"))))
 
