@@ -34,8 +34,9 @@
           self.goals []              ; the main goals of the run, as typed
           self.replans []            ; (MG-name outline) of each replanned plan (7.3)
           ;; Not in the thesis: a main goal's plan is replaced by a route set aside on a
-          ;; backpoint that ends with at least this many fewer actions (hierarchical_planner.hy).
-          self.shorten 2
+          ;; backpoint that ends with at least this many fewer actions (hierarchical_planner.hy;
+          ;; None: not).
+          self.shorten session.policy.backpoint-shortening
           self.unmet [])             ; goals left unsatisfied, with why
     (setv self.observer (Observer session answers transcript)
           self.executor (Executor self)
@@ -102,7 +103,7 @@
     ;; Not in the thesis: a later plan may undo an earlier goal (its protection only
     ;; covers what was planned together), or a goal's plan may have failed.
     (setv tried (set))
-    (for [_ (range 3)]
+    (for [_ (range self.session.policy.restore-rounds)]
       (setv broken (lfor g goals :if (and (!= (.session.known self g) "TRUE")
                                           (not-in (.show self g) tried)) g))
       (when (not broken) (return))
@@ -129,7 +130,7 @@
 
   (defn execute-class [self mgs]
     "Link and execute the class's plans one at a time (chapter 8)."
-    (setv source "INITIAL" rounds 0 looks 0)
+    (setv source "INITIAL" rounds 0 looks 0 policy self.session.policy)
     (while True
       (setv pending (lfor mg mgs :if (not (or mg.executed mg.failed)) mg))
       (when (not pending) (break))
@@ -137,14 +138,15 @@
       ;; Each round links or gives up on a goal, or replans one (once); more rounds
       ;; than that would be a loop.
       (+= rounds 1)
-      (when (or (not avail) (> rounds (* 3 (len mgs))))
+      (when (or (not avail) (> rounds (* policy.link-rounds (len mgs))))
         (for [mg pending]
           (.say self f"NO LINK FOUND FOR {mg.name} {(.show self mg.goal)}")
           (.append self.unmet #(mg.goal "no link into its plan could be found"))
           (setv mg.failed True))
         (break))
       (setv choice (.linker.choose self avail source :pending pending))
-      (when (and (or (is choice None) choice.look-first) (< looks self.looker.max-looks)
+      (when (and policy.go-to-look (or (is choice None) choice.look-first)
+                 (< looks self.looker.max-looks)
                  (.looker.look-for self (+ (.unknown-goals self avail) self.linker.wanted) 0))
         ;; Not in the thesis: no link could be planned for want of facts the robot
         ;; cannot see from here; it has gone where one can be seen, and links again.
@@ -187,7 +189,9 @@
     ;; Not in the thesis: when no link can be planned, such a goal is looked at first,
     ;; as plan-or-look looks at a main goal's own truth first: seen to hold, its plan
     ;; and its link are dropped.
-    (lfor mg mgs :if (= (.session.known self mg.goal) "UNKNOWN") mg.goal))
+    (if self.session.policy.look-at-unknown-goals
+        (lfor mg mgs :if (= (.session.known self mg.goal) "UNKNOWN") mg.goal)
+        []))
 
   (defn replan [self mg alt broken]
     "Replan the part of the linked subplan that rests on the assumptions the link broke (7.3)."

@@ -122,7 +122,8 @@
                   (setv pick (get (lfor #(l c) graded :if (= l least) c) 0)))
                 ;; Not in the thesis: every plan strands the robot, and some link failed
                 ;; for want of facts; the caller looks for them before running this one.
-                (when self.wanted (setv look-first True)))))
+                (when (and self.wanted self.session.policy.look-before-stranding)
+                  (setv look-first True)))))
     (setv #(_ mg alt la name broken) pick)
     (.say self.transcript f"LINKS SUCCESSFULLY PLANNED ({name})")
     ;; A goal is replanned once; after that its link is taken as it is.
@@ -148,8 +149,8 @@
 
   (defn strands? [self mg alt link mgs]
     "0 if after link and alt every other plan of mgs can be linked; 2 if one linkable now cannot, else 1."
-    (setv others (lfor m mgs :if (is-not m mg) m))
-    (when (not others) (return 0))
+    (setv others (lfor m mgs :if (is-not m mg) m) policy self.session.policy)
+    (when (or (not others) (not policy.avoid-stranding)) (return 0))
     ;; The world the plan leaves, as the plan expects it (6.9.2's OUT-WORLD), with
     ;; the real world under it; nothing is asked about a world not yet there.
     (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps 3000))
@@ -166,6 +167,8 @@
         (when (and goals (or (= level 0) (.linkable-now? self m goals))
                    (not (any (gfor g goals (.session.interp.db.here-item self g ctx))))
                    (not (any (gfor g goals (.can-link? self g ctx [m.goal])))))
+          ;; Without the grades, the first plan cut off is the verdict.
+          (when (not policy.stranding-grades) (return 1))
           (if (.linkable-now? self m goals) (return 2) (setv level 1))))
       (finally (setv frames.counter counter)))
     level)
@@ -185,7 +188,7 @@
     ;; Not in the thesis: a link into a plan may not assume that plan's own goal holds
     ;; (a door to be opened, assumed open to pass through on the way to open it).
     (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps 3000
-                           :forbid forbid))
+                           :forbid (if self.session.policy.link-not-assuming-own-goal forbid [])))
     (try (.plannable? planner "LINK" goal world)
          (except [PlanningError] False)))
 
@@ -210,7 +213,9 @@
     (setv single (lfor o options :if (= (len (. (get o 0) alts)) 1) o))
     ;; Ties left are broken by what is known now (our reading, docs/fidelity.md):
     ;; the subplan expected to need the fewest actions.
-    (min (or single options) :key (fn [o] (.option-cost self (get o 1)))))
+    (if self.session.policy.prefer-fewest-known-actions
+        (min (or single options) :key (fn [o] (.option-cost self (get o 1))))
+        (get (or single options) 0)))
 
   (defn option-cost [self x]
     "The expected actions of a subplan, or of a (cost mg subplan link ...) candidate's link and subplan."
@@ -292,8 +297,10 @@
     "True when no assumption of a saved link, nor a fact it found in the real world, is now known false."
     ;; Not in the thesis: a door the link passed, open when it was planned, may have
     ;; been closed since (a goal met on the way); the link is planned again.
+    (setv facts-too self.session.policy.stale-saved-links)
     (for [#(pcs _ e) (walk-entries la.root)]
-      (when (and (or (= e.kind ASSUMPTION) (and (= e.kind FACT) (!= (str e.db) "PRESENT")))
+      (when (and (or (= e.kind ASSUMPTION)
+                     (and facts-too (= e.kind FACT) (!= (str e.db) "PRESENT")))
                  (= (.session.known self (instantiate e.cond pcs.bindings)) "FALSE"))
         (return False)))
     True)

@@ -36,9 +36,9 @@
           ;; Not in the thesis: the search steps the run may spend on main-goal plannings
           ;; tried again after a look that fail (plan-or-look), and the looks each goal may
           ;; take at most; the steps, not the looks, are what runs out on a large floor plan.
-          self.retry-budget (* 2 run.max-steps)
+          self.retry-budget (* run.session.policy.main-retry-budget run.max-steps)
           self.retry-spent 0
-          self.max-looks 64)
+          self.max-looks (if run.session.policy.go-to-look run.session.policy.max-main-looks 0))
     None)
 
   (defn say [self text]
@@ -91,7 +91,9 @@
     (setv name (.session.cgen self "MG"))
     (.say self f"INITIATING PLANNING {name} {(.show self goal)}")
     (setv prior (.prior-plan self goal earlier)
-          others (if prior (.others-last self goal prior earlier) []))
+          others (if (and prior self.session.policy.overlay-objects)
+                     (.others-last self goal prior earlier)
+                     []))
     (try
       (if prior
           (setv #(alt alts model labels) (.plan-after self name goal prior earlier others))
@@ -159,12 +161,13 @@
     "The model mg was planned in, the facts about objs as alt leaves them: (context labels changed?)."
     ;; Not in the thesis's words: mg's own intermediate model is the base, so that a
     ;; chain of plans (a box moved by one, pushed to another by the next) is followed.
-    (setv base (or mg.model (.session.initial self)))
+    (setv chain self.session.policy.chain-intermediate-models
+          base (or (and chain mg.model) (.session.initial self)))
     (setv planner (Planner self.session))
     (setv final (.push base) added (set))
     (.replay planner alt.root final added None None)
     (setv about (fn [f] (any (gfor x (lisp-items (cdr f)) (in x objs)))))
-    (setv model (.push base) labels (dict mg.labels) own 0
+    (setv model (.push base) labels (if chain (dict mg.labels) {}) own 0
           tag (lisp-list (S mg.name) (S alt.root.ex.pcs.name)))
     (for [f (list (.facts base))]
       (when (and (about f) (not (.contains final f)))
