@@ -130,7 +130,7 @@
 
   (defn execute-class [self mgs]
     "Link and execute the class's plans one at a time (chapter 8)."
-    (setv source "INITIAL" rounds 0 looks 0 policy self.session.policy)
+    (setv source "INITIAL" rounds 0 looks 0 bound (* self.session.policy.link-rounds (len mgs)))
     (while True
       (setv pending (lfor mg mgs :if (not (or mg.executed mg.failed)) mg))
       (when (not pending) (break))
@@ -138,51 +138,65 @@
       ;; Each round links or gives up on a goal, or replans one (once); more rounds
       ;; than that would be a loop.
       (+= rounds 1)
-      (when (or (not avail) (> rounds (* policy.link-rounds (len mgs))))
-        (for [mg pending]
-          (.say self f"NO LINK FOUND FOR {mg.name} {(.show self mg.goal)}")
-          (.append self.unmet #(mg.goal "no link into its plan could be found"))
-          (setv mg.failed True))
+      (when (or (not avail) (> rounds bound))
+        (.give-up self pending "no link into its plan could be found")
         (break))
       (setv choice (.linker.choose self avail source :pending pending))
-      (when (and policy.go-to-look (or (is choice None) choice.look-first)
-                 (< looks self.looker.max-looks)
-                 (.looker.look-for self (+ (.unknown-goals self avail) self.linker.wanted) 0))
-        ;; Not in the thesis: no link could be planned for want of facts the robot
-        ;; cannot see from here; it has gone where one can be seen, and links again.
+      (when (and (or (is choice None) choice.look-first) (< looks self.looker.max-looks)
+                 (.look-before-linking self avail))
         (+= looks 1)
         (-= rounds 1)
         (continue))
-      (when (and choice choice.broken)
-        ;; Replan the goal to accept the link; if the new plan does not, link again.
-        (.replan self choice.mg choice.alt choice.broken)
-        (setv fits (lfor alt choice.mg.alts
-                         :if (.linker.accepts? self alt choice.link choice.goal) alt))
-        (when (not fits) (continue))
-        (setv choice.alt (get fits 0)))
+      (when (and choice choice.broken (not (.replan-for-link self choice)))
+        (continue))
       (when (is choice None)
         ;; No link could be planned into any plan: these goals cannot be reached.
-        (for [mg avail]
-          (.say self f"NO LINK FOUND FOR {mg.name} {(.show self mg.goal)}")
-          (.append self.unmet #(mg.goal "no link into its plan could be planned"))
-          (setv mg.failed True))
+        (.give-up self avail "no link into its plan could be planned")
         (continue))
-      (setv mg choice.mg)
-      (setv mg.alts [choice.alt] self.link-roots [])
-      (try
-        (when choice.link
-          (.executor.execute self choice.link (.linker.caveats self choice.alt) :serves choice.alt.root))
-        (.executor.execute self choice.alt.root)
-        (when (!= (.session.known self mg.goal) "TRUE")
-          ;; The plan ran but its goal does not hold: plan it afresh from here.
-          (.executor.achieve self mg.goal 0))
-        (setv mg.executed True)
-        (.session.protect self mg.goal "MAINGOAL")
-        (setv source mg.name)
-        (except [err ExecutionError]
-          (.say self f"EXECUTION OF {mg.name} {(.show self mg.goal)} FAILED: {err.message}")
-          (.append self.unmet #(mg.goal err.message))
-          (setv mg.failed True)))))
+      (when (.execute-choice self choice)
+        (setv source choice.mg.name))))
+
+  (defn give-up [self mgs why]
+    "Report that no link into the plans of mgs was found, and mark their goals unmet for why."
+    (for [mg mgs]
+      (.say self f"NO LINK FOUND FOR {mg.name} {(.show self mg.goal)}")
+      (.append self.unmet #(mg.goal why))
+      (setv mg.failed True)))
+
+  (defn look-before-linking [self avail]
+    "Go where the facts the links into avail lacked can be seen and look; True when the robot looked."
+    ;; Not in the thesis: no link could be planned for want of facts the robot
+    ;; cannot see from here; it goes where one can be seen, and links again.
+    (and self.session.policy.go-to-look
+         (.looker.look-for self (+ (.unknown-goals self avail) self.linker.wanted) 0)))
+
+  (defn replan-for-link [self choice]
+    "Replan choice's goal to accept its link (7.3); True when a new subplan does, which choice then takes."
+    (.replan self choice.mg choice.alt choice.broken)
+    (setv fits (lfor alt choice.mg.alts
+                     :if (.linker.accepts? self alt choice.link choice.goal) alt))
+    (when fits (setv choice.alt (get fits 0)))
+    (bool fits))
+
+  (defn execute-choice [self choice]
+    "Run choice's link and then its subplan; True when the plan ran (its goal then protected)."
+    (setv mg choice.mg)
+    (setv mg.alts [choice.alt] self.link-roots [])
+    (try
+      (when choice.link
+        (.executor.execute self choice.link (.linker.caveats self choice.alt) :serves choice.alt.root))
+      (.executor.execute self choice.alt.root)
+      (when (!= (.session.known self mg.goal) "TRUE")
+        ;; The plan ran but its goal does not hold: plan it afresh from here.
+        (.executor.achieve self mg.goal 0))
+      (setv mg.executed True)
+      (.session.protect self mg.goal "MAINGOAL")
+      True
+      (except [err ExecutionError]
+        (.say self f"EXECUTION OF {mg.name} {(.show self mg.goal)} FAILED: {err.message}")
+        (.append self.unmet #(mg.goal err.message))
+        (setv mg.failed True)
+        False)))
 
   (defn unknown-goals [self mgs]
     "The goals of mgs whose truth is unknown, in order."

@@ -21,6 +21,35 @@
           self.look-first look-first) ; look for the facts other links lacked before running it
     None))
 
+(defclass LinkCondition []
+  "A plan's LINKAGE assumption: its name, its condition and its LINKAIDs."
+  (setv __slots__ #("name" "cond" "aids"))
+  (defn __init__ [self name cond aids]
+    (setv self.name name self.cond cond self.aids aids)
+    None))
+
+(defclass Pair []
+  "A subplan that needs a link: its main goal, the subplan, its first LinkCondition."
+  (setv __slots__ #("mg" "alt" "lc"))
+  (defn __init__ [self mg alt lc]
+    (setv self.mg mg self.alt alt self.lc lc)
+    None))
+
+(defclass LinkFrame []
+  "One distinct link (from the robot's room to a LINKCONDITION): its LINK frame's name and the link alternatives."
+  (setv __slots__ #("name" "alts"))
+  (defn __init__ [self name [alts None]]
+    (setv self.name name self.alts (or alts []))
+    None))
+
+(defclass Candidate []
+  "A planned link into a subplan: its actions, the main goal, the subplan, the link alternative, its LINK name, the LINKAIDs it breaks."
+  (setv __slots__ #("cost" "mg" "alt" "la" "name" "broken"))
+  (defn __init__ [self cost mg alt la name broken]
+    (setv self.cost cost self.mg mg self.alt alt self.la la self.name name
+          self.broken broken)      ; the assumed conditions whose LINKAIDs the link breaks
+    None))
+
 (defclass Wrap []
   "A bare plan root in the place of an alternative."
   (defn __init__ [self root] (setv self.root root) None))
@@ -37,10 +66,10 @@
     None)
 
   (defn linkconditions [self alt]
-    "The LINKAGE assumptions of a plan: [(assumption-name cond linkaids) ...]."
+    "The LINKAGE assumptions of a plan, as LinkConditions."
     (lfor #(pcs _ e) (walk-entries alt.root)
           :if (and (= e.kind ASSUMPTION) (= e.atype "LINKAGE"))
-          #(e.name (instantiate e.cond pcs.bindings) e.linkaids)))
+          (LinkCondition e.name (instantiate e.cond pcs.bindings) e.linkaids)))
 
   (defn output-linkage [self lc]
     "The fact of the real-world model that lc's link starts from: (INROOM HAIRRY-REASONER R4)."
@@ -52,99 +81,121 @@
   (defn choose [self mgs source [strict True] [pending None]]
     "Link one of mgs: a Choice (its broken LINKAIDs, if any, call for a replan, 7.3), or None."
     ;; pending: every plan of the class still to run (mgs are those that may run now)
-    (setv pending (or pending mgs))
-    (setv free [] pairs [] self.wanted [] self.live {})
+    (setv pending (or pending mgs) self.wanted [] self.live {})
+    (setv #(free pairs) (.sort-subplans self mgs))
+    (setv fallback None fallback-level None)
+    (when free
+      (setv #(fallback fallback-level) (.choose-linked self free pending))
+      (when (or (= fallback-level 0) (not pairs)) (return fallback)))
+    (when (not pairs) (return None))
+    (setv links (.plan-links self pairs source)
+          candidates (.candidates self pairs links))
+    (when (not candidates) (return fallback))
+    (setv pick (.pick-shortest self candidates strict) look-first False)
+    (setv level (.strands? self pick.mg pick.alt pick.la.root pending))
+    (when level
+      (setv #(pick look-first)
+            (.pick-not-stranding self pick level pairs links candidates pending fallback-level))
+      (when (is pick None) (return fallback)))
+    (.say self.transcript f"LINKS SUCCESSFULLY PLANNED ({pick.name})")
+    ;; A goal is replanned once; after that its link is taken as it is.
+    (Choice pick.mg pick.alt pick.la.root (if (and strict (not pick.mg.replanned)) pick.broken [])
+            pick.la.root.goal look-first))
+
+  (defn sort-subplans [self mgs]
+    "#(free pairs): the subplans of mgs already linked as #(mg alt), and the Pairs of those that need a link."
+    (setv free [] pairs [])
     (for [mg mgs]
       (for [alt mg.alts]
         (setv lcs (.linkconditions self alt))
-        (if (or (not lcs) (= (.session.known self (get (get lcs 0) 1)) "TRUE"))
+        (if (or (not lcs) (= (.session.known self (. (get lcs 0) cond)) "TRUE"))
             (.append free #(mg alt))
-            (.append pairs #(mg alt (get lcs 0))))))
-    (setv fallback None)
-    (when free
-      ;; Already linked: the LINKCONDITION holds where the robot is (9.1, 6:42:34).
-      (setv #(mg alt) (.one-in-one-out self free))
-      (setv fallback-level (.strands? self mg alt None pending))
-      (if fallback-level
-          ;; Not in the thesis: a plan after which the robot could not be linked to
-          ;; the other plans of the class (a door it closes shuts it in) waits, if
-          ;; another can go first and leave the robot a way on.
-          (do (setv others (lfor #(m a) free :if (not (.strands? self m a None pending)) #(m a)))
-              (cond others (return (Choice #* (get others 0) None))
-                    pairs (setv fallback (Choice mg alt None))
-                    True (return (Choice mg alt None))))
-          (return (Choice mg alt None))))
-    (when (not pairs) (return fallback))
-    (setv links (.plan-links self pairs source))
-    ;; (cost mg alt link-alternative link-name keeps-linkaids?) for every planned link
-    (setv candidates [])
-    (for [#(mg alt #(aname lc aids)) pairs]
-      (setv #(name alts) (get links (.pair-key self lc)))
-      (for [la alts]
-        (.append candidates #((len (plan-actions la.root instantiate)) mg alt la name
-                              (.broken-linkaids self la aids)))))
-    (when (not candidates) (return fallback))
+            (.append pairs (Pair mg alt (get lcs 0))))))
+    #(free pairs))
+
+  (defn choose-linked [self free pending]
+    "#(Choice level) for the subplan already linked to run next, level its stranding verdict (strands?)."
+    ;; Already linked: the LINKCONDITION holds where the robot is (9.1, 6:42:34).
+    (setv #(mg alt) (.one-in-one-out self free))
+    (setv level (.strands? self mg alt None pending))
+    (when level
+      ;; Not in the thesis: a plan after which the robot could not be linked to
+      ;; the other plans of the class (a door it closes shuts it in) waits, if
+      ;; another can go first and leave the robot a way on.
+      (setv others (lfor #(m a) free :if (not (.strands? self m a None pending)) #(m a)))
+      (when others (return #((Choice #* (get others 0) None) 0))))
+    #((Choice mg alt None) level))
+
+  (defn candidates [self pairs links]
+    "A Candidate for every link planned into a pair's subplan."
+    (lfor p pairs
+          :setv entry (get links (.pair-key self p.lc.cond))
+          la entry.alts
+          (.candidate self p la entry.name)))
+
+  (defn candidate [self p la name]
+    "The Candidate of link alternative la (of LINK frame name) into pair p's subplan."
+    (Candidate (len (plan-actions la.root instantiate)) p.mg p.alt la name
+               (.broken-linkaids self la p.lc.aids)))
+
+  (defn pick-shortest [self candidates strict]
+    "The candidate chosen by 7.2: a shortest link keeping its LINKAIDs, else one to replan for (7.3)."
     ;; Only the shortest links are considered (7.2); when none of them keeps its
     ;; plan's LINKAIDs, that plan is replanned to accept the link (7.3).
-    (setv shortest (min (gfor c candidates (get c 0))))
-    (setv best-ones (lfor c candidates :if (= (get c 0) shortest) c))
-    (setv ok (lfor c best-ones :if (not (get c 5)) c))
+    (setv shortest (min (gfor c candidates c.cost)))
+    (setv best-ones (lfor c candidates :if (= c.cost shortest) c))
+    (setv ok (lfor c best-ones :if (not c.broken) c))
     (when (not ok)
       ;; No shortest link keeps its plan's LINKAIDs: the link is chosen all the same
       ;; and the plan is replanned to accept it (7.3), unless that was tried.
-      (setv fresh (lfor c best-ones :if (not (. (get c 1) replanned)) c))
+      (setv fresh (lfor c best-ones :if (not c.mg.replanned) c))
       (if (and fresh strict)
           (setv ok [(get fresh 0)])
-          (setv kept (lfor c candidates :if (not (get c 5)) c)
+          (setv kept (lfor c candidates :if (not c.broken) c)
                 ok (if kept
-                       (lfor c kept :if (= (get c 0) (min (gfor k kept (get k 0)))) c)
+                       (lfor c kept :if (= c.cost (min (gfor k kept k.cost))) c)
                        best-ones))))
-    (setv pick (get (.one-in-one-out self (lfor c ok #((get c 1) c))) 1) look-first False)
-    (setv level (.strands? self (get pick 1) (get pick 2) (. (get pick 3) root) pending))
-    (when level
-      ;; As above: another link that keeps its plan's LINKAIDs and leaves the robot
-      ;; a way on goes first; if there is none, the plan already linked does.
-      ;; Not in the thesis: the links planned together end with the first found, so
-      ;; a plan whose link is longer may have none yet; its link is planned on its own.
-      (.extend candidates (.more-links self pairs links candidates))
-      (setv graded (lfor c (sorted candidates :key (fn [c] (get c 0)))
-                         :if (and (not (get c 5)) (is-not c pick))
-                         #((.strands? self (get c 1) (get c 2) (. (get c 3) root) pending) c)))
-      (setv others (lfor #(l c) graded :if (= l 0) c)
-            least (min (+ [level] (lfor #(l c) graded l))))
-      (cond others (setv pick (get others 0))
-            ;; Not in the thesis: when every plan strands the robot, one that cuts off
-            ;; only links that cannot be planned now either goes before one that cuts
-            ;; off a link the robot could take now (a door closed behind it for good).
-            (and fallback (<= fallback-level least)) (return fallback)
-            True
-            (do (when (< least level)
-                  (setv pick (get (lfor #(l c) graded :if (= l least) c) 0)))
-                ;; Not in the thesis: every plan strands the robot, and some link failed
-                ;; for want of facts; the caller looks for them before running this one.
-                (when (and self.wanted self.session.policy.look-before-stranding)
-                  (setv look-first True)))))
-    (setv #(_ mg alt la name broken) pick)
-    (.say self.transcript f"LINKS SUCCESSFULLY PLANNED ({name})")
-    ;; A goal is replanned once; after that its link is taken as it is.
-    (Choice mg alt la.root (if (and strict (not mg.replanned)) broken []) la.root.goal look-first))
+    (get (.one-in-one-out self (lfor c ok #(c.mg c))) 1))
+
+  (defn pick-not-stranding [self pick level pairs links candidates pending fallback-level]
+    "#(candidate look-first) to run instead of pick, which strands the robot (level); None: the plan already linked."
+    ;; As above: another link that keeps its plan's LINKAIDs and leaves the robot
+    ;; a way on goes first; if there is none, the plan already linked does.
+    ;; Not in the thesis: the links planned together end with the first found, so
+    ;; a plan whose link is longer may have none yet; its link is planned on its own.
+    ;; fallback-level: the verdict of the plan already linked (None: there is none)
+    (.extend candidates (.more-links self pairs links candidates))
+    (setv graded (lfor c (sorted candidates :key (fn [c] c.cost))
+                       :if (and (not c.broken) (is-not c pick))
+                       #((.strands? self c.mg c.alt c.la.root pending) c)))
+    (setv others (lfor #(l c) graded :if (= l 0) c)
+          least (min (+ [level] (lfor #(l c) graded l))))
+    (cond others #((get others 0) False)
+          ;; Not in the thesis: when every plan strands the robot, one that cuts off
+          ;; only links that cannot be planned now either goes before one that cuts
+          ;; off a link the robot could take now (a door closed behind it for good).
+          (and (is-not fallback-level None) (<= fallback-level least)) #(None False)
+          True
+          (do (when (< least level)
+                (setv pick (get (lfor #(l c) graded :if (= l least) c) 0)))
+              ;; Not in the thesis: every plan strands the robot, and some link failed
+              ;; for want of facts; the caller looks for them before running this one.
+              #(pick (bool (and self.wanted self.session.policy.look-before-stranding))))))
 
   (defn more-links [self pairs links candidates]
     "Candidates for the pairs whose links were not planned (the search ended first), each planned alone."
-    (setv have (set (gfor c candidates (id (get c 2)))) out [])
-    (for [#(mg alt #(aname lc aids)) pairs]
-      (setv key (.pair-key self lc) #(name alts) (get links key))
-      (when (and (not alts) (not-in (id alt) have))
+    (setv have (set (gfor c candidates (id c.alt))) out [])
+    (for [p pairs]
+      (setv key (.pair-key self p.lc.cond) entry (get links key))
+      (when (and (not entry.alts) (not-in (id p.alt) have))
         (setv planner (Planner self.session :phase "LINK" :min_rank 2
                                :observe self.run.observer.observe-missing
                                :max_steps self.run.max-steps))
-        (try (setv alts (.plan planner "LINK" lc (.session.initial self) name))
+        (try (setv alts (.plan planner "LINK" p.lc.cond (.session.initial self) entry.name))
              (except [PlanningError] (setv alts [])))
-        (setv (get links key) #(name alts) (get self.saved key) alts)
+        (setv entry.alts alts (get self.saved key) alts)
         (setv self.run.link-roots (+ self.run.link-roots (lfor a alts a.root)))
-        (for [la alts]
-          (.append out #((len (plan-actions la.root instantiate)) mg alt la name
-                         (.broken-linkaids self la aids))))))
+        (for [la alts] (.append out (.candidate self p la entry.name)))))
     out)
 
   (defn strands? [self mg alt link mgs]
@@ -162,7 +213,7 @@
     (setv frames self.session.interp.db.frames counter frames.counter level 0)
     (try
       (for [m others]
-        (setv goals (lfor a m.alts :setv lcs (.linkconditions self a) :if lcs (get (get lcs 0) 1)))
+        (setv goals (lfor a m.alts :setv lcs (.linkconditions self a) :if lcs (. (get lcs 0) cond)))
         ;; A link that cannot be planned now either only makes the verdict 1; one is enough.
         (when (and goals (or (= level 0) (.linkable-now? self m goals))
                    (not (any (gfor g goals (.session.interp.db.here-item self g ctx))))
@@ -196,7 +247,7 @@
     "The caveats of a link into alt (7.2): (cond doors) of each LINKAID with doors."
     (setv lcs (.linkconditions self alt))
     (if lcs
-        (lfor aid (get (get lcs 0) 2)
+        (lfor aid (. (get lcs 0) aids)
               :setv #(aname c doors) (lisp-items aid)
               :if doors
               #(c (lfor d (lisp-items doors) (str d))))
@@ -205,8 +256,8 @@
   (defn accepts? [self alt link goal]
     "True when a (replanned) subplan's LINKCONDITION is goal and link keeps its LINKAIDs."
     (setv lcs (.linkconditions self alt))
-    (and lcs (equal (get (get lcs 0) 1) goal)
-         (not (.broken-linkaids self (Wrap link) (get (get lcs 0) 2)))))
+    (and lcs (equal (. (get lcs 0) cond) goal)
+         (not (.broken-linkaids self (Wrap link) (. (get lcs 0) aids)))))
 
   (defn one-in-one-out [self options]
     "Among (mg x) options, one whose main goal has a single subplan, else any; the likeliest."
@@ -218,9 +269,9 @@
         (get (or single options) 0)))
 
   (defn option-cost [self x]
-    "The expected actions of a subplan, or of a (cost mg subplan link ...) candidate's link and subplan."
-    (if (isinstance x tuple)
-        (+ (.expected-cost self (get x 3)) (.expected-cost self (get x 2)))
+    "The expected actions of a subplan, or of a Candidate's link and subplan."
+    (if (isinstance x Candidate)
+        (+ (.expected-cost self x.la) (.expected-cost self x.alt))
         (.expected-cost self x)))
 
   (defn expected-cost [self alt]
@@ -254,27 +305,28 @@
     #((to-string (.output-linkage self lc)) (to-string lc)))
 
   (defn plan-links [self pairs source]
-    "Announce the link pairs and plan each distinct one from the present world."
+    "Announce the link pairs and plan each distinct one from the present world: {pair-key LinkFrame}."
     ;; CONNIVER lists grow at the front: each main goal's pairs are pushed as a
     ;; block, so the last goal's come first, and names are given from the end
     ;; (9.1, 6:38:43: LINK372 for MG132 is printed before LINK357 for MG1).
     (setv blocks {})
-    (for [p pairs] (.append (.setdefault blocks (. (get p 0) name) []) p))
+    (for [p pairs] (.append (.setdefault blocks p.mg.name []) p))
     (setv ordered (lfor b (reversed (list (.values blocks))) p b p))
     (setv links {})
-    (for [#(mg alt #(aname lc aids)) (reversed ordered)]
-      (setv key (.pair-key self lc))
+    (for [p (reversed ordered)]
+      (setv key (.pair-key self p.lc.cond))
       (when (not-in key links)
-        (setv (get links key) [(.session.cgen self "LINK") []])))
-    (setv shown (lfor #(mg alt #(aname lc aids)) ordered
-                      (lq (~(S (get (get links (.pair-key self lc)) 0)) (~(.output-linkage self lc) ~lc)
-                           (~(S source) ~None ~(S mg.name) ~(S aname) ~(S alt.root.ex.pcs.name))))))
+        (setv (get links key) (LinkFrame (.session.cgen self "LINK")))))
+    (setv shown (lfor p ordered
+                      :setv lc p.lc.cond
+                      (lq (~(S (. (get links (.pair-key self lc)) name)) (~(.output-linkage self lc) ~lc)
+                           (~(S source) ~None ~(S p.mg.name) ~(S p.lc.name) ~(S p.alt.root.ex.pcs.name))))))
     (.say self.transcript (+ "INITIATE LINK PLANNING " (.join " " (gfor f shown (to-string f)))))
     (setv todo [])
     (for [#(key entry) (.items links)]
       (setv saved (.get self.saved key))
       (if (and saved (all (gfor la saved (.still-valid? self la))))
-          (setv (get entry 1) saved)
+          (setv entry.alts saved)
           (.append todo #(key entry))))
     (setv self.wanted [])
     (when todo
@@ -283,15 +335,15 @@
                              :observe self.run.observer.observe-missing
                              :max_steps self.run.max-steps))
       (setv goals (lfor #(key entry) todo
-                        #((get entry 0) (get (lfor #(mg alt #(a c d)) pairs
-                                                   :if (= (to-string c) (get key 1)) c) 0))))
+                        #(entry.name (get (lfor p pairs :if (= (to-string p.lc.cond) (get key 1)) p.lc.cond)
+                                          0))))
       (try (setv dones (.plan-many planner "LINK" goals (.session.initial self)))
            (except [PlanningError] (setv dones (lfor _ todo []))))
       (setv self.wanted (lfor f planner.failures f.cond))
       (for [#(#(key entry) alts) (zip todo dones)]
-        (setv (get entry 1) alts (get self.saved key) alts)
+        (setv entry.alts alts (get self.saved key) alts)
         (setv self.run.link-roots (+ self.run.link-roots (lfor a alts a.root)))))
-    (dfor #(k v) (.items links) k (tuple v)))
+    links)
 
   (defn still-valid? [self la]
     "True when no assumption of a saved link, nor a fact it found in the real world, is now known false."

@@ -31,8 +31,6 @@
     (setv self.run run
           self.session run.session
           self.planner None          ; the last main-goal planning's Planner
-          self.set-aside []          ; the last main-goal planning's backpoint alternatives
-          self.no-plan None          ; (MG-name error) of the last main goal that found no plan
           ;; Not in the thesis: the search steps the run may spend on main-goal plannings
           ;; tried again after a look that fail (plan-or-look), and the looks each goal may
           ;; take at most; the steps, not the looks, are what runs out on a large floor plan.
@@ -63,7 +61,7 @@
 
   (defn plan-or-look [self goal earlier]
     "Plan goal; if that fails for want of facts (its own truth among them), go and look, then again."
-    (setv mg (.plan-main-goal self goal earlier) kept {} looker self.run.looker)
+    (setv #(mg failure) (.plan-main-goal self goal earlier) kept {} looker self.run.looker)
     (for [_ (range self.max-looks)]
       (when mg (return #(mg None)))
       (when (>= self.retry-spent self.retry-budget) (break))
@@ -79,15 +77,15 @@
       (when (= (.session.known self goal) "TRUE")
         (.satisfied-in-present self goal)
         (return #(None None)))
-      (setv mg (.plan-main-goal self goal earlier))
+      (setv #(mg failure) (.plan-main-goal self goal earlier))
       (when (and (not mg) self.planner) (+= self.retry-spent self.planner.steps)))
     (when mg (return #(mg None)))
-    (setv #(name err) self.no-plan)
+    (setv #(name err) failure)
     (.say self f"NO PLAN FOUND FOR {name} {(.show self goal)}")
     #(None err.message))
 
   (defn plan-main-goal [self goal earlier]
-    "Plan goal as a main goal: its MainGoal, or None (the reason in no-plan) when no plan is found."
+    "Plan goal as a main goal: #(MainGoal None), or #(None #(MG-name error)) when no plan is found."
     (setv name (.session.cgen self "MG"))
     (.say self f"INITIATING PLANNING {name} {(.show self goal)}")
     (setv prior (.prior-plan self goal earlier)
@@ -96,14 +94,13 @@
                      []))
     (try
       (if prior
-          (setv #(alt alts model labels) (.plan-after self name goal prior earlier others))
+          (setv #(alt #(alts set-aside) model labels) (.plan-after self name goal prior earlier others))
           (setv alt None model None labels {}
-                alts (.plan self name goal (.session.initial self) {} earlier)))
+                #(alts set-aside) (.plan self name goal (.session.initial self) {} earlier)))
       (except [err PlanningError]
-        (setv self.no-plan #(name err))
-        (return None)))
+        (return #(None #(name err)))))
     (setv mg (MainGoal name goal alts))
-    (setv mg.set-aside self.set-aside mg.planner self.planner mg.model model mg.labels labels)
+    (setv mg.set-aside set-aside mg.planner self.planner mg.model model mg.labels labels)
     (when prior
       ;; The plan uses the other plan's output: that one goes first, and its other
       ;; subplans are pruned (9.1, 6:38:42).
@@ -116,10 +113,10 @@
       (.extend o.set-aside (cut o.alts 1 None))
       (setv o.alts [(get o.alts 0)]))
     (.say self f"FINISHED PLANNING {name} {(.show self goal)}")
-    mg)
+    #(mg None))
 
   (defn plan [self name goal world labels [earlier []]]
-    "The subplans of goal planned as main goal name from world, earlier plans' goals protected."
+    "#(subplans set-aside) of goal planned as main goal name from world, earlier plans' goals protected."
     (setv protect (lfor mg earlier (lisp-list mg.goal (S "MAINGOAL")))
           max-steps self.run.max-steps shorten self.run.shorten)
     (setv planner (Planner self.session :max_steps max-steps :labels labels :protect protect
@@ -133,8 +130,8 @@
                                   :shorten shorten)
                  self.planner planner)
            (setv done (.plan planner "MG" goal world name))))
-    (setv self.set-aside planner.set-aside self.planner planner)
-    done)
+    (setv self.planner planner)
+    #(done planner.set-aside))
 
   ;; ------------------------------------------------------------------
   ;; The intermediate models of earlier plans (6.9.1)
@@ -202,15 +199,18 @@
         (when (in f out-labels) (setv (get labels f) (get out-labels f))))))
 
   (defn plan-after [self name goal prior earlier others]
-    "Plan goal once after each subplan of prior; keep the best: (prior-subplan alts model labels)."
-    (setv best None objs (.objects self goal) err None)
+    "Plan goal once after each subplan of prior; keep the best: #(prior-subplan #(alts set-aside) model labels)."
+    ;; The set-aside alternatives are the last planning's, as the MainGoal has always
+    ;; kept them (not necessarily the best one's).
+    (setv best None objs (.objects self goal) err None set-aside [])
     (for [alt prior.alts]
       (setv #(model labels _) (.output-model self prior alt objs))
       (for [#(x mg) others] (.overlay self model labels mg x))
-      (try (setv alts (.plan self name goal model labels earlier))
+      (try (setv #(alts set-aside) (.plan self name goal model labels earlier))
            (except [e PlanningError] (setv err e) (continue)))
       (setv cost (len (plan-actions (. (get alts 0) root) instantiate)))
       (when (or (is best None) (< cost (get best 0)))
         (setv best #(cost alt alts model labels))))
     (when (is best None) (raise err))
-    (cut best 1 None)))
+    (setv #(_ alt alts model labels) best)
+    #(alt #(alts set-aside) model labels)))
