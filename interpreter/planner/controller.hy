@@ -24,6 +24,7 @@
   "One run: plan, link and execute a list of main goals against the real world."
   (defn __init__ [self session answers transcript [world None] [max-steps 20000]]
     (setv self.session session
+          self.trace session.trace     ; --trace: what the components do, on stderr
           self.transcript transcript
           self.world world           ; a simulated real world to act in, or None
           self.max-steps max-steps
@@ -79,16 +80,23 @@
     "Plan, link and execute goals (ground conditions); True when all hold at the end."
     (setv start (time.process-time))
     (for [g goals] (.session.domain.check-goal self g))
-    (setv self.goals (list goals) seen [])
-    (for [#(klass members) (.classes self goals)]
+    (setv self.goals (list goals) seen [] classes (.classes self goals) trace self.trace)
+    (when (.on? trace 1)
+      (.say trace 1 "CONTROLLER" f"{(len classes)} goal class(es), planned in this order:")
+      (with [(.nested trace)]
+        (for [#(klass members) classes]
+          (.say trace 1 "CONTROLLER" f"class {klass}: {(.join " " (map self.show members))}"))))
+    (for [#(klass members) classes]
       (.extend seen members)
-      (setv planned [])
-      (for [goal members]
-        (setv #(mg why) (.maingoal.satisfy self goal planned))
-        (when mg (.append self.mgs mg) (.append planned mg))
-        (when why (.append self.unmet #(goal why))))
-      (.execute-class self planned)
-      (.restore-goals self seen))
+      (when (.on? trace 1) (.say trace 1 "CONTROLLER" f"class {klass} begun"))
+      (with [(.nested trace)]
+        (setv planned [])
+        (for [goal members]
+          (setv #(mg why) (.maingoal.satisfy self goal planned))
+          (when mg (.append self.mgs mg) (.append planned mg))
+          (when why (.append self.unmet #(goal why))))
+        (.execute-class self planned)
+        (.restore-goals self seen)))
     ;; A goal given up on for a while and met later (restore-goals) is not unmet.
     (setv self.unmet (lfor #(g why) self.unmet :if (!= (.session.known self g) "TRUE") #(g why)))
     (for [g goals]
@@ -107,6 +115,9 @@
       (setv broken (lfor g goals :if (and (!= (.session.known self g) "TRUE")
                                           (not-in (.show self g) tried)) g))
       (when (not broken) (return))
+      (when (.trace.on? self 1)
+        (.trace.say self 1 "CONTROLLER"
+                    f"goals restored (round {(+ _ 1)}), they do not hold now: {(.join " " (map self.show broken))}"))
       (for [g broken]
         (try (.executor.achieve self g 0)
              (except [err ExecutionError]
@@ -138,10 +149,17 @@
       ;; Each round links or gives up on a goal, or replans one (once); more rounds
       ;; than that would be a loop.
       (+= rounds 1)
+      (when (.trace.on? self 2)
+        (.trace.say self 2 "CONTROLLER"
+                    (+ f"linking round {rounds}: may run now {(.join " " (gfor mg avail mg.name))}"
+                       (if (> (len pending) (len avail))
+                           f"; waiting {(.join " " (gfor mg pending :if (not-in mg avail) mg.name))}"
+                           ""))))
       (when (or (not avail) (> rounds bound))
         (.give-up self pending "no link into its plan could be found")
         (break))
-      (setv choice (.linker.choose self avail source :pending pending))
+      (with [(.nested self.trace)]
+        (setv choice (.linker.choose self avail source :pending pending)))
       (when (and (or (is choice None) choice.look-first) (< looks self.looker.max-looks)
                  (.look-before-linking self avail))
         (+= looks 1)
@@ -158,6 +176,8 @@
 
   (defn give-up [self mgs why]
     "Report that no link into the plans of mgs was found, and mark their goals unmet for why."
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "CONTROLLER" f"given up on {(.join " " (gfor mg mgs mg.name))}: {why}"))
     (for [mg mgs]
       (.say self f"NO LINK FOUND FOR {mg.name} {(.show self mg.goal)}")
       (.append self.unmet #(mg.goal why))
@@ -167,20 +187,38 @@
     "Go where the facts the links into avail lacked can be seen and look; True when the robot looked."
     ;; Not in the thesis: no link could be planned for want of facts the robot
     ;; cannot see from here; it goes where one can be seen, and links again.
-    (and self.session.policy.go-to-look
-         (.looker.look-for self (+ (.unknown-goals self avail) self.linker.wanted) 0)))
+    (when (not self.session.policy.go-to-look) (return False))
+    (setv wanted (+ (.unknown-goals self avail) self.linker.wanted))
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "CONTROLLER" f"to look before linking, for {(.join " " (map self.show wanted))}"))
+    (with [(.nested self.trace)]
+      (.looker.look-for self wanted 0)))
 
   (defn replan-for-link [self choice]
     "Replan choice's goal to accept its link (7.3); True when a new subplan does, which choice then takes."
-    (.replan self choice.mg choice.alt choice.broken)
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "CONTROLLER"
+                  (+ f"{choice.mg.name} replanned for its link (7.3): the link breaks the LINKAIDs of "
+                     (.join " " (map self.show choice.broken)))))
+    (with [(.nested self.trace)]
+      (.replan self choice.mg choice.alt choice.broken))
     (setv fits (lfor alt choice.mg.alts
                      :if (.linker.accepts? self alt choice.link choice.goal) alt))
     (when fits (setv choice.alt (get fits 0)))
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "CONTROLLER"
+                  (if fits
+                      f"{choice.mg.name}'s new subplan {choice.alt.root.ex.pcs.name} accepts the link"
+                      f"no new subplan of {choice.mg.name} accepts the link: linking again")))
     (bool fits))
 
   (defn execute-choice [self choice]
     "Run choice's link and then its subplan; True when the plan ran (its goal then protected)."
     (setv mg choice.mg)
+    (when (.trace.on? self 2)
+      (.trace.say self 2 "CONTROLLER"
+                  (+ f"executing {mg.name} {(.show self mg.goal)} by {choice.alt.root.ex.pcs.name}"
+                     (if choice.link f", after its link" ", already linked"))))
     (setv mg.alts [choice.alt] self.link-roots [])
     (try
       (when choice.link

@@ -21,6 +21,10 @@
           self.look-first look-first) ; look for the facts other links lacked before running it
     None))
 
+(defn in-actions [n]
+  "n actions, in words."
+  (if (= n 1) "1 action" f"{n} actions"))
+
 (defclass LinkCondition []
   "A plan's LINKAGE assumption: its name, its condition and its LINKAIDs."
   (setv __slots__ #("name" "cond" "aids"))
@@ -60,6 +64,7 @@
     (setv self.run run
           self.session run.session
           self.transcript run.transcript
+          self.trace run.session.trace  ; --trace: LINKER lines on stderr
           self.saved {}             ; (from, to) -> link alternatives planned before (7.2)
           self.live {}              ; id of a main goal -> a link into it can be planned now
           self.wanted [])           ; the unknown facts the last link planning failed on
@@ -83,6 +88,10 @@
     ;; pending: every plan of the class still to run (mgs are those that may run now)
     (setv pending (or pending mgs) self.wanted [] self.live {})
     (setv #(free pairs) (.sort-subplans self mgs))
+    (when (.trace.on? self 2)
+      (.trace.say self 2 "LINKER"
+                  (+ "already linked: " (or (.join ", " (gfor #(m a) free (.about self m a))) "none")
+                     "; to link: " (or (.join ", " (gfor p pairs (.about self p.mg p.alt))) "none"))))
     (setv fallback None fallback-level None)
     (when free
       (setv #(fallback fallback-level) (.choose-linked self free pending))
@@ -90,13 +99,20 @@
     (when (not pairs) (return None))
     (setv links (.plan-links self pairs source)
           candidates (.candidates self pairs links))
+    (when (.trace.on? self 1) (.trace-links self pairs links candidates))
     (when (not candidates) (return fallback))
     (setv pick (.pick-shortest self candidates strict) look-first False)
     (setv level (.strands? self pick.mg pick.alt pick.la.root pending))
     (when level
+      (when (.trace.on? self 1)
+        (.trace.say self 1 "LINKER" f"{pick.name} into {(.about self pick.mg pick.alt)} {(.verdict self level)}"))
       (setv #(pick look-first)
             (.pick-not-stranding self pick level pairs links candidates pending fallback-level))
       (when (is pick None) (return fallback)))
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "LINKER"
+                  (+ f"link chosen: {pick.name} into {(.about self pick.mg pick.alt)}"
+                     (if look-first ", after a look for the facts the other links lacked" ""))))
     (.say self.transcript f"LINKS SUCCESSFULLY PLANNED ({pick.name})")
     ;; A goal is replanned once; after that its link is taken as it is.
     (Choice pick.mg pick.alt pick.la.root (if (and strict (not pick.mg.replanned)) pick.broken [])
@@ -118,12 +134,19 @@
     ;; Already linked: the LINKCONDITION holds where the robot is (9.1, 6:42:34).
     (setv #(mg alt) (.one-in-one-out self free))
     (setv level (.strands? self mg alt None pending))
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "LINKER"
+                  (+ f"{(.about self mg alt)} is already linked: its LINKCONDITION holds here"
+                     (if level f"; it {(.verdict self level)}" ""))))
     (when level
       ;; Not in the thesis: a plan after which the robot could not be linked to
       ;; the other plans of the class (a door it closes shuts it in) waits, if
       ;; another can go first and leave the robot a way on.
       (setv others (lfor #(m a) free :if (not (.strands? self m a None pending)) #(m a)))
-      (when others (return #((Choice #* (get others 0) None) 0))))
+      (when others
+        (when (.trace.on? self 1)
+          (.trace.say self 1 "LINKER" f"{(.about self #* (get others 0))} goes first: it leaves the robot a way on"))
+        (return #((Choice #* (get others 0) None) 0))))
     #((Choice mg alt None) level))
 
   (defn candidates [self pairs links]
@@ -155,7 +178,21 @@
                 ok (if kept
                        (lfor c kept :if (= c.cost (min (gfor k kept k.cost))) c)
                        best-ones))))
-    (get (.one-in-one-out self (lfor c ok #(c.mg c))) 1))
+    (setv pick (get (.one-in-one-out self (lfor c ok #(c.mg c))) 1))
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "LINKER"
+                  (+ f"by 7.2, {pick.name} into {(.about self pick.mg pick.alt)} ({(in-actions pick.cost)}): "
+                     (cond (and (not pick.broken) (> pick.cost shortest))
+                           "no shortest link keeps its LINKAIDs and a replan was tried: the shortest that does"
+                           (not pick.broken)
+                           (if (> (len ok) 1)
+                               f"a shortest link that keeps its LINKAIDs, chosen of {(len ok)} (one-in-one-out, then the fewest known actions)"
+                               "the shortest link that keeps its LINKAIDs")
+                           (and strict (not pick.mg.replanned))
+                           f"no shortest link keeps its LINKAIDs; {pick.mg.name} is to be replanned for it (7.3)"
+                           True
+                           "no link keeps its LINKAIDs and a replan was tried; taken as it is"))))
+    pick)
 
   (defn pick-not-stranding [self pick level pairs links candidates pending fallback-level]
     "#(candidate look-first) to run instead of pick, which strands the robot (level); None: the plan already linked."
@@ -170,6 +207,17 @@
                        #((.strands? self c.mg c.alt c.la.root pending) c)))
     (setv others (lfor #(l c) graded :if (= l 0) c)
           least (min (+ [level] (lfor #(l c) graded l))))
+    (when (.trace.on? self 2)
+      (for [#(l c) graded]
+        (.trace.say self 2 "LINKER" f"{c.name} into {(.about self c.mg c.alt)} {(.verdict self l)}")))
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "LINKER"
+                  (cond others f"{(. (get others 0) name)} goes first: it leaves the robot a way on"
+                        (and (is-not fallback-level None) (<= fallback-level least))
+                        "the plan already linked goes first: it strands the robot no worse"
+                        (< least level)
+                        f"{(. (get (lfor #(l c) graded :if (= l least) c) 0) name)} goes first: it strands the robot less"
+                        True "no other plan strands the robot less")))
     (cond others #((get others 0) False)
           ;; Not in the thesis: when every plan strands the robot, one that cuts off
           ;; only links that cannot be planned now either goes before one that cuts
@@ -181,6 +229,35 @@
               ;; Not in the thesis: every plan strands the robot, and some link failed
               ;; for want of facts; the caller looks for them before running this one.
               #(pick (bool (and self.wanted self.session.policy.look-before-stranding))))))
+
+  (defn about [self mg alt]
+    "The names of a main goal and one of its subplans, for the trace."
+    f"{mg.name} {alt.root.ex.pcs.name}")
+
+  (defn verdict [self level]
+    "A strands? verdict in words, for the trace."
+    (get #("leaves the robot a way on" "strands the robot blindly (links not plannable now either)"
+           "strands the robot for good (a link plannable now is cut off)")
+         level))
+
+  (defn trace-links [self pairs links candidates]
+    "Trace the links planned (level 1) and each candidate (level 2)."
+    (for [entry (.values links)]
+      (setv into (list (dict.fromkeys (gfor p pairs :if (is (get links (.pair-key self p.lc.cond)) entry)
+                                            (.about self p.mg p.alt))))
+            costs (sorted (set (gfor c candidates :if (= c.name entry.name) c.cost))))
+      (.trace.say self 1 "LINKER"
+                  (+ f"link {entry.name} into {(.join ", " into)}: "
+                     (if entry.alts
+                         f"{(len entry.alts)} alternative(s) of {(.join "/" (map str costs))} action(s)"
+                         "none planned"))))
+    (when (.trace.on? self 2)
+      (for [c candidates]
+        (.trace.say self 2 "LINKER"
+                    (+ f"candidate {c.name} into {(.about self c.mg c.alt)}: {(in-actions c.cost)}, "
+                       (if c.broken
+                           f"breaks the LINKAIDs of {(.join " " (map to-string c.broken))}"
+                           "keeps its LINKAIDs"))))))
 
   (defn more-links [self pairs links candidates]
     "Candidates for the pairs whose links were not planned (the search ended first), each planned alone."

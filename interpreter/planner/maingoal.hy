@@ -30,6 +30,7 @@
   (defn __init__ [self run]
     (setv self.run run
           self.session run.session
+          self.trace run.session.trace
           self.planner None          ; the last main-goal planning's Planner
           ;; Not in the thesis: the search steps the run may spend on main-goal plannings
           ;; tried again after a look that fail (plan-or-look), and the looks each goal may
@@ -56,7 +57,10 @@
 
   (defn satisfied-in-present [self goal]
     "Say that goal holds in the real-world model, and protect it."
-    (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")
+    (setv name (.session.cgen self "MG"))
+    (.say self f"MAINGOAL {name} {(.show self goal)} SATISFIED IN PRESENT")
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "MAINGOAL" f"{name} {(.show self goal)} holds in the present: protected"))
     (.session.protect self goal "MAINGOAL"))
 
   (defn plan-or-look [self goal earlier]
@@ -71,6 +75,9 @@
       (setv wanted (+ (if (= (.session.known self goal) "UNKNOWN") [goal] [])
                       (if self.planner (lfor f self.planner.failures f.cond) [])))
       (setv planner self.planner)
+      (when (.trace.on? self 2)
+        (.trace.say self 2 "MAINGOAL"
+                    f"look {(+ _ 1)} for {(.show self goal)}, for {(.join " " (map self.show wanted))}"))
       (when (not (.look-for looker wanted 0
                             (when planner (fn [] (.hypotheses looker planner goal kept)))))
         (break))
@@ -81,6 +88,8 @@
       (when (and (not mg) self.planner) (+= self.retry-spent self.planner.steps)))
     (when mg (return #(mg None)))
     (setv #(name err) failure)
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "MAINGOAL" f"{name} {(.show self goal)}: no plan ({err.message})"))
     (.say self f"NO PLAN FOUND FOR {name} {(.show self goal)}")
     #(None err.message))
 
@@ -93,11 +102,14 @@
                      (.others-last self goal prior earlier)
                      []))
     (try
-      (if prior
-          (setv #(alt #(alts set-aside) model labels) (.plan-after self name goal prior earlier others))
-          (setv alt None model None labels {}
-                #(alts set-aside) (.plan self name goal (.session.initial self) {} earlier)))
+      (with [(.nested self.trace)]
+        (if prior
+            (setv #(alt #(alts set-aside) model labels) (.plan-after self name goal prior earlier others))
+            (setv alt None model None labels {}
+                  #(alts set-aside) (.plan self name goal (.session.initial self) {} earlier))))
       (except [err PlanningError]
+        (when (.trace.on? self 2)
+          (.trace.say self 2 "MAINGOAL" f"{name} {(.show self goal)} failed: {err.message}"))
         (return #(None #(name err)))))
     (setv mg (MainGoal name goal alts))
     (setv mg.set-aside set-aside mg.planner self.planner mg.model model mg.labels labels)
@@ -112,6 +124,14 @@
       (when (not-in o mg.deps) (.append mg.deps o))
       (.extend o.set-aside (cut o.alts 1 None))
       (setv o.alts [(get o.alts 0)]))
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "MAINGOAL"
+                  (+ f"{name} {(.show self goal)}: {(len alts)} subplan(s) "
+                     (.join " " (gfor a alts a.root.ex.pcs.name))
+                     (if prior f", in the model {prior.name}'s {alt.root.ex.pcs.name} leaves" "")
+                     (if others
+                         f", {(.join " " (gfor #(x o) others (+ (str x) " where " o.name " leaves it")))}"
+                         ""))))
     (.say self f"FINISHED PLANNING {name} {(.show self goal)}")
     #(mg None))
 
@@ -126,6 +146,8 @@
          (except [err PlanningError]
            (when (not protect) (raise))
            ;; The goals may conflict: plan this one on its own, as if alone.
+           (when (.trace.on? self 2)
+             (.trace.say self 2 "MAINGOAL" f"{name}: no plan keeps the earlier goals; planned as if alone"))
            (setv planner (Planner self.session :max_steps max-steps :labels labels
                                   :shorten shorten)
                  self.planner planner)
