@@ -8,7 +8,6 @@ g9) and link_rounds, whose thesis value is its default (it is a bound, kept unde
 link_rounds=0 shows that the class reads it.
 """
 
-import os
 import tempfile
 
 import pytest
@@ -18,7 +17,7 @@ from interpreter.lisp.reader import read_all
 from interpreter.cli.solve import example_spec, solve
 from interpreter.planner.policy import FIELDS, Policy
 from tests.test_random_runs import DOMAIN, case
-from tests.test_run_behaviour import ROOT, _bench_world, actions, corridor
+from tests.test_run_behaviour import _bench_world, actions, corridor, cut_off_world
 
 THESIS = {f.name: f.thesis for f in FIELDS}
 
@@ -58,25 +57,10 @@ def test_avoid_stranding_off_lets_the_plan_shut_the_robot_in(tmp_path):
     assert [to_string(g) for g, _ in r.run.unmet] == ["(STATE D2-3 CLOSED)"]
 
 
-def _cut_off_world(tmp_path):
-    """tests/test_run_behaviour.py's world where every plan strands the robot, one for good."""
-    from interpreter.world.floorgen import Door, FloorPlan
-
-    doors = [Door("D1-2", "R1", "R2", "R1"), Door("D2-3", "R2", "R3", "R3"), Door("D1-4", "R1", "R4", "R4"),
-             Door("D4-5", "R4", "R5", "R4"), Door("D5-6", "R5", "R6", "R5")]
-    plan = FloorPlan(0, {}, [f"R{i}" for i in range(1, 7)], doors, [], "R1", {},
-                     ["D1-2", "D1-4", "D4-5", "D5-6"], {})
-    floor, w = plan.write(str(tmp_path))
-    with open(floor, "a", encoding="utf-8") as f:
-        f.write("(ADD-FACTS INITIAL '((STATE D1-2 OPEN) (STATE D1-4 OPEN)))\n")
-    goals = ["(state d1-2 closed)", "(state d2-3 open)", "(state d5-6 closed)"]
-    return goals, [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w
-
-
 def test_stranding_grades_off_closes_the_way_for_good_first(tmp_path):
     """Without the two grades every plan strands the robot alike, and the plan already linked
     (closing D1-2) goes first: R2, where D2-3 is to be opened, is cut off."""
-    goals, domain, w = _cut_off_world(tmp_path)
+    goals, domain, w = cut_off_world(tmp_path)
     r = solve(goals, domain, w, policy=thesis("stranding_grades"))
     acts = actions(r)
     assert acts[:2] == ["(GOTOD D1-2)", "(CLOSE D1-2)"] and "(OPEN D2-3)" not in acts

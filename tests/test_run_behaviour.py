@@ -203,11 +203,10 @@ def test_a_plan_that_would_shut_the_robot_in_waits(tmp_path):
                           "(GOTOD D1-2)", "(GOTHRUDR D1-2 R1)", "(GOTOD D1-2)", "(CLOSE D1-2)"]
 
 
-def test_a_plan_that_cuts_off_a_link_the_robot_could_take_goes_last(tmp_path):
-    """Closing D1-2 from R1 (no link needed) cuts off R2, whose door D2-3 is to be opened and
-    which the robot could reach now; every plan "strands" it, since no link to R5 can be
-    planned before or after (D4-5 opens towards it, unseen), so the plan that cuts off only
-    that blind link, opening D2-3, goes before the one that closes a way for good."""
+def cut_off_world(tmp_path):
+    """(goals, domain files, world file) of a floor plan where every plan strands the robot:
+    closing D1-2 from R1 for good (R2 is cut off), opening D2-3 only blindly (no link to R5,
+    behind D4-5 which opens towards it unseen, can be planned before or after either)."""
     from interpreter.world.floorgen import Door, FloorPlan
 
     doors = [Door("D1-2", "R1", "R2", "R1"), Door("D2-3", "R2", "R3", "R3"), Door("D1-4", "R1", "R4", "R4"),
@@ -217,8 +216,16 @@ def test_a_plan_that_cuts_off_a_link_the_robot_could_take_goes_last(tmp_path):
     floor, w = plan.write(str(tmp_path))
     with open(floor, "a", encoding="utf-8") as f:
         f.write("(ADD-FACTS INITIAL '((STATE D1-2 OPEN) (STATE D1-4 OPEN)))\n")
-    r = solve(["(state d1-2 closed)", "(state d2-3 open)", "(state d5-6 closed)"],
-              [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w)
+    goals = ["(state d1-2 closed)", "(state d2-3 open)", "(state d5-6 closed)"]
+    return goals, [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w
+
+
+def test_a_plan_that_cuts_off_a_link_the_robot_could_take_goes_last(tmp_path):
+    """Closing D1-2 from R1 (no link needed) cuts off R2, whose door D2-3 is to be opened and
+    which the robot could reach now; every plan "strands" it, since no link to R5 can be
+    planned before or after (D4-5 opens towards it, unseen), so the plan that cuts off only
+    that blind link, opening D2-3, goes before the one that closes a way for good."""
+    r = solve(*cut_off_world(tmp_path))
     assert r.satisfied() and not r.run.unmet
     acts = actions(r)
     assert acts.index("(OPEN D2-3)") < acts.index("(CLOSE D1-2)")

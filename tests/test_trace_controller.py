@@ -10,8 +10,7 @@ from interpreter.cli.main import main
 from interpreter.cli.solve import solve
 import hy  # noqa: F401  -- the trace is written in Hy
 from interpreter.planner.trace import TAG_WIDTH, Trace
-from tests.test_policy_linking import _cut_off_world
-from tests.test_run_behaviour import corridor
+from tests.test_run_behaviour import corridor, cut_off_world
 
 def lines_of(err, tag):
     """The text of tag's lines in err (the tag and the indentation stripped), with their depth."""
@@ -68,7 +67,7 @@ def test_example_1_at_trace_1(capsys):
 
 
 def test_nothing_is_written_at_level_0(tmp_path, capsys):
-    goals, domain, w = _cut_off_world(tmp_path)
+    goals, domain, w = cut_off_world(tmp_path)
     out = io.StringIO()
     solve(goals, domain, w, trace=Trace(0, out))
     assert out.getvalue() == "" and capsys.readouterr().err == ""
@@ -78,7 +77,7 @@ def test_stranding_verdicts_and_nesting_at_trace_2(tmp_path):
     """Every plan strands the robot: closing D1-2 (already linked) for good, opening D2-3 only
     blindly; the trace says so, says why D2-3's link goes first after a look, and the LINKER's
     lines sit one step inside the CONTROLLER's round that called it."""
-    goals, domain, w = _cut_off_world(tmp_path)
+    goals, domain, w = cut_off_world(tmp_path)
     out = io.StringIO()
     solve(goals, domain, w, trace=Trace(2, out))
     err = out.getvalue()
@@ -106,3 +105,21 @@ def test_a_plan_that_waits_for_the_other_is_traced(tmp_path):
     assert linker[0] == ("MG1 PCS4 is already linked: its LINKCONDITION holds here; "
                          "it strands the robot for good (a link plannable now is cut off)")
     assert "link chosen: LINK21 into MG11 PCS14" in linker
+
+
+@pytest.mark.slow
+def test_example_1_replan_at_trace_2():
+    """7.3 in Example I: the part of MG22's plan resting on (STATE D2-12 OPEN) is planned again,
+    one step inside the replan's line; the linking rounds of level 2 are there too."""
+    from interpreter.cli.solve import example_spec
+    goals, w = example_spec("1")
+    out = io.StringIO()
+    solve(goals, None, w, trace=Trace(2, out))
+    control = lines_of(out.getvalue(), "CONTROLLER")
+    i = next(k for k, (_, t) in enumerate(control) if t.startswith("MG22 replanned for its link (7.3)"))
+    depth = control[i][0]
+    assert control[i + 1] == (depth + 1, "replanning PC68 (INROOM BOX1 R12) without (STATE D2-12 OPEN)")
+    assert control[i + 2] == (depth + 1, "1 new way(s) for PC68")
+    assert control[i + 3] == (depth, "MG22's new subplan PCS25 accepts the link")
+    rounds = [t for _, t in control if t.startswith("linking round")]
+    assert rounds[0] == "linking round 1: may run now MG1 MG22 MG201; waiting MG345"

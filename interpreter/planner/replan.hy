@@ -11,7 +11,8 @@
         interpreter.planner.shortcut_generator [add-shortcuts]
         interpreter.conniver.matcher [instantiate]
         interpreter.lisp.data [equal]
-        interpreter.lisp.errors [PlanningError])
+        interpreter.lisp.errors [PlanningError]
+        interpreter.lisp.printer [to-string])
 
 (defn broken-entry [alt broken]
   "(pcs entry) of the first ASSUMPTION of alt whose condition is among broken, or None."
@@ -38,8 +39,17 @@
   ;; The world the part starts in: the real world now, with the plan's earlier steps.
   (setv planner.world (.initial session))
   (setv world (if parent (get (.local-world planner alt parent i) 0) (.initial session)))
+  (setv trace session.trace)
+  (when (.on? trace 2)
+    (.say trace 2 "CONTROLLER"
+          (+ f"replanning {node.name} {(to-string node.goal)} without "
+             (.join " " (map to-string broken)))))
   (try (setv parts (.plan planner "PC" node.goal world node.name))
-       (except [PlanningError] (return None)))
+       (except [PlanningError]
+         (.say trace 2 "CONTROLLER" "no new plan for that part: the plan is kept")
+         (return None)))
+  (when (.on? trace 2)
+    (.say trace 2 "CONTROLLER" f"{(len parts)} new way(s) for {node.name}"))
   (for [part parts] (restore-old-plan session part node broken))
   ;; One new alternative per way found for the part, the rest of the plan shared;
   ;; the part's unknown-failures may give shortcuts for the whole plan too (7.3:
