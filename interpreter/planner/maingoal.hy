@@ -30,15 +30,14 @@
   (defn __init__ [self run]
     (setv self.run run
           self.session run.session
+          self.trace run.session.trace
           self.planner None          ; the last main-goal planning's Planner
-          self.set-aside []          ; the last main-goal planning's backpoint alternatives
-          self.no-plan None          ; (MG-name error) of the last main goal that found no plan
           ;; Not in the thesis: the search steps the run may spend on main-goal plannings
           ;; tried again after a look that fail (plan-or-look), and the looks each goal may
           ;; take at most; the steps, not the looks, are what runs out on a large floor plan.
-          self.retry-budget (* 2 run.max-steps)
+          self.retry-budget (* run.session.policy.main-retry-budget run.max-steps)
           self.retry-spent 0
-          self.max-looks 64)
+          self.max-looks (if run.session.policy.go-to-look run.session.policy.max-main-looks 0))
     None)
 
   (defn say [self text]
@@ -58,12 +57,15 @@
 
   (defn satisfied-in-present [self goal]
     "Say that goal holds in the real-world model, and protect it."
-    (.say self f"MAINGOAL {(.session.cgen self "MG")} {(.show self goal)} SATISFIED IN PRESENT")
+    (setv name (.session.cgen self "MG"))
+    (.say self f"MAINGOAL {name} {(.show self goal)} SATISFIED IN PRESENT")
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "MAINGOAL" f"{name} {(.show self goal)} holds in the present: protected"))
     (.session.protect self goal "MAINGOAL"))
 
   (defn plan-or-look [self goal earlier]
     "Plan goal; if that fails for want of facts (its own truth among them), go and look, then again."
-    (setv mg (.plan-main-goal self goal earlier) kept {} looker self.run.looker)
+    (setv #(mg failure) (.plan-main-goal self goal earlier) kept {} looker self.run.looker)
     (for [_ (range self.max-looks)]
       (when mg (return #(mg None)))
       (when (>= self.retry-spent self.retry-budget) (break))
@@ -73,35 +75,44 @@
       (setv wanted (+ (if (= (.session.known self goal) "UNKNOWN") [goal] [])
                       (if self.planner (lfor f self.planner.failures f.cond) [])))
       (setv planner self.planner)
+      (when (.trace.on? self 2)
+        (.trace.say self 2 "MAINGOAL"
+                    f"look {(+ _ 1)} for {(.show self goal)}, for {(.join " " (map self.show wanted))}"))
       (when (not (.look-for looker wanted 0
                             (when planner (fn [] (.hypotheses looker planner goal kept)))))
         (break))
       (when (= (.session.known self goal) "TRUE")
         (.satisfied-in-present self goal)
         (return #(None None)))
-      (setv mg (.plan-main-goal self goal earlier))
+      (setv #(mg failure) (.plan-main-goal self goal earlier))
       (when (and (not mg) self.planner) (+= self.retry-spent self.planner.steps)))
     (when mg (return #(mg None)))
-    (setv #(name err) self.no-plan)
+    (setv #(name err) failure)
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "MAINGOAL" f"{name} {(.show self goal)}: no plan ({err.message})"))
     (.say self f"NO PLAN FOUND FOR {name} {(.show self goal)}")
     #(None err.message))
 
   (defn plan-main-goal [self goal earlier]
-    "Plan goal as a main goal: its MainGoal, or None (the reason in no-plan) when no plan is found."
+    "Plan goal as a main goal: #(MainGoal None), or #(None #(MG-name error)) when no plan is found."
     (setv name (.session.cgen self "MG"))
     (.say self f"INITIATING PLANNING {name} {(.show self goal)}")
     (setv prior (.prior-plan self goal earlier)
-          others (if prior (.others-last self goal prior earlier) []))
+          others (if (and prior self.session.policy.overlay-objects)
+                     (.others-last self goal prior earlier)
+                     []))
     (try
-      (if prior
-          (setv #(alt alts model labels) (.plan-after self name goal prior earlier others))
-          (setv alt None model None labels {}
-                alts (.plan self name goal (.session.initial self) {} earlier)))
+      (with [(.nested self.trace)]
+        (if prior
+            (setv #(alt #(alts set-aside) model labels) (.plan-after self name goal prior earlier others))
+            (setv alt None model None labels {}
+                  #(alts set-aside) (.plan self name goal (.session.initial self) {} earlier))))
       (except [err PlanningError]
-        (setv self.no-plan #(name err))
-        (return None)))
+        (when (.trace.on? self 2)
+          (.trace.say self 2 "MAINGOAL" f"{name} {(.show self goal)} failed: {err.message}"))
+        (return #(None #(name err)))))
     (setv mg (MainGoal name goal alts))
-    (setv mg.set-aside self.set-aside mg.planner self.planner mg.model model mg.labels labels)
+    (setv mg.set-aside set-aside mg.planner self.planner mg.model model mg.labels labels)
     (when prior
       ;; The plan uses the other plan's output: that one goes first, and its other
       ;; subplans are pruned (9.1, 6:38:42).
@@ -113,11 +124,19 @@
       (when (not-in o mg.deps) (.append mg.deps o))
       (.extend o.set-aside (cut o.alts 1 None))
       (setv o.alts [(get o.alts 0)]))
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "MAINGOAL"
+                  (+ f"{name} {(.show self goal)}: {(len alts)} subplan(s) "
+                     (.join " " (gfor a alts a.root.ex.pcs.name))
+                     (if prior f", in the model {prior.name}'s {alt.root.ex.pcs.name} leaves" "")
+                     (if others
+                         f", {(.join " " (gfor #(x o) others (+ (str x) " where " o.name " leaves it")))}"
+                         ""))))
     (.say self f"FINISHED PLANNING {name} {(.show self goal)}")
-    mg)
+    #(mg None))
 
   (defn plan [self name goal world labels [earlier []]]
-    "The subplans of goal planned as main goal name from world, earlier plans' goals protected."
+    "#(subplans set-aside) of goal planned as main goal name from world, earlier plans' goals protected."
     (setv protect (lfor mg earlier (lisp-list mg.goal (S "MAINGOAL")))
           max-steps self.run.max-steps shorten self.run.shorten)
     (setv planner (Planner self.session :max_steps max-steps :labels labels :protect protect
@@ -127,12 +146,14 @@
          (except [err PlanningError]
            (when (not protect) (raise))
            ;; The goals may conflict: plan this one on its own, as if alone.
+           (when (.trace.on? self 2)
+             (.trace.say self 2 "MAINGOAL" f"{name}: no plan keeps the earlier goals; planned as if alone"))
            (setv planner (Planner self.session :max_steps max-steps :labels labels
                                   :shorten shorten)
                  self.planner planner)
            (setv done (.plan planner "MG" goal world name))))
-    (setv self.set-aside planner.set-aside self.planner planner)
-    done)
+    (setv self.planner planner)
+    #(done planner.set-aside))
 
   ;; ------------------------------------------------------------------
   ;; The intermediate models of earlier plans (6.9.1)
@@ -159,12 +180,13 @@
     "The model mg was planned in, the facts about objs as alt leaves them: (context labels changed?)."
     ;; Not in the thesis's words: mg's own intermediate model is the base, so that a
     ;; chain of plans (a box moved by one, pushed to another by the next) is followed.
-    (setv base (or mg.model (.session.initial self)))
+    (setv chain self.session.policy.chain-intermediate-models
+          base (or (and chain mg.model) (.session.initial self)))
     (setv planner (Planner self.session))
     (setv final (.push base) added (set))
     (.replay planner alt.root final added None None)
     (setv about (fn [f] (any (gfor x (lisp-items (cdr f)) (in x objs)))))
-    (setv model (.push base) labels (dict mg.labels) own 0
+    (setv model (.push base) labels (if chain (dict mg.labels) {}) own 0
           tag (lisp-list (S mg.name) (S alt.root.ex.pcs.name)))
     (for [f (list (.facts base))]
       (when (and (about f) (not (.contains final f)))
@@ -199,15 +221,18 @@
         (when (in f out-labels) (setv (get labels f) (get out-labels f))))))
 
   (defn plan-after [self name goal prior earlier others]
-    "Plan goal once after each subplan of prior; keep the best: (prior-subplan alts model labels)."
-    (setv best None objs (.objects self goal) err None)
+    "Plan goal once after each subplan of prior; keep the best: #(prior-subplan #(alts set-aside) model labels)."
+    ;; The set-aside alternatives are the last planning's, as the MainGoal has always
+    ;; kept them (not necessarily the best one's).
+    (setv best None objs (.objects self goal) err None set-aside [])
     (for [alt prior.alts]
       (setv #(model labels _) (.output-model self prior alt objs))
       (for [#(x mg) others] (.overlay self model labels mg x))
-      (try (setv alts (.plan self name goal model labels earlier))
+      (try (setv #(alts set-aside) (.plan self name goal model labels earlier))
            (except [e PlanningError] (setv err e) (continue)))
       (setv cost (len (plan-actions (. (get alts 0) root) instantiate)))
       (when (or (is best None) (< cost (get best 0)))
         (setv best #(cost alt alts model labels))))
     (when (is best None) (raise err))
-    (cut best 1 None)))
+    (setv #(_ alt alts model labels) best)
+    #(alt #(alts set-aside) model labels)))
