@@ -4,7 +4,8 @@
 ;;; file holds the domain's knowledge that is not floor plan: the type predicates
 ;;; the operators' patterns restrict with, the ten operators of Appendix II, and
 ;;; (later sections) the ranks of Figure 6-1, the unknown theorems of section 6.3,
-;;; the observation environments and the assumption programs of section 6.4.
+;;; the observation environments and the assumption programs of section 6.4,
+;;; and (last) the declaration of the words the general code reads.
 ;;; The floor plan itself is domains/thesis-floor-plan.lisp; LOAD it first, since
 ;;; the type predicates read the INITIAL context.
 ;;;
@@ -482,3 +483,38 @@
 
 ;; DOMINANCE (6.4.3) for every precondition, tried after the programs above (lib/assumptions.lisp).
 (FILE-DOMINANCE-ASSUMPTION)
+
+;;; ==================================================================
+;;; The declaration: the words the general code reads (docs/domains.md)
+;;; ==================================================================
+;;; Not in the thesis, whose programs name these words themselves.  Each is a method
+;;; whose pattern shows a kind of fact, the role of each argument marked by a variable
+;;; (?PLACE, ?THING, ?VALUE, ?VIA, ?FROM, ?TO, ?AGENT), and whose body is data; the
+;;; planner, the simulator, the PDDL export and the pictures read them, and nothing
+;;; here changes what the operators and methods above and below do.
+
+;; The agent, and the fact that gives its place: HAIRRY-REASONER, (INROOM HAIRRY-REASONER r).
+(ADD '(IF-NEEDED AGENT-PLACE (INROOM HAIRRY-REASONER ?PLACE) T) 'AGENT)
+
+;; Facts of one value at a time: a box or the robot is in one room, a door in one state.
+(ADD '(IF-NEEDED ONE-ROOM (INROOM ?THING ?VALUE) T) 'ONE-VALUE)
+(ADD '(IF-NEEDED ONE-STATE (STATE ?THING ?VALUE) T) 'ONE-VALUE)
+
+;; The places: every room the floor plan types.
+(ADD '(IF-NEEDED PLACE-ROOM (TYPE ?PLACE ROOM) T) 'PLACE)
+
+;; How places are connected: a door joins two rooms, stated in both directions, and
+;; opens into one of them.
+(ADD '(IF-NEEDED CONNECTION-DOOR (CONNECTS ?VIA ?FROM ?TO) T) 'CONNECTION)
+(ADD '(IF-NEEDED OPENS-INTO-DOOR (OPEN-INTO ?VIA ?TO) T) 'OPENS-INTO)
+
+;; When a connection can be passed, and when not: an open door, a closed one.
+(ADD '(IF-NEEDED PASSABLE-DOOR (STATE ?VIA OPEN) T) 'PASSABLE)
+(ADD '(IF-NEEDED IMPASSABLE-DOOR (STATE ?VIA CLOSED) T) 'IMPASSABLE)
+
+;; What a world file leaves unsaid: a door whose state it does not list is closed.
+;; The body picks, among the floor plan's facts, what the default holds for.
+(ADD '(IF-NEEDED UNLISTED-DOOR (STATE ?THING CLOSED) (TYPE ?THING DOOR)) 'WORLD-DEFAULT)
+
+;; The words of the transcript's line before each question: HAIRRY-REASONER IN ROOM R4.
+(ADD '(IF-NEEDED SAY-WHERE (WHERE ?AGENT ?PLACE) (?AGENT IN ROOM ?PLACE)) 'SAY)
