@@ -516,5 +516,8 @@
 ;; The body picks, among the floor plan's facts, what the default holds for.
 (ADD '(IF-NEEDED UNLISTED-DOOR (STATE ?THING CLOSED) (TYPE ?THING DOOR)) 'WORLD-DEFAULT)
 
+;; Things next to each other are in one room (a box next to a door: in a room the door joins).
+(ADD '(IF-NEEDED ADJACENT-NEXTTO (NEXTTO ?THING ?OTHER) T) 'ADJACENT)
+
 ;; The words of the transcript's line before each question: HAIRRY-REASONER IN ROOM R4.
 (ADD '(IF-NEEDED SAY-WHERE (WHERE ?AGENT ?PLACE) (?AGENT IN ROOM ?PLACE)) 'SAY)

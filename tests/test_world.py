@@ -221,23 +221,24 @@ def test_world_file_lists_exactly_the_yes_answers(floor, example):
 
 # world text, what the message says, the line it points at.
 BAD_WORLDS = [
-    ("(STATE D4-7 OPEN)\n(STATE D4-7 CLOSED)", "the world also says D4-7 is OPEN", 2),
-    ("(STATE BOX3 OPEN)", "BOX3 is not a door", 1),
-    ("(STATE R4 CLOSED)", "R4 is not a door", 1),
-    ("(STATE D4-7 AJAR)", "OPEN or CLOSED, not AJAR", 1),
-    ("(STATE D4-7)", "STATE wants a door and a state", 1),
+    ("(STATE D4-7 OPEN)\n(STATE D4-7 CLOSED)", "the world also says (STATE D4-7 OPEN)", 2),
+    ("(STATE BOX3 OPEN)", "BOX3 is not a connection", 1),
+    ("(STATE R4 CLOSED)", "R4 is not a connection", 1),
+    ("(STATE D4-7 AJAR)", "AJAR is not an object of the floor plan", 1),
+    ("(STATE D4-7)", "STATE holds one value, at argument 2", 1),
     ("(NEXTTO BOX9 D4-7)", "BOX9 is not an object of the floor plan", 1),
     ("(NEXTTO BOX3 BOX3)", "nothing is next to itself", 1),
     ("(NEXTTO BOX3 D4-7)", "BOX3 is in R6, which D4-7 does not connect", 1),
     ("(NEXTTO D4-7 BOX3)", "BOX3 is in R6, which D4-7 does not connect", 1),
     ("(NEXTTO BOX3 BOX4)", "BOX3 is in R6 and BOX4 in R3", 1),
-    ("(NEXTTO BOX3 D3-6)\n(INROOM BOX3 R5)", "BOX3 is in R6", 2),
-    ("(INROOM BOX3 R5)", "BOX3 is in R6", 1),
-    ("(INROOM HAIRRY-REASONER R7)", "HAIRRY-REASONER is in R4", 1),
-    ("(INROOM BOX3 D4-7)", "D4-7 is not a room", 1),
-    ("(CONNECTS D4-7 R4 R5)", "CONNECTS is fixed (rank 5)", 1),
-    ("(OPEN-INTO D4-7 R4)", "OPEN-INTO is fixed (rank 5)", 1),
-    ("(TYPE BOX9 OBJECT)", "TYPE is fixed (rank 5)", 1),
+    ("(NEXTTO BOX3 D3-6)\n(INROOM BOX3 R5)", "the floor plan says (INROOM BOX3 R6)", 2),
+    ("(INROOM BOX3 R5)", "the floor plan says (INROOM BOX3 R6)", 1),
+    ("(INROOM HAIRRY-REASONER R7)", "the floor plan says (INROOM HAIRRY-REASONER R4)", 1),
+    ("(INROOM BOX3 D4-7)", "D4-7 is not a place", 1),
+    ("(CONNECTS D4-7 R4 R5)", "CONNECTS is fixed (no operator changes it)", 1),
+    ("(OPEN-INTO D4-7 R4)", "OPEN-INTO is fixed (no operator changes it)", 1),
+    ("(TYPE BOX9 OBJECT)", "BOX9 is not an object of the floor plan", 1),
+    ("(TYPE BOX3 DOOR)", "TYPE is fixed (no operator changes it)", 1),
     ("(STATE ?D OPEN)", "a world lists ground facts", 1),
     ("STATE", "a world lists ground facts", 1),
 ]
@@ -331,7 +332,7 @@ def test_a_door_state_the_floor_plan_gives_is_kept():
     w = World.from_text("", floor)
     assert sorted(to_string(f) for f in w.facts() if f.car == "STATE") == ["(STATE D1-2 OPEN)"]
     assert World.from_text("(STATE D1-2 OPEN)", floor).holds(datum("(STATE D1-2 OPEN)"))
-    with pytest.raises(WorldError, match="the floor plan says D1-2 is OPEN"):
+    with pytest.raises(WorldError, match=re.escape("the floor plan says (STATE D1-2 OPEN)")):
         World.from_text("(STATE D1-2 CLOSED)", floor, "w.lisp")
 
 

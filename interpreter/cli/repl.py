@@ -200,7 +200,8 @@ class PlanningRepl(Repl):
         self._fresh()
         if world_text is not None:
             from interpreter.world.simulator import World
-            World.from_text(world_text, list(self.planning.initial().facts()), self.world_file)  # its errors, now
+            World.from_text(world_text, list(self.planning.initial().facts()), self.world_file,
+                            self.planning.domain.vocabulary)  # its errors, now
         if answers_text is not None:
             self.script = ScriptAnswers.from_text(answers_text, self.answers_file)
 

@@ -117,7 +117,7 @@ def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file:
     session.max_seconds = max_seconds
     world = None
     if world_file is not None:
-        world = World.from_file(world_file, list(session.initial().facts()))
+        world = World.from_file(world_file, list(session.initial().facts()), session.domain.vocabulary)
     if answers is None:
         answers = WorldAnswers(world) if world is not None else _terminal()
     transcript = Transcript(out, clock)

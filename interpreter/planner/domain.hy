@@ -3,7 +3,7 @@
 ;;; RANK, unknown theorems under UNKNOWN and assumption programs under ASSUMPTION.
 ;;; All of them are CONNIVER methods written in Lisp in domains/ and lib/.  The
 ;;; declaration (classes AGENT, ONE-VALUE, PLACE, CONNECTION, OPENS-INTO, PASSABLE,
-;;; IMPASSABLE, WORLD-DEFAULT, SAY; docs/domains.md) is read by Vocabulary.
+;;; IMPASSABLE, WORLD-DEFAULT, ADJACENT, SAY; docs/domains.md) is read by Vocabulary.
 
 (import interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.lisp.data [Cons Symbol lisp-list]
@@ -42,7 +42,7 @@
 ;;; ------------------------------------------------------------------
 
 (setv DECLARATION-CLASSES #("AGENT" "ONE-VALUE" "PLACE" "CONNECTION" "OPENS-INTO"
-                            "PASSABLE" "IMPASSABLE" "WORLD-DEFAULT" "SAY"))
+                            "PASSABLE" "IMPASSABLE" "WORLD-DEFAULT" "ADJACENT" "SAY"))
 
 (defclass Declared []
   "One declaration method: its class, name, pattern, body and the form to report errors at."
@@ -103,6 +103,7 @@
     (for [cls #("PLACE" "CONNECTION" "OPENS-INTO" "PASSABLE" "IMPASSABLE" "WORLD-DEFAULT")]
       (for [d (.of self cls)] (fact-head d)))
     (for [d (.of self "PLACE")] (role-index d "PLACE"))
+    (for [d (.of self "ADJACENT")] (fact-head d) (role-index d "THING") (role-index d "OTHER"))
     (for [d (.of self "CONNECTION")] (for [r #("VIA" "FROM" "TO")] (role-index d r)))
     (for [d (.of self "OPENS-INTO")] (for [r #("VIA" "TO")] (role-index d r)))
     (for [d (+ (.of self "PASSABLE") (.of self "IMPASSABLE"))] (role-index d "VIA"))

@@ -8,10 +8,9 @@ from them, and carries out an action by the operator whose ACTION form it
 instantiates: the preconditions must hold in the world, then DELETION and ADDITION
 are applied (STRIPS-style, as Appendix II gives them).
 
-The execution machinery knows nothing of boxes and rooms; the operators come from
-the domain file.  Only the check that a world file agrees with its floor plan, and
-the closed-world defaults, name the domain's predicates (TYPE, CONNECTS, STATE,
-INROOM, NEXTTO), because that is what "contradicts the floor plan" means.
+The machinery knows nothing of boxes and rooms: the operators come from the domain
+file, and the check that a world file agrees with its floor plan, and the facts a
+world file leaves unsaid, come from the domain's declaration (docs/domains.md).
 """
 
 from typing import Any, Dict, Iterable, Iterator, List, NamedTuple, Optional, Tuple
@@ -58,24 +57,26 @@ class World:
     # -- building ------------------------------------------------------------
 
     @classmethod
-    def from_file(cls, path, floor_facts: Iterable[Any]) -> "World":
+    def from_file(cls, path, floor_facts: Iterable[Any], vocabulary: Any = None) -> "World":
         """Read the world file at `path` (one ground fact a form) on top of the floor plan's facts."""
         from interpreter.lisp.paths import read_input
-        return cls.from_text(read_input(str(path), "world file"), floor_facts, str(path))
+        return cls.from_text(read_input(str(path), "world file"), floor_facts, str(path), vocabulary)
 
     @classmethod
-    def from_text(cls, text: str, floor_facts: Iterable[Any], file: str = "<string>") -> "World":
+    def from_text(cls, text: str, floor_facts: Iterable[Any], file: str = "<string>",
+                  vocabulary: Any = None) -> "World":
         """Read a world from its text; see `from_file`."""
         from interpreter.lisp.reader import read_all
-        return cls.from_facts(read_all(text, file), floor_facts)
+        return cls.from_facts(read_all(text, file), floor_facts, vocabulary)
 
     @classmethod
-    def from_facts(cls, world_facts: Iterable[Any], floor_facts: Iterable[Any]) -> "World":
-        """The world of the floor plan plus `world_facts`; refuse one that contradicts the floor plan."""
+    def from_facts(cls, world_facts: Iterable[Any], floor_facts: Iterable[Any], vocabulary: Any = None) -> "World":
+        """The world of the floor plan plus `world_facts` and the declared defaults; refuse one that contradicts them."""
+        # vocabulary: the domain's declaration (Domain.vocabulary); None reads the default domain's.
         floor, listed = list(floor_facts), list(world_facts)
-        plan = _FloorPlan(floor)
+        plan = _FloorPlan(floor, vocabulary if vocabulary is not None else default_vocabulary())
         plan.check(listed)
-        return cls(floor + listed + plan.defaults(listed))
+        return cls(floor + listed + plan.defaults_for(listed))
 
     # -- looking -------------------------------------------------------------
 
@@ -179,42 +180,84 @@ class World:
 # The floor plan's constraints on a world file
 # ---------------------------------------------------------------------------
 
-# Facts of rank 5 (Figure 6-1): a world may repeat them but not add to them.
-_FIXED = ("TYPE", "CONNECTS", "OPEN-INTO", "PUSHABLE")
-_STATES = ("OPEN", "CLOSED")
+
+def default_vocabulary() -> Any:
+    """The declaration of the planner's default domain, read from its files without running them."""
+    import os
+    import hy  # noqa: F401  -- the planner is written in Hy
+    from interpreter.lisp.paths import repo_root
+    from interpreter.lisp.reader import read_all
+    from interpreter.planner.domain import Vocabulary
+    from interpreter.planner.operators import operators_from_forms
+    from interpreter.planner.session import DEFAULT_DOMAIN
+    forms = []
+    for f in DEFAULT_DOMAIN:
+        path = os.path.join(repo_root(), f)
+        with open(path, encoding="utf-8") as fh:
+            forms += read_all(fh.read(), path)
+    return Vocabulary.from_forms(forms, operators_from_forms(forms))
+
+
+def _symbols(x: Any, out: set) -> set:
+    """Every constant symbol of `x` (variables left out), added to out."""
+    while type(x) is Cons:
+        _symbols(x.car, out)
+        x = x.cdr
+    if type(x) is Symbol and not _is_variable(x):
+        out.add(x)
+    return out
 
 
 class _FloorPlan:
-    """What a floor plan says about its objects, to check a world file against."""
+    """What a floor plan and its domain's declaration say, to check a world file against."""
 
-    def __init__(self, floor: List[Any]) -> None:
+    def __init__(self, floor: List[Any], vocabulary: Any) -> None:
+        v = self.vocabulary = vocabulary
+        self.floor = floor
         self.facts = set(floor)
-        self.type: Dict[Any, Any] = {}
-        self.room: Dict[Any, Any] = {}
-        self.door_rooms: Dict[Any, set] = {}
-        self.state: Dict[Any, Any] = {}   # door -> OPEN or CLOSED, where the floor plan itself says
-        for fact in floor:
-            items = _elements(fact) or []
-            if len(items) == 3 and _is_sym(items[0], "TYPE"):
-                self.type[items[1]] = items[2]
-            elif len(items) == 3 and _is_sym(items[0], "STATE"):
-                self.state[items[1]] = items[2]
-            elif len(items) == 3 and _is_sym(items[0], "INROOM"):
-                self.room[items[1]] = items[2]
-            elif len(items) == 4 and _is_sym(items[0], "CONNECTS"):
-                self.door_rooms.setdefault(items[1], set()).update(items[2:])
-
-    def known(self, x: Any) -> bool:
-        """True if the floor plan names `x` as an object (it has a TYPE or is in a room)."""
-        return x in self.type or x in self.room
+        ops = v.operators
+        changed = {_head(f) for op in ops for _, f in op.additions + op.deletions}
+        self.predicates = ({_head(f) for f in floor} | changed
+                           | {_head(f) for op in ops for _, f in op.preconditions + ((0, op.pattern),)}
+                           | {_head(d.pattern) for d in v.declared})
+        # Facts no operator adds or deletes (rank 5, Figure 6-1): a world may repeat them but not add to them.
+        self.fixed = {_head(f) for f in floor} - changed
+        self.objects = set()
+        for f in floor:
+            _symbols(f.cdr if type(f) is Cons else None, self.objects)
+        self.objects |= v.constants()
+        self.defaults = v.world_defaults(floor, floor)
+        for f in self.defaults:
+            _symbols(f.cdr, self.objects)
+        self.places = {p for p in map(v.place_of, floor) if p is not None}
+        self.joins: Dict[Any, set] = {}   # connection -> the places it joins
+        for f in floor:
+            c = v.connection(f)
+            if c is not None:
+                self.joins.setdefault(c[0], set()).update(c[1:])
+        # One-value facts the floor plan and its defaults give: key -> fact; the values each predicate takes.
+        self.given: Dict[Any, Any] = {}
+        self.values: Dict[Any, set] = {}
+        self.keys: Dict[Any, set] = {}   # predicate -> the keys the floor plan or a default gives
+        for f in floor + self.defaults + [f for op in ops for _, f in op.additions + op.preconditions]:
+            k = v.one_value_key(f)
+            if k is None:
+                continue
+            value = v.value_of(f)
+            if not _is_variable(value) and type(value) is Symbol:
+                self.values.setdefault(k[0], set()).add(value)
+            if _is_ground(f):
+                self.keys.setdefault(k[0], set()).add(k)
+                if f in self.facts:
+                    self.given[k] = f
 
     def check(self, listed: List[Any]) -> None:
-        """Raise WorldError at the first listed fact that contradicts the floor plan or another fact."""
-        state: Dict[Any, Any] = {}
-        room = dict(self.room)
-        floor_state = self.state
-        # NEXTTO facts last, so that they are checked against every INROOM listed.
-        for fact in sorted(listed, key=lambda f: _is_sym(_head(f), "NEXTTO")):
+        """Raise WorldError at the first listed fact that contradicts the floor plan, its domain or another fact."""
+        v = self.vocabulary
+        given = dict(self.given)
+        place = {thing: where for thing, where in filter(None, map(v.placed, self.floor))}
+        adjacent = {_head(d.pattern) for d in v.of("ADJACENT")}
+        for fact in sorted(listed, key=lambda f: _head(f) in adjacent):   # after every place listed
             items = _elements(fact)
             if not items or type(items[0]) is not Symbol or not _is_ground(fact):
                 raise WorldError(f"a world lists ground facts, not {_show(fact)}", getattr(fact, "pos", None))
@@ -225,51 +268,52 @@ class _FloorPlan:
                 """Raise the WorldError for this fact."""
                 raise WorldError(f"{_show(fact)} contradicts the floor plan: {why}", pos)
 
-            if head in _FIXED:
+            if head not in self.predicates:
+                refuse(f"{head} is a predicate of neither the floor plan nor the domain")
+            for x in args:
+                if type(x) is Symbol and x not in self.objects:
+                    refuse(f"{_show(x)} is not an object of the floor plan")
+            if head in self.fixed:
                 if fact not in self.facts:
-                    refuse(f"the floor plan has no such fact, and {head} is fixed (rank 5)")
-            elif head == "STATE":
-                if len(args) != 2:
-                    refuse("STATE wants a door and a state")
-                door, value = args
-                if self.type.get(door) != "DOOR":
-                    refuse(f"{_show(door)} is not a door")
-                if value not in _STATES:
-                    refuse(f"a door's state is OPEN or CLOSED, not {_show(value)}")
-                if floor_state.get(door, value) != value:
-                    refuse(f"the floor plan says {door} is {floor_state[door]}")
-                if state.setdefault(door, value) != value:
-                    refuse(f"the world also says {door} is {state[door]}")
-            elif head == "INROOM":
-                if len(args) != 2:
-                    refuse("INROOM wants an object and a room")
-                obj, where = args
-                if not self.known(obj):
-                    refuse(f"{_show(obj)} is not an object of the floor plan")
-                if self.type.get(where) != "ROOM":
-                    refuse(f"{_show(where)} is not a room")
-                if room.setdefault(obj, where) != where:
-                    refuse(f"{obj} is in {room[obj]}")
-            elif head == "NEXTTO":
-                if len(args) != 2:
-                    refuse("NEXTTO wants two objects")
-                for x in args:
-                    if not self.known(x):
-                        refuse(f"{_show(x)} is not an object of the floor plan")
-                a, b = args
+                    refuse(f"the floor plan has no such fact, and {head} is fixed (no operator changes it)")
+                continue
+            i = v.one_value(head)
+            if i is not None:
+                if len(items) <= i:
+                    refuse(f"{head} holds one value, at argument {i}")
+                key, value = v.one_value_key(fact), items[i]
+                if (v.passable(fact) is not None or v.impassable(fact) is not None) and \
+                        not any(x in self.joins for x in args):
+                    refuse(f"{_show(args[0])} is not a connection")
+                if v.placed(fact) is not None and head == v.place_predicate:
+                    if value not in self.places:
+                        refuse(f"{_show(value)} is not a place")
+                elif value not in self.values.get(head, ()):
+                    takes = " or ".join(sorted(str(x) for x in self.values.get(head, ())))
+                    refuse(f"the domain never gives {head} the value {_show(value)}"
+                           + (f" (it takes {takes})" if takes else ""))
+                elif v.world_default(head) and key not in self.keys.get(head, ()):
+                    refuse(f"the floor plan gives no {head} of {' '.join(map(str, key[1:]))}")
+                old = given.setdefault(key, fact)
+                if old != fact:
+                    said = "the floor plan says" if old in self.facts else "the world also says"
+                    refuse(f"{said} {_show(old)}")
+                p = v.placed(fact)
+                if p is not None:
+                    place[p[0]] = p[1]
+            elif head in adjacent:
+                a, b = args[0], args[-1]
                 if a == b:
                     refuse("nothing is next to itself")
                 for x, y in ((a, b), (b, a)):
-                    if x in self.door_rooms and y in room and room[y] not in self.door_rooms[x]:
-                        refuse(f"{y} is in {room[y]}, which {x} does not connect")
-                if a in room and b in room and room[a] != room[b]:
-                    refuse(f"{a} is in {room[a]} and {b} in {room[b]}")
+                    if x in self.joins and y in place and place[y] not in self.joins[x]:
+                        refuse(f"{y} is in {place[y]}, which {x} does not connect")
+                if a in place and b in place and place[a] != place[b]:
+                    refuse(f"{a} is in {place[a]} and {b} in {place[b]}")
 
-    def defaults(self, listed: List[Any]) -> List[Any]:
-        """The closed-world facts: (STATE door CLOSED) for every door neither the world nor the floor plan gives a state."""
-        given = {items[1] for items in map(_elements, listed) if _is_sym(items[0], "STATE")} | set(self.state)
-        return [lisp_list(Symbol("STATE"), door, Symbol("CLOSED"))
-                for door, kind in self.type.items() if kind == "DOOR" and door not in given]
+    def defaults_for(self, listed: List[Any]) -> List[Any]:
+        """The facts the domain declares for what the floor plan and the world file leave unsaid."""
+        return self.vocabulary.world_defaults(self.floor, self.floor + listed)
 
 
 # ---------------------------------------------------------------------------
