@@ -100,3 +100,15 @@ def test_solve_refuses_such_a_world_with_its_position(tmp_path):
     assert r.returncode == 65, r.stderr
     assert "w.lisp:1:1: (LOCKSTATE G1 AJAR) contradicts the floor plan: AJAR is not an object" in r.stderr
     assert "Traceback" not in r.stderr
+
+
+def test_the_free_space_problem_passes_the_declared_connections(locks, tmp_path):
+    """export-pddl's free-space problem takes each gate the floor plan gives no state to be
+    passable, in the locks domain's words: G1 (locked by default) is unlocked there."""
+    from interpreter.export.pddl import export_session
+    from interpreter.lisp.reader import read_all
+    (tmp_path / "w.lisp").write_text("(LOCKSTATE G2 LOCKED)\n")
+    ex = export_session(locks, str(tmp_path / "w.lisp"), read_all("(AT ROBBY YARD)"))
+    assert "(lockstate g1 locked)" in ex.problem and "(lockstate g2 locked)" in ex.problem
+    assert "(lockstate g1 unlocked)" in ex.free_space and "(lockstate g2 unlocked)" in ex.free_space
+    assert "locked)" not in ex.free_space.replace("unlocked)", "")

@@ -40,7 +40,7 @@ def _configure(p: argparse.ArgumentParser) -> None:
                         description="Plan each goal from the initial world (as `hairry plan` does) and draw its "
                                     "outline as a tree: MG, EX, PCS, PC, G, A (coloured by type), SC (dashed) "
                                     "and OR.")
-    pl.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, e.g. '(INROOM BOX6 R16)'")
+    pl.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, a list of the domain's words, '(PREDICATE ARG ...)'")
     add_domain_option(pl)
     pl.add_argument("--text", action="store_true", help="also print each plan as an indented text tree")
     add_search_limit(pl)

@@ -15,7 +15,7 @@ def _configure(p: argparse.ArgumentParser) -> None:
     p.add_argument("--world", metavar="FILE",
                    help="the true world (a world file); also writes the free-space problem")
     p.add_argument("--goals", nargs="+", metavar="GOAL",
-                   help="the goals, e.g. '(NEXTTO CRATE1 CRATE2)' (OUTDIR may follow them)")
+                   help="the goals, each a list of the domain's words, '(PREDICATE ARG ...)' (OUTDIR may follow them)")
     p.add_argument("--encoding", choices=["strips", "flags"], default="strips",
                    help="strips (the default): plain STRIPS, each wildcard deletion expanded over the "
                         "objects, what pyperplan reads; flags: a flag and a cost-0 release action per "
@@ -35,7 +35,7 @@ def _outdir_and_goals(args: argparse.Namespace):
     if outdir is None:
         raise PlanningError("export-pddl needs an OUTDIR to write the PDDL files into")
     if not goals:
-        raise PlanningError("export-pddl needs --goals GOAL..., such as --goals '(NEXTTO CRATE1 CRATE2)'")
+        raise PlanningError("export-pddl needs --goals GOAL..., each a list such as '(PREDICATE ARG ...)'")
     return outdir, goals
 
 

@@ -102,9 +102,6 @@ from interpreter.lisp.data import Cons, Symbol, lisp_list
 from interpreter.lisp.errors import HairryError, InputFileError
 from interpreter.lisp.printer import to_string
 
-# The door-state predicate and the open state: the free-space assumption names them (as world.py does).
-STATE, OPEN = "STATE", "OPEN"
-
 # Names a PDDL reader may take for syntax, never given to objects or predicates.
 _RESERVED = {"and", "not", "or", "imply", "forall", "exists", "when", "either", "object", "define",
              "domain", "problem", "increase", "decrease", "assign", "total-cost"}
@@ -424,8 +421,11 @@ class Export:
 
 def export(operators: Sequence[Any], floor_facts: Sequence[Any], world_facts: Sequence[Any],
            goals: Sequence[Any], interp: Any, free_space: bool = True, name: str = "hairry",
-           comment: str = "", encoding: str = "strips", costs: bool = True) -> Export:
+           comment: str = "", encoding: str = "strips", costs: bool = True, vocabulary: Any = None) -> Export:
     """The PDDL of the operators and of the world `world_facts` (floor plan included) with `goals`."""
+    # `vocabulary` is the domain's declaration (Domain.vocabulary; None: the default
+    # domain's): the free-space problem takes every connection the floor plan gives no
+    # state to be passable, in the words the declaration gives.
     # `encoding` is "strips" (every wildcard deletion expanded over the objects that can
     # stand at its wildcards) or "flags" (the wildcard deletions whose instances are
     # functional kept small with none-of-those flags and release actions; see the module's
@@ -434,18 +434,14 @@ def export(operators: Sequence[Any], floor_facts: Sequence[Any], world_facts: Se
     if encoding not in ("strips", "flags"):
         raise PddlError(f"unknown PDDL encoding {encoding!r}: want 'strips' or 'flags'")
     if not goals:
-        raise PddlError("export-pddl needs at least one goal, such as (NEXTTO CRATE1 CRATE2)")
+        raise PddlError("export-pddl needs at least one goal")
     objs = _Names(_RESERVED)
     preds = _Predicates()
     acts = _Names()
     true_facts = [_atom_list(f, "the fact") for f in world_facts]
     variants = [("problem", true_facts)]
     if free_space:
-        floor = [_atom_list(f, "the fact") for f in floor_facts]
-        known = {a[1] for a in floor if a[0] == STATE and len(a) == 3}
-        assumed = [(a[0], a[1], Symbol(OPEN)) if a[0] == STATE and len(a) == 3 and a[1] not in known else a
-                   for a in true_facts]
-        variants.append(("problem-free-space", list(dict.fromkeys(assumed))))
+        variants.append(("problem-free-space", _free_space(floor_facts, world_facts, vocabulary)))
     goal_atoms = [_atom_list(g, "the goal") for g in goals]
     for g, atom in zip(goals, goal_atoms):
         if _vars_of(g) or any(_is_wild(a) for a in atom):
@@ -927,6 +923,22 @@ def _order(x: Any) -> Tuple[str, str]:
     return type(x).__name__, str(x)
 
 
+def _free_space(floor_facts: Sequence[Any], world_facts: Sequence[Any], vocabulary: Any) -> List[Tuple]:
+    """The world's facts as atom tuples, each impassable connection the floor plan gives no state made passable."""
+    if vocabulary is None:
+        from interpreter.world.simulator import default_vocabulary
+        vocabulary = default_vocabulary()
+    known = {vocabulary.one_value_key(f) for f in floor_facts} - {None}
+    out = []
+    for f in world_facts:
+        via = vocabulary.impassable(f)
+        key = vocabulary.one_value_key(f)
+        if via is not None and (key is None or key not in known):
+            f = vocabulary.passable_fact(via) or f
+        out.append(_atom_list(f, "the fact"))
+    return list(dict.fromkeys(out))
+
+
 def _wrap(opening: str, items: List[str]) -> str:
     """`opening` and the items, eight to a line, closed."""
     lines = [" ".join(items[i:i + 8]) for i in range(0, len(items), 8)] or [""]
@@ -946,13 +958,14 @@ def export_session(session: Any, world_file: Optional[str], goals: Sequence[Any]
         session.domain.check_goal(g)
     floor = list(session.initial().facts())
     if world_file is None:
-        world = World.from_facts([], floor)
+        world = World.from_facts([], floor, session.domain.vocabulary)
     else:
         try:
-            world = World.from_file(world_file, floor)
+            world = World.from_file(world_file, floor, session.domain.vocabulary)
         except (OSError, UnicodeDecodeError) as exc:
             raise InputFileError(f"cannot read the world file {world_file}: "
                                  f"{getattr(exc, 'strerror', None) or exc}") from None
     comment = f"world {world_file}" if world_file else "the floor plan, every door closed"
     return export(session.domain.operators, floor, world.facts(), goals, session.interp,
-                  free_space=world_file is not None, name=name, comment=comment, encoding=encoding, costs=costs)
+                  free_space=world_file is not None, name=name, comment=comment, encoding=encoding, costs=costs,
+                  vocabulary=session.domain.vocabulary)
