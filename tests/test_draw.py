@@ -157,7 +157,7 @@ def test_known_states_follow_answers_then_actions(thesis_floor):
                  [("R4", ["STATE", "D4-7", "OPEN"], True), ("R7", ["STATE", "D6-7", "OPEN"], False),
                   ("R4", ["STATE", "D3-4", "OPEN"], True)])
     s = known_states(thesis_floor, t)
-    assert s == {"D4-7": "CLOSED", "D6-7": "OPEN", "D3-4": "OPEN"}
+    assert s == {"D4-7": "closed", "D6-7": "open", "D3-4": "open"}
     root = parse(render_floor(thesis_floor, t))
     state = {g.get("data-door"): g.get("data-state") for g in groups(root, "door")}
     assert state["D6-7"] == "open" and state["D4-7"] == "closed" and state["D1-2"] == "unknown"
@@ -404,4 +404,4 @@ def test_canvas_escapes_text_and_dashes():
     assert groups(root, "g")[0].get("data-x") == 'say "hi"'
     pieces = dashed([(0, 0), (10, 0)], (2, 3))
     assert [(round(p[0][0], 6), round(p[-1][0], 6)) for p in pieces] == [(0, 2), (5, 7)]
-    assert STATE_COLOURS["OPEN"] != STATE_COLOURS["CLOSED"] != STATE_COLOURS["UNKNOWN"]
+    assert STATE_COLOURS["open"] != STATE_COLOURS["closed"] != STATE_COLOURS["unknown"]

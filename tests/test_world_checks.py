@@ -112,3 +112,26 @@ def test_the_free_space_problem_passes_the_declared_connections(locks, tmp_path)
     assert "(lockstate g1 locked)" in ex.problem and "(lockstate g2 locked)" in ex.problem
     assert "(lockstate g1 unlocked)" in ex.free_space and "(lockstate g2 unlocked)" in ex.free_space
     assert "locked)" not in ex.free_space.replace("unlocked)", "")
+
+
+def test_draw_floor_draws_the_places_and_connections_the_domain_declares(tmp_path):
+    from interpreter.cli.draw import draw_floor
+    (tmp_path / "locks.lisp").write_text(LOCKS)
+    (tmp_path / "w.lisp").write_text("(LOCKSTATE G2 UNLOCKED)\n")
+    svg = draw_floor(domain=[str(tmp_path / "locks.lisp")], world=str(tmp_path / "w.lisp")).svg()
+    assert "2 rooms, 2 doors, 1 boxes" in svg
+    assert 'data-door="G1" data-state="closed"' in svg and 'data-door="G2" data-state="open"' in svg
+    assert "ROBBY where it starts" in svg
+
+
+def test_a_run_is_read_in_the_domain_s_words(locks):
+    from interpreter.draw.floor import Floor, RunTrace, known_states, trace_moves
+    v = locks.domain.vocabulary
+    floor = Floor.from_facts(locks.initial().facts(), v)
+    text = "ROBBY AT HALL\nIS (LOCKSTATE G1 UNLOCKED) ?\n>>> no\n*****EXECUTE ACTION: UNLOCK G1\n" \
+           "*****EXECUTE ACTION: GO G1 YARD\n"
+    t = RunTrace.from_transcript(text, "", v)
+    assert t.questions == [("HALL", ["LOCKSTATE", "G1", "UNLOCKED"], False)]
+    assert known_states(floor, t) == {"G1": "open"}      # no, then unlocked by the run
+    (move,) = trace_moves(floor, t)
+    assert (move.number, move.door, move.src, move.dst, move.box) == (2, "G1", "HALL", "YARD", None)

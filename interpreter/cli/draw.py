@@ -90,14 +90,19 @@ def draw_floor(domain=None, world=None, run=None, example=None, title=None, make
         title = title or f"Example {'I' * int(example)}: the floor plan and the robot's run"
     session = Session(domain, make_interp())
     facts = list(session.initial().facts())
-    floor = Floor.from_facts(facts)
+    vocabulary = session.domain.vocabulary
+    if not vocabulary.declared:
+        # A floor plan loaded without its domain is drawn in the default domain's words.
+        from interpreter.world.simulator import default_vocabulary
+        vocabulary = default_vocabulary()
+    floor = Floor.from_facts(facts, vocabulary)
     if run:
-        trace = RunTrace.from_file(run)
+        trace = RunTrace.from_file(run, vocabulary)
     states = None
     if world:
         from interpreter.world.simulator import World
-        w = World.from_file(world, facts)
-        real = Floor.from_facts(w.facts())
+        w = World.from_file(world, facts, vocabulary)
+        real = Floor.from_facts(w.facts(), vocabulary)
         for x, r in real.where.items():
             floor.where.setdefault(x, r)  # a world may place what the floor plan does not
         if trace is None:

@@ -1,8 +1,9 @@
 """Drawing a floor plan: rooms, doors and boxes, and a run's moves over them.
 
-`Floor.from_facts(facts)` reads a floor plan from its ground facts -- (TYPE r ROOM),
-(CONNECTS d r1 r2), (OPEN-INTO d r), (STATE d OPEN|CLOSED), (INROOM x r) -- as the
-INITIAL context of a planning session holds them.  `grid_layout` places the rooms
+`Floor.from_facts(facts, vocabulary)` reads a floor plan from its ground facts, as the
+INITIAL context of a planning session holds them, in the words the domain declares
+(docs/domains.md): its places, the connections between them and the side each opens
+into, which connections are passable, and where the agent and the other things are.  `grid_layout` places the rooms
 on a grid from the door graph alone (the thesis's drawing, Figure 5-1, is lost):
 
 1. pivot multidimensional scaling of the rooms' door-distances (breadth-first
@@ -35,10 +36,9 @@ from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
 from interpreter.draw.items import items as _items
 from interpreter.draw.svg import Canvas
 
-ROBOT = "HAIRRY-REASONER"
-
-# Colours of a door's state, of the robot's path, and of the boxes (one each, in turn).
-STATE_COLOURS = {"OPEN": "#1e8f3e", "CLOSED": "#c0392b", "UNKNOWN": "#8c8c8c"}
+# Colours of a door's state (passable: open; impassable: closed), of the robot's path,
+# and of the boxes (one each, in turn).
+STATE_COLOURS = {"open": "#1e8f3e", "closed": "#c0392b", "unknown": "#8c8c8c"}
 ROBOT_COLOUR = "#1f5fbf"
 BOX_COLOURS = ("#e67e22", "#8e44ad", "#16a085", "#d35400", "#2c3e50", "#c2185b", "#7f8c2b", "#795548",
                "#00838f", "#ad1457", "#558b2f", "#6d4c41")
@@ -73,33 +73,37 @@ class Floor:
     rooms: List[str] = field(default_factory=list)
     doors: Dict[str, Tuple[str, str]] = field(default_factory=dict)   # door -> its two rooms
     opens_into: Dict[str, str] = field(default_factory=dict)          # door -> the room it swings into
-    states: Dict[str, str] = field(default_factory=dict)              # door -> OPEN / CLOSED, where known
+    states: Dict[str, str] = field(default_factory=dict)              # door -> open / closed, where known
     where: Dict[str, str] = field(default_factory=dict)               # robot or box -> its room
-    robot: str = ROBOT
+    robot: str = ""
+    vocabulary: Any = None                                            # the domain's declaration
 
     @classmethod
-    def from_facts(cls, facts: Iterable[Any]) -> "Floor":
-        """Read the floor plan from ground facts (Lisp lists, or lists of strings)."""
-        f = cls()
+    def from_facts(cls, facts: Iterable[Any], vocabulary: Any = None) -> "Floor":
+        """Read the floor plan from ground facts (Lisp lists, or lists of strings) in the declared words."""
+        # vocabulary: Domain.vocabulary; None reads the default domain's declaration.
+        v = vocabulary if vocabulary is not None else _default_vocabulary()
+        f = cls(robot=str(v.agent or ""), vocabulary=v)
         rooms = set()
         for fact in facts:
-            items = _items(fact)
-            if not items or not all(isinstance(i, str) for i in items):
+            fact = _lisp_fact(fact)
+            if fact is None:
                 continue
-            head, args = str(items[0]).upper(), [str(a) for a in items[1:]]
-            if head == "TYPE" and len(args) == 2 and args[1] == "ROOM":
-                rooms.add(args[0])
-            elif head == "CONNECTS" and len(args) == 3:
-                a, b = sorted(args[1:], key=natural_key)
-                f.doors.setdefault(args[0], (a, b))
+            place, joins, side = v.place_of(fact), v.connection(fact), v.opens_into(fact)
+            state, placed = _state(v, fact), v.placed(fact)
+            if place is not None:
+                rooms.add(str(place))
+            elif joins is not None:
+                a, b = sorted(map(str, joins[1:]), key=natural_key)
+                f.doors.setdefault(str(joins[0]), (a, b))
                 rooms.update((a, b))
-            elif head == "OPEN-INTO" and len(args) == 2:
-                f.opens_into[args[0]] = args[1]
-            elif head == "STATE" and len(args) == 2 and args[1] in ("OPEN", "CLOSED"):
-                f.states[args[0]] = args[1]
-            elif head == "INROOM" and len(args) == 2:
-                f.where.setdefault(args[0], args[1])
-                rooms.add(args[1])
+            elif side is not None:
+                f.opens_into[str(side[0])] = str(side[1])
+            elif state is not None:
+                f.states[state[0]] = state[1]
+            elif placed is not None:
+                f.where.setdefault(str(placed[0]), str(placed[1]))
+                rooms.add(str(placed[1]))
         f.rooms = sorted(rooms, key=natural_key)
         f.doors = dict(sorted(f.doors.items(), key=lambda kv: natural_key(kv[0])))
         return f
@@ -115,7 +119,42 @@ class Floor:
 
 def floor_from_session(session: Any) -> Floor:
     """The floor plan of a planning session's INITIAL context."""
-    return Floor.from_facts(session.initial().facts())
+    return Floor.from_facts(session.initial().facts(), session.domain.vocabulary)
+
+
+def _default_vocabulary() -> Any:
+    """The default domain's declaration (interpreter.world.simulator.default_vocabulary)."""
+    from interpreter.world.simulator import default_vocabulary
+    return default_vocabulary()
+
+
+def _lisp_fact(fact: Any) -> Any:
+    """`fact` as a Lisp list of symbols (from a Cons chain of symbols or a list of strings), else None."""
+    from interpreter.lisp.data import Symbol, lisp_list
+    items = _items(fact)
+    if not items or not all(isinstance(i, str) for i in items):
+        return None
+    return lisp_list(*(Symbol(str(i).upper()) for i in items))
+
+
+def _state(v: Any, fact: Any) -> Optional[Tuple[str, str]]:
+    """(connection, "open" or "closed") for a fact the declaration calls passable or impassable, else None."""
+    via = v.passable(fact)
+    if via is not None:
+        return str(via), "open"
+    via = v.impassable(fact)
+    return (str(via), "closed") if via is not None else None
+
+
+def _effects(v: Any, action: List[str]) -> List[Any]:
+    """The ground facts the first operator whose ACTION matches `action` (words) adds."""
+    from interpreter.conniver.matcher import instantiate, is_ground, match
+    act = _lisp_fact(action)
+    for op in v.operators if act is not None else ():
+        b = match(op.action, act, {})
+        if b is not None:
+            return [f for f in (instantiate(form, b) for _, form in op.additions) if is_ground(f)]
+    return []
 
 
 # ===========================================================================
@@ -140,8 +179,13 @@ class RunTrace:
         return cls(actions, questions, title)
 
     @classmethod
-    def from_transcript(cls, text: str, title: str = "") -> "RunTrace":
-        """From a transcript as `hairry solve` prints it (with or without --clock)."""
+    def from_transcript(cls, text: str, title: str = "", vocabulary: Any = None) -> "RunTrace":
+        """From a transcript as `hairry solve` prints it (with or without --clock), its lines in the declared words."""
+        from interpreter.lisp.data import Symbol
+        v = vocabulary if vocabulary is not None else _default_vocabulary()
+        # The line before each question, with a mark where the place stands.
+        before, _, after = v.say_where(Symbol("PLACE-MARK")).partition("PLACE-MARK")
+        where = re.compile(re.escape(before) + r"(\S+)" + re.escape(after.rstrip()))
         actions, questions = [], []
         room, asked = "", None
         for line in text.splitlines():
@@ -149,7 +193,7 @@ class RunTrace:
             if m:
                 actions.append(m.group(1).upper().split())
                 continue
-            m = re.search(r"HAIRRY-REASONER IN ROOM (\S+)", line)
+            m = where.search(line)
             if m:
                 room = m.group(1).upper()
                 continue
@@ -164,14 +208,14 @@ class RunTrace:
         return cls(actions, questions, title)
 
     @classmethod
-    def from_file(cls, path: str) -> "RunTrace":
-        """From a file of `hairry solve --json` output or a transcript."""
+    def from_file(cls, path: str, vocabulary: Any = None) -> "RunTrace":
+        """From a file of `hairry solve --json` output or a transcript (its lines in the declared words)."""
         with open(path, encoding="utf-8") as f:
             text = f.read()
         try:
             obj = json.loads(text)
         except ValueError:
-            return cls.from_transcript(text, f"run {path}")
+            return cls.from_transcript(text, f"run {path}", vocabulary)
         return cls.from_json(obj, f"run {path}")
 
     @classmethod
@@ -193,19 +237,22 @@ class Move:
 
 
 def trace_moves(floor: Floor, trace: RunTrace) -> List[Move]:
-    """The robot's moves through doors: GOTHRUDR door room, PUSHTHRUDR box door room."""
+    """The robot's moves through doors: actions whose operator puts the agent in a room, through a door they name."""
+    # GOTHRUDR door room, PUSHTHRUDR box door room in the thesis's domain: the box is the
+    # other thing the operator puts in that room.
+    v = floor.vocabulary if floor.vocabulary is not None else _default_vocabulary()
     moves = []
     here = floor.where.get(floor.robot)
     for n, act in enumerate(trace.actions, 1):
         if not act:
             continue
-        op = act[0]
-        if op == "GOTHRUDR" and len(act) == 3:
-            box, door, dst = None, act[1], act[2]
-        elif op == "PUSHTHRUDR" and len(act) == 4:
-            box, door, dst = act[1], act[2], act[3]
-        else:
+        added = _effects(v, act)
+        dst = next((str(p) for p in map(v.agent_place, added) if p is not None), None)
+        door = next((a for a in act[1:] if a in floor.doors), None)
+        if dst is None or door is None:
             continue
+        box = next((str(p[0]) for p in map(v.placed, added)
+                    if p is not None and str(p[0]) != floor.robot and str(p[1]) == dst), None)
         rooms = floor.doors.get(door)
         src = here
         if rooms and dst in rooms:
@@ -220,14 +267,14 @@ def known_states(floor: Floor, trace: Optional[RunTrace]) -> Dict[str, str]:
     states = dict(floor.states)
     if trace is None:
         return states
+    v = floor.vocabulary if floor.vocabulary is not None else _default_vocabulary()
     events = []  # questions and actions do not interleave in the trace; answers come first
     for _, fact, answer in trace.questions:
-        if len(fact) == 3 and fact[0] == "STATE":
-            value = fact[2] if answer else ("CLOSED" if fact[2] == "OPEN" else "OPEN")
-            events.append((fact[1], value))
+        said = _state(v, _lisp_fact(fact)) if _lisp_fact(fact) is not None else None
+        if said is not None:
+            events.append((said[0], said[1] if answer else ("closed" if said[1] == "open" else "open")))
     for act in trace.actions:
-        if len(act) == 2 and act[0] in ("OPEN", "CLOSE"):
-            events.append((act[1], "OPEN" if act[0] == "OPEN" else "CLOSED"))
+        events += [s for s in (_state(v, f) for f in _effects(v, act)) if s is not None]
     for door, value in events:
         states[door] = value
     return states
@@ -784,21 +831,22 @@ def render_floor(floor: Floor, trace: Optional[RunTrace] = None, title: str = ""
 
     # Doors: the doorway, the leaf and its swing into the room it opens into.
     for d, (a, b) in floor.doors.items():
-        _door(c, d, door_at[d], floor.opens_into.get(d), a, b, states.get(d, "UNKNOWN"))
+        _door(c, d, door_at[d], floor.opens_into.get(d), a, b, states.get(d, "unknown"))
 
     # The run: the robot's path, the boxes' paths, the doors asked about.
     final = dict(floor.where)
     steps = []
     if trace:
         asked: Dict[str, bool] = {}
+        v = floor.vocabulary if floor.vocabulary is not None else _default_vocabulary()
         for _, fact, answer in trace.questions:
-            if len(fact) == 3 and fact[0] == "STATE" and fact[1] in door_at:
-                want_open = fact[2] == "OPEN"
-                asked[fact[1]] = answer == want_open  # True: found open
+            said = _state(v, _lisp_fact(fact)) if _lisp_fact(fact) is not None else None
+            if said is not None and said[0] in door_at:
+                asked[said[0]] = answer == (said[1] == "open")  # True: found open
         c.begin(class_="observed")
         for d, found_open in asked.items():
             m = door_at[d][0]
-            c.circle(m[0], m[1], 15, stroke=STATE_COLOURS["OPEN" if found_open else "CLOSED"], width=1.6,
+            c.circle(m[0], m[1], 15, stroke=STATE_COLOURS["open" if found_open else "closed"], width=1.6,
                      dash=(3, 2), class_="asked", data_door=d, data_answer="open" if found_open else "closed")
         c.end()
         for mv in moves:
@@ -843,7 +891,7 @@ def render_floor(floor: Floor, trace: Optional[RunTrace] = None, title: str = ""
 def _door(c: Canvas, name: str, at, opens_into: Optional[str], a: str, b: str, state: str) -> None:
     """A door at m across the corridor a->b: doorway, leaf, swing, label."""
     m, u, nrm = at[:3]
-    col = STATE_COLOURS.get(state, STATE_COLOURS["UNKNOWN"])
+    col = STATE_COLOURS.get(state, STATE_COLOURS["unknown"])
     half = DOORWAY / 2
     # The side it swings into: towards b along u, or towards a.
     s = u if opens_into == b else ((-u[0], -u[1]) if opens_into == a else None)
@@ -861,12 +909,12 @@ def _door(c: Canvas, name: str, at, opens_into: Optional[str], a: str, b: str, s
         diff = (a2 - a1 + 180) % 360 - 180
         lo = a1 if diff >= 0 else a2
         c.arc(hinge[0], hinge[1], DOORWAY, lo, lo + abs(diff), stroke=col, width=1.2, dash=(3, 2))
-        if state == "OPEN":  # the leaf swung into the room
+        if state == "open":  # the leaf swung into the room
             tip = (hinge[0] + s[0] * DOORWAY, hinge[1] + s[1] * DOORWAY)
             c.line(hinge[0], hinge[1], tip[0], tip[1], stroke=col, width=3.5)
-    if state != "OPEN" or s is None:  # the leaf across the doorway
-        c.line(hinge[0], hinge[1], far[0], far[1], stroke=col, width=4 if state == "CLOSED" else 3,
-               dash=None if state == "CLOSED" else (4, 2))
+    if state != "open" or s is None:  # the leaf across the doorway
+        c.line(hinge[0], hinge[1], far[0], far[1], stroke=col, width=4 if state == "closed" else 3,
+               dash=None if state == "closed" else (4, 2))
     c.circle(hinge[0], hinge[1], 2.2, fill=ROOM_STROKE, stroke=None)
     # The label beside the doorway, away from the hinge.
     lx, ly = far[0] + nrm[0] * 9, far[1] + nrm[1] * 9
@@ -1056,22 +1104,22 @@ class _Panel:
             c.line(x, gy, x + 38, gy, stroke="#c9c9c9", width=1.5)
             hinge = (x + 16, gy + 8)
             c.arc(hinge[0], hinge[1], 16, 270, 360, stroke=col, width=1.2, dash=(3, 2))
-            if state == "OPEN":
+            if state == "open":
                 c.line(hinge[0], hinge[1], hinge[0] + 16, hinge[1], stroke=col, width=3.5)
             else:
-                c.line(hinge[0], hinge[1], hinge[0], hinge[1] - 16, stroke=col, width=4 if state == "CLOSED" else 3,
-                       dash=None if state == "CLOSED" else (4, 2))
+                c.line(hinge[0], hinge[1], hinge[0], hinge[1] - 16, stroke=col, width=4 if state == "closed" else 3,
+                       dash=None if state == "closed" else (4, 2))
             c.circle(hinge[0], hinge[1], 2, fill=ROOM_STROKE, stroke=None)
 
-        for state, label in (("OPEN", "door known open (its leaf swung in)"), ("CLOSED", "door known closed"),
-                             ("UNKNOWN", "door state unknown")):
+        for state, label in (("open", "door known open (its leaf swung in)"), ("closed", "door known closed"),
+                             ("unknown", "door state unknown")):
             door_glyph(row(label), state)
         c.text(x + 46, yy + 4, "the dashed arc: the room it opens into", size=10.5)
         c.text(x + 46, yy + 4 + 13, "(here the one to the right)", size=10.5, fill="#555")
         yy += H + 6
         gy = row("a box where it starts")
         c.rect(x + 12, gy - 6, 12, 12, fill=BOX_COLOURS[0], stroke="#222")
-        gy = row("HAIRRY-REASONER where it starts")
+        gy = row(f"{self.floor.robot} where it starts")
         c.circle(x + 18, gy, 7, fill=ROBOT_COLOUR, stroke="#0b2f66")
         if self.trace is not None:
             gy = row("the robot's path; n = action number")
@@ -1084,9 +1132,9 @@ class _Panel:
             c.rect(x + 4, gy - 6, 12, 12, fill="#fff", stroke=BOX_COLOURS[0], width=2, dash=(3, 2))
             c.circle(x + 30, gy, 6, fill="#fff", stroke=ROBOT_COLOUR, width=2.5)
             gy = row("the robot asked: found open")
-            c.circle(x + 18, gy, 9, stroke=STATE_COLOURS["OPEN"], width=1.6, dash=(3, 2))
+            c.circle(x + 18, gy, 9, stroke=STATE_COLOURS["open"], width=1.6, dash=(3, 2))
             gy = row("the robot asked: found closed")
-            c.circle(x + 18, gy, 9, stroke=STATE_COLOURS["CLOSED"], width=1.6, dash=(3, 2))
+            c.circle(x + 18, gy, 9, stroke=STATE_COLOURS["closed"], width=1.6, dash=(3, 2))
         c.end()
         if self.trace is None:
             return
@@ -1098,7 +1146,7 @@ class _Panel:
             yy += self.LINE
             c.text(x, yy, f"in {room}: ({' '.join(fact)})?", size=9.5, mono=True)
             c.text(x + self.col_w - 12, yy, "yes" if answer else "no", size=9.5, mono=True, anchor="end", bold=True,
-                   fill=STATE_COLOURS["OPEN" if answer else "CLOSED"])
+                   fill=STATE_COLOURS["open" if answer else "closed"])
         c.end()
         ax = x + self.col_w
         yy = y + 4
