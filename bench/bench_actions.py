@@ -3,7 +3,7 @@
     .venv/bin/python bench/bench_actions.py mid [N]      # the first N (24) solvable worlds of 12-20 rooms, 3 boxes, 2 goals
     .venv/bin/python bench/bench_actions.py small [N]    # tests/test_random_runs.py's seeds 0..N-1 (40)
 
-A "mid" world is interpreter.world.floorgen.generate(1000 + s, rooms 12/16/20, boxes=3) with plan.goals(2),
+A "mid" world is domains.floorgen.generate(1000 + s, rooms 12/16/20, boxes=3) with plan.goals(2),
 kept when the random-runs test's oracle says its goals can be met.  "bfs" is the length of the
 test's plain breadth-first search's plan in the true world (within 150,000 states; else "-"):
 an upper bound on the omniscient optimum, not the optimum -- its moves are macros (a GOTOB
@@ -24,7 +24,7 @@ sys.path[:0] = [ROOT, os.path.join(ROOT, "tests")]
 
 import hy  # noqa: E402,F401  -- the planning system is written in Hy
 import test_random_runs as T  # noqa: E402
-from interpreter.world.floorgen import generate  # noqa: E402
+from domains.floorgen import generate  # noqa: E402
 from interpreter.cli.solve import solve  # noqa: E402
 
 DOMAIN = os.path.join(ROOT, "domains", "boxes-and-rooms.lisp")

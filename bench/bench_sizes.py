@@ -2,7 +2,7 @@
 
 Run:  .venv/bin/python bench/bench_sizes.py [REPEAT]
 Not a test; prints seconds (best of REPEAT runs) for: generating 200-room floor plans
-(interpreter.world.floorgen, both layouts), drawing a 200-room floor plan as SVG (hairry draw
+(domains.floorgen, both layouts), drawing a 200-room floor plan as SVG (hairry draw
 floor), and the bare Lisp REPL on tests/test_sandbox.py's long input (5,000 entries, then
 one form open for 5,000 lines).
 """
@@ -19,7 +19,7 @@ import hy  # noqa: E402,F401  -- the planning system is written in Hy
 
 from interpreter.cli.draw import draw_floor  # noqa: E402
 from interpreter.lisp.evaluator import Interpreter  # noqa: E402
-from interpreter.world.floorgen import generate  # noqa: E402
+from domains.floorgen import generate  # noqa: E402
 from interpreter.lisp.repl import Repl  # noqa: E402
 
 # tests/test_sandbox.py::test_repl_keeps_up_with_long_input's input.

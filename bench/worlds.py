@@ -1,6 +1,6 @@
 """The worlds bench/run measures: the thesis's Examples I and II, and seeded generated floor plans.
 
-A generated world is `interpreter.world.floorgen.generate(seed, rooms, boxes, layout)` with
+A generated world is `domains.floorgen.generate(seed, rooms, boxes, layout)` with
 `plan.goals(k)` (the thesis's three goal families: INROOM of a box, NEXTTO of two
 boxes, STATE of a door), written to floor.lisp and world.lisp.  The same Spec always
 gives the same files.  Whether its goals can be met in the true world is decided in
@@ -20,7 +20,7 @@ import os
 from dataclasses import dataclass
 from typing import List, Optional, Tuple
 
-from interpreter.world.floorgen import generate
+from domains.floorgen import generate
 from interpreter.lisp.paths import repo_root
 from interpreter.cli.solve import example_spec
 

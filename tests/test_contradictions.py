@@ -214,7 +214,7 @@ def test_the_examples_ask_only_about_unknown_facts(asked, example):
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", range(int(os.environ.get("HAIRRY_FUZZ_WORLDS", "40")) // 8))
 def test_random_worlds_ask_only_about_unknown_facts(asked, seed, tmp_path):
-    from interpreter.world.floorgen import generate
+    from domains.floorgen import generate
 
     rng = random.Random(f"test-contradictions:{seed}")
     plan = generate(seed, rooms=rng.randint(4, 7), boxes=rng.randint(1, 2),

@@ -293,7 +293,7 @@ def test_flags_with_costs_and_state_atoms(small):
 @pytest.mark.slow
 def test_flags_encoding_stays_small_on_200_rooms(tmp_path):
     """The expanded encoding deletes (NEXTTO =?BX ?) per door; the flags encoding's actions do not grow with doors."""
-    from interpreter.world.floorgen import generate
+    from domains.floorgen import generate
     plan = generate(1, rooms=200, boxes=6, layout="grid")
     floor_file, world_file = plan.write(str(tmp_path))
     session = Session([SMALL[0], floor_file])

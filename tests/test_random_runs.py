@@ -1,4 +1,4 @@
-"""Whole runs on random floor plans (interpreter.world.floorgen): properties every run must have.
+"""Whole runs on random floor plans (domains.floorgen): properties every run must have.
 
 For each seed a small plan (4-9 rooms, 1-3 boxes) and 1-3 random goals are drawn, and
 `solve` runs them against the plan's true world.  Then:
@@ -27,7 +27,7 @@ from typing import Dict, FrozenSet, List, NamedTuple, Optional, Tuple
 import pytest
 
 from interpreter.lisp.errors import HairryError, PlanningError
-from interpreter.world.floorgen import ROBOT, FloorPlan, generate
+from domains.floorgen import ROBOT, FloorPlan, generate
 from interpreter.lisp.paths import repo_root
 from interpreter.lisp.printer import to_string
 from interpreter.lisp.reader import read_all
@@ -61,7 +61,7 @@ class Case(NamedTuple):
     def reproduction(self) -> str:
         """The commands that reproduce the run."""
         o = self.opts
-        return (f"reproduce: .venv/bin/python -m interpreter.world.floorgen {self.seed} --rooms {o['rooms']} "
+        return (f"reproduce: .venv/bin/python -m domains.floorgen {self.seed} --rooms {o['rooms']} "
                 f"--boxes {o['boxes']} --layout {o['layout']} --goals {self.k} --out /tmp/hairry-{self.name}"
                 f"  (it prints the hairry solve command to run), or: .venv/bin/python -m pytest -q "
                 f"tests/test_random_runs.py -k '{self.name}]'")

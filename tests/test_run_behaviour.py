@@ -153,7 +153,7 @@ def corridor(tmp_path, n, into, open_doors, known=()):
     """Rooms R1..Rn in a row, the robot in R1; door Di-(i+1) opens into the higher room when
     into[i-1] is 'b', else into the lower one; the doors of open_doors are open in the true
     world, the facts of known are known from the start.  The domain files and the world file."""
-    from interpreter.world.floorgen import Door, FloorPlan
+    from domains.floorgen import Door, FloorPlan
 
     rooms = [f"R{i}" for i in range(1, n + 1)]
     doors = [Door(f"D{i}-{i + 1}", f"R{i}", f"R{i + 1}", f"R{i + 1}" if into[i - 1] == "b" else f"R{i}")
@@ -208,7 +208,7 @@ def test_a_plan_that_cuts_off_a_link_the_robot_could_take_goes_last(tmp_path):
     which the robot could reach now; every plan "strands" it, since no link to R5 can be
     planned before or after (D4-5 opens towards it, unseen), so the plan that cuts off only
     that blind link, opening D2-3, goes before the one that closes a way for good."""
-    from interpreter.world.floorgen import Door, FloorPlan
+    from domains.floorgen import Door, FloorPlan
 
     doors = [Door("D1-2", "R1", "R2", "R1"), Door("D2-3", "R2", "R3", "R3"), Door("D1-4", "R1", "R4", "R4"),
              Door("D4-5", "R4", "R5", "R4"), Door("D5-6", "R5", "R6", "R5")]
@@ -558,7 +558,7 @@ def test_the_hypothetical_plan_that_chooses_where_to_look_takes_a_shorter_route_
     """Not in the thesis: the hypothetical planning (looking.hy hypotheses) searches on its
     set-aside routes too, so the robot looks along the shorter route; on this generated
     world (bench/bench_actions.py's mid set) the run takes 22 actions instead of 27."""
-    from interpreter.world.floorgen import generate
+    from domains.floorgen import generate
     plan = generate(1051, rooms=12, boxes=3, layout="grid")
     floor, w = plan.write(str(tmp_path))
     r = solve(plan.goals(2), [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w)

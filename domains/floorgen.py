@@ -16,7 +16,7 @@ rooms and doors, for benchmarks of a few hundred rooms.
 Names follow the thesis: rooms R1.., doors D<a>-<b> after the rooms they join
 (a < b), boxes BOX1...  From the command line,
 
-    python -m interpreter.world.floorgen 7 --rooms 6 --boxes 2 --goals 2 --out /tmp/plan7
+    python -m domains.floorgen 7 --rooms 6 --boxes 2 --goals 2 --out /tmp/plan7
 
 writes floor.lisp and world.lisp there and prints the `hairry solve` command.
 """
@@ -100,7 +100,7 @@ class FloorPlan:
         """
         lib = lib or os.path.join(repo_root(), "lib", "facts.lisp")
         out = [
-            f";;; A generated floor plan: interpreter.world.floorgen.{self.describe()}.",
+            f";;; A generated floor plan: domains.floorgen.{self.describe()}.",
             f";;; {len(self.rooms)} rooms, {len(self.doors)} doors, {len(self.boxes)} boxes; "
             f"{ROBOT} starts in {self.robot_room}.",
             ";;; Door states and NEXTTO facts are not given: the world file holds them.",
@@ -131,7 +131,7 @@ class FloorPlan:
     def world_text(self) -> str:
         """The true world as a world file: the open doors and the boxes next to doors."""
         out = [
-            f";;; The true world of interpreter.world.floorgen.{self.describe()}.",
+            f";;; The true world of domains.floorgen.{self.describe()}.",
             ";;; A door whose STATE is not listed is CLOSED; a NEXTTO not listed is false.",
             "",
         ]
@@ -313,7 +313,7 @@ def _add_facts(facts) -> str:
 
 def main(argv: Optional[List[str]] = None) -> int:
     """Write a generated plan's floor.lisp and world.lisp, and print the goals and a solve command."""
-    p = argparse.ArgumentParser(prog="python -m interpreter.world.floorgen", description=__doc__.split("\n\n")[0])
+    p = argparse.ArgumentParser(prog="python -m domains.floorgen", description=__doc__.split("\n\n")[0])
     p.add_argument("seed", type=int)
     p.add_argument("--rooms", type=int, default=6)
     p.add_argument("--boxes", type=int, default=2)
