@@ -51,7 +51,7 @@ def test_bad_goal_gets_a_message_not_a_traceback(goal, message):
 @pytest.mark.slow
 @pytest.mark.parametrize("goal, message", [
     ("((GLOW) BOX6)", "<goal 1>:1:1: unknown predicate (GLOW) in goal"),
-    ('"f.lisp"', 'a goal must be a list such as (INROOM BOX1 R2), not "f.lisp"'),
+    ('"f.lisp"', 'a goal must be a list such as (PREDICATE OBJECT ...), not "f.lisp"'),
 ])
 def test_a_goal_of_odd_data_is_named_as_lisp_prints_it(capsys, goal, message):
     """A list where the predicate goes, or a string for a goal, is shown as Lisp data, never a Python repr."""

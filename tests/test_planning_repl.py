@@ -192,7 +192,7 @@ def test_bad_goals_reported_and_the_list_goes_on():
     """A non-list, an unknown object and an unknown predicate are reported; good goals are kept."""
     status, out, err = session(["box3", "(inroom box99 r5)", "(inroom box3", "  r6)", "(foo a)", "go"])
     assert status == 0
-    assert "<stdin>:1:1: a goal must be a list such as (INROOM BOX1 R2), not BOX3\n  box3\n  ^" in err
+    assert "<stdin>:1:1: a goal must be a list such as (PREDICATE OBJECT ...), not BOX3\n  box3\n  ^" in err
     assert "<stdin>:2:1: unknown object BOX99 in goal\n  (inroom box99 r5)\n  ^" in err
     assert "<stdin>:5:1: unknown predicate FOO in goal" in err
     assert "Traceback" not in err

@@ -396,7 +396,7 @@
   (defn check-goal [self goal]
     "Raise PlanningError unless goal is a condition some rank or operator knows."
     (when (not (isinstance goal Cons))
-      (raise (PlanningError f"a goal must be a list such as (INROOM BOX1 R2), not {(show goal)}"
+      (raise (PlanningError f"a goal must be a list such as (PREDICATE OBJECT ...), not {(show goal)}"
                             (getattr goal "pos" None))))
     (setv pred (car goal))
     (setv known (set (lfor op self.operators (car op.pattern))))
