@@ -76,6 +76,14 @@
   (while (isinstance cell Cons) (.append out cell.car) (setv cell cell.cdr))
   (if (is cell None) out None))
 
+(defn constant-symbols [x out]
+  "Add every symbol of x that is not a pattern variable to the set out; return out."
+  (while (isinstance x Cons)
+    (constant-symbols x.car out)
+    (setv x x.cdr))
+  (when (and (isinstance x Symbol) (not (is-var x))) (.add out x))
+  out)
+
 (defclass Vocabulary []
   "What a domain declares of its words: its agent and place, one-value facts, places, connections, defaults and transcript words."
 
@@ -254,10 +262,7 @@
     "Every constant an operator adds: the symbols of the ADDITION clauses that are not variables."
     (when (is self.-constants None)
       (setv out (set))
-      (defn walk [x]
-        (cond (isinstance x Cons) (do (walk x.car) (walk x.cdr))
-              (and (isinstance x Symbol) (not (is-var x))) (.add out x)))
-      (for [op self.operators #(_ form) op.additions] (walk form))
+      (for [op self.operators #(_ form) op.additions] (constant-symbols form out))
       (setv self.-constants out))
     self.-constants))
 

@@ -200,12 +200,9 @@ def default_vocabulary() -> Any:
 
 def _symbols(x: Any, out: set) -> set:
     """Every constant symbol of `x` (variables left out), added to out."""
-    while type(x) is Cons:
-        _symbols(x.car, out)
-        x = x.cdr
-    if type(x) is Symbol and not _is_variable(x):
-        out.add(x)
-    return out
+    import hy  # noqa: F401  -- the planner is written in Hy
+    from interpreter.planner.domain import constant_symbols
+    return constant_symbols(x, out)
 
 
 class _FloorPlan:
