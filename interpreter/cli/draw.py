@@ -40,7 +40,7 @@ def _configure(p: argparse.ArgumentParser) -> None:
                         description="Plan each goal from the initial world (as `hairry plan` does) and draw its "
                                     "outline as a tree: MG, EX, PCS, PC, G, A (coloured by type), SC (dashed) "
                                     "and OR.")
-    pl.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, e.g. '(INROOM BOX6 R16)'")
+    pl.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, a list of the domain's words, '(PREDICATE ARG ...)'")
     add_domain_option(pl)
     pl.add_argument("--text", action="store_true", help="also print each plan as an indented text tree")
     add_search_limit(pl)
@@ -90,14 +90,19 @@ def draw_floor(domain=None, world=None, run=None, example=None, title=None, make
         title = title or f"Example {'I' * int(example)}: the floor plan and the robot's run"
     session = Session(domain, make_interp())
     facts = list(session.initial().facts())
-    floor = Floor.from_facts(facts)
+    vocabulary = session.domain.vocabulary
+    if not vocabulary.declared:
+        # A floor plan loaded without its domain is drawn in the default domain's words.
+        from interpreter.world.simulator import default_vocabulary
+        vocabulary = default_vocabulary()
+    floor = Floor.from_facts(facts, vocabulary)
     if run:
-        trace = RunTrace.from_file(run)
+        trace = RunTrace.from_file(run, vocabulary)
     states = None
     if world:
         from interpreter.world.simulator import World
-        w = World.from_file(world, facts)
-        real = Floor.from_facts(w.facts())
+        w = World.from_file(world, facts, vocabulary)
+        real = Floor.from_facts(w.facts(), vocabulary)
         for x, r in real.where.items():
             floor.where.setdefault(x, r)  # a world may place what the floor plan does not
         if trace is None:
