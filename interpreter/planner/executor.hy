@@ -42,8 +42,6 @@
           self.nodes []             ; the condition nodes being executed, outermost first
           self.caveats []           ; (cond doors) of the LINKAIDs the running link must keep
           self.started 0            ; where the running plan's actions begin in the review
-          self.max-depth 8          ; execution planning nested deeper than this fails
-          self.max-rounds 8         ; attempts to meet an action's preconditions
           self.failed {}            ; (goal level model-version) -> (planner err) of a failed planning
           self.searched False       ; whether the last plan-for searched (else it was remembered)
           self.forbid [])           ; conditions execution planning may not assume (found unplannable)
@@ -152,7 +150,7 @@
   (defn perform [self ex depth]
     "Check the operator's preconditions in the real world, meet the unmet, then act."
     (setv action (.action ex instantiate) op ex.op)
-    (for [_ (range self.max-rounds)]
+    (for [_ (range self.session.policy.max-precondition-rounds)]
       (setv #(unmet b) (.first-unmet self op (dict ex.pcs.bindings)))
       (when (is unmet None)
         (.act self action op b)
@@ -204,7 +202,7 @@
 
   (defn achieve [self c depth]
     "Plan c in detail from the present world (EXECUTION PLANNING) and execute the plan."
-    (when (>= depth self.max-depth)
+    (when (>= depth self.session.policy.max-execution-depth)
       (raise (ExecutionError f"cannot satisfy {(.show self c)}: execution planning nested too deep")))
     (+= self.stats.planned 1)
     (.say self.transcript f"EXECUTION PLANNING BEGINNING {(.show self c)}")
@@ -217,7 +215,8 @@
            ;; Not in the thesis: the plan assumed a condition now known false that no
            ;; plan can make true; c is planned again without assuming it.
            (setv bad (getattr err "cond" None))
-           (when (or (is bad None) (= (.show self bad) (.show self c))
+           (when (or (not self.session.policy.forbid-unmakeable-assumptions)
+                     (is bad None) (= (.show self bad) (.show self c))
                      (!= (.known self bad) "FALSE")
                      (in (.show self bad) (lfor f self.forbid (.show self f))))
              (raise))
@@ -245,8 +244,9 @@
     ;; ignore-protection: True sets every satisfied goal's protection aside; a number
     ;; sets aside those of goals ranked below it.  A planning that failed is not run
     ;; again while the model it failed in is unchanged: it would fail again.
-    (setv key #((.show self c) (str ignore-protection) (.model-version self)
-                (tuple (lfor f self.forbid (.show self f)))))
+    (setv key (when self.session.policy.remember-failed-plannings
+                #((.show self c) (str ignore-protection) (.model-version self)
+                  (tuple (lfor f self.forbid (.show self f))))))
     (when (in key self.failed)
       (setv #(planner err) (get self.failed key) self.searched False)
       (return #(None planner err)))
@@ -260,7 +260,7 @@
            ;; Only a planning that saw nothing new on the way failed in that model; a
            ;; planning cut short by a smaller step limit may succeed with the full one,
            ;; and one stopped by its CPU limit, on a less loaded machine.
-           (when (and (= (get key 2) (.model-version self)) (is max-steps None)
+           (when (and key (= (get key 2) (.model-version self)) (is max-steps None)
                       (!= (getattr err "limit" None) "seconds"))
              (setv (get self.failed key) #(planner err)))
            #(None planner err))))

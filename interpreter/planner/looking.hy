@@ -3,6 +3,8 @@
 ;;; from (their CONCLUSIVE environments, 6.3), goes there as EXECUTION PLANNING,
 ;;; asks, and the planning is tried again (chapter 5: observing is asking).  Used by
 ;;; the EXECUTOR's planning during execution, the MAINGOAL planner and the CONTROLLER.
+;;; The policy (policy.hy) decides each part: go_to_look turns it all off, so that a
+;;; planning that fails for want of facts fails as in the thesis.
 
 (import interpreter.planner.lisp [car]
         interpreter.planner.plan [conclusive-rooms hypothesized]
@@ -28,19 +30,22 @@
           self.observer run.observer
           self.executor run.executor
           self.stats run.stats
-          self.max-looks 12         ; times planning may go and look for missing facts
           self.looking 0            ; how deep in going to look we are
-          self.max-look-depth 2     ; looking while going to look, this deep at most
-          self.max-look-rounds 8    ; rings of rooms tried outwards when going to look
           self.trips []             ; (trip facts) of the trips to look under way, outermost first
           self.no-hypotheses {}     ; goal (printed) -> its hypothetical plannings failed in a row
           self.hypotheses-kept 0    ; times a hypothetical plan's facts were used again, not planned
-          ;; The search steps the run may spend on plannings during execution that are
-          ;; tried again (after a look, or with protections set aside) and fail; once
-          ;; spent, such a planning is not tried again.
-          self.retry-budget (* 2 run.max-steps)
-          self.retry-spent 0)
+          self.retry-spent 0)       ; search steps spent on failed plannings tried again
     None)
+
+  (defn [property] max-looks [self]
+    "The looks one planning during execution may take (the policy's max_looks)."
+    self.session.policy.max-looks)
+
+  (defn [property] retry-budget [self]
+    "The search steps the run may spend on failed plannings during execution tried again."
+    ;; Tried again after a look, or with protections set aside; once spent, such a
+    ;; planning is not tried again (the policy's retry_budget, in step limits).
+    (* self.session.policy.retry-budget self.run.max-steps))
 
   (defn known [self c]
     "TRUE, FALSE or UNKNOWN in the real-world model."
@@ -71,7 +76,7 @@
         (setv #(alts planner err) tried)
         (when alts (return alts))
         (when (is first-err None) (setv first-err err))
-        (when (or (>= looks self.max-looks) (>= self.looking self.max-look-depth)
+        (when (or (>= looks self.max-looks) (>= self.looking self.session.policy.max-look-depth)
                   (not (.look-for self (lfor f planner.failures f.cond) depth
                                   (fn [] (.hypotheses self planner c kept)))))
           (break))
@@ -98,7 +103,7 @@
 
   (defn relaxations [self]
     "The ways to set protections aside, least first: rank thresholds, then True (all)."
-    (if self.session.protected
+    (if (and self.session.policy.relax-protections self.session.protected)
         (+ (cut (sorted (set (gfor p self.session.protected
                                    (.session.domain.rank self (car p)))))
                 1 None)
@@ -109,24 +114,27 @@
     "The unknown facts the shortest plan for c would rest on, in execution order, were they true."
     ;; Planned like planner planned c, taking every unknown fact as true (and asking
     ;; nothing); the plan is not executed, only read for where to look.  Its search is
-    ;; cut short at a tenth of the step limit: taking everything unknown as true opens
-    ;; every route, and a long search here would cost more than a look.  A goal whose
-    ;; hypothetical planning failed twice running is not planned so again.
+    ;; cut short at a share of the step limit (the policy's hypothesis_step_fraction):
+    ;; taking everything unknown as true opens every route, and a long search here
+    ;; would cost more than a look.  A goal whose hypothetical planning failed
+    ;; hypothesis_failures_max times running is not planned so again.
     ;; kept: a dict the caller's loop of looks keeps; the last plan's facts are used
     ;; again while none has been found false and some are still unknown (the robot
     ;; keeps to its hypothesis; only looking was done in between).
-    (setv key (.show self c))
-    (when (>= (.get self.no-hypotheses key 0) 2) (return []))
+    (setv key (.show self c) policy self.session.policy
+          steps (int (* planner.max-steps policy.hypothesis-step-fraction)))
+    (when (or (<= steps 0) (>= (.get self.no-hypotheses key 0) policy.hypothesis-failures-max))
+      (return []))
     (setv mark #(key planner.phase planner.min-rank (str planner.ignore-protection)
                  (tuple (lfor f planner.forbid (.show self f)))
                  (tuple (lfor p planner.protect (.show self p)))))
-    (when (and kept (= (get kept "mark") mark) (is (get kept "world") planner.world))
+    (when (and policy.keep-hypothesis kept (= (get kept "mark") mark) (is (get kept "world") planner.world))
       (setv hs (get kept "facts") ks (lfor h hs (.known self h)))
       (when (and (not-in "FALSE" ks) (in "UNKNOWN" ks))
         (+= self.hypotheses-kept 1)
         (return (lfor #(h k) (zip hs ks) :if (= k "UNKNOWN") h))))
     (setv h (Planner self.session :phase planner.phase :min_rank planner.min-rank
-                     :max_steps (// planner.max-steps 10) :labels planner.labels :protect planner.protect
+                     :max_steps steps :labels planner.labels :protect planner.protect
                      :ignore-protection planner.ignore-protection :forbid planner.forbid
                      :hypothesize True :shorten self.run.shorten))
     (try (setv done (.plan h "MG" c planner.world))
@@ -147,10 +155,11 @@
     ;; guess: a function giving the unknown facts the shortest plan would rest on were
     ;; they true (hypotheses); before going anywhere, those are looked for first, in the
     ;; order that plan would meet them.
+    (when (not self.session.policy.go-to-look) (return False))
     (setv facts (.distinct self facts))
     (for [f facts]
       (when (.observer.observe-if-possible self f) (return True)))
-    (when (and guess (.viewpoints self facts #{(.session.robot-room self)}))
+    (when (and guess self.session.policy.hypothesize-where-to-look (.viewpoints self facts #{(.session.robot-room self)}))
       (setv hs (lfor h (guess) :if (= (.known self h) "UNKNOWN") h))
       (for [h hs]
         (when (.observer.observe-if-possible self h) (return True)))
@@ -162,7 +171,7 @@
       ;; as EXECUTION PLANNING.  When no route to any of them can be planned for want
       ;; of facts, the rooms those can be seen from are tried next, and so on outwards
       ;; from the robot; the caller plans again with what it has learned.
-      (for [_ (range self.max-look-rounds)]
+      (for [_ (range self.session.policy.look-rings)]
         (setv rooms (.viewpoints self facts tried) wanted [] done False)
         (when (not rooms) (break))
         (for [r rooms]
@@ -197,6 +206,7 @@
   (defn check-trips [self]
     "End the outermost trip to look whose facts have one now known: the caller plans again."
     ;; The rest of the way to the viewpoint was for facts now known.
+    (when (not self.session.policy.end-trip-when-seen) (return))
     (for [#(trip facts) self.trips]
       (when (any (gfor f facts (!= (.known self f) "UNKNOWN")))
         (raise (LookDone trip)))))
@@ -206,7 +216,8 @@
     ;; A route to room A that failed, searched to the end, planned getting to B by an
     ;; action on the way; from here, in this model, a route to B could then be carried
     ;; on to A, so there is none, and B is not planned again.
-    (when (getattr err "limit" None) (return))
+    (when (or (not self.session.policy.skip-unreachable-viewpoints) (getattr err "limit" None))
+      (return))
     (for [r rooms]
       (when (in (.show self (.session.robot-in self r)) planner.acted-on) (.add tried r))))
 
