@@ -1,0 +1,236 @@
+"""The policy's fields read by the EXECUTOR, going to look and the observer: each changes a run.
+
+Each test runs a small world under the default policy and with one field changed
+(`Policy().changed(field=value)`, mostly to its thesis value), and checks what the field
+is for.  The worlds are tests/test_random_runs.py's generated ones (by seed) or the
+corridors of tests/test_run_behaviour.py.
+"""
+
+import io
+
+import pytest
+
+import hy  # noqa: F401  -- the planning system is written in Hy
+from interpreter.cli.solve import solve
+from interpreter.lisp.printer import to_string
+from interpreter.lisp.reader import read_all
+from interpreter.planner.policy import Policy
+from tests.test_random_runs import DOMAIN, case
+from tests.test_run_behaviour import corridor
+
+
+def run_seed(seed, tmp_path, **changes):
+    """The run of test_random_runs's case `seed` under the default policy with changes."""
+    plan, goals = case(seed).plan()
+    floor, world = plan.write(str(tmp_path))
+    return solve(goals, [DOMAIN, floor], world, out=io.StringIO(), policy=Policy().changed(**changes))
+
+
+def actions(r):
+    return [to_string(a) for a in r.run.review]
+
+
+def questions(r):
+    return [(str(room), to_string(fact)) for room, fact, _ in r.run.observer.questions]
+
+
+def begun(r):
+    """The conditions of the EXECUTION PLANNING episodes, in order."""
+    return [l[len("EXECUTION PLANNING BEGINNING "):] for l in r.run.transcript.lines
+            if l.startswith("EXECUTION PLANNING BEGINNING ")]
+
+
+def test_go_to_look_off_leaves_a_planning_short_of_facts_failed(tmp_path):
+    """Seed 161: (INROOM BOX1 R8) depends on doors the robot cannot see from R5.  By default
+    it goes to R6 to look and meets every goal; with go_to_look off no trip to look is made
+    and the planning's failure for want of facts stands, as in the thesis."""
+    r = run_seed(161, tmp_path)
+    assert r.satisfied() and "(INROOM HAIRRY-REASONER R6)" in begun(r)
+    off = run_seed(161, tmp_path, go_to_look=False)
+    assert not off.satisfied()
+    assert not any(c.startswith("(INROOM HAIRRY-REASONER") for c in begun(off))
+    assert any("it depends on facts not yet known" in l for l in off.run.transcript.lines)
+
+
+def test_max_looks_zero_takes_no_look(tmp_path):
+    """max_looks bounds the looks of one planning (and the CONTROLLER's loop of looks)."""
+    assert run_seed(161, tmp_path).satisfied()
+    off = run_seed(161, tmp_path, max_looks=0)
+    assert off.run.looker.max_looks == 0
+    assert not off.satisfied()
+    assert not any(c.startswith("(INROOM HAIRRY-REASONER") for c in begun(off))
+
+
+def test_max_look_depth_zero_keeps_execution_planning_from_looking(tmp_path):
+    """Seed 987: by default a planning during execution lacks (STATE D2-5 OPEN) and the
+    robot walks to R5 to see it before pushing BOX1; with no level of looking it does not."""
+    r = run_seed(987, tmp_path)
+    assert ("R5", "(STATE D2-5 OPEN)") in questions(r)
+    assert actions(r).index("(GOTHRUDR D3-5 R5)") < actions(r).index("(GOTOB BOX1)")
+    off = run_seed(987, tmp_path, max_look_depth=0)
+    assert off.satisfied() and "(STATE D2-5 OPEN)" not in [f for _, f in questions(off)]
+    assert actions(off)[0] == "(GOTOB BOX1)"
+
+
+def test_look_rings_zero_tries_no_viewpoint(tmp_path):
+    """look_rings bounds the rings of viewpoints a trip to look tries; with none, the
+    robot of seed 987 is sent nowhere to look (the questions it asks come on its way)."""
+    off = run_seed(987, tmp_path, look_rings=0)
+    assert off.satisfied() and actions(off)[0] == "(GOTOB BOX1)"
+    assert not any(c.startswith("(INROOM HAIRRY-REASONER") for c in begun(off))
+    assert any(c.startswith("(INROOM HAIRRY-REASONER") for c in begun(run_seed(987, tmp_path)))
+
+
+def test_skip_unreachable_viewpoints_saves_a_route_planning(tmp_path):
+    """Seed 161: a failed route to one viewpoint passes another, which is then not planned
+    for; with the rule off that second route is planned (and fails) too: one more
+    EXECUTION PLANNING, the same actions."""
+    r = run_seed(161, tmp_path)
+    off = run_seed(161, tmp_path, skip_unreachable_viewpoints=False)
+    assert actions(off) == actions(r)
+    assert len(begun(off)) == len(begun(r)) + 1
+
+
+def test_end_trip_when_seen_stops_the_robot_where_it_learned(tmp_path):
+    """Seed 17: the robot is sent to look and learns (NEXTTO BOX2 D1-2) on entering R1; by
+    default the trip ends there, with the rule off it walks on to the room it was sent to."""
+    r = run_seed(17, tmp_path)
+    off = run_seed(17, tmp_path, end_trip_when_seen=False)
+    assert actions(off)[:len(actions(r))] == actions(r)
+    assert actions(off)[len(actions(r)):] == ["(GOTOD D1-2)", "(GOTHRUDR D1-2 R2)"]
+
+
+def test_retry_budget_zero_tries_no_planning_again(tmp_path):
+    """retry_budget, in step limits, is what plannings tried again may spend; with none, no
+    planning during execution is tried again after a look, and the look that seed 987's
+    robot takes for (STATE D2-5 OPEN) does not lead to a new planning from R5."""
+    r = run_seed(987, tmp_path)
+    assert r.run.looker.retry_budget == 2 * r.run.max_steps and r.run.looker.retry_spent > 0
+    off = run_seed(987, tmp_path, retry_budget=0)
+    assert off.run.looker.retry_budget == 0 and off.run.looker.retry_spent == 0
+    assert len(begun(off)) < len(begun(r))
+
+
+class CountingPlanners:
+    """Records the hypothetical plannings looking.hy makes (their max_steps)."""
+
+    def __init__(self, monkeypatch):
+        from interpreter.planner import looking
+        from interpreter.planner.hierarchical_planner import Planner
+        self.made = made = []
+
+        class Counting(Planner):
+            def __init__(self, *args, **kw):
+                if kw.get("hypothesize"):
+                    made.append(kw.get("max_steps"))
+                super().__init__(*args, **kw)
+
+        monkeypatch.setattr(looking, "Planner", Counting)
+
+
+@pytest.mark.parametrize("changes", [{"hypothesize_where_to_look": False},
+                                     {"hypothesis_step_fraction": 0.0},
+                                     {"hypothesis_failures_max": 0}])
+def test_without_hypotheses_no_hypothetical_plan_is_made(tmp_path, monkeypatch, changes):
+    """Seed 2: before its trips to look the robot plans hypothetically where to look; with
+    hypotheses off (or given no steps, or no failure allowed) it makes none."""
+    counting = CountingPlanners(monkeypatch)
+    r = run_seed(2, tmp_path)
+    assert counting.made and r.satisfied()
+    counting.made.clear()
+    off = run_seed(2, tmp_path, **changes)
+    assert counting.made == [] and off.satisfied()
+
+
+def test_hypothesis_step_fraction_is_the_hypothetical_search_limit(tmp_path, monkeypatch):
+    counting = CountingPlanners(monkeypatch)
+    run_seed(2, tmp_path, hypothesis_step_fraction=0.05)
+    assert counting.made and set(counting.made) == {1000}
+
+
+def looker_on_corridor(tmp_path, policy):
+    """A Run's Looker on 4 rooms in a row, every door opening towards the robot, none known."""
+    from interpreter.world.answers import WorldAnswers
+    from interpreter.planner.controller import Run
+    from interpreter.planner.session import Session
+    from interpreter.planner.transcript import Transcript
+    from interpreter.world.simulator import World
+
+    domain, w = corridor(tmp_path, 4, "aaa", [])
+    s = Session(domain, None, policy)
+    world = World.from_file(w, list(s.initial().facts()))
+    return Run(s, WorldAnswers(world), Transcript(None, False), world, 20000).looker
+
+
+@pytest.mark.parametrize("keep", [True, False])
+def test_keep_hypothesis_uses_the_last_hypothetical_plan_again(tmp_path, monkeypatch, keep):
+    """Within one loop of looks, with keep_hypothesis the last hypothetical plan's facts are
+    used again while none is found false; without it, the goal is planned hypothetically anew."""
+    from interpreter.lisp.errors import PlanningError
+    from interpreter.planner.hierarchical_planner import Planner
+
+    looker = looker_on_corridor(tmp_path, Policy().changed(keep_hypothesis=keep))
+    s = looker.session
+    goal = read_all("(inroom hairry-reasoner r4)")[0]
+    planner = Planner(s, phase="EXECUTION", min_rank=1)
+    with pytest.raises(PlanningError):
+        planner.plan("MG", goal, s.initial())
+    counting = CountingPlanners(monkeypatch)
+    kept = {}
+    looker.hypotheses(planner, goal, kept)
+    s.learn(read_all("(state d1-2 open)")[0])
+    assert [to_string(h) for h in looker.hypotheses(planner, goal, kept)] == \
+        ["(STATE D2-3 OPEN)", "(STATE D3-4 OPEN)"]
+    assert len(counting.made) == (1 if keep else 2)
+    assert looker.hypotheses_kept == (1 if keep else 0)
+
+
+def test_relax_protections_off_keeps_every_protection(tmp_path):
+    """Seed 102: all three boxes end in R5 only if the protection of a goal met is set aside
+    for a while; with relax_protections off the last goal is not met."""
+    assert run_seed(102, tmp_path).satisfied()
+    off = run_seed(102, tmp_path, relax_protections=False)
+    assert not off.satisfied()
+    assert off.run.looker.relaxations() == []
+
+
+@pytest.mark.parametrize("remember", [True, False])
+def test_remember_failed_plannings(tmp_path, remember):
+    """A planning during execution that failed is not searched again in the same model while
+    remember_failed_plannings is on; off, it is searched again."""
+    domain, w = corridor(tmp_path, 4, "aaa", [])
+    r = solve(["(state d1-2 closed)"], domain, w, out=io.StringIO(),
+              policy=Policy().changed(remember_failed_plannings=remember))
+    ex = r.run.executor
+    goal = read_all("(inroom hairry-reasoner r4)")[0]
+    assert ex.plan_for(goal)[0] is None and ex.searched
+    assert ex.plan_for(goal)[0] is None and ex.searched is (not remember)
+
+
+def test_forbid_unmakeable_assumptions_off_gives_the_goal_up(tmp_path):
+    """Seed 987: BOX1's plan assumed D1-2 open, seen closed and not to be opened from where
+    the robot can go; by default BOX1 is planned again without that assumption (through
+    D1-3), off the goal fails."""
+    r = run_seed(987, tmp_path)
+    assert r.satisfied() and "(PUSHTHRUDR BOX1 D1-3 R3)" in actions(r)
+    off = run_seed(987, tmp_path, forbid_unmakeable_assumptions=False)
+    assert not off.satisfied()
+    assert any("cannot satisfy (STATE D1-2 OPEN)" in why for _, why in off.run.unmet)
+
+
+def test_max_execution_depth_zero_allows_no_execution_planning(tmp_path):
+    """Planning during execution nests at most max_execution_depth deep; at 0 none is made."""
+    domain, w = corridor(tmp_path, 3, "bb", ["D1-2", "D2-3"])
+    assert solve(["(state d2-3 closed)"], domain, w, out=io.StringIO()).satisfied()
+    off = solve(["(state d2-3 closed)"], domain, w, out=io.StringIO(), policy=Policy().changed(max_execution_depth=0))
+    assert not off.satisfied() and begun(off) == []
+    assert any("execution planning nested too deep" in why for _, why in off.run.unmet)
+
+
+def test_max_precondition_rounds_zero_performs_no_action(tmp_path):
+    """An action's unmet preconditions are planned for at most max_precondition_rounds times."""
+    domain, w = corridor(tmp_path, 3, "bb", ["D1-2", "D2-3"])
+    off = solve(["(state d2-3 closed)"], domain, w, out=io.StringIO(),
+                policy=Policy().changed(max_precondition_rounds=0))
+    assert not off.satisfied() and off.run.review == []
+    assert any("its preconditions cannot all be met" in why for _, why in off.run.unmet)
