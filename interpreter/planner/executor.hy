@@ -60,7 +60,10 @@
     ;; the way, the link is dropped with it.
     (.append self.open root)
     (when serves (.append self.nodes serves))
-    (setv self.caveats caveats self.started (len self.run.review))
+    (setv self.caveats caveats self.started (len self.run.review) tr self.session.trace)
+    (when (.on? tr 1)
+      (.say tr 1 "EXECUTOR" (+ f"EXECUTING {root.name} {(.show self root.goal)}"
+                               (if serves f", A LINK INTO {serves.name}" ""))))
     (try (.execute-node self root 0)
          (except [g GoalHolds]
            (when (or (is serves None) (is-not g.node serves)) (raise)))
@@ -82,13 +85,18 @@
 
   (defn execute-node [self node depth]
     "A condition PROG: dropped when its goal already holds, else its EXECUTE frame is run."
-    (when (= (.known self node.goal) "TRUE") (return))
+    (when (= (.known self node.goal) "TRUE")
+      (when (.session.trace.on? self 2)
+        (.say self.session.trace 2 "EXECUTOR" f"{node.name} {(.show self node.goal)} HOLDS: DROPPED"))
+      (return))
     (.append self.nodes node)
     (try (try (.execute-ex self node.ex depth)
               (except [sc TakeShortcut]
                 ;; Everything down to the tagged node is dropped; the replacement runs.
                 (when (!= sc.tag node.name) (raise))
                 (+= self.stats.shortcuts 1)
+                (when (.session.trace.on? self 1)
+                  (.say self.session.trace 1 "EXECUTOR" f"SHORTCUT TAKEN: {node.name} {(.show self node.goal)} REPLACED"))
                 (.execute-ex self sc.ex depth)))
          (except [g GoalHolds]
            (when (is-not g.node node) (raise)))
@@ -99,7 +107,10 @@
     ;; E.g. a door to be closed, its state assumed (6.4.2), is seen closed already:
     ;; the PROG whose goal holds is dropped (chapter 8), outermost first.
     (for [node self.nodes]
-      (when (= (.known self node.goal) "TRUE") (raise (GoalHolds node))))
+      (when (= (.known self node.goal) "TRUE")
+        (when (.session.trace.on? self 1)
+          (.say self.session.trace 1 "EXECUTOR" f"{node.name} {(.show self node.goal)} HOLDS NOW: ABANDONED"))
+        (raise (GoalHolds node))))
     (.achieve self c depth))
 
   (defn execute-ex [self ex depth]
@@ -120,6 +131,7 @@
     (setv k (.known self c))
     (when (and (= k "UNKNOWN") (.observer.observe-if-possible self c))
       (setv k (.known self c)))
+    (.trace-condition self "CONDITION" c k)
     (cond (= k "TRUE") (.count-satisfied self depth)
           (= k "FALSE") (.plan-for-false self c depth)
           ;; Unknown and not visible here: decide once it is seen, or at the action.
@@ -130,6 +142,7 @@
     (setv k (.known self e.cond))
     (when (and (= k "UNKNOWN") (.observer.observe-if-possible self e.cond))
       (setv k (.known self e.cond)))
+    (.trace-condition self "SHORTCUT CONDITION" e.cond k)
     (when (and (= k "TRUE") (not (.forbidden? self e)))
       (raise (TakeShortcut e.replace e.sub))))
 
@@ -138,8 +151,14 @@
     (for [c (list deferred)]
       (setv k (.known self c))
       (when (!= k "UNKNOWN")
+        (.trace-condition self "DEFERRED CONDITION" c k)
         (.remove deferred c)
         (if (= k "TRUE") (.count-satisfied self depth) (.plan-for-false self c depth)))))
+
+  (defn trace-condition [self what c k]
+    "Trace (level 2) a condition checked in the real-world model and its truth there."
+    (when (.session.trace.on? self 2)
+      (.say self.session.trace 2 "EXECUTOR" f"{what} {(.show self c)}: {k}")))
 
   (defn count-satisfied [self depth]
     "Count a precondition of a main-goal or link plan found true when it came to be executed."
@@ -173,6 +192,7 @@
           (do (setv k (.known self c))
               (when (and (= k "UNKNOWN") (.observer.observe-if-possible self c))
                 (setv k (.known self c)))
+              (.trace-condition self "PRECONDITION" c k)
               (when (!= k "TRUE") (return #(c b))))))
     #(None b))
 
@@ -180,6 +200,8 @@
     "Execute one action: announce it, change the world and the model, then look around."
     (setv room (.session.robot-room self))
     (.say self.transcript (+ "*****EXECUTE ACTION: " (.join " " (map str (lisp-items action)))))
+    (when (.session.trace.on? self 1)
+      (.say self.session.trace 1 "EXECUTOR" f"ACTION {(.show self action)} IN {room}"))
     (when self.run.world
       (try (.run.world.execute self action self.session.domain.operators self.session.interp)
            (except [err ActionRefused]
@@ -206,20 +228,28 @@
       (raise (ExecutionError f"cannot satisfy {(.show self c)}: execution planning nested too deep")))
     (+= self.stats.planned 1)
     (.say self.transcript f"EXECUTION PLANNING BEGINNING {(.show self c)}")
-    (setv alts (.run.looker.plan-or-look self c depth))
-    (setv root (. (get alts 0) root))
-    (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self c)}")
+    (setv tr self.session.trace)
+    (when (.on? tr 1) (.say tr 1 "EXECUTOR" f"EXECUTION PLANNING {(.show self c)}"))
+    (with [(.nested tr)]
+      (setv alts (try (.run.looker.plan-or-look self c depth)
+                      (except [err ExecutionError]
+                        (when (.on? tr 1) (.say tr 1 "EXECUTOR" f"NO PLAN: {err.message}"))
+                        (raise))))
+      (setv root (. (get alts 0) root))
+      (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self c)}")
+      (when (.on? tr 1) (.say tr 1 "EXECUTOR" f"PLANNED {root.name} {(.show self c)}"))
+      (.execute-planned self c root depth)))
+
+  (defn execute-planned [self c root depth]
+    "Execute root, planned for c; if it assumed what cannot be made good, plan c again without it."
     (.append self.open root)
     (try (.execute-node self root (+ depth 1))
          (except [err ExecutionError]
-           ;; Not in the thesis: the plan assumed a condition now known false that no
-           ;; plan can make true; c is planned again without assuming it.
-           (setv bad (getattr err "cond" None))
-           (when (or (not self.session.policy.forbid-unmakeable-assumptions)
-                     (is bad None) (= (.show self bad) (.show self c))
-                     (!= (.known self bad) "FALSE")
-                     (in (.show self bad) (lfor f self.forbid (.show self f))))
-             (raise))
+           (setv bad (.unmakeable self c err))
+           (when (is bad None) (raise))
+           (when (.session.trace.on? self 1)
+             (.say self.session.trace 1 "EXECUTOR"
+                   f"{(.show self bad)} CANNOT BE MADE TRUE: {(.show self c)} PLANNED AGAIN WITHOUT ASSUMING IT"))
            (.remove self.open root)
            (.append self.forbid bad)
            (try (return (.achieve self c depth))
@@ -230,6 +260,18 @@
                 (finally (.remove self.forbid bad)
                          (.append self.open root))))
          (finally (.remove self.open root))))
+
+  (defn unmakeable [self c err]
+    "The assumption known false that no plan can make true behind err, when c may be planned without it."
+    ;; Not in the thesis: the plan assumed a condition now known false that no plan
+    ;; can make true; c is planned again without assuming it (once).
+    (setv bad (getattr err "cond" None))
+    (if (or (not self.session.policy.forbid-unmakeable-assumptions)
+            (is bad None) (= (.show self bad) (.show self c))
+            (!= (.known self bad) "FALSE")
+            (in (.show self bad) (lfor f self.forbid (.show self f))))
+        None
+        bad))
 
   (defn model-version [self]
     "What the real-world model and the protections are now, as far as planning is concerned."

@@ -68,11 +68,16 @@
     ;; plannings tried again share the run's retry budget, so it ends soon.
     (setv looks 0 first-err None spent False kept {})
     (for [level (+ [False] (.relaxations self))]
+      (.trace-relaxed self c level)
       (while True
         (setv tried (if (is first-err None)
                         (.executor.plan-for self c :ignore-protection level)
                         (.retry self c level)))
-        (when (is tried None) (setv spent True) (break))
+        (when (is tried None)
+          (when (.session.trace.on? self 1)
+            (.say self.session.trace 1 "EXECUTOR" f"RETRY BUDGET SPENT: {(.show self c)} NOT PLANNED AGAIN"))
+          (setv spent True)
+          (break))
         (setv #(alts planner err) tried)
         (when alts (return alts))
         (when (is first-err None) (setv first-err err))
@@ -88,6 +93,15 @@
                                      ""))))
     (setv err.cond c)
     (raise err))
+
+  (defn trace-relaxed [self c level]
+    "Trace (level 1) the protections set aside for planning c at this level of relaxation."
+    (when (and (is-not level False) (.session.trace.on? self 1))
+      (.say self.session.trace 1 "EXECUTOR"
+            (+ (if (is level True)
+                   "EVERY PROTECTION SET ASIDE"
+                   f"PROTECTIONS OF GOALS RANKED BELOW {level} SET ASIDE")
+               f" TO PLAN {(.show self c)}"))))
 
   (defn retry [self c level]
     "Plan c again (after a look, or with protections set aside), within the run's retry budget."
@@ -156,7 +170,9 @@
     ;; they true (hypotheses); before going anywhere, those are looked for first, in the
     ;; order that plan would meet them.
     (when (not self.session.policy.go-to-look) (return False))
-    (setv facts (.distinct self facts))
+    (setv facts (.distinct self facts) tr self.session.trace)
+    (when (.on? tr 1)
+      (.say tr 1 "EXECUTOR" (+ "GOING TO LOOK FOR " (.join ", " (map self.show facts)))))
     (for [f facts]
       (when (.observer.observe-if-possible self f) (return True)))
     (when (and guess self.session.policy.hypothesize-where-to-look (.viewpoints self facts #{(.session.robot-room self)}))
@@ -186,14 +202,19 @@
               (do (setv root (. (get alts 0) root))
                   (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self goal)}")
                   (.append self.executor.open root)
-                  (setv trip (object))
-                  (.append self.trips #(trip (lfor f seen :if (= (.known self f) "UNKNOWN") f)))
-                  (try (.executor.execute-node self root (+ depth 1))
+                  (setv trip (object) trip-facts (lfor f seen :if (= (.known self f) "UNKNOWN") f))
+                  (.append self.trips #(trip trip-facts))
+                  (when (.on? tr 1)
+                    (.say tr 1 "EXECUTOR" (+ f"TRIP TO LOOK: TO {r} BY {root.name} FOR "
+                                             (.join ", " (map self.show trip-facts)))))
+                  (try (with [(.nested tr)] (.executor.execute-node self root (+ depth 1)))
                        (except [ExecutionError] (continue))
                        (except [d LookDone] (when (is-not d.trip trip) (raise)))
                        (finally (.remove self.executor.open root) (.pop self.trips)))
                   (setv done True))
-              (.extend wanted (lfor f planner.failures f.cond)))
+              (do (when (.on? tr 1)
+                    (.say tr 1 "EXECUTOR" f"NO ROUTE TO {r} TO LOOK FROM: {err.message}"))
+                  (.extend wanted (lfor f planner.failures f.cond))))
           ;; Something was seen while planning or going: the caller plans again.
           (when (or done (> (len self.observer.asked) before)) (setv done True) (break)))
         (when done (break))
@@ -209,6 +230,10 @@
     (when (not self.session.policy.end-trip-when-seen) (return))
     (for [#(trip facts) self.trips]
       (when (any (gfor f facts (!= (.known self f) "UNKNOWN")))
+        (when (.session.trace.on? self 1)
+          (.say self.session.trace 1 "EXECUTOR"
+                (+ "TRIP TO LOOK ENDED, NOW KNOWN: "
+                   (.join ", " (gfor f facts :if (!= (.known self f) "UNKNOWN") (.show self f))))))
         (raise (LookDone trip)))))
 
   (defn skip-unreachable [self planner err rooms tried]

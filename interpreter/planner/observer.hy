@@ -38,12 +38,24 @@
     (when (has-vars c) (return False))
     ;; The cheap tests first: the question already asked needs no unknown theorem run.
     (setv q (.session.domain.question self c))
-    (when (in q self.asked) (return False))
+    (when (in q self.asked)
+      (.trace-why self c q "NOT ASKED, ASKED BEFORE")
+      (return False))
     (setv #(missing env) (.session.unknown-env self c))
-    (when (and missing (.conclusive-here? self env))
-      (.ask self q)
-      (return True))
+    (cond (not missing) (.trace-why self c q "NOT ASKED, KNOWN")
+          (.conclusive-here? self env) (do (.trace-why self c q "ASKED, VISIBLE HERE")
+                                           (.ask self q)
+                                           (return True))
+          True (.trace-why self c q "NOT ASKED, NOT VISIBLE HERE"))
     False)
+
+  (defn trace-why [self c q why]
+    "Trace (level 2) why the question q about c is asked or not."
+    (when (.session.trace.on? self 2)
+      (.say self.session.trace 2 "OBSERVER"
+            (+ f"{(to-string c)}: {why}"
+               (if (= (to-string q) (to-string c)) "" f" ({(question q)})")
+               f" IN {(.session.robot-room self)}"))))
 
   (defn look-around [self plans [goals []]]
     "On entering a room: ask about each fact the open plans rest on, then the goals, if visible here."
@@ -78,13 +90,18 @@
     (setv yes (.answers.answer self c line self.transcript.say
                                (fn [value] (.contradiction self c value))))
     (.append self.questions #(room c yes))
+    (setv tr self.session.trace)
+    (when (.on? tr 1) (.say tr 1 "OBSERVER" f"{line} IN {room}: {(if yes "YES" "NO")}"))
     (if yes
         (do (.session.learn self c)
-            (.say self.transcript key))
+            (.say self.transcript key)
+            (when (.on? tr 1) (.say tr 1 "OBSERVER" f"LEARNED {key}")))
         (do (.session.unlearn self c)
+            (when (.on? tr 1) (.say tr 1 "OBSERVER" f"LEARNED (NOT {key})"))
             (for [d (.session.domain.denied self c)]
               (.session.learn self d)
-              (.say self.transcript (to-string d)))))
+              (.say self.transcript (to-string d))
+              (when (.on? tr 1) (.say tr 1 "OBSERVER" f"LEARNED {(to-string d)}")))))
     yes)
 
   (defn contradiction [self c yes]
