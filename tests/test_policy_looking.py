@@ -203,8 +203,10 @@ def test_remember_failed_plannings(tmp_path, remember):
               policy=Policy().changed(remember_failed_plannings=remember))
     ex = r.run.executor
     goal = read_all("(inroom hairry-reasoner r4)")[0]
-    assert ex.plan_for(goal)[0] is None and ex.searched
-    assert ex.plan_for(goal)[0] is None and ex.searched is (not remember)
+    first = ex.plan_for(goal)
+    assert first.alts is None and first.searched
+    again = ex.plan_for(goal)
+    assert again.alts is None and again.searched is (not remember)
 
 
 def test_forbid_unmakeable_assumptions_off_gives_the_goal_up(tmp_path):

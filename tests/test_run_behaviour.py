@@ -259,10 +259,11 @@ def test_a_planning_that_failed_is_not_searched_again_in_the_same_model():
     r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
     ex = r.run.executor
     goal = read_all("(inroom box1 r14)")[0]
-    alts, planner, err = ex.plan_for(goal)
-    assert alts is None and ex.searched and planner.steps > 0
+    first = ex.plan_for(goal)
+    assert first.alts is None and first.searched and first.planner.steps > 0
     again = ex.plan_for(goal)
-    assert again == (None, planner, err) and not ex.searched
+    assert again.alts is None and not again.searched
+    assert again.planner is first.planner and again.err is first.err
 
 
 @pytest.mark.slow
@@ -273,17 +274,14 @@ def test_a_failed_planning_is_searched_again_when_the_protections_changed():
     r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
     ex, session = r.run.executor, r.run.session
     goal = read_all("(inroom box1 r14)")[0]
-    alts, planner, err = ex.plan_for(goal)
-    assert alts is None and ex.searched
+    first = ex.plan_for(goal)
+    assert first.alts is None and first.searched
     session.protected[:] = [read_all("((state d1-2 open) MAINGOAL)")[0]] * len(session.protected or [1])
-    ex.plan_for(goal)
-    assert ex.searched
+    assert ex.plan_for(goal).searched
     # And a fact learned (or forgotten) is a new model, whatever the counts say.
-    ex.plan_for(goal)
-    assert not ex.searched
+    assert not ex.plan_for(goal).searched
     session.unlearn(read_all("(state d1-2 open)")[0])
-    ex.plan_for(goal)
-    assert ex.searched
+    assert ex.plan_for(goal).searched
 
 
 @pytest.mark.slow
@@ -399,16 +397,16 @@ def test_a_search_step_carries_on_the_last_steps_world_as_replay_would_build_it(
 def test_a_trip_to_look_ends_once_what_it_went_for_is_known():
     """Not in the thesis: a trip to look (look-for) is unwound when one of its facts is
     known, wherever the robot is then; a trip whose facts are all still unknown goes on."""
-    from interpreter.planner.looking import LookDone
+    from interpreter.planner.looking import LookDone, Trip
     from interpreter.lisp.reader import read_all
     r = solve(["(state d6-7 closed)"], None, world("example-2.lisp"))
     ex = r.run.looker
     known, unknown = read_all("(state d6-7 closed)")[0], read_all("(nextto box1 d1-2)")[0]
     assert ex.known(known) == "TRUE" and ex.known(unknown) == "UNKNOWN"
-    trip = object()
-    ex.trips = [(trip, [unknown])]
+    trip = Trip([unknown])
+    ex.trips = [trip]
     ex.check_trips()
-    ex.trips = [(trip, [unknown, known])]
+    trip.facts.append(known)
     with pytest.raises(LookDone) as done:
         ex.check_trips()
     assert done.value.trip is trip

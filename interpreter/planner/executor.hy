@@ -30,6 +30,14 @@
     (setv self.node node)
     None))
 
+(defclass Planning []
+  "One planning during execution: its alternatives (None if it failed), its Planner, the error, whether it searched."
+  ;; searched False: a failure remembered from the same model, given without a search.
+  (setv __slots__ #("alts" "planner" "err" "searched"))
+  (defn __init__ [self alts planner err searched]
+    (setv self.alts alts self.planner planner self.err err self.searched searched)
+    None))
+
 (defclass Executor []
   "Executes plans against the real world (simulated or asked), planning as it goes."
   (defn __init__ [self run]
@@ -42,8 +50,7 @@
           self.nodes []             ; the condition nodes being executed, outermost first
           self.caveats []           ; (cond doors) of the LINKAIDs the running link must keep
           self.started 0            ; where the running plan's actions begin in the review
-          self.failed {}            ; (goal level model-version) -> (planner err) of a failed planning
-          self.searched False       ; whether the last plan-for searched (else it was remembered)
+          self.failed {}            ; (goal level model-version forbid) -> the Planning that failed there
           self.forbid [])           ; conditions execution planning may not assume (found unplannable)
     None)
 
@@ -282,7 +289,7 @@
       (tuple (lfor p self.session.protected (.show self p)))))
 
   (defn plan-for [self c [ignore-protection False] [max-steps None]]
-    "Plan c in detail from the present world: the plan, or the planner that failed and why."
+    "Plan c in detail from the present world: a Planning, with the plan or the planner that failed and why."
     ;; ignore-protection: True sets every satisfied goal's protection aside; a number
     ;; sets aside those of goals ranked below it.  A planning that failed is not run
     ;; again while the model it failed in is unchanged: it would fail again.
@@ -290,22 +297,22 @@
                 #((.show self c) (str ignore-protection) (.model-version self)
                   (tuple (lfor f self.forbid (.show self f))))))
     (when (in key self.failed)
-      (setv #(planner err) (get self.failed key) self.searched False)
-      (return #(None planner err)))
-    (setv self.searched True)
+      (setv failed (get self.failed key))
+      (return (Planning None failed.planner failed.err False)))
     (setv planner (Planner self.session :phase "EXECUTION" :min_rank 1
                            :observe self.observer.observe-missing
                            :max_steps (or max-steps self.run.max-steps)
                            :ignore-protection ignore-protection :forbid (list self.forbid)))
-    (try #((.plan planner "MG" c (.session.initial self)) planner None)
+    (try (Planning (.plan planner "MG" c (.session.initial self)) planner None True)
          (except [err PlanningError]
+           (setv failed (Planning None planner err True))
            ;; Only a planning that saw nothing new on the way failed in that model; a
            ;; planning cut short by a smaller step limit may succeed with the full one,
            ;; and one stopped by its CPU limit, on a less loaded machine.
            (when (and key (= (get key 2) (.model-version self)) (is max-steps None)
                       (!= (getattr err "limit" None) "seconds"))
-             (setv (get self.failed key) #(planner err)))
-           #(None planner err))))
+             (setv (get self.failed key) failed))
+           failed)))
 
   (defn show [self x]
     "The printed form of a datum."

@@ -14,6 +14,13 @@
         interpreter.lisp.errors [PlanningError]
         interpreter.lisp.printer [to-string])
 
+(defclass Trip []
+  "A trip to look under way: the facts, still unknown when it set out, that it went for."
+  (setv __slots__ #("facts"))
+  (defn __init__ [self facts]
+    (setv self.facts facts)
+    None))
+
 (defclass LookDone [Exception]
   "Unwinds a trip to look (look-for) once a fact it went for has been learned on the way."
   (defn __init__ [self trip]
@@ -31,7 +38,7 @@
           self.executor run.executor
           self.stats run.stats
           self.looking 0            ; how deep in going to look we are
-          self.trips []             ; (trip facts) of the trips to look under way, outermost first
+          self.trips []             ; the Trips to look under way, outermost first
           self.no-hypotheses {}     ; goal (printed) -> its hypothetical plannings failed in a row
           self.hypotheses-kept 0    ; times a hypothetical plan's facts were used again, not planned
           self.retry-spent 0)       ; search steps spent on failed plannings tried again
@@ -78,12 +85,11 @@
             (.say self.session.trace 1 "EXECUTOR" f"RETRY BUDGET SPENT: {(.show self c)} NOT PLANNED AGAIN"))
           (setv spent True)
           (break))
-        (setv #(alts planner err) tried)
-        (when alts (return alts))
-        (when (is first-err None) (setv first-err err))
+        (when tried.alts (return tried.alts))
+        (when (is first-err None) (setv first-err tried.err))
         (when (or (>= looks self.max-looks) (>= self.looking self.session.policy.max-look-depth)
-                  (not (.look-for self (lfor f planner.failures f.cond) depth
-                                  (fn [] (.hypotheses self planner c kept)))))
+                  (not (.look-for self (lfor f tried.planner.failures f.cond) depth
+                                  (fn [] (.hypotheses self tried.planner c kept)))))
           (break))
         (+= looks 1))
       (when spent (break)))
@@ -104,16 +110,16 @@
                f" TO PLAN {(.show self c)}"))))
 
   (defn retry [self c level]
-    "Plan c again (after a look, or with protections set aside), within the run's retry budget."
+    "Plan c again (after a look, or with protections set aside) within the run's retry budget: a Planning, or None when spent."
     ;; A failing planning here may spend its whole step limit every time, and on a
     ;; large floor plan going to look may go on for long; the steps spent on retries
     ;; that fail are counted, and once the budget is spent none is tried.
     (setv left (- self.retry-budget self.retry-spent))
     (when (<= left 0) (return None))
-    (setv #(alts planner err) (.executor.plan-for self c :ignore-protection level
-                                                  :max-steps (when (< left self.run.max-steps) left)))
-    (when (and (not alts) self.executor.searched) (+= self.retry-spent planner.steps))
-    #(alts planner err))
+    (setv tried (.executor.plan-for self c :ignore-protection level
+                                    :max-steps (when (< left self.run.max-steps) left)))
+    (when (and (not tried.alts) tried.searched) (+= self.retry-spent tried.planner.steps))
+    tried)
 
   (defn relaxations [self]
     "The ways to set protections aside, least first: rank thresholds, then True (all)."
@@ -173,67 +179,94 @@
     (setv facts (.distinct self facts) tr self.session.trace)
     (when (.on? tr 1)
       (.say tr 1 "EXECUTOR" (+ "GOING TO LOOK FOR " (.join ", " (map self.show facts)))))
+    (when (.ask-here self facts) (return True))
+    (when (and guess self.session.policy.hypothesize-where-to-look
+               (.viewpoints self facts #{(.session.robot-room self)}))
+      (setv hs (lfor h (guess) :if (= (.known self h) "UNKNOWN") h))
+      (when (.ask-here self hs) (return True))
+      (setv facts (.distinct self (+ hs facts))))
+    (setv before (len self.observer.asked))
+    (+= self.looking 1)
+    (try (.go-look self facts depth)
+         (finally (-= self.looking 1)))
+    (> (len self.observer.asked) before))
+
+  (defn ask-here [self facts]
+    "Ask about the first of facts the robot can see from where it is; True when one was asked."
     (for [f facts]
       (when (.observer.observe-if-possible self f) (return True)))
-    (when (and guess self.session.policy.hypothesize-where-to-look (.viewpoints self facts #{(.session.robot-room self)}))
-      (setv hs (lfor h (guess) :if (= (.known self h) "UNKNOWN") h))
-      (for [h hs]
-        (when (.observer.observe-if-possible self h) (return True)))
-      (setv facts (.distinct self (+ hs facts))))
+    False)
+
+  (defn go-look [self facts depth]
+    "Go to a room one of facts can be seen from, ring by ring outwards, until something is seen."
+    ;; Each room the facts can be seen from (their CONCLUSIVE environments) in turn,
+    ;; as EXECUTION PLANNING.  When no route to any of them can be planned for want
+    ;; of facts, the rooms those can be seen from are tried next, and so on outwards
+    ;; from the robot; the caller plans again with what it has learned.
     (setv before (len self.observer.asked) tried #{(.session.robot-room self)} seen (set facts))
-    (+= self.looking 1)
-    (try
-      ;; Each room the facts can be seen from (their CONCLUSIVE environments) in turn,
-      ;; as EXECUTION PLANNING.  When no route to any of them can be planned for want
-      ;; of facts, the rooms those can be seen from are tried next, and so on outwards
-      ;; from the robot; the caller plans again with what it has learned.
-      (for [_ (range self.session.policy.look-rings)]
-        (setv rooms (.viewpoints self facts tried) wanted [] done False)
-        (when (not rooms) (break))
-        (for [r rooms]
-          (when (in r tried) (continue))
-          (.add tried r)
-          (setv goal (.session.robot-in self r))
-          (+= self.stats.planned 1)
-          (.say self.transcript f"EXECUTION PLANNING BEGINNING {(.show self goal)}")
-          (setv #(alts planner err) (.executor.plan-for self goal))
-          (when (not alts) (.skip-unreachable self planner err rooms tried))
-          (if alts
-              (do (setv root (. (get alts 0) root))
-                  (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self goal)}")
-                  (.append self.executor.open root)
-                  (setv trip (object) trip-facts (lfor f seen :if (= (.known self f) "UNKNOWN") f))
-                  (.append self.trips #(trip trip-facts))
-                  (when (.on? tr 1)
-                    (.say tr 1 "EXECUTOR" (+ f"TRIP TO LOOK: TO {r} BY {root.name} FOR "
-                                             (.join ", " (map self.show trip-facts)))))
-                  (try (with [(.nested tr)] (.executor.execute-node self root (+ depth 1)))
-                       (except [ExecutionError] (continue))
-                       (except [d LookDone] (when (is-not d.trip trip) (raise)))
-                       (finally (.remove self.executor.open root) (.pop self.trips)))
-                  (setv done True))
-              (do (when (.on? tr 1)
-                    (.say tr 1 "EXECUTOR" f"NO ROUTE TO {r} TO LOOK FROM: {err.message}"))
-                  (.extend wanted (lfor f planner.failures f.cond))))
-          ;; Something was seen while planning or going: the caller plans again.
-          (when (or done (> (len self.observer.asked) before)) (setv done True) (break)))
-        (when done (break))
-        (setv facts (lfor f (.distinct self wanted) :if (not-in f seen) f))
-        (.update seen facts))
-      (for [f facts] (.observer.observe-if-possible self f))
-      (finally (-= self.looking 1)))
-    (> (len self.observer.asked) before))
+    (for [_ (range self.session.policy.look-rings)]
+      (setv rooms (.viewpoints self facts tried))
+      (when (not rooms) (break))
+      (setv wanted (.visit-ring self rooms tried seen before depth))
+      (when (is wanted None) (break))
+      (setv facts (lfor f (.distinct self wanted) :if (not-in f seen) f))
+      (.update seen facts))
+    (for [f facts] (.observer.observe-if-possible self f)))
+
+  (defn visit-ring [self rooms tried seen before depth]
+    "Try each room of rooms not yet tried to look from: None once something is seen, else the facts their routes lacked."
+    (setv wanted [])
+    (for [r rooms]
+      (when (in r tried) (continue))
+      (.add tried r)
+      (setv route (.route-to self r rooms tried))
+      (if route.alts
+          ;; A trip that failed on the way goes on to the next room.
+          (when (not (.take-trip self route.alts r seen depth)) (continue))
+          (.extend wanted (lfor f route.planner.failures f.cond)))
+      ;; Something was seen while planning or going: the caller plans again.
+      (when (or route.alts (> (len self.observer.asked) before)) (return None)))
+    wanted)
+
+  (defn route-to [self r rooms tried]
+    "Plan the robot's way into room r (EXECUTION PLANNING): the Planning."
+    (setv goal (.session.robot-in self r))
+    (+= self.stats.planned 1)
+    (.say self.transcript f"EXECUTION PLANNING BEGINNING {(.show self goal)}")
+    (setv route (.executor.plan-for self goal))
+    (when (not route.alts)
+      (when (.session.trace.on? self 1)
+        (.say self.session.trace 1 "EXECUTOR" f"NO ROUTE TO {r} TO LOOK FROM: {route.err.message}"))
+      (.skip-unreachable self route.planner route.err rooms tried))
+    route)
+
+  (defn take-trip [self alts r seen depth]
+    "Execute the route alts into room r to look for the facts of seen still unknown; False if it failed."
+    (setv root (. (get alts 0) root) tr self.session.trace
+          trip (Trip (lfor f seen :if (= (.known self f) "UNKNOWN") f)))
+    (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self (.session.robot-in self r))}")
+    (when (.on? tr 1)
+      (.say tr 1 "EXECUTOR" (+ f"TRIP TO LOOK: TO {r} BY {root.name} FOR "
+                               (.join ", " (map self.show trip.facts)))))
+    (.append self.executor.open root)
+    (.append self.trips trip)
+    (setv made True)
+    (try (with [(.nested tr)] (.executor.execute-node self root (+ depth 1)))
+         (except [ExecutionError] (setv made False))
+         (except [d LookDone] (when (is-not d.trip trip) (raise)))
+         (finally (.remove self.executor.open root) (.pop self.trips)))
+    made)
 
   (defn check-trips [self]
     "End the outermost trip to look whose facts have one now known: the caller plans again."
     ;; The rest of the way to the viewpoint was for facts now known.
     (when (not self.session.policy.end-trip-when-seen) (return))
-    (for [#(trip facts) self.trips]
-      (when (any (gfor f facts (!= (.known self f) "UNKNOWN")))
+    (for [trip self.trips]
+      (when (any (gfor f trip.facts (!= (.known self f) "UNKNOWN")))
         (when (.session.trace.on? self 1)
           (.say self.session.trace 1 "EXECUTOR"
                 (+ "TRIP TO LOOK ENDED, NOW KNOWN: "
-                   (.join ", " (gfor f facts :if (!= (.known self f) "UNKNOWN") (.show self f))))))
+                   (.join ", " (gfor f trip.facts :if (!= (.known self f) "UNKNOWN") (.show self f))))))
         (raise (LookDone trip)))))
 
   (defn skip-unreachable [self planner err rooms tried]

@@ -2,7 +2,8 @@
 ;;; about it, only while it is in one of the fact's CONCLUSIVE rooms, only when
 ;;; the fact matters to a plan still open, and never twice.
 
-(import interpreter.planner.lisp [car cdr cadr S lisp-items]
+(import collections [namedtuple]
+        interpreter.planner.lisp [car cdr cadr S lisp-items]
         interpreter.planner.plan [walk-entries conclusive-rooms CondNode FACT ASSUMPTION PENDING SHORTCUT]
         interpreter.conniver.matcher [instantiate has-vars]
         interpreter.conniver.contexts [ground-key]
@@ -13,6 +14,10 @@
   "The robot's question about fact, as the transcript shows it: IS (STATE D4-11 OPEN) ?"
   f"IS {(to-string fact)} ?")
 
+(defclass Question [(namedtuple "Question" #("room" "fact" "answer"))]
+  "One question asked: the robot's room, the fact asked about, and the answer (True: yes)."
+  (setv __slots__ #()))
+
 (defclass Observer []
   "Asks the answer source about facts, and puts each answer into the real-world model."
   (defn __init__ [self session answers transcript]
@@ -20,7 +25,7 @@
           self.answers answers       ; WorldAnswers, ScriptAnswers or TerminalAnswers
           self.transcript transcript
           self.asked (set)           ; every fact asked about
-          self.questions [])         ; (room fact answer) in order, for --json
+          self.questions [])         ; each Question asked, in order (for --json)
     None)
 
   (defn conclusive-here? [self env]
@@ -89,7 +94,7 @@
     ;; the source asks again (a person, a script) or stops the run (the world).
     (setv yes (.answers.answer self c line self.transcript.say
                                (fn [value] (.contradiction self c value))))
-    (.append self.questions #(room c yes))
+    (.append self.questions (Question room c yes))
     (setv tr self.session.trace)
     (when (.on? tr 1) (.say tr 1 "OBSERVER" f"{line} IN {room}: {(if yes "YES" "NO")}"))
     (if yes
