@@ -293,8 +293,10 @@
     ;; ignore-protection: True sets every satisfied goal's protection aside; a number
     ;; sets aside those of goals ranked below it.  A planning that failed is not run
     ;; again while the model it failed in is unchanged: it would fail again.
-    (setv key (when self.session.policy.remember-failed-plannings
-                #((.show self c) (str ignore-protection) (.model-version self)
+    (setv remember self.session.policy.remember-failed-plannings
+          version (when remember (.model-version self))
+          key (when remember
+                #((.show self c) (str ignore-protection) version
                   (tuple (lfor f self.forbid (.show self f))))))
     (when (in key self.failed)
       (setv failed (get self.failed key))
@@ -309,7 +311,7 @@
            ;; Only a planning that saw nothing new on the way failed in that model; a
            ;; planning cut short by a smaller step limit may succeed with the full one,
            ;; and one stopped by its CPU limit, on a less loaded machine.
-           (when (and key (= (get key 2) (.model-version self)) (is max-steps None)
+           (when (and remember (= version (.model-version self)) (is max-steps None)
                       (!= (getattr err "limit" None) "seconds"))
              (setv (get self.failed key) failed))
            failed)))
