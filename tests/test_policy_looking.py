@@ -3,7 +3,7 @@
 Each test runs a small world under the default policy and with one field changed
 (`Policy().changed(field=value)`, mostly to its thesis value), and checks what the field
 is for.  The worlds are tests/test_random_runs.py's generated ones (by seed) or the
-corridors of tests/test_run_behaviour.py.
+corridors of tests/test_run_behaviour.py.  Those over a third of a second are marked slow.
 """
 
 import io
@@ -40,6 +40,7 @@ def begun(r):
             if l.startswith("EXECUTION PLANNING BEGINNING ")]
 
 
+@pytest.mark.slow
 def test_go_to_look_off_leaves_a_planning_short_of_facts_failed(tmp_path):
     """Seed 161: (INROOM BOX1 R8) depends on doors the robot cannot see from R5.  By default
     it goes to R6 to look and meets every goal; with go_to_look off no trip to look is made
@@ -91,6 +92,7 @@ def test_skip_unreachable_viewpoints_saves_a_route_planning(tmp_path):
     assert len(begun(off)) == len(begun(r)) + 1
 
 
+@pytest.mark.slow
 def test_end_trip_when_seen_stops_the_robot_where_it_learned(tmp_path):
     """Seed 17: the robot is sent to look and learns (NEXTTO BOX2 D1-2) on entering R1; by
     default the trip ends there, with the rule off it walks on to the room it was sent to."""
@@ -100,6 +102,7 @@ def test_end_trip_when_seen_stops_the_robot_where_it_learned(tmp_path):
     assert actions(off)[len(actions(r)):] == ["(GOTOD D1-2)", "(GOTHRUDR D1-2 R2)"]
 
 
+@pytest.mark.slow
 def test_retry_budget_zero_tries_no_planning_again(tmp_path):
     """retry_budget, in step limits, is what plannings tried again may spend; with none, no
     planning during execution is tried again after a look, and the look that seed 987's
@@ -128,6 +131,7 @@ class CountingPlanners:
         monkeypatch.setattr(looking, "Planner", Counting)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("changes", [{"hypothesize_where_to_look": False},
                                      {"hypothesis_step_fraction": 0.0},
                                      {"hypothesis_failures_max": 0}])
@@ -185,6 +189,7 @@ def test_keep_hypothesis_uses_the_last_hypothetical_plan_again(tmp_path, monkeyp
     assert looker.hypotheses_kept == (1 if keep else 0)
 
 
+@pytest.mark.slow
 def test_relax_protections_off_keeps_every_protection(tmp_path):
     """Seed 102: all three boxes end in R5 only if the protection of a goal met is set aside
     for a while; with relax_protections off the last goal is not met."""
@@ -209,6 +214,7 @@ def test_remember_failed_plannings(tmp_path, remember):
     assert again.alts is None and again.searched is (not remember)
 
 
+@pytest.mark.slow
 def test_forbid_unmakeable_assumptions_off_gives_the_goal_up(tmp_path):
     """Seed 987: BOX1's plan assumed D1-2 open, seen closed and not to be opened from where
     the robot can go; by default BOX1 is planned again without that assumption (through

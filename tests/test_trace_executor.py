@@ -68,6 +68,7 @@ def test_level_0_writes_nothing_and_level_1_no_conditions(tmp_path):
     assert not any("CONDITION" in l or "NOT ASKED" in l for l in lines)
 
 
+@pytest.mark.slow
 def test_trips_to_look_and_protections_set_aside_are_traced(tmp_path):
     """Seed 161's robot goes to R4 to look, the trip ending when (STATE D1-4 OPEN) is seen;
     seed 102 sets protections aside during execution."""
