@@ -30,6 +30,14 @@
     (setv self.node node)
     None))
 
+(defclass Planning []
+  "One planning during execution: its alternatives (None if it failed), its Planner, the error, whether it searched."
+  ;; searched False: a failure remembered from the same model, given without a search.
+  (setv __slots__ #("alts" "planner" "err" "searched"))
+  (defn __init__ [self alts planner err searched]
+    (setv self.alts alts self.planner planner self.err err self.searched searched)
+    None))
+
 (defclass Executor []
   "Executes plans against the real world (simulated or asked), planning as it goes."
   (defn __init__ [self run]
@@ -42,10 +50,7 @@
           self.nodes []             ; the condition nodes being executed, outermost first
           self.caveats []           ; (cond doors) of the LINKAIDs the running link must keep
           self.started 0            ; where the running plan's actions begin in the review
-          self.max-depth 8          ; execution planning nested deeper than this fails
-          self.max-rounds 8         ; attempts to meet an action's preconditions
-          self.failed {}            ; (goal level model-version) -> (planner err) of a failed planning
-          self.searched False       ; whether the last plan-for searched (else it was remembered)
+          self.failed {}            ; (goal level model-version forbid) -> the Planning that failed there
           self.forbid [])           ; conditions execution planning may not assume (found unplannable)
     None)
 
@@ -62,7 +67,10 @@
     ;; the way, the link is dropped with it.
     (.append self.open root)
     (when serves (.append self.nodes serves))
-    (setv self.caveats caveats self.started (len self.run.review))
+    (setv self.caveats caveats self.started (len self.run.review) tr self.session.trace)
+    (when (.on? tr 1)
+      (.say tr 1 "EXECUTOR" (+ f"EXECUTING {root.name} {(.show self root.goal)}"
+                               (if serves f", A LINK INTO {serves.name}" ""))))
     (try (.execute-node self root 0)
          (except [g GoalHolds]
            (when (or (is serves None) (is-not g.node serves)) (raise)))
@@ -84,13 +92,18 @@
 
   (defn execute-node [self node depth]
     "A condition PROG: dropped when its goal already holds, else its EXECUTE frame is run."
-    (when (= (.known self node.goal) "TRUE") (return))
+    (when (= (.known self node.goal) "TRUE")
+      (when (.session.trace.on? self 2)
+        (.say self.session.trace 2 "EXECUTOR" f"{node.name} {(.show self node.goal)} HOLDS: DROPPED"))
+      (return))
     (.append self.nodes node)
     (try (try (.execute-ex self node.ex depth)
               (except [sc TakeShortcut]
                 ;; Everything down to the tagged node is dropped; the replacement runs.
                 (when (!= sc.tag node.name) (raise))
                 (+= self.stats.shortcuts 1)
+                (when (.session.trace.on? self 1)
+                  (.say self.session.trace 1 "EXECUTOR" f"SHORTCUT TAKEN: {node.name} {(.show self node.goal)} REPLACED"))
                 (.execute-ex self sc.ex depth)))
          (except [g GoalHolds]
            (when (is-not g.node node) (raise)))
@@ -101,7 +114,10 @@
     ;; E.g. a door to be closed, its state assumed (6.4.2), is seen closed already:
     ;; the PROG whose goal holds is dropped (chapter 8), outermost first.
     (for [node self.nodes]
-      (when (= (.known self node.goal) "TRUE") (raise (GoalHolds node))))
+      (when (= (.known self node.goal) "TRUE")
+        (when (.session.trace.on? self 1)
+          (.say self.session.trace 1 "EXECUTOR" f"{node.name} {(.show self node.goal)} HOLDS NOW: ABANDONED"))
+        (raise (GoalHolds node))))
     (.achieve self c depth))
 
   (defn execute-ex [self ex depth]
@@ -122,6 +138,7 @@
     (setv k (.known self c))
     (when (and (= k "UNKNOWN") (.observer.observe-if-possible self c))
       (setv k (.known self c)))
+    (.trace-condition self "CONDITION" c k)
     (cond (= k "TRUE") (.count-satisfied self depth)
           (= k "FALSE") (.plan-for-false self c depth)
           ;; Unknown and not visible here: decide once it is seen, or at the action.
@@ -132,6 +149,7 @@
     (setv k (.known self e.cond))
     (when (and (= k "UNKNOWN") (.observer.observe-if-possible self e.cond))
       (setv k (.known self e.cond)))
+    (.trace-condition self "SHORTCUT CONDITION" e.cond k)
     (when (and (= k "TRUE") (not (.forbidden? self e)))
       (raise (TakeShortcut e.replace e.sub))))
 
@@ -140,8 +158,14 @@
     (for [c (list deferred)]
       (setv k (.known self c))
       (when (!= k "UNKNOWN")
+        (.trace-condition self "DEFERRED CONDITION" c k)
         (.remove deferred c)
         (if (= k "TRUE") (.count-satisfied self depth) (.plan-for-false self c depth)))))
+
+  (defn trace-condition [self what c k]
+    "Trace (level 2) a condition checked in the real-world model and its truth there."
+    (when (.session.trace.on? self 2)
+      (.say self.session.trace 2 "EXECUTOR" f"{what} {(.show self c)}: {k}")))
 
   (defn count-satisfied [self depth]
     "Count a precondition of a main-goal or link plan found true when it came to be executed."
@@ -152,7 +176,7 @@
   (defn perform [self ex depth]
     "Check the operator's preconditions in the real world, meet the unmet, then act."
     (setv action (.action ex instantiate) op ex.op)
-    (for [_ (range self.max-rounds)]
+    (for [_ (range self.session.policy.max-precondition-rounds)]
       (setv #(unmet b) (.first-unmet self op (dict ex.pcs.bindings)))
       (when (is unmet None)
         (.act self action op b)
@@ -175,6 +199,7 @@
           (do (setv k (.known self c))
               (when (and (= k "UNKNOWN") (.observer.observe-if-possible self c))
                 (setv k (.known self c)))
+              (.trace-condition self "PRECONDITION" c k)
               (when (!= k "TRUE") (return #(c b))))))
     #(None b))
 
@@ -182,6 +207,8 @@
     "Execute one action: announce it, change the world and the model, then look around."
     (setv room (.session.robot-room self))
     (.say self.transcript (+ "*****EXECUTE ACTION: " (.join " " (map str (lisp-items action)))))
+    (when (.session.trace.on? self 1)
+      (.say self.session.trace 1 "EXECUTOR" f"ACTION {(.show self action)} IN {room}"))
     (when self.run.world
       (try (.run.world.execute self action self.session.domain.operators self.session.interp)
            (except [err ActionRefused]
@@ -204,23 +231,32 @@
 
   (defn achieve [self c depth]
     "Plan c in detail from the present world (EXECUTION PLANNING) and execute the plan."
-    (when (>= depth self.max-depth)
+    (when (>= depth self.session.policy.max-execution-depth)
       (raise (ExecutionError f"cannot satisfy {(.show self c)}: execution planning nested too deep")))
     (+= self.stats.planned 1)
     (.say self.transcript f"EXECUTION PLANNING BEGINNING {(.show self c)}")
-    (setv alts (.run.looker.plan-or-look self c depth))
-    (setv root (. (get alts 0) root))
-    (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self c)}")
+    (setv tr self.session.trace)
+    (when (.on? tr 1) (.say tr 1 "EXECUTOR" f"EXECUTION PLANNING {(.show self c)}"))
+    (with [(.nested tr)]
+      (setv alts (try (.run.looker.plan-or-look self c depth)
+                      (except [err ExecutionError]
+                        (when (.on? tr 1) (.say tr 1 "EXECUTOR" f"NO PLAN: {err.message}"))
+                        (raise))))
+      (setv root (. (get alts 0) root))
+      (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self c)}")
+      (when (.on? tr 1) (.say tr 1 "EXECUTOR" f"PLANNED {root.name} {(.show self c)}"))
+      (.execute-planned self c root depth)))
+
+  (defn execute-planned [self c root depth]
+    "Execute root, planned for c; if it assumed what cannot be made good, plan c again without it."
     (.append self.open root)
     (try (.execute-node self root (+ depth 1))
          (except [err ExecutionError]
-           ;; Not in the thesis: the plan assumed a condition now known false that no
-           ;; plan can make true; c is planned again without assuming it.
-           (setv bad (getattr err "cond" None))
-           (when (or (is bad None) (= (.show self bad) (.show self c))
-                     (!= (.known self bad) "FALSE")
-                     (in (.show self bad) (lfor f self.forbid (.show self f))))
-             (raise))
+           (setv bad (.unmakeable self c err))
+           (when (is bad None) (raise))
+           (when (.session.trace.on? self 1)
+             (.say self.session.trace 1 "EXECUTOR"
+                   f"{(.show self bad)} CANNOT BE MADE TRUE: {(.show self c)} PLANNED AGAIN WITHOUT ASSUMING IT"))
            (.remove self.open root)
            (.append self.forbid bad)
            (try (return (.achieve self c depth))
@@ -232,6 +268,18 @@
                          (.append self.open root))))
          (finally (.remove self.open root))))
 
+  (defn unmakeable [self c err]
+    "The assumption known false that no plan can make true behind err, when c may be planned without it."
+    ;; Not in the thesis: the plan assumed a condition now known false that no plan
+    ;; can make true; c is planned again without assuming it (once).
+    (setv bad (getattr err "cond" None))
+    (if (or (not self.session.policy.forbid-unmakeable-assumptions)
+            (is bad None) (= (.show self bad) (.show self c))
+            (!= (.known self bad) "FALSE")
+            (in (.show self bad) (lfor f self.forbid (.show self f))))
+        None
+        bad))
+
   (defn model-version [self]
     "What the real-world model and the protections are now, as far as planning is concerned."
     ;; The model's stamp changes with every fact added to or removed from it (asking,
@@ -241,29 +289,32 @@
       (tuple (lfor p self.session.protected (.show self p)))))
 
   (defn plan-for [self c [ignore-protection False] [max-steps None]]
-    "Plan c in detail from the present world: the plan, or the planner that failed and why."
+    "Plan c in detail from the present world: a Planning, with the plan or the planner that failed and why."
     ;; ignore-protection: True sets every satisfied goal's protection aside; a number
     ;; sets aside those of goals ranked below it.  A planning that failed is not run
     ;; again while the model it failed in is unchanged: it would fail again.
-    (setv key #((.show self c) (str ignore-protection) (.model-version self)
-                (tuple (lfor f self.forbid (.show self f)))))
+    (setv remember self.session.policy.remember-failed-plannings
+          version (when remember (.model-version self))
+          key (when remember
+                #((.show self c) (str ignore-protection) version
+                  (tuple (lfor f self.forbid (.show self f))))))
     (when (in key self.failed)
-      (setv #(planner err) (get self.failed key) self.searched False)
-      (return #(None planner err)))
-    (setv self.searched True)
+      (setv failed (get self.failed key))
+      (return (Planning None failed.planner failed.err False)))
     (setv planner (Planner self.session :phase "EXECUTION" :min_rank 1
                            :observe self.observer.observe-missing
                            :max_steps (or max-steps self.run.max-steps)
                            :ignore-protection ignore-protection :forbid (list self.forbid)))
-    (try #((.plan planner "MG" c (.session.initial self)) planner None)
+    (try (Planning (.plan planner "MG" c (.session.initial self)) planner None True)
          (except [err PlanningError]
+           (setv failed (Planning None planner err True))
            ;; Only a planning that saw nothing new on the way failed in that model; a
            ;; planning cut short by a smaller step limit may succeed with the full one,
            ;; and one stopped by its CPU limit, on a less loaded machine.
-           (when (and (= (get key 2) (.model-version self)) (is max-steps None)
+           (when (and remember (= version (.model-version self)) (is max-steps None)
                       (!= (getattr err "limit" None) "seconds"))
-             (setv (get self.failed key) #(planner err)))
-           #(None planner err))))
+             (setv (get self.failed key) failed))
+           failed)))
 
   (defn show [self x]
     "The printed form of a datum."

@@ -3,6 +3,8 @@
 ;;; from (their CONCLUSIVE environments, 6.3), goes there as EXECUTION PLANNING,
 ;;; asks, and the planning is tried again (chapter 5: observing is asking).  Used by
 ;;; the EXECUTOR's planning during execution, the MAINGOAL planner and the CONTROLLER.
+;;; The policy (policy.hy) decides each part: go_to_look turns it all off, so that a
+;;; planning that fails for want of facts fails as in the thesis.
 
 (import interpreter.planner.lisp [car]
         interpreter.planner.plan [conclusive-rooms hypothesized]
@@ -11,6 +13,13 @@
         interpreter.conniver.matcher [instantiate]
         interpreter.lisp.errors [PlanningError]
         interpreter.lisp.printer [to-string])
+
+(defclass Trip []
+  "A trip to look under way: the facts, still unknown when it set out, that it went for."
+  (setv __slots__ #("facts"))
+  (defn __init__ [self facts]
+    (setv self.facts facts)
+    None))
 
 (defclass LookDone [Exception]
   "Unwinds a trip to look (look-for) once a fact it went for has been learned on the way."
@@ -28,19 +37,22 @@
           self.observer run.observer
           self.executor run.executor
           self.stats run.stats
-          self.max-looks 12         ; times planning may go and look for missing facts
           self.looking 0            ; how deep in going to look we are
-          self.max-look-depth 2     ; looking while going to look, this deep at most
-          self.max-look-rounds 8    ; rings of rooms tried outwards when going to look
-          self.trips []             ; (trip facts) of the trips to look under way, outermost first
+          self.trips []             ; the Trips to look under way, outermost first
           self.no-hypotheses {}     ; goal (printed) -> its hypothetical plannings failed in a row
           self.hypotheses-kept 0    ; times a hypothetical plan's facts were used again, not planned
-          ;; The search steps the run may spend on plannings during execution that are
-          ;; tried again (after a look, or with protections set aside) and fail; once
-          ;; spent, such a planning is not tried again.
-          self.retry-budget (* 2 run.max-steps)
-          self.retry-spent 0)
+          self.retry-spent 0)       ; search steps spent on failed plannings tried again
     None)
+
+  (defn [property] max-looks [self]
+    "The looks one planning during execution may take (the policy's max_looks)."
+    self.session.policy.max-looks)
+
+  (defn [property] retry-budget [self]
+    "The search steps the run may spend on failed plannings during execution tried again."
+    ;; Tried again after a look, or with protections set aside; once spent, such a
+    ;; planning is not tried again (the policy's retry_budget, in step limits).
+    (* self.session.policy.retry-budget self.run.max-steps))
 
   (defn known [self c]
     "TRUE, FALSE or UNKNOWN in the real-world model."
@@ -63,17 +75,21 @@
     ;; plannings tried again share the run's retry budget, so it ends soon.
     (setv looks 0 first-err None spent False kept {})
     (for [level (+ [False] (.relaxations self))]
+      (.trace-relaxed self c level)
       (while True
         (setv tried (if (is first-err None)
                         (.executor.plan-for self c :ignore-protection level)
                         (.retry self c level)))
-        (when (is tried None) (setv spent True) (break))
-        (setv #(alts planner err) tried)
-        (when alts (return alts))
-        (when (is first-err None) (setv first-err err))
-        (when (or (>= looks self.max-looks) (>= self.looking self.max-look-depth)
-                  (not (.look-for self (lfor f planner.failures f.cond) depth
-                                  (fn [] (.hypotheses self planner c kept)))))
+        (when (is tried None)
+          (when (.session.trace.on? self 1)
+            (.say self.session.trace 1 "EXECUTOR" f"RETRY BUDGET SPENT: {(.show self c)} NOT PLANNED AGAIN"))
+          (setv spent True)
+          (break))
+        (when tried.alts (return tried.alts))
+        (when (is first-err None) (setv first-err tried.err))
+        (when (or (>= looks self.max-looks) (>= self.looking self.session.policy.max-look-depth)
+                  (not (.look-for self (lfor f tried.planner.failures f.cond) depth
+                                  (fn [] (.hypotheses self tried.planner c kept)))))
           (break))
         (+= looks 1))
       (when spent (break)))
@@ -84,21 +100,30 @@
     (setv err.cond c)
     (raise err))
 
+  (defn trace-relaxed [self c level]
+    "Trace (level 1) the protections set aside for planning c at this level of relaxation."
+    (when (and (is-not level False) (.session.trace.on? self 1))
+      (.say self.session.trace 1 "EXECUTOR"
+            (+ (if (is level True)
+                   "EVERY PROTECTION SET ASIDE"
+                   f"PROTECTIONS OF GOALS RANKED BELOW {level} SET ASIDE")
+               f" TO PLAN {(.show self c)}"))))
+
   (defn retry [self c level]
-    "Plan c again (after a look, or with protections set aside), within the run's retry budget."
+    "Plan c again (after a look, or with protections set aside) within the run's retry budget: a Planning, or None when spent."
     ;; A failing planning here may spend its whole step limit every time, and on a
     ;; large floor plan going to look may go on for long; the steps spent on retries
     ;; that fail are counted, and once the budget is spent none is tried.
     (setv left (- self.retry-budget self.retry-spent))
     (when (<= left 0) (return None))
-    (setv #(alts planner err) (.executor.plan-for self c :ignore-protection level
-                                                  :max-steps (when (< left self.run.max-steps) left)))
-    (when (and (not alts) self.executor.searched) (+= self.retry-spent planner.steps))
-    #(alts planner err))
+    (setv tried (.executor.plan-for self c :ignore-protection level
+                                    :max-steps (when (< left self.run.max-steps) left)))
+    (when (and (not tried.alts) tried.searched) (+= self.retry-spent tried.planner.steps))
+    tried)
 
   (defn relaxations [self]
     "The ways to set protections aside, least first: rank thresholds, then True (all)."
-    (if self.session.protected
+    (if (and self.session.policy.relax-protections self.session.protected)
         (+ (cut (sorted (set (gfor p self.session.protected
                                    (.session.domain.rank self (car p)))))
                 1 None)
@@ -109,24 +134,27 @@
     "The unknown facts the shortest plan for c would rest on, in execution order, were they true."
     ;; Planned like planner planned c, taking every unknown fact as true (and asking
     ;; nothing); the plan is not executed, only read for where to look.  Its search is
-    ;; cut short at a tenth of the step limit: taking everything unknown as true opens
-    ;; every route, and a long search here would cost more than a look.  A goal whose
-    ;; hypothetical planning failed twice running is not planned so again.
+    ;; cut short at a share of the step limit (the policy's hypothesis_step_fraction):
+    ;; taking everything unknown as true opens every route, and a long search here
+    ;; would cost more than a look.  A goal whose hypothetical planning failed
+    ;; hypothesis_failures_max times running is not planned so again.
     ;; kept: a dict the caller's loop of looks keeps; the last plan's facts are used
     ;; again while none has been found false and some are still unknown (the robot
     ;; keeps to its hypothesis; only looking was done in between).
-    (setv key (.show self c))
-    (when (>= (.get self.no-hypotheses key 0) 2) (return []))
+    (setv key (.show self c) policy self.session.policy
+          steps (int (* planner.max-steps policy.hypothesis-step-fraction)))
+    (when (or (<= steps 0) (>= (.get self.no-hypotheses key 0) policy.hypothesis-failures-max))
+      (return []))
     (setv mark #(key planner.phase planner.min-rank (str planner.ignore-protection)
                  (tuple (lfor f planner.forbid (.show self f)))
                  (tuple (lfor p planner.protect (.show self p)))))
-    (when (and kept (= (get kept "mark") mark) (is (get kept "world") planner.world))
+    (when (and policy.keep-hypothesis kept (= (get kept "mark") mark) (is (get kept "world") planner.world))
       (setv hs (get kept "facts") ks (lfor h hs (.known self h)))
       (when (and (not-in "FALSE" ks) (in "UNKNOWN" ks))
         (+= self.hypotheses-kept 1)
         (return (lfor #(h k) (zip hs ks) :if (= k "UNKNOWN") h))))
     (setv h (Planner self.session :phase planner.phase :min_rank planner.min-rank
-                     :max_steps (// planner.max-steps 10) :labels planner.labels :protect planner.protect
+                     :max_steps steps :labels planner.labels :protect planner.protect
                      :ignore-protection planner.ignore-protection :forbid planner.forbid
                      :hypothesize True :shorten self.run.shorten))
     (try (setv done (.plan h "MG" c planner.world))
@@ -147,58 +175,98 @@
     ;; guess: a function giving the unknown facts the shortest plan would rest on were
     ;; they true (hypotheses); before going anywhere, those are looked for first, in the
     ;; order that plan would meet them.
-    (setv facts (.distinct self facts))
+    (when (not self.session.policy.go-to-look) (return False))
+    (setv facts (.distinct self facts) tr self.session.trace)
+    (when (.on? tr 1)
+      (.say tr 1 "EXECUTOR" (+ "GOING TO LOOK FOR " (.join ", " (map self.show facts)))))
+    (when (.ask-here self facts) (return True))
+    (when (and guess self.session.policy.hypothesize-where-to-look
+               (.viewpoints self facts #{(.session.robot-room self)}))
+      (setv hs (lfor h (guess) :if (= (.known self h) "UNKNOWN") h))
+      (when (.ask-here self hs) (return True))
+      (setv facts (.distinct self (+ hs facts))))
+    (setv before (len self.observer.asked))
+    (+= self.looking 1)
+    (try (.go-look self facts depth)
+         (finally (-= self.looking 1)))
+    (> (len self.observer.asked) before))
+
+  (defn ask-here [self facts]
+    "Ask about the first of facts the robot can see from where it is; True when one was asked."
     (for [f facts]
       (when (.observer.observe-if-possible self f) (return True)))
-    (when (and guess (.viewpoints self facts #{(.session.robot-room self)}))
-      (setv hs (lfor h (guess) :if (= (.known self h) "UNKNOWN") h))
-      (for [h hs]
-        (when (.observer.observe-if-possible self h) (return True)))
-      (setv facts (.distinct self (+ hs facts))))
+    False)
+
+  (defn go-look [self facts depth]
+    "Go to a room one of facts can be seen from, ring by ring outwards, until something is seen."
+    ;; Each room the facts can be seen from (their CONCLUSIVE environments) in turn,
+    ;; as EXECUTION PLANNING.  When no route to any of them can be planned for want
+    ;; of facts, the rooms those can be seen from are tried next, and so on outwards
+    ;; from the robot; the caller plans again with what it has learned.
     (setv before (len self.observer.asked) tried #{(.session.robot-room self)} seen (set facts))
-    (+= self.looking 1)
-    (try
-      ;; Each room the facts can be seen from (their CONCLUSIVE environments) in turn,
-      ;; as EXECUTION PLANNING.  When no route to any of them can be planned for want
-      ;; of facts, the rooms those can be seen from are tried next, and so on outwards
-      ;; from the robot; the caller plans again with what it has learned.
-      (for [_ (range self.max-look-rounds)]
-        (setv rooms (.viewpoints self facts tried) wanted [] done False)
-        (when (not rooms) (break))
-        (for [r rooms]
-          (when (in r tried) (continue))
-          (.add tried r)
-          (setv goal (.session.robot-in self r))
-          (+= self.stats.planned 1)
-          (.say self.transcript f"EXECUTION PLANNING BEGINNING {(.show self goal)}")
-          (setv #(alts planner err) (.executor.plan-for self goal))
-          (when (not alts) (.skip-unreachable self planner err rooms tried))
-          (if alts
-              (do (setv root (. (get alts 0) root))
-                  (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self goal)}")
-                  (.append self.executor.open root)
-                  (setv trip (object))
-                  (.append self.trips #(trip (lfor f seen :if (= (.known self f) "UNKNOWN") f)))
-                  (try (.executor.execute-node self root (+ depth 1))
-                       (except [ExecutionError] (continue))
-                       (except [d LookDone] (when (is-not d.trip trip) (raise)))
-                       (finally (.remove self.executor.open root) (.pop self.trips)))
-                  (setv done True))
-              (.extend wanted (lfor f planner.failures f.cond)))
-          ;; Something was seen while planning or going: the caller plans again.
-          (when (or done (> (len self.observer.asked) before)) (setv done True) (break)))
-        (when done (break))
-        (setv facts (lfor f (.distinct self wanted) :if (not-in f seen) f))
-        (.update seen facts))
-      (for [f facts] (.observer.observe-if-possible self f))
-      (finally (-= self.looking 1)))
-    (> (len self.observer.asked) before))
+    (for [_ (range self.session.policy.look-rings)]
+      (setv rooms (.viewpoints self facts tried))
+      (when (not rooms) (break))
+      (setv wanted (.visit-ring self rooms tried seen before depth))
+      (when (is wanted None) (break))
+      (setv facts (lfor f (.distinct self wanted) :if (not-in f seen) f))
+      (.update seen facts))
+    (for [f facts] (.observer.observe-if-possible self f)))
+
+  (defn visit-ring [self rooms tried seen before depth]
+    "Try each room of rooms not yet tried to look from: None once something is seen, else the facts their routes lacked."
+    (setv wanted [])
+    (for [r rooms]
+      (when (in r tried) (continue))
+      (.add tried r)
+      (setv route (.route-to self r rooms tried))
+      (if route.alts
+          ;; A trip that failed on the way goes on to the next room.
+          (when (not (.take-trip self route.alts r seen depth)) (continue))
+          (.extend wanted (lfor f route.planner.failures f.cond)))
+      ;; Something was seen while planning or going: the caller plans again.
+      (when (or route.alts (> (len self.observer.asked) before)) (return None)))
+    wanted)
+
+  (defn route-to [self r rooms tried]
+    "Plan the robot's way into room r (EXECUTION PLANNING): the Planning."
+    (setv goal (.session.robot-in self r))
+    (+= self.stats.planned 1)
+    (.say self.transcript f"EXECUTION PLANNING BEGINNING {(.show self goal)}")
+    (setv route (.executor.plan-for self goal))
+    (when (not route.alts)
+      (when (.session.trace.on? self 1)
+        (.say self.session.trace 1 "EXECUTOR" f"NO ROUTE TO {r} TO LOOK FROM: {route.err.message}"))
+      (.skip-unreachable self route.planner route.err rooms tried))
+    route)
+
+  (defn take-trip [self alts r seen depth]
+    "Execute the route alts into room r to look for the facts of seen still unknown; False if it failed."
+    (setv root (. (get alts 0) root) tr self.session.trace
+          trip (Trip (lfor f seen :if (= (.known self f) "UNKNOWN") f)))
+    (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self (.session.robot-in self r))}")
+    (when (.on? tr 1)
+      (.say tr 1 "EXECUTOR" (+ f"TRIP TO LOOK: TO {r} BY {root.name} FOR "
+                               (.join ", " (map self.show trip.facts)))))
+    (.append self.executor.open root)
+    (.append self.trips trip)
+    (setv made True)
+    (try (with [(.nested tr)] (.executor.execute-node self root (+ depth 1)))
+         (except [ExecutionError] (setv made False))
+         (except [d LookDone] (when (is-not d.trip trip) (raise)))
+         (finally (.remove self.executor.open root) (.pop self.trips)))
+    made)
 
   (defn check-trips [self]
     "End the outermost trip to look whose facts have one now known: the caller plans again."
     ;; The rest of the way to the viewpoint was for facts now known.
-    (for [#(trip facts) self.trips]
-      (when (any (gfor f facts (!= (.known self f) "UNKNOWN")))
+    (when (not self.session.policy.end-trip-when-seen) (return))
+    (for [trip self.trips]
+      (when (any (gfor f trip.facts (!= (.known self f) "UNKNOWN")))
+        (when (.session.trace.on? self 1)
+          (.say self.session.trace 1 "EXECUTOR"
+                (+ "TRIP TO LOOK ENDED, NOW KNOWN: "
+                   (.join ", " (gfor f trip.facts :if (!= (.known self f) "UNKNOWN") (.show self f))))))
         (raise (LookDone trip)))))
 
   (defn skip-unreachable [self planner err rooms tried]
@@ -206,7 +274,8 @@
     ;; A route to room A that failed, searched to the end, planned getting to B by an
     ;; action on the way; from here, in this model, a route to B could then be carried
     ;; on to A, so there is none, and B is not planned again.
-    (when (getattr err "limit" None) (return))
+    (when (or (not self.session.policy.skip-unreachable-viewpoints) (getattr err "limit" None))
+      (return))
     (for [r rooms]
       (when (in (.show self (.session.robot-in self r)) planner.acted-on) (.add tried r))))
 
