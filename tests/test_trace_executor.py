@@ -13,11 +13,22 @@ from tests.test_random_runs import DOMAIN, case
 from tests.test_run_behaviour import corridor
 
 
+def own_lines(text):
+    """The EXECUTOR and OBSERVER lines of a trace, indented from the shallowest of them.
+
+    The CONTROLLER's lines nest them all by the same steps; what these tests check is how
+    the executor's own lines nest among themselves."""
+    lines = [l for l in text.splitlines() if l.startswith(("EXECUTOR ", "OBSERVER "))]
+    col = len("CONTROLLER ")
+    least = min((len(l) - len(l[col:].lstrip(" ")) - col for l in lines), default=0)
+    return [l[:col] + l[col + least:] for l in lines]
+
+
 def traced(level, goals, domain, world):
-    """The trace lines of a run at level, and the run."""
+    """The executor's and observer's trace lines of a run at level, and the run."""
     out = io.StringIO()
     r = solve(goals, domain, world, out=io.StringIO(), trace=Trace(level, out=out))
-    return out.getvalue().splitlines(), r
+    return own_lines(out.getvalue()), r
 
 
 @pytest.mark.slow
@@ -28,12 +39,15 @@ def test_example_1_traced_at_level_2():
     goals, w = example_spec("1")
     lines, r = traced(2, goals, None, w)
     assert r.satisfied()
-    asked = lines.index("OBSERVER   IS (STATE D4-11 OPEN) ? IN R4: NO")
-    assert lines[asked + 1:asked + 3] == ["OBSERVER   LEARNED (NOT (STATE D4-11 OPEN))",
-                                          "OBSERVER   LEARNED (STATE D4-11 CLOSED)"]
-    assert lines[asked - 1] == "OBSERVER   (STATE D4-11 OPEN): ASKED, VISIBLE HERE IN R4"
-    assert "OBSERVER   (STATE D6-7 OPEN): NOT ASKED, NOT VISIBLE HERE IN R4" in lines
-    assert any(re.fullmatch(r"OBSERVER   \S.*: NOT ASKED, ASKED BEFORE .*IN R\d+", l) for l in lines)
+    # The first questions are asked while the links are planned, nested deeper than the
+    # execution: they are found by their words, whatever their indent.
+    flat = [" ".join(l.split()) for l in lines]
+    asked = flat.index("OBSERVER IS (STATE D4-11 OPEN) ? IN R4: NO")
+    assert flat[asked + 1:asked + 3] == ["OBSERVER LEARNED (NOT (STATE D4-11 OPEN))",
+                                         "OBSERVER LEARNED (STATE D4-11 CLOSED)"]
+    assert flat[asked - 1] == "OBSERVER (STATE D4-11 OPEN): ASKED, VISIBLE HERE IN R4"
+    assert "OBSERVER (STATE D6-7 OPEN): NOT ASKED, NOT VISIBLE HERE IN R4" in flat
+    assert any(re.fullmatch(r"OBSERVER \S.*: NOT ASKED, ASKED BEFORE .*IN R\d+", l) for l in flat)
     actions = [l for l in lines if " ACTION " in l]
     assert len(actions) == len(r.run.review) == 42
     assert actions[0] == "EXECUTOR     ACTION (GOTOD D4-7) IN R4"   # planned during execution: nested
@@ -55,8 +69,9 @@ def test_example_1_transcript_is_the_same_with_the_trace(capsys):
     assert main(["example", "1", "--trace", "1"]) == 0
     with_trace = capsys.readouterr()
     assert runtime.sub("", with_trace.out) == runtime.sub("", plain.out)
-    assert "OBSERVER   IS (STATE D4-11 OPEN) ? IN R4: NO\n" in with_trace.err
-    assert "EXECUTOR     ACTION (GOTOD D4-7) IN R4\n" in with_trace.err
+    err = own_lines(with_trace.err)
+    assert "OBSERVER IS (STATE D4-11 OPEN) ? IN R4: NO" in [" ".join(l.split()) for l in err]
+    assert "EXECUTOR     ACTION (GOTOD D4-7) IN R4" in err
     assert plain.err == ""
 
 
@@ -76,13 +91,16 @@ def test_trips_to_look_and_protections_set_aside_are_traced(tmp_path):
     plan, goals = case(161).plan()
     floor, world = plan.write(str(tmp_path))
     solve(goals, [DOMAIN, floor], world, out=io.StringIO(), trace=Trace(1, out=out))
-    lines = out.getvalue().splitlines()
-    assert any(l.startswith("EXECUTOR   GOING TO LOOK FOR ") and "(STATE D1-4 OPEN)" in l for l in lines)
-    trip = next(i for i, l in enumerate(lines) if l.startswith("EXECUTOR   TRIP TO LOOK: TO R4 BY MG"))
-    assert "(STATE D1-4 OPEN)" in lines[trip]
-    ended = next(i for i, l in enumerate(lines) if "TRIP TO LOOK ENDED" in l)
-    assert ended > trip and lines[ended] == "EXECUTOR     TRIP TO LOOK ENDED, NOW KNOWN: (STATE D1-4 OPEN)"
-    assert any(l.startswith("EXECUTOR   NO ROUTE TO R6 TO LOOK FROM: ") for l in lines)
+    lines = own_lines(out.getvalue())
+    flat = [" ".join(l.split()) for l in lines]
+    indent = [len(l) - len(l[len("CONTROLLER "):].lstrip(" ")) for l in lines]
+    assert any(l.startswith("EXECUTOR GOING TO LOOK FOR ") and "(STATE D1-4 OPEN)" in l for l in flat)
+    trip = next(i for i, l in enumerate(flat) if l.startswith("EXECUTOR TRIP TO LOOK: TO R4 BY MG"))
+    assert "(STATE D1-4 OPEN)" in flat[trip]
+    ended = next(i for i, l in enumerate(flat) if "TRIP TO LOOK ENDED" in l)
+    assert ended > trip and flat[ended] == "EXECUTOR TRIP TO LOOK ENDED, NOW KNOWN: (STATE D1-4 OPEN)"
+    assert indent[ended] == indent[trip] + 2   # the trip's own lines are nested under it
+    assert any(l.startswith("EXECUTOR NO ROUTE TO R6 TO LOOK FROM: ") for l in flat)
 
     plan, goals = case(102).plan()
     (tmp_path / "102").mkdir()

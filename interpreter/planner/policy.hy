@@ -18,7 +18,7 @@
 
 (setv FIELDS
   #((Field "go_to_look" True False
-           "when a planning fails for want of facts the robot cannot see, go where they can be seen, look, and plan again"
+           "when a planning fails for want of facts the robot cannot see, go where they can be seen, look, and plan again (off: no field of going to look has any effect)"
            "Going to look")
     (Field "max_looks" 12 0
            "looks one planning during execution, or one class before linking, may take"
@@ -42,7 +42,7 @@
            "search steps, in step limits, that a run's failed main-goal plannings after a look may spend"
            "Going to look")
     (Field "retry_budget" 2 0
-           "search steps, in step limits, that a run's failed plannings during execution after a look may spend"
+           "search steps, in step limits, that a run's failed plannings during execution tried again (after a look, or with protections set aside) may spend"
            "Planning that failed is not repeated, and retries are budgeted")
     (Field "hypothesize_where_to_look" True False
            "look first for the facts a hypothetical plan (every unknown taken as true) rests on"
