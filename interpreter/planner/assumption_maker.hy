@@ -36,7 +36,7 @@
     "Try the assumption programs on cond, entry e of pcs; True when one made it an ASSUMPTION."
     ;; missing: the UNKNOWN-TESTER's verdict on cond
     (setv planner self.planner)
-    (when (any (gfor f planner.forbid (equal f cond))) (return False))
+    (when (any (gfor f planner.options.forbid (equal f cond))) (return False))
     (for [#(m mb) (.matching-methods self.db -ASSUMPTION cond {})]
       (.sync-frame planner pcs)
       (setv r (.run-method self.db m mb {-FRAME (S pcs.name) -PRESENT (get planner.current 3)

@@ -10,7 +10,7 @@
 ;;; latter are set aside as a backpoint (6.8.2).  When an alternative has nothing
 ;;; left at its threshold, the threshold is lowered, down to the phase's minimum.
 
-(import time
+(import time copy difflib
         interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [Entry PcsNode ExNode CondNode walk-entries first-pending executes
                                   PENDING FACT ASSUMPTION SUB]
@@ -50,49 +50,71 @@
           self.bound None)
     None))
 
+(defclass PlannerOptionError [TypeError]
+  "A Planner option that does not exist.")
+
+(defclass Option []
+  "One option of a planning: its name, its default, what it is."
+  (setv __slots__ #("name" "default" "doc" "from_session"))
+  (defn __init__ [self name default doc [from-session None]]
+    ;; from-session: where the default is the session's (a function of it); a list or
+    ;; dict default is copied for each planner
+    (setv self.name name self.default default self.doc doc self.from-session from-session)
+    None))
+
+(setv OPTIONS
+  #((Option "min_rank" 2 "the lowest rank threshold the search lowers to (6.1)")
+    (Option "max_steps" 20000 "the most search steps one planning may take")
+    (Option "max_seconds" None "a limit on one planning's CPU seconds (None: none)" (fn [s] s.max-seconds))
+    (Option "phase" "MAINGOAL" "MAINGOAL, LINK, EXECUTION or SHORTCUT: the planning's part in the run")
+    (Option "observe" None "called with (cond env) on a missing fact; True when it has just been observed (5.)")
+    (Option "labels" {} "facts of an intermediate model (6.9.1) -> their tag, (MG132 PCS136)")
+    (Option "protect" [] "((cond LEVEL) ...) held for this planning beside the session's satisfied main goals")
+    (Option "ignore_protection" False "plan as if no satisfied main goal were protected (True), or only those ranked at least this")
+    (Option "forbid" [] "conditions not to be assumed (a replan around a broken LINKAID, 7.3)")
+    (Option "observed" [] "conditions a shortcut plan takes as seen true (6.7.2)")
+    (Option "hypothesize" False "take every fact not known (nor protected) as true, a HYPOTHESIS: where to look")
+    (Option "transpose_after" 500 "after this many steps, drop routes reaching a condition another has planned" (fn [s] s.policy.transpose-after))
+    (Option "shorten" None "after a plan is found, search the backpoints' routes that could end this many operators shorter")))
+
+(setv OPTION-NAMES (tuple (gfor o OPTIONS o.name)))
+
+(defclass PlannerOptions []
+  "The options of one planning (OPTIONS): the Planner's keywords, each checked, the rest defaulted."
+  (setv __slots__ OPTION-NAMES)
+
+  (defn __init__ [self session given]
+    ;; given: the keywords the Planner was made with
+    (for [name given]
+      (when (not-in name OPTION-NAMES)
+        (setv close (difflib.get-close-matches name OPTION-NAMES 1))
+        (raise (PlannerOptionError (+ f"no planner option {name}"
+                                      (if close f"; did you mean {(get close 0)}?" ""))))))
+    (for [o OPTIONS]
+      (setattr self o.name
+               (cond (in o.name given) (get given o.name)
+                     o.from-session (o.from-session session)
+                     (isinstance o.default #(list dict)) (copy.copy o.default)
+                     True o.default)))
+    None)
+
+  (defn __repr__ [self]
+    (+ "PlannerOptions(" (.join ", " (gfor n OPTION-NAMES f"{n}={(getattr self n)!r}")) ")")))
+
 (defclass Planner []
   "Plans a condition from a world model, hierarchically by rank."
   (defn __init__ [self session #** kw]
+    ;; kw: the options (OPTIONS), as keywords: (Planner session :phase "LINK" :min_rank 2)
     (setv self.session session
           self.interp session.interp
           self.db session.interp.db
           self.domain session.domain
           self.unknown-tester session.unknown-tester
-          self.min-rank (.get kw "min_rank" 2)
-          self.max-steps (.get kw "max_steps" 20000)
-          ;; max_seconds: a limit on one planning's CPU time (None: no limit)
-          self.max-seconds (.get kw "max_seconds" session.max-seconds)
-          self.phase (.get kw "phase" "MAINGOAL")
-          ;; observe: called with (cond env) on a missing fact; True when it has just
-          ;; been observed (during link and execution planning the robot looks, 5.).
-          self.observe (.get kw "observe")
-          ;; labels: facts of an intermediate model (6.9.1) -> their tag, (MG132 PCS136)
-          self.labels (.get kw "labels" {})
-          ;; protect: ((cond LEVEL) ...) held for this planning only, beside the
-          ;; session's satisfied main goals: the goals planned before this one.
-          self.protect (.get kw "protect" [])
-          ;; ignore-protection: plan as if the satisfied main goals were not protected
-          ;; (True), or only those ranked at least this (a number)
-          self.ignore-protection (.get kw "ignore_protection" False)
-          ;; forbid: conditions not to be assumed (a replan around a broken LINKAID, 7.3)
-          self.forbid (.get kw "forbid" [])
-          ;; observed: conditions a shortcut plan takes as seen true (6.7.2)
-          self.observed (.get kw "observed" [])
-          ;; hypothesize: take every fact not known (and not protected) as true, as an
-          ;; ASSUMPTION of type HYPOTHESIS -- a plan not to execute, only to read which
-          ;; unknown facts the shortest plan would rest on (where to go and look)
-          self.hypothesize (.get kw "hypothesize" False)
-          self.current None          ; (alternative pcs entry world) being satisfied now
+          self.options (PlannerOptions session kw)
+          self.current None          ; the StepAt being satisfied now
           self.searching False       ; True while search-goals runs (the Lisp primitives may use current)
           self.group None            ; the SearchGroup whose round is being taken
           self.synced #(None None)   ; (current pcs) whose frame sync-frame last filled
-          ;; Not in the thesis: after this many steps, routes reaching a condition
-          ;; another route has planned are dropped (transposed?); a small search keeps
-          ;; every route, as the thesis's does.
-          self.transpose-after (.get kw "transpose_after" 500)
-          ;; shorten: after a plan is found, search on the routes set aside on
-          ;; backpoints that could still end with this many fewer operators (None: not)
-          self.shorten (.get kw "shorten" None)
           self.failures []           ; every unknown-failure met, for shortcuts and messages
           self.acted-on (set)        ; the conditions (printed) it planned by an action
           self.set-aside []          ; the alternatives left on backpoints by the last search
@@ -139,7 +161,7 @@
 
   (defn shortcuts [self done]
     "Give completed plans their shortcuts (6.7.2), in the phases that make them."
-    (when (and done (in self.phase #("MAINGOAL" "LINK")))
+    (when (and done (in self.options.phase #("MAINGOAL" "LINK")))
       (for [alt done] (add-shortcuts self alt))))
 
   (defn sub-planner [self #** kw]
@@ -181,7 +203,7 @@
           (break))
         (when (and until-done (any (gfor g groups g.done)))
           (break)))
-      (when (and self.shorten (not first-only))
+      (when (and self.options.shorten (not first-only))
         (for [g groups] (.shorten-from-backpoints self g)))
       (finally (setv self.session.planner outer self.searching was-searching)
                (+= self.session.planning-seconds (- (time.process-time) start))))
@@ -196,18 +218,18 @@
     ;; action while others go on by assumption, so the plan found first may be much
     ;; longer than a route set aside early (a box pushed round a ring of doors).
     (when (not g.done) (return))
-    (setv bound (- (min (gfor a g.done (len (executes a.root)))) self.shorten))
+    (setv bound (- (min (gfor a g.done (len (executes a.root)))) self.options.shorten))
     (setv live (lfor bp g.backpoints a bp :if (<= (len (executes a.root)) bound) (.clone a)))
     (when (not live) (return))
     (setv frames self.session.interp.db.frames counter frames.counter
-          nfail (len self.failures) steps self.steps max-steps self.max-steps
+          nfail (len self.failures) steps self.steps max-steps self.options.max-steps
           sub (SearchGroup live))
-    (setv sub.bound bound self.max-steps (min max-steps (+ steps (max 1000 steps))))
+    (setv sub.bound bound self.options.max-steps (min max-steps (+ steps (max 1000 steps))))
     (try
       (while (not sub.finished) (.search-round self sub))
       (except [err PlanningError]
         (when (is (getattr err "limit" None) None) (raise)))
-      (finally (setv self.max-steps max-steps)))
+      (finally (setv self.options.max-steps max-steps)))
     (if sub.done
         (setv g.done sub.done)
         ;; Nothing shorter: the search left no trace (names, failures) behind.
@@ -236,12 +258,12 @@
     (setv results [] self.group g)
     (for [alt g.live]
       (+= self.steps 1)
-      (when (> self.steps self.max-steps)
-        (raise (.limit-error self "steps" f"search limit of {self.max-steps} steps reached")))
+      (when (> self.steps self.options.max-steps)
+        (raise (.limit-error self "steps" f"search limit of {self.options.max-steps} steps reached")))
       ;; The CPU clock is a system call: read every 8th step, a few milliseconds apart at most.
-      (when (and self.max-seconds (not (% self.steps 8))
-                 (> (- (time.process-time) self.started) self.max-seconds))
-        (raise (.limit-error self "seconds" f"search limit of {self.max-seconds} CPU seconds reached")))
+      (when (and self.options.max-seconds (not (% self.steps 8))
+                 (> (- (time.process-time) self.started) self.options.max-seconds))
+        (raise (.limit-error self "seconds" f"search limit of {self.options.max-seconds} CPU seconds reached")))
       (.extend results (.step self alt)))
     (when (is-not g.bound None)
       (setv results (lfor #(k a) results :if (<= (len (executes a.root)) g.bound) #(k a))))
@@ -263,7 +285,7 @@
     "Satisfy the alternative's next pending precondition; return [(kind alt) ...]."
     (setv found (.next-pending self alt))
     (when (is found None)
-      (if (> alt.threshold self.min-rank)
+      (if (> alt.threshold self.options.min-rank)
           (do (-= alt.threshold 1) (return [#("lowered" alt)]))
           (return [#("complete" alt)])))
     (setv #(pcs i e) found)
@@ -272,7 +294,7 @@
     ;; The Lisp programs run below see this entry and this world (LINKAID only moves
     ;; pending entries, which change no world, so the world stays valid).
     (setv self.current #(alt pcs e (get world 0)))
-    (when (any (gfor o self.observed (equal o cond)))
+    (when (any (gfor o self.options.observed (equal o cond)))
       ;; A shortcut's condition: it will have been seen true when the plan runs.
       (.take self.assumption-maker e cond "OBSERVATION")
       (return [#("db" alt)]))
@@ -285,7 +307,7 @@
         (do (setv hits (.find-facts self cond world))
             (when hits (return (.use-facts self alt pcs i e hits)))
             (setv missing (.unknown self cond pcs))
-            (when (and (is missing.verdict MISSING) self.observe (self.observe cond missing.result))
+            (when (and (is missing.verdict MISSING) self.options.observe (self.options.observe cond missing.result))
               ;; Just observed: the answer is in the real-world model now.
               (setv hits (.find-facts self cond world))
               (when hits (return (.use-facts self alt pcs i e hits)))
@@ -300,7 +322,7 @@
         (= approach "ACTION")
         (when (not (.unbound-vars? self cond))
           (return (.use-operators self alt pcs i e cond)))))
-    (when (and missing (is missing.verdict MISSING) self.hypothesize)
+    (when (and missing (is missing.verdict MISSING) self.options.hypothesize)
       (.take self.assumption-maker e cond "HYPOTHESIS" missing.result)
       (return [#("db" alt)]))
     (when (and missing (is missing.verdict MISSING))
@@ -330,7 +352,7 @@
     (setv #(ctx added) world)
     (for [#(fact b) (.db.getall self cond ctx)]
       (setv label (cond (in fact added) "PRESENT"
-                        (in fact self.labels) (get self.labels fact)
+                        (in fact self.options.labels) (get self.options.labels fact)
                         (in fact self.session.learned) "REAL-PRESENT"
                         (and (.unbound-vars? self cond) (.domain.alterable? self cond)) "REAL-PRESENT"
                         True "INITIAL"))
@@ -384,7 +406,8 @@
     (.add self.acted-on key)
     (when (in key alt.expanded) (return False))
     (setv before (.get g.expanded key))
-    (when (and (is-not before None) (<= before n) (> self.steps self.transpose-after)) (return True))
+    (setv after self.options.transpose-after)
+    (when (and (is-not before None) (<= before n) (is-not after None) (> self.steps after)) (return True))
     (when (or (is before None) (< n before)) (setv (get g.expanded key) n))
     (.add alt.expanded key)
     False)
@@ -401,7 +424,7 @@
     ;; one in its class are held wherever they are (their plans have not run yet).
     (setv held (+ (lfor p (.held-protections self)
                         :if (or (is world None) (.db.here-item self (car p) world)) p)
-                  self.protect))
+                  self.options.protect))
     (for [#(_ d) op.deletions]
       (setv pattern (instantiate d mb))
       ;; A deletion about no particular object could match anything; only one
@@ -417,7 +440,7 @@
 
   (defn held-protections [self]
     "The satisfied main goals' protections this planning holds (ignore-protection: all, or a rank)."
-    (setv ip self.ignore-protection)
+    (setv ip self.options.ignore-protection)
     (cond (is ip True) []
           (or (is ip False) (is ip None)) self.session.protected
           True (lfor p self.session.protected :if (>= (.domain.rank self (car p)) ip) p)))
@@ -567,3 +590,9 @@
   (defn show [self x]
     "The printed form of a datum."
     (to-string x)))
+
+;; The other components read a planner's options as its own fields (planner.phase,
+;; planner.max-steps): one read-only view per option, the record holding the value.
+(for [name OPTION-NAMES]
+  (setattr Planner name (property (fn [self [n name]] (getattr self.options n))
+                                  :doc (. (get OPTIONS (.index OPTION-NAMES name)) doc))))

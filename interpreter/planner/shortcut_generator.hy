@@ -78,8 +78,8 @@
   ;; The planner that met the failure makes the shortcut's planner: the search
   ;; depends on this module, not this module on the search.
   (setv sub (.sub-planner planner :phase "SHORTCUT" :observed [f.cond]
-                          :labels (dfor a added a "PRESENT") :protect planner.protect
-                          :max_steps planner.max-steps))
+                          :labels (dfor a added a "PRESENT") :protect planner.options.protect
+                          :max_steps planner.options.max-steps))
   (setv sub.world ctx)
   (setv root (CondNode "SC" (.cgen planner "SC") f.goal (.make-ex sub f.op f.bindings)))
   (try (setv done (.search-roots sub [root]))
