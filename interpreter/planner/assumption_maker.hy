@@ -39,7 +39,7 @@
     (when (any (gfor f planner.options.forbid (equal f cond))) (return False))
     (for [#(m mb) (.matching-methods self.db -ASSUMPTION cond {})]
       (.sync-frame planner pcs)
-      (setv r (.run-method self.db m mb {-FRAME (S pcs.name) -PRESENT (get planner.current 3)
+      (setv r (.run-method self.db m mb {-FRAME (S pcs.name) -PRESENT planner.current.world
                                          -CONDITION (instantiate e.cond pcs.bindings)}))
       (when (is-not r None)
         ;; An assumption program returns (name TYPE frame).

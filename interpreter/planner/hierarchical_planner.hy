@@ -11,6 +11,7 @@
 ;;; left at its threshold, the threshold is lowered, down to the phase's minimum.
 
 (import time copy difflib
+        collections [namedtuple]
         interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [Entry PcsNode ExNode CondNode walk-entries first-pending executes
                                   PENDING FACT ASSUMPTION SUB]
@@ -21,6 +22,20 @@
         interpreter.lisp.data [Symbol from-iter equal]
         interpreter.lisp.errors [PlanningError]
         interpreter.lisp.printer [to-string])
+
+(defclass LocalWorld [(namedtuple "LocalWorld" #("ctx" "added"))]
+  "The world at a point of a plan (6.9.2): its context, and the facts the plan added to it."
+  (setv __slots__ #()))
+
+(defclass StepAt [(namedtuple "StepAt" #("alt" "pcs" "entry" "world"))]
+  "Where a search step is: the alternative, the PCS frame, the entry being satisfied, the local world's context."
+  ;; A tuple as well: the session's primitives take it apart as (alt pcs entry world).
+  (setv __slots__ #()))
+
+(defclass WorldAt [(namedtuple "WorldAt" #("pcs" "entry" "bindings" "local" "stamp" "world_stamp"))]
+  "The local world of an alternative's last step, and what it was made from (carry-world)."
+  ;; bindings: pcs's then; stamp, world-stamp: its context's and the planning world's then
+  (setv __slots__ #()))
 
 (defclass Alternative []
   "One candidate plan for a goal: its tree, its rank threshold and its unknown-failures."
@@ -114,7 +129,8 @@
           self.current None          ; the StepAt being satisfied now
           self.searching False       ; True while search-goals runs (the Lisp primitives may use current)
           self.group None            ; the SearchGroup whose round is being taken
-          self.synced #(None None)   ; (current pcs) whose frame sync-frame last filled
+          self.synced-at None        ; the step (current) and PCS frame whose frame
+          self.synced-pcs None       ; sync-frame last filled
           self.failures []           ; every unknown-failure met, for shortcuts and messages
           self.acted-on (set)        ; the conditions (printed) it planned by an action
           self.set-aside []          ; the alternatives left on backpoints by the last search
@@ -293,7 +309,7 @@
     (setv world (.local-world self alt pcs i e))
     ;; The Lisp programs run below see this entry and this world (LINKAID only moves
     ;; pending entries, which change no world, so the world stays valid).
-    (setv self.current #(alt pcs e (get world 0)))
+    (setv self.current (StepAt alt pcs e world.ctx))
     (when (any (gfor o self.options.observed (equal o cond)))
       ;; A shortcut's condition: it will have been seen true when the plan runs.
       (.take self.assumption-maker e cond "OBSERVATION")
@@ -349,9 +365,8 @@
   (defn find-facts [self cond world]
     "Every (fact bindings label) that satisfies cond in the local world."
     (setv out [])
-    (setv #(ctx added) world)
-    (for [#(fact b) (.db.getall self cond ctx)]
-      (setv label (cond (in fact added) "PRESENT"
+    (for [#(fact b) (.db.getall self cond world.ctx)]
+      (setv label (cond (in fact world.added) "PRESENT"
                         (in fact self.options.labels) (get self.options.labels fact)
                         (in fact self.session.learned) "REAL-PRESENT"
                         (and (.unbound-vars? self cond) (.domain.alterable? self cond)) "REAL-PRESENT"
@@ -377,7 +392,7 @@
 
   (defn unknown [self cond pcs]
     "The UNKNOWN-TESTER's verdict (6.3) on cond, a precondition of pcs, in this step's world."
-    (.test self.unknown-tester cond (S pcs.name) (get self.current 3) (fn [] (.sync-frame self pcs))))
+    (.test self.unknown-tester cond (S pcs.name) self.current.world (fn [] (.sync-frame self pcs))))
 
   ;; ------------------------------------------------------------------
   ;; ACTION: operators
@@ -386,7 +401,7 @@
     "Satisfy entry i by a sub-plan for each relevant operator (one alternative each)."
     (when (.ancestor-goal? self alt pcs cond) (return []))
     (when (.transposed? self alt cond) (return []))
-    (setv results [] ops (.operators-for self cond (get self.current 3)))
+    (setv results [] ops (.operators-for self cond self.current.world))
     (for [#(k #(op mb)) (enumerate ops)]
       (setv target (if (= k 0) alt (.clone alt)))
       (setv tpcs (.find-pcs self target pcs.name))
@@ -461,17 +476,16 @@
   ;; World models (6.9.2): the local world at a point of a plan
 
   (defn local-world [self alt pcs i [e None]]
-    "The world just before entry i of pcs: (context, facts-added-by-the-plan)."
+    "The LocalWorld just before entry i of pcs."
     ;; e: the entry at i, for a search step; the world is then kept on the alternative
     ;; and the next step's carried on from it where it can be (carry-world).
     (setv w (when e (.carry-world self alt pcs i)))
     (when (is w None)
       (setv ctx (.push self.world) added (set))
       (.replay self alt.root ctx added pcs i)
-      (setv w #(ctx added)))
+      (setv w (LocalWorld ctx added)))
     (when e
-      (setv alt.world-at #(pcs e (dict pcs.bindings) (get w 0) (get w 1)
-                           (.stamp (get w 0)) (.stamp self.world))))
+      (setv alt.world-at (WorldAt pcs e (dict pcs.bindings) w (.stamp w.ctx) (.stamp self.world))))
     w)
 
   (defn carry-world [self alt pcs i]
@@ -482,15 +496,15 @@
     ;; changed meanwhile (an observation, a Lisp program), is replayed from the root.
     (setv at alt.world-at)
     (when (is at None) (return None))
-    (setv #(p e b ctx added s ws) at)
-    (when (or (!= (.stamp ctx) s) (!= (.stamp self.world) ws)) (return None))
+    (setv p at.pcs e at.entry #(ctx added) at.local)
+    (when (or (!= (.stamp ctx) at.stamp) (!= (.stamp self.world) at.world-stamp)) (return None))
     (setv j (next (gfor #(k x) (enumerate p.entries) :if (is x e) k) None))
     (cond (is j None) (return None)
           (and (is pcs p) (< j i)) (setv start j)
           (and (= e.kind SUB) (is pcs e.sub.ex.pcs)) (setv start 0)
           True (return None))
     ;; New bindings of e's frame may make an earlier assumption of it ground.
-    (when (and (!= p.bindings b)
+    (when (and (!= p.bindings at.bindings)
                (any (gfor x (cut p.entries 0 j) (= x.kind ASSUMPTION))))
       (return None))
     (for [k (range start i)]
@@ -500,7 +514,7 @@
         (= x.kind ASSUMPTION)
         (do (setv c (instantiate x.cond pcs.bindings))
             (when (.ground? self c) (.add ctx c) (.add added c)))))
-    #(ctx added))
+    (LocalWorld ctx added))
 
   (defn replay [self node ctx added stop-pcs stop-i]
     "Apply the effects of everything before the stop point; True once it is reached."
@@ -567,9 +581,9 @@
     "Give the PCS frame the properties Lisp programs read: ALIST, GOAL-LIST, OPERATOR."
     ;; Once a step: the step's unknown theorem and assumption programs read one frame,
     ;; and nothing they do changes its bindings or the goals above it.
-    (when (and (is (get self.synced 0) self.current) (is (get self.synced 1) pcs)) (return))
-    (setv self.synced #(self.current pcs))
-    (setv alt (get self.current 0))
+    (when (and (is self.synced-at self.current) (is self.synced-pcs pcs)) (return))
+    (setv self.synced-at self.current self.synced-pcs pcs)
+    (setv alt self.current.alt)
     (setv f (get self.db.frames (S pcs.name)))
     (setv f.alist (dict pcs.bindings))
     (.putprop self.db.frames f (from-iter (.goal-chain self alt pcs)) (S "GOAL-LIST"))

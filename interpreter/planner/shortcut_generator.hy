@@ -74,13 +74,13 @@
   (when (is point None) (return))                                 ; 2. observability
   (setv #(k evs) point #(_ pcs i e) (get evs k))
   (setv left (len (lfor ev (cut evs (+ k 1) None) :if (= (get ev 0) "action") ev)))
-  (setv #(ctx added) (.local-world planner alt pcs (+ i 1)))
+  (setv world (.local-world planner alt pcs (+ i 1)))
   ;; The planner that met the failure makes the shortcut's planner: the search
   ;; depends on this module, not this module on the search.
   (setv sub (.sub-planner planner :phase "SHORTCUT" :observed [f.cond]
-                          :labels (dfor a added a "PRESENT") :protect planner.options.protect
+                          :labels (dfor a world.added a "PRESENT") :protect planner.options.protect
                           :max_steps planner.options.max-steps))
-  (setv sub.world ctx)
+  (setv sub.world world.ctx)
   (setv root (CondNode "SC" (.cgen planner "SC") f.goal (.make-ex sub f.op f.bindings)))
   (try (setv done (.search-roots sub [root]))
        (except [PlanningError] (return)))
