@@ -300,10 +300,7 @@
   (defn step [self alt]
     "Satisfy the alternative's next pending precondition; return [(kind alt) ...]."
     (setv found (.next-pending self alt))
-    (when (is found None)
-      (if (> alt.threshold self.options.min-rank)
-          (do (-= alt.threshold 1) (return [#("lowered" alt)]))
-          (return [#("complete" alt)])))
+    (when (is found None) (return (.lower-or-complete self alt)))
     (setv #(pcs i e) found)
     (setv cond (instantiate e.cond pcs.bindings))
     (setv world (.local-world self alt pcs i e))
@@ -314,34 +311,54 @@
       ;; A shortcut's condition: it will have been seen true when the plan runs.
       (.take self.assumption-maker e cond "OBSERVATION")
       (return [#("db" alt)]))
-    (setv approaches (.approach-list self cond e))
-    (setv missing None)
+    (.by-approaches self alt pcs i e cond world))
+
+  (defn lower-or-complete [self alt]
+    "An alternative with nothing pending at its threshold: lowered a rank, or complete at the phase's minimum."
+    (if (> alt.threshold self.options.min-rank)
+        (do (-= alt.threshold 1) [#("lowered" alt)])
+        [#("complete" alt)]))
+
+  (defn by-approaches [self alt pcs i e cond world]
+    "Try cond's APPROACH-LIST (6.2) in order; the step's results."
+    (setv approaches (.approach-list self cond e) missing None)
     (while approaches
       (setv approach (.pop approaches 0))
       (cond
         (= approach "FACT")
-        (do (setv hits (.find-facts self cond world))
-            (when hits (return (.use-facts self alt pcs i e hits)))
-            (setv missing (.unknown self cond pcs))
-            (when (and (is missing.verdict MISSING) self.options.observe (self.options.observe cond missing.result))
-              ;; Just observed: the answer is in the real-world model now.
-              (setv hits (.find-facts self cond world))
-              (when hits (return (.use-facts self alt pcs i e hits)))
-              (setv missing (.unknown self cond pcs)))
-            (when (is missing.verdict PROTECTED) (return []))
+        (do (setv #(results missing) (.by-fact self alt pcs i e cond world))
+            (when (is-not results None) (return results))
             (when (is missing.verdict MISSING)
               ;; 6.2: no ACTION when information is missing and no assumption applies
               (setv approaches (lfor a approaches :if (!= a "ACTION") a))))
         (= approach "ASSUMPTION")
-        (do (setv made (.assume self.assumption-maker pcs e cond missing))
-            (when made (return [#("db" alt)])))
+        (when (.assume self.assumption-maker pcs e cond missing)
+          (return [#("db" alt)]))
         (= approach "ACTION")
         (when (not (.unbound-vars? self cond))
           (return (.use-operators self alt pcs i e cond)))))
-    (when (and missing (is missing.verdict MISSING) self.options.hypothesize)
-      (.take self.assumption-maker e cond "HYPOTHESIS" missing.result)
-      (return [#("db" alt)]))
+    (.unsatisfied self alt pcs e cond missing))
+
+  (defn by-fact [self alt pcs i e cond world]
+    "FACT: the databases, then the UNKNOWN-TESTER (and a look, when the phase observes); (results or None, verdict)."
+    (setv hits (.find-facts self cond world))
+    (when hits (return #((.use-facts self alt pcs i e hits) None)))
+    (setv missing (.unknown self cond pcs))
+    (when (and (is missing.verdict MISSING) self.options.observe (self.options.observe cond missing.result))
+      ;; Just observed: the answer is in the real-world model now.
+      (setv hits (.find-facts self cond world))
+      (when hits (return #((.use-facts self alt pcs i e hits) None)))
+      (setv missing (.unknown self cond pcs)))
+    ;; A protection violation ends the alternative: nothing is missing, nothing to assume.
+    (when (is missing.verdict PROTECTED) (return #([] missing)))
+    #(None missing))
+
+  (defn unsatisfied [self alt pcs e cond missing]
+    "No approach satisfied cond: a HYPOTHESIS when hypothesizing, else its unknown-failure if a fact is missing; the results."
     (when (and missing (is missing.verdict MISSING))
+      (when self.options.hypothesize
+        (.take self.assumption-maker e cond "HYPOTHESIS" missing.result)
+        (return [#("db" alt)]))
       (setv failure (UnknownFailure cond missing.result pcs.name
                                     (.pcs-goal self alt pcs) pcs.op (dict pcs.bindings)))
       (.append alt.failures failure)
