@@ -42,6 +42,9 @@ class Database:
         self.interp = interp
         # While a restriction test runs to be kept (restrictions.py): what it reads.
         self.reads = None
+        # Called as on_lookup(pattern, ctx, answers) after every search, when set: the
+        # planner's trace of database lookups (None: no cost but the test).
+        self.on_lookup = None
         self.env = interp_env(interp, RestrictionMemo(interp)) if interp is not None else MatchEnv(preds=preds)
         if preds and interp is not None:
             self.env.preds.update(preds)
@@ -201,10 +204,14 @@ class Database:
                 if _m(pattern, item, b, env):
                     out.append((item, b))
                     if first:
+                        if self.on_lookup is not None:
+                            self.on_lookup(pattern, ctx, out)
                         return out
         if not out:
             # A successful match has visited every !R; a failed search checks the pattern here.
             check_pattern(pattern)
+        if self.on_lookup is not None:
+            self.on_lookup(pattern, ctx, out)
         return out
 
     def here(self, pattern: Any, ctx: Any, bindings: Optional[dict] = None) -> Optional[dict]:

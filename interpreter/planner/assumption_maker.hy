@@ -15,7 +15,8 @@
         interpreter.planner.plan [ASSUMPTION]
         interpreter.conniver.matcher [instantiate]
         interpreter.lisp.data [equal]
-        interpreter.lisp.errors [PlanningError])
+        interpreter.lisp.errors [PlanningError]
+        interpreter.lisp.printer [to-string])
 
 (setv -ASSUMPTION (S "ASSUMPTION") -FRAME (S "FRAME") -PRESENT (S "PRESENT") -CONDITION (S "CONDITION"))
 
@@ -54,4 +55,6 @@
 
   (defn record [self e cond name atype missing]
     "Make entry e the ASSUMPTION name of type atype on cond, resting on the observation environments missing."
-    (setv e.kind ASSUMPTION e.cond cond e.name name e.atype atype e.missing missing)))
+    (setv e.kind ASSUMPTION e.cond cond e.name name e.atype atype e.missing missing)
+    (when self.planner.trace-steps
+      (.say self.planner.trace 2 "ASSUME" f"{name} {atype} {(to-string cond)}"))))

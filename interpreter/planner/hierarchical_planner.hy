@@ -126,6 +126,8 @@
           self.domain session.domain
           self.unknown-tester session.unknown-tester
           self.options (PlannerOptions session kw)
+          self.trace session.trace
+          self.trace-steps False     ; True while a search writes its steps (trace level 2)
           self.current None          ; the StepAt being satisfied now
           self.searching False       ; True while search-goals runs (the Lisp primitives may use current)
           self.group None            ; the SearchGroup whose round is being taken
@@ -209,24 +211,36 @@
           was-searching self.searching self.searching True
           start (time.process-time))
     (when (is self.started None) (setv self.started start))
+    (setv trace self.trace steps self.steps found None
+          was-tracing self.trace-steps self.trace-steps (.on? trace 2)
+          outer-lookup self.db.on-lookup)
+    (when (.on? trace 1) (.say-begun self root-lists))
+    (when (.on? trace 3) (setv self.db.on-lookup self.say-lookup))
     (try
-      ;; Breadth first and "parallel": one round of every unfinished goal in turn,
-      ;; so the robot meets the unknowns of all of them nearest first.
-      (while (not (all (gfor g groups g.finished)))
-        (for [g groups]
-          (when (not g.finished) (.search-round self g)))
-        (when (and first-only (any (gfor g groups (and g.finished g.done))))
-          (break))
-        (when (and until-done (any (gfor g groups g.done)))
-          (break)))
-      (when (and self.options.shorten (not first-only))
-        (for [g groups] (.shorten-from-backpoints self g)))
-      (finally (setv self.session.planner outer self.searching was-searching)
-               (+= self.session.planning-seconds (- (time.process-time) start))))
+      (with [(.nested trace)] (.search-rounds self groups first-only until-done))
+      (setv found (sum (gfor g groups (len g.done))))
+      (finally (setv self.session.planner outer self.searching was-searching
+                     self.trace-steps was-tracing self.db.on-lookup outer-lookup)
+               (+= self.session.planning-seconds (- (time.process-time) start))
+               (when (.on? trace 1) (.say-ended self (- self.steps steps) found))))
     ;; The paths set aside are kept: a replan may resume them, and what they rest on
     ;; may still be worth seeing.
     (setv self.set-aside (lfor g groups bp g.backpoints a bp a))
     (lfor g groups g.done))
+
+  (defn search-rounds [self groups first-only until-done]
+    "Take rounds of every unfinished goal's search until they end (search-goals), then shorten."
+    ;; Breadth first and "parallel": one round of every unfinished goal in turn,
+    ;; so the robot meets the unknowns of all of them nearest first.
+    (while (not (all (gfor g groups g.finished)))
+      (for [g groups]
+        (when (not g.finished) (.search-round self g)))
+      (when (and first-only (any (gfor g groups (and g.finished g.done))))
+        (break))
+      (when (and until-done (any (gfor g groups g.done)))
+        (break)))
+    (when (and self.options.shorten (not first-only))
+      (for [g groups] (.shorten-from-backpoints self g))))
 
   (defn shorten-from-backpoints [self g]
     "Search on g's set-aside alternatives that could beat its plans; keep shorter plans found."
@@ -270,9 +284,11 @@
       (when (or g.done (not g.backpoints))
         (setv g.finished True)
         (return))
-      (setv g.live (.pop g.backpoints)))
+      (setv g.live (.pop g.backpoints))
+      (when self.trace-steps
+        (.say self.trace 2 "PLANNER" f"backpoint resumed, alternatives {(len g.live)}")))
     (setv results [] self.group g)
-    (for [alt g.live]
+    (for [#(k alt) (enumerate g.live)]
       (+= self.steps 1)
       (when (> self.steps self.options.max-steps)
         (raise (.limit-error self "steps" f"search limit of {self.options.max-steps} steps reached")))
@@ -280,7 +296,7 @@
       (when (and self.options.max-seconds (not (% self.steps 8))
                  (> (- (time.process-time) self.started) self.options.max-seconds))
         (raise (.limit-error self "seconds" f"search limit of {self.options.max-seconds} CPU seconds reached")))
-      (.extend results (.step self alt)))
+      (.extend results (.step self alt k)))
     (when (is-not g.bound None)
       (setv results (lfor #(k a) results :if (<= (len (executes a.root)) g.bound) #(k a))))
     (setv db-like (lfor #(k a) results :if (in k #("db" "lowered")) a)
@@ -289,7 +305,10 @@
     ;; Paths that need an action while others go on from a database or by
     ;; assumption are set aside as a backpoint (6.8.2).
     (if (and actions (or db-like g.done))
-        (do (.append g.backpoints actions) (setv g.live db-like))
+        (do (.append g.backpoints actions) (setv g.live db-like)
+            (when self.trace-steps
+              (.say self.trace 2 "PLANNER"
+                    f"backpoint: set aside {(len actions)} needing an action, going on with {(len db-like)}")))
         (setv g.live (+ db-like actions)))
     ;; Alternatives of equal promise finish in the same round; later ones are longer.
     (when (and g.done (not g.live)) (setv g.finished True)))
@@ -297,25 +316,34 @@
   ;; ------------------------------------------------------------------
   ;; One step of one alternative
 
-  (defn step [self alt]
+  (defn step [self alt [k 0]]
     "Satisfy the alternative's next pending precondition; return [(kind alt) ...]."
+    ;; k: the alternative's place in its round (the trace's name for it)
     (setv found (.next-pending self alt))
-    (when (is found None) (return (.lower-or-complete self alt)))
+    (when (is found None) (return (.lower-or-complete self alt k)))
     (setv #(pcs i e) found)
     (setv cond (instantiate e.cond pcs.bindings))
     (setv world (.local-world self alt pcs i e))
     ;; The Lisp programs run below see this entry and this world (LINKAID only moves
     ;; pending entries, which change no world, so the world stays valid).
     (setv self.current (StepAt alt pcs e world.ctx))
-    (when (any (gfor o self.options.observed (equal o cond)))
-      ;; A shortcut's condition: it will have been seen true when the plan runs.
-      (.take self.assumption-maker e cond "OBSERVATION")
-      (return [#("db" alt)]))
-    (.by-approaches self alt pcs i e cond world))
+    (setv results
+          (if (any (gfor o self.options.observed (equal o cond)))
+              ;; A shortcut's condition: it will have been seen true when the plan runs.
+              (do (.take self.assumption-maker e cond "OBSERVATION") [#("db" alt)])
+              (.by-approaches self alt pcs i e cond world)))
+    (when self.trace-steps (.say-step self k pcs e cond results))
+    results)
 
-  (defn lower-or-complete [self alt]
+  (defn lower-or-complete [self alt k]
     "An alternative with nothing pending at its threshold: lowered a rank, or complete at the phase's minimum."
-    (if (> alt.threshold self.options.min-rank)
+    (setv lower (> alt.threshold self.options.min-rank))
+    (when self.trace-steps
+      (.say self.trace 2 "PLANNER"
+            (if lower
+                f"step {self.steps} alternative {(+ k 1)}: nothing pending at rank {alt.threshold}: lowered to {(- alt.threshold 1)}"
+                f"step {self.steps} alternative {(+ k 1)}: complete, operators {(len (executes alt.root))}")))
+    (if lower
         (do (-= alt.threshold 1) [#("lowered" alt)])
         [#("complete" alt)]))
 
@@ -409,7 +437,12 @@
 
   (defn unknown [self cond pcs]
     "The UNKNOWN-TESTER's verdict (6.3) on cond, a precondition of pcs, in this step's world."
-    (.test self.unknown-tester cond (S pcs.name) self.current.world (fn [] (.sync-frame self pcs))))
+    (setv verdict (.test self.unknown-tester cond (S pcs.name) self.current.world (fn [] (.sync-frame self pcs))))
+    (when self.trace-steps
+      (.say self.trace 2 "UNKNOWN"
+            (+ f"{(.show self cond)} in {pcs.name}: {verdict.verdict}"
+               (if (is verdict.result None) "" f" {(.show self verdict.result)}"))))
+    verdict)
 
   ;; ------------------------------------------------------------------
   ;; ACTION: operators
@@ -560,6 +593,35 @@
     (for [#(_ a) ex.op.additions]
       (setv c (instantiate a b))
       (when (.ground? self c) (.add ctx c) (.add added c))))
+
+  ;; ------------------------------------------------------------------
+  ;; The trace (trace.hy): PLANNER lines, level 1 a planning, 2 its steps, 3 its lookups
+
+  (defn say-begun [self root-lists]
+    "The trace line of a planning begun: its phase and goals."
+    (setv goals (lfor roots root-lists :if roots (.show self (. (get roots 0) goal))))
+    (.say self.trace 1 "PLANNER" f"{self.options.phase} planning begun: {(.join ", " goals)}"))
+
+  (defn say-ended [self steps found]
+    "The trace line of a planning ended: the steps taken and the plans found (None: stopped by an error)."
+    (.say self.trace 1 "PLANNER"
+          (+ f"{self.options.phase} planning ended: steps {steps}, "
+             (if (is found None) "stopped by an error" f"plans found {found}"))))
+
+  (defn say-step [self k pcs e cond results]
+    "The trace line of one search step: the alternative, the condition, how it was satisfied."
+    (setv n (len results)
+          how (cond (= e.kind FACT)
+                    (+ f"database {e.name} {(.show self e.cond)}" (if (> n 1) f", extensions {(- n 1)}" ""))
+                    (= e.kind ASSUMPTION) f"assumption {e.name} ({e.atype})"
+                    (= e.kind SUB) f"action, operators {n}"
+                    True "not satisfied: the alternative ends"))
+    (.say self.trace 2 "PLANNER"
+          f"step {self.steps} alternative {(+ k 1)}: {(.show self cond)} in {pcs.name}: {how}"))
+
+  (defn say-lookup [self pattern ctx answers]
+    "The trace line of one database lookup (the CONNIVER database's on-lookup)."
+    (.say self.trace 3 "PLANNER" f"lookup {(.show self pattern)}: answers {(len answers)}"))
 
   ;; ------------------------------------------------------------------
   ;; Helpers

@@ -66,12 +66,12 @@
 (defn try-shortcut [planner alt f]
   "Test one unknown-failure against the three conditions; insert its shortcut if all hold."
   (setv node (find-node alt.root f.goal))
-  (when (is node None) (return))                                  ; 1. relevance
+  (when (is node None) (return (say-rejected planner f "not relevant")))        ; 1. relevance
   (for [#(_ _ e) (walk-entries alt.root)]
     (when (and (= e.kind SHORTCUT) (= e.replace node.name) (equal e.cond f.cond))
       (return)))                                                  ; made already
   (setv point (observation-point planner node f.env))
-  (when (is point None) (return))                                 ; 2. observability
+  (when (is point None) (return (say-rejected planner f "not observable")))      ; 2. observability
   (setv #(k evs) point #(_ pcs i e) (get evs k))
   (setv left (len (lfor ev (cut evs (+ k 1) None) :if (= (get ev 0) "action") ev)))
   (setv world (.local-world planner alt pcs (+ i 1)))
@@ -82,12 +82,18 @@
                           :max_steps planner.options.max-steps))
   (setv sub.world world.ctx)
   (setv root (CondNode "SC" (.cgen planner "SC") f.goal (.make-ex sub f.op f.bindings)))
-  (try (setv done (.search-roots sub [root]))
-       (except [PlanningError] (return)))
-  (when (not done) (return))
+  (try (with [(.nested planner.trace)] (setv done (.search-roots sub [root])))
+       (except [PlanningError] (return (say-rejected planner f "no plan from there"))))
+  (when (not done) (return (say-rejected planner f "no plan from there")))
   (setv best (get done 0))
   (setv n (len (executes best.root)))
-  (when (>= n left) (return))                                     ; 3. improvement
+  (when (>= n left) (return (say-rejected planner f "no improvement")))       ; 3. improvement
   (.insert pcs.entries (+ i 1)
            (Entry SHORTCUT 0 f.cond :name best.root.name :replace node.name :sub best.root.ex
-                  :saving (- left n))))
+                  :saving (- left n)))
+  (.say planner.trace 1 "SHORTCUT"
+        f"{best.root.name} IF {(to-string f.cond)} REPLACE {node.name}, after entry {(+ i 1)} of {pcs.name}, actions saved {(- left n)}"))
+
+(defn say-rejected [planner f why]
+  "The trace line of an unknown-failure that gives no shortcut, and why (level 2)."
+  (.say planner.trace 2 "SHORTCUT" f"none for {(to-string f.cond)} ({f.op.name}): {why}"))
