@@ -1,12 +1,16 @@
 """Planning-environment frames (thesis §6.6): MG, PC, LINK, SC, EXECUTE, PCS, A ...
 
-Every frame is named by CGEN from one shared counter (MG1, EX4, PCS5, ...).  In Lisp a
+Every frame is named by CGEN from one shared counter (MG1, EX4, PCS5, ...).  A trial
+(`with frames.fork() as trial:`) takes its names from a copy of the counter; its frames
+are dropped at its end, and the names after it are those the counter would have given
+without it, unless it was kept (`trial.keep()`).  In Lisp a
 frame is its name symbol; GET / PUTPROP / FVAL on that symbol reach the frame.  A few
 properties are views of the frame's own fields: ALIST (the binding alist as
 ((?X . value) ...)), TYPE, PARENT (a name) and PARTS (a list of names).
 """
 
 from collections.abc import MutableMapping
+from contextlib import contextmanager
 from typing import Any, Dict, Iterator, List, Optional
 
 from interpreter.lisp.builtins.lists import _elements
@@ -84,26 +88,78 @@ class Frame:
     __repr__ = __str__
 
 
+class Trial:
+    """A fork of the CGEN counter: the names a trial takes, and the frames it made."""
+
+    __slots__ = ("counter", "made", "kept")
+
+    def __init__(self, counter: int) -> None:
+        self.counter = counter            # the copy the trial's names come from
+        self.made: List[Frame] = []
+        self.kept = False
+
+    def keep(self) -> None:
+        """Keep the trial's frames, and its names taken, when it ends."""
+        self.kept = True
+
+
 class Frames:
     """The frames of one interpreter, with the one shared CGEN counter."""
 
     def __init__(self) -> None:
         self.counter = 0
         self.table: Dict[str, Frame] = {}
+        self.trial: Optional[Trial] = None   # the innermost open fork, if any
 
     def cgen(self, prefix: Any, parent: Optional[Frame] = None, **props: Any) -> Frame:
-        """Make a frame named prefix+N from the shared counter (MG1, EX2, PCS3, ...)."""
+        """Make a frame named prefix+N from the shared counter (MG1, EX2, PCS3, ...), or from a trial's copy."""
         if type(prefix) is not Symbol and not isinstance(prefix, str):
             raise LispRuntimeError(f"CGEN wants a symbol prefix, got {to_str(prefix)}")
-        self.counter += 1
-        name = Symbol(f"{str(prefix).upper()}{self.counter}")
+        trial = self.trial
+        if trial is None:
+            self.counter += 1
+            n = self.counter
+        else:
+            trial.counter += 1
+            n = trial.counter
+        name = Symbol(f"{str(prefix).upper()}{n}")
         frame = Frame(name, Symbol(str(prefix).upper()))
         for k, v in props.items():
             frame.props[Symbol(k.upper())] = v
         if parent is not None:
             frame.set_parent(parent)
+        # A trial's frame is in the table while the trial runs: its own code looks it up.
         self.table[name] = frame
+        if trial is not None:
+            trial.made.append(frame)
         return frame
+
+    @contextmanager
+    def fork(self) -> Iterator[Trial]:
+        """A trial: within, CGEN names from a copy of the counter; after, its frames dropped unless kept."""
+        outer = self.trial
+        trial = self.trial = Trial(self.counter if outer is None else outer.counter)
+        try:
+            yield trial
+        finally:
+            self.trial = outer
+            if trial.kept:
+                if outer is None:
+                    self.counter = trial.counter
+                else:
+                    outer.counter = trial.counter
+                    outer.made.extend(trial.made)
+            else:
+                self._drop(trial.made)
+
+    def _drop(self, made: List[Frame]) -> None:
+        """Take a trial's frames out of the name table and out of the frames they are parts of."""
+        for frame in made:
+            if self.table.get(frame.name) is frame:
+                del self.table[frame.name]
+            frame.set_parent(None)
+            for part in list(frame.parts):
+                part.set_parent(None)
 
     def __getitem__(self, name: Any) -> Frame:
         return self.table[name if isinstance(name, str) else name.name]

@@ -251,19 +251,23 @@
     (setv bound (- (min (gfor a g.done (len (executes a.root)))) self.options.shorten))
     (setv live (lfor bp g.backpoints a bp :if (<= (len (executes a.root)) bound) (.clone a)))
     (when (not live) (return))
-    (setv frames self.session.interp.db.frames counter frames.counter
-          nfail (len self.failures) steps self.steps max-steps self.options.max-steps
+    (setv nfail (len self.failures) steps self.steps max-steps self.options.max-steps
           sub (SearchGroup live))
     (setv sub.bound bound self.options.max-steps (min max-steps (+ steps (max 1000 steps))))
-    (try
-      (while (not sub.finished) (.search-round self sub))
-      (except [err PlanningError]
-        (when (is (getattr err "limit" None) None) (raise)))
-      (finally (setv self.options.max-steps max-steps)))
+    (when self.trace-steps
+      (.say self.trace 2 "PLANNER" f"shortening: {(len live)} routes set aside, to at most {bound} operators"))
+    ;; A trial: its frames and their names are kept only with a shorter plan.
+    (with [trial (.fork self.db.frames)]
+      (try
+        (while (not sub.finished) (.search-round self sub))
+        (except [err PlanningError]
+          (when (is (getattr err "limit" None) None) (raise)))
+        (finally (setv self.options.max-steps max-steps)))
+      (when sub.done (.keep trial)))
     (if sub.done
         (setv g.done sub.done)
-        ;; Nothing shorter: the search left no trace (names, failures) behind.
-        (setv frames.counter counter (cut self.failures nfail None) [])))
+        ;; Nothing shorter: the search left no trace (frames, names, failures) behind.
+        (setv (cut self.failures nfail None) [])))
 
   (defn search [self live]
     "Breadth-first search until some alternatives are complete; return those."

@@ -156,18 +156,17 @@
     (setv ctx (.push (.session.initial self)) added (set))
     (when link (.replay planner link ctx added None None))
     (.replay planner alt.root ctx added None None)
-    ;; The trial links are thrown away: the frame names they took are given out
-    ;; again, so that the run's names are those of the plans it keeps.
-    (setv frames self.session.interp.db.frames counter frames.counter level 0)
-    (try
+    ;; The trial links are thrown away: their frames are dropped and the names they
+    ;; took given out again, so that the run's names are those of the plans it keeps.
+    (setv level 0)
+    (with [_ (.fork self.session.interp.db.frames)]
       (for [m others]
         (setv goals (lfor a m.alts :setv lcs (.linkconditions self a) :if lcs (get (get lcs 0) 1)))
         ;; A link that cannot be planned now either only makes the verdict 1; one is enough.
         (when (and goals (or (= level 0) (.linkable-now? self m goals))
                    (not (any (gfor g goals (.session.interp.db.here-item self g ctx))))
                    (not (any (gfor g goals (.can-link? self g ctx [m.goal])))))
-          (if (.linkable-now? self m goals) (return 2) (setv level 1))))
-      (finally (setv frames.counter counter)))
+          (if (.linkable-now? self m goals) (return 2) (setv level 1)))))
     level)
 
   (defn linkable-now? [self m goals]
