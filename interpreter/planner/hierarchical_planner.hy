@@ -77,6 +77,12 @@
     (setv self.name name self.default default self.doc doc self.from-session from-session)
     None))
 
+;; Three are not in the thesis: hypothesize makes a plan not to execute, only to read
+;; which unknown facts the shortest plan would rest on (where to go and look);
+;; transpose_after keeps a floor plan with cycles from being reached by exponentially
+;; many routes, while a small search keeps every route as the thesis's does; shorten
+;; takes up the routes the backpoints set aside (policy.hy: transpose_after,
+;; backpoint_shortening).
 (setv OPTIONS
   #((Option "min_rank" 2 "the lowest rank threshold the search lowers to (6.1)")
     (Option "max_steps" 20000 "the most search steps one planning may take")
