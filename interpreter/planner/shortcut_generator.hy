@@ -91,9 +91,11 @@
   (.insert pcs.entries (+ i 1)
            (Entry SHORTCUT 0 f.cond :name best.root.name :replace node.name :sub best.root.ex
                   :saving (- left n)))
-  (.say planner.trace 1 "SHORTCUT"
-        f"{best.root.name} IF {(to-string f.cond)} REPLACE {node.name}, after entry {(+ i 1)} of {pcs.name}, actions saved {(- left n)}"))
+  (when (.on? planner.trace 1)
+    (.say planner.trace 1 "SHORTCUT"
+          f"{best.root.name} IF {(to-string f.cond)} REPLACE {node.name}, after entry {(+ i 1)} of {pcs.name}, actions saved {(- left n)}")))
 
 (defn say-rejected [planner f why]
   "The trace line of an unknown-failure that gives no shortcut, and why (level 2)."
-  (.say planner.trace 2 "SHORTCUT" f"none for {(to-string f.cond)} ({f.op.name}): {why}"))
+  (when (.on? planner.trace 2)
+    (.say planner.trace 2 "SHORTCUT" f"none for {(to-string f.cond)} ({f.op.name}): {why}")))
