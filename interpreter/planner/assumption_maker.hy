@@ -15,7 +15,8 @@
         interpreter.planner.plan [ASSUMPTION]
         interpreter.conniver.matcher [instantiate]
         interpreter.lisp.data [equal]
-        interpreter.lisp.errors [PlanningError])
+        interpreter.lisp.errors [PlanningError]
+        interpreter.lisp.printer [to-string])
 
 (setv -ASSUMPTION (S "ASSUMPTION") -FRAME (S "FRAME") -PRESENT (S "PRESENT") -CONDITION (S "CONDITION"))
 
@@ -36,10 +37,10 @@
     "Try the assumption programs on cond, entry e of pcs; True when one made it an ASSUMPTION."
     ;; missing: the UNKNOWN-TESTER's verdict on cond
     (setv planner self.planner)
-    (when (any (gfor f planner.forbid (equal f cond))) (return False))
+    (when (any (gfor f planner.options.forbid (equal f cond))) (return False))
     (for [#(m mb) (.matching-methods self.db -ASSUMPTION cond {})]
       (.sync-frame planner pcs)
-      (setv r (.run-method self.db m mb {-FRAME (S pcs.name) -PRESENT (get planner.current 3)
+      (setv r (.run-method self.db m mb {-FRAME (S pcs.name) -PRESENT planner.current.world
                                          -CONDITION (instantiate e.cond pcs.bindings)}))
       (when (is-not r None)
         ;; An assumption program returns (name TYPE frame).
@@ -54,4 +55,6 @@
 
   (defn record [self e cond name atype missing]
     "Make entry e the ASSUMPTION name of type atype on cond, resting on the observation environments missing."
-    (setv e.kind ASSUMPTION e.cond cond e.name name e.atype atype e.missing missing)))
+    (setv e.kind ASSUMPTION e.cond cond e.name name e.atype atype e.missing missing)
+    (when self.planner.trace-steps
+      (.say self.planner.trace 2 "ASSUME" f"{name} {atype} {(to-string cond)}"))))

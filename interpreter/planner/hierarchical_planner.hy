@@ -10,7 +10,8 @@
 ;;; latter are set aside as a backpoint (6.8.2).  When an alternative has nothing
 ;;; left at its threshold, the threshold is lowered, down to the phase's minimum.
 
-(import time
+(import time copy difflib
+        collections [namedtuple]
         interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [Entry PcsNode ExNode CondNode walk-entries first-pending executes
                                   PENDING FACT ASSUMPTION SUB]
@@ -21,6 +22,20 @@
         interpreter.lisp.data [Symbol from-iter equal]
         interpreter.lisp.errors [PlanningError]
         interpreter.lisp.printer [to-string])
+
+(defclass LocalWorld [(namedtuple "LocalWorld" #("ctx" "added"))]
+  "The world at a point of a plan (6.9.2): its context, and the facts the plan added to it."
+  (setv __slots__ #()))
+
+(defclass StepAt [(namedtuple "StepAt" #("alt" "pcs" "entry" "world"))]
+  "Where a search step is: the alternative, the PCS frame, the entry being satisfied, the local world's context."
+  ;; A tuple as well: the session's primitives take it apart as (alt pcs entry world).
+  (setv __slots__ #()))
+
+(defclass WorldAt [(namedtuple "WorldAt" #("pcs" "entry" "bindings" "local" "stamp" "world_stamp"))]
+  "The local world of an alternative's last step, and what it was made from (carry-world)."
+  ;; bindings: pcs's then; stamp, world-stamp: its context's and the planning world's then
+  (setv __slots__ #()))
 
 (defclass Alternative []
   "One candidate plan for a goal: its tree, its rank threshold and its unknown-failures."
@@ -50,49 +65,80 @@
           self.bound None)
     None))
 
+(defclass PlannerOptionError [TypeError]
+  "A Planner option that does not exist.")
+
+(defclass Option []
+  "One option of a planning: its name, its default, what it is."
+  (setv __slots__ #("name" "default" "doc" "from_session"))
+  (defn __init__ [self name default doc [from-session None]]
+    ;; from-session: where the default is the session's (a function of it); a list or
+    ;; dict default is copied for each planner
+    (setv self.name name self.default default self.doc doc self.from-session from-session)
+    None))
+
+;; Three are not in the thesis: hypothesize makes a plan not to execute, only to read
+;; which unknown facts the shortest plan would rest on (where to go and look);
+;; transpose_after keeps a floor plan with cycles from being reached by exponentially
+;; many routes, while a small search keeps every route as the thesis's does; shorten
+;; takes up the routes the backpoints set aside (policy.hy: transpose_after,
+;; backpoint_shortening).
+(setv OPTIONS
+  #((Option "min_rank" 2 "the lowest rank threshold the search lowers to (6.1)")
+    (Option "max_steps" 20000 "the most search steps one planning may take")
+    (Option "max_seconds" None "a limit on one planning's CPU seconds (None: none)" (fn [s] s.max-seconds))
+    (Option "phase" "MAINGOAL" "MAINGOAL, LINK, EXECUTION or SHORTCUT: the planning's part in the run")
+    (Option "observe" None "called with (cond env) on a missing fact; True when it has just been observed (5.)")
+    (Option "labels" {} "facts of an intermediate model (6.9.1) -> their tag, (MG132 PCS136)")
+    (Option "protect" [] "((cond LEVEL) ...) held for this planning beside the session's satisfied main goals")
+    (Option "ignore_protection" False "plan as if no satisfied main goal were protected (True), or only those ranked at least this")
+    (Option "forbid" [] "conditions not to be assumed (a replan around a broken LINKAID, 7.3)")
+    (Option "observed" [] "conditions a shortcut plan takes as seen true (6.7.2)")
+    (Option "hypothesize" False "take every fact not known (nor protected) as true, a HYPOTHESIS: where to look")
+    (Option "transpose_after" 500 "after this many steps, drop routes reaching a condition another has planned" (fn [s] s.policy.transpose-after))
+    (Option "shorten" None "after a plan is found, search the backpoints' routes that could end this many operators shorter")))
+
+(setv OPTION-NAMES (tuple (gfor o OPTIONS o.name)))
+
+(defclass PlannerOptions []
+  "The options of one planning (OPTIONS): the Planner's keywords, each checked, the rest defaulted."
+  (setv __slots__ OPTION-NAMES)
+
+  (defn __init__ [self session given]
+    ;; given: the keywords the Planner was made with
+    (for [name given]
+      (when (not-in name OPTION-NAMES)
+        (setv close (difflib.get-close-matches name OPTION-NAMES 1))
+        (raise (PlannerOptionError (+ f"no planner option {name}"
+                                      (if close f"; did you mean {(get close 0)}?" ""))))))
+    (for [o OPTIONS]
+      (setattr self o.name
+               (cond (in o.name given) (get given o.name)
+                     o.from-session (o.from-session session)
+                     (isinstance o.default #(list dict)) (copy.copy o.default)
+                     True o.default)))
+    None)
+
+  (defn __repr__ [self]
+    (+ "PlannerOptions(" (.join ", " (gfor n OPTION-NAMES f"{n}={(getattr self n)!r}")) ")")))
+
 (defclass Planner []
   "Plans a condition from a world model, hierarchically by rank."
   (defn __init__ [self session #** kw]
+    ;; kw: the options (OPTIONS), as keywords: (Planner session :phase "LINK" :min_rank 2)
     (setv self.session session
           self.interp session.interp
           self.db session.interp.db
           self.domain session.domain
           self.unknown-tester session.unknown-tester
-          self.min-rank (.get kw "min_rank" 2)
-          self.max-steps (.get kw "max_steps" 20000)
-          ;; max_seconds: a limit on one planning's CPU time (None: no limit)
-          self.max-seconds (.get kw "max_seconds" session.max-seconds)
-          self.phase (.get kw "phase" "MAINGOAL")
-          ;; observe: called with (cond env) on a missing fact; True when it has just
-          ;; been observed (during link and execution planning the robot looks, 5.).
-          self.observe (.get kw "observe")
-          ;; labels: facts of an intermediate model (6.9.1) -> their tag, (MG132 PCS136)
-          self.labels (.get kw "labels" {})
-          ;; protect: ((cond LEVEL) ...) held for this planning only, beside the
-          ;; session's satisfied main goals: the goals planned before this one.
-          self.protect (.get kw "protect" [])
-          ;; ignore-protection: plan as if the satisfied main goals were not protected
-          ;; (True), or only those ranked at least this (a number)
-          self.ignore-protection (.get kw "ignore_protection" False)
-          ;; forbid: conditions not to be assumed (a replan around a broken LINKAID, 7.3)
-          self.forbid (.get kw "forbid" [])
-          ;; observed: conditions a shortcut plan takes as seen true (6.7.2)
-          self.observed (.get kw "observed" [])
-          ;; hypothesize: take every fact not known (and not protected) as true, as an
-          ;; ASSUMPTION of type HYPOTHESIS -- a plan not to execute, only to read which
-          ;; unknown facts the shortest plan would rest on (where to go and look)
-          self.hypothesize (.get kw "hypothesize" False)
-          self.current None          ; (alternative pcs entry world) being satisfied now
+          self.options (PlannerOptions session kw)
+          self.trace session.trace
+          self.trace-steps False     ; True while a search writes its steps (trace level 2)
+          self.current None          ; the StepAt being satisfied now
           self.searching False       ; True while search-goals runs (the Lisp primitives may use current)
           self.group None            ; the SearchGroup whose round is being taken
-          self.synced #(None None)   ; (current pcs) whose frame sync-frame last filled
-          ;; Not in the thesis: after this many steps, routes reaching a condition
-          ;; another route has planned are dropped (transposed?); a small search keeps
-          ;; every route, as the thesis's does.
-          self.transpose-after (.get kw "transpose_after" 500)
-          ;; shorten: after a plan is found, search on the routes set aside on
-          ;; backpoints that could still end with this many fewer operators (None: not)
-          self.shorten (.get kw "shorten" None)
+          self.synced-at None        ; the step (current) and PCS frame whose frame
+          self.synced-pcs None       ; sync-frame last filled
           self.failures []           ; every unknown-failure met, for shortcuts and messages
           self.acted-on (set)        ; the conditions (printed) it planned by an action
           self.set-aside []          ; the alternatives left on backpoints by the last search
@@ -139,7 +185,7 @@
 
   (defn shortcuts [self done]
     "Give completed plans their shortcuts (6.7.2), in the phases that make them."
-    (when (and done (in self.phase #("MAINGOAL" "LINK")))
+    (when (and done (in self.options.phase #("MAINGOAL" "LINK")))
       (for [alt done] (add-shortcuts self alt))))
 
   (defn sub-planner [self #** kw]
@@ -171,24 +217,36 @@
           was-searching self.searching self.searching True
           start (time.process-time))
     (when (is self.started None) (setv self.started start))
+    (setv trace self.trace steps self.steps found None
+          was-tracing self.trace-steps self.trace-steps (.on? trace 2)
+          outer-lookup self.db.on-lookup)
+    (when (.on? trace 1) (.say-begun self root-lists))
+    (when (.on? trace 3) (setv self.db.on-lookup self.say-lookup))
     (try
-      ;; Breadth first and "parallel": one round of every unfinished goal in turn,
-      ;; so the robot meets the unknowns of all of them nearest first.
-      (while (not (all (gfor g groups g.finished)))
-        (for [g groups]
-          (when (not g.finished) (.search-round self g)))
-        (when (and first-only (any (gfor g groups (and g.finished g.done))))
-          (break))
-        (when (and until-done (any (gfor g groups g.done)))
-          (break)))
-      (when (and self.shorten (not first-only))
-        (for [g groups] (.shorten-from-backpoints self g)))
-      (finally (setv self.session.planner outer self.searching was-searching)
-               (+= self.session.planning-seconds (- (time.process-time) start))))
+      (with [(.nested trace)] (.search-rounds self groups first-only until-done))
+      (setv found (sum (gfor g groups (len g.done))))
+      (finally (setv self.session.planner outer self.searching was-searching
+                     self.trace-steps was-tracing self.db.on-lookup outer-lookup)
+               (+= self.session.planning-seconds (- (time.process-time) start))
+               (when (.on? trace 1) (.say-ended self (- self.steps steps) found))))
     ;; The paths set aside are kept: a replan may resume them, and what they rest on
     ;; may still be worth seeing.
     (setv self.set-aside (lfor g groups bp g.backpoints a bp a))
     (lfor g groups g.done))
+
+  (defn search-rounds [self groups first-only until-done]
+    "Take rounds of every unfinished goal's search until they end (search-goals), then shorten."
+    ;; Breadth first and "parallel": one round of every unfinished goal in turn,
+    ;; so the robot meets the unknowns of all of them nearest first.
+    (while (not (all (gfor g groups g.finished)))
+      (for [g groups]
+        (when (not g.finished) (.search-round self g)))
+      (when (and first-only (any (gfor g groups (and g.finished g.done))))
+        (break))
+      (when (and until-done (any (gfor g groups g.done)))
+        (break)))
+    (when (and self.options.shorten (not first-only))
+      (for [g groups] (.shorten-from-backpoints self g))))
 
   (defn shorten-from-backpoints [self g]
     "Search on g's set-aside alternatives that could beat its plans; keep shorter plans found."
@@ -196,22 +254,26 @@
     ;; action while others go on by assumption, so the plan found first may be much
     ;; longer than a route set aside early (a box pushed round a ring of doors).
     (when (not g.done) (return))
-    (setv bound (- (min (gfor a g.done (len (executes a.root)))) self.shorten))
+    (setv bound (- (min (gfor a g.done (len (executes a.root)))) self.options.shorten))
     (setv live (lfor bp g.backpoints a bp :if (<= (len (executes a.root)) bound) (.clone a)))
     (when (not live) (return))
-    (setv frames self.session.interp.db.frames counter frames.counter
-          nfail (len self.failures) steps self.steps max-steps self.max-steps
+    (setv nfail (len self.failures) steps self.steps max-steps self.options.max-steps
           sub (SearchGroup live))
-    (setv sub.bound bound self.max-steps (min max-steps (+ steps (max 1000 steps))))
-    (try
-      (while (not sub.finished) (.search-round self sub))
-      (except [err PlanningError]
-        (when (is (getattr err "limit" None) None) (raise)))
-      (finally (setv self.max-steps max-steps)))
+    (setv sub.bound bound self.options.max-steps (min max-steps (+ steps (max 1000 steps))))
+    (when self.trace-steps
+      (.say self.trace 2 "PLANNER" f"shortening: {(len live)} routes set aside, to at most {bound} operators"))
+    ;; A trial: its frames and their names are kept only with a shorter plan.
+    (with [trial (.fork self.db.frames)]
+      (try
+        (while (not sub.finished) (.search-round self sub))
+        (except [err PlanningError]
+          (when (is (getattr err "limit" None) None) (raise)))
+        (finally (setv self.options.max-steps max-steps)))
+      (when sub.done (.keep trial)))
     (if sub.done
         (setv g.done sub.done)
-        ;; Nothing shorter: the search left no trace (names, failures) behind.
-        (setv frames.counter counter (cut self.failures nfail None) [])))
+        ;; Nothing shorter: the search left no trace (frames, names, failures) behind.
+        (setv (cut self.failures nfail None) [])))
 
   (defn search [self live]
     "Breadth-first search until some alternatives are complete; return those."
@@ -232,17 +294,19 @@
       (when (or g.done (not g.backpoints))
         (setv g.finished True)
         (return))
-      (setv g.live (.pop g.backpoints)))
+      (setv g.live (.pop g.backpoints))
+      (when self.trace-steps
+        (.say self.trace 2 "PLANNER" f"backpoint resumed, alternatives {(len g.live)}")))
     (setv results [] self.group g)
-    (for [alt g.live]
+    (for [#(k alt) (enumerate g.live)]
       (+= self.steps 1)
-      (when (> self.steps self.max-steps)
-        (raise (.limit-error self "steps" f"search limit of {self.max-steps} steps reached")))
+      (when (> self.steps self.options.max-steps)
+        (raise (.limit-error self "steps" f"search limit of {self.options.max-steps} steps reached")))
       ;; The CPU clock is a system call: read every 8th step, a few milliseconds apart at most.
-      (when (and self.max-seconds (not (% self.steps 8))
-                 (> (- (time.process-time) self.started) self.max-seconds))
-        (raise (.limit-error self "seconds" f"search limit of {self.max-seconds} CPU seconds reached")))
-      (.extend results (.step self alt)))
+      (when (and self.options.max-seconds (not (% self.steps 8))
+                 (> (- (time.process-time) self.started) self.options.max-seconds))
+        (raise (.limit-error self "seconds" f"search limit of {self.options.max-seconds} CPU seconds reached")))
+      (.extend results (.step self alt k)))
     (when (is-not g.bound None)
       (setv results (lfor #(k a) results :if (<= (len (executes a.root)) g.bound) #(k a))))
     (setv db-like (lfor #(k a) results :if (in k #("db" "lowered")) a)
@@ -251,7 +315,10 @@
     ;; Paths that need an action while others go on from a database or by
     ;; assumption are set aside as a backpoint (6.8.2).
     (if (and actions (or db-like g.done))
-        (do (.append g.backpoints actions) (setv g.live db-like))
+        (do (.append g.backpoints actions) (setv g.live db-like)
+            (when self.trace-steps
+              (.say self.trace 2 "PLANNER"
+                    f"backpoint: set aside {(len actions)} needing an action, going on with {(len db-like)}")))
         (setv g.live (+ db-like actions)))
     ;; Alternatives of equal promise finish in the same round; later ones are longer.
     (when (and g.done (not g.live)) (setv g.finished True)))
@@ -259,51 +326,77 @@
   ;; ------------------------------------------------------------------
   ;; One step of one alternative
 
-  (defn step [self alt]
+  (defn step [self alt [k 0]]
     "Satisfy the alternative's next pending precondition; return [(kind alt) ...]."
+    ;; k: the alternative's place in its round (the trace's name for it)
     (setv found (.next-pending self alt))
-    (when (is found None)
-      (if (> alt.threshold self.min-rank)
-          (do (-= alt.threshold 1) (return [#("lowered" alt)]))
-          (return [#("complete" alt)])))
+    (when (is found None) (return (.lower-or-complete self alt k)))
     (setv #(pcs i e) found)
     (setv cond (instantiate e.cond pcs.bindings))
     (setv world (.local-world self alt pcs i e))
     ;; The Lisp programs run below see this entry and this world (LINKAID only moves
     ;; pending entries, which change no world, so the world stays valid).
-    (setv self.current #(alt pcs e (get world 0)))
-    (when (any (gfor o self.observed (equal o cond)))
-      ;; A shortcut's condition: it will have been seen true when the plan runs.
-      (.take self.assumption-maker e cond "OBSERVATION")
-      (return [#("db" alt)]))
-    (setv approaches (.approach-list self cond e))
-    (setv missing None)
+    (setv self.current (StepAt alt pcs e world.ctx))
+    (setv results
+          (if (any (gfor o self.options.observed (equal o cond)))
+              ;; A shortcut's condition: it will have been seen true when the plan runs.
+              (do (.take self.assumption-maker e cond "OBSERVATION") [#("db" alt)])
+              (.by-approaches self alt pcs i e cond world)))
+    (when self.trace-steps (.say-step self k pcs e cond results))
+    results)
+
+  (defn lower-or-complete [self alt k]
+    "An alternative with nothing pending at its threshold: lowered a rank, or complete at the phase's minimum."
+    (setv lower (> alt.threshold self.options.min-rank))
+    (when self.trace-steps
+      (.say self.trace 2 "PLANNER"
+            (if lower
+                f"step {self.steps} alternative {(+ k 1)}: nothing pending at rank {alt.threshold}: lowered to {(- alt.threshold 1)}"
+                f"step {self.steps} alternative {(+ k 1)}: complete, operators {(len (executes alt.root))}")))
+    (if lower
+        (do (-= alt.threshold 1) [#("lowered" alt)])
+        [#("complete" alt)]))
+
+  (defn by-approaches [self alt pcs i e cond world]
+    "Try cond's APPROACH-LIST (6.2) in order; the step's results."
+    (setv approaches (.approach-list self cond e) missing None)
     (while approaches
       (setv approach (.pop approaches 0))
       (cond
         (= approach "FACT")
-        (do (setv hits (.find-facts self cond world))
-            (when hits (return (.use-facts self alt pcs i e hits)))
-            (setv missing (.unknown self cond pcs))
-            (when (and (is missing.verdict MISSING) self.observe (self.observe cond missing.result))
-              ;; Just observed: the answer is in the real-world model now.
-              (setv hits (.find-facts self cond world))
-              (when hits (return (.use-facts self alt pcs i e hits)))
-              (setv missing (.unknown self cond pcs)))
-            (when (is missing.verdict PROTECTED) (return []))
+        (do (setv #(results missing) (.by-fact self alt pcs i e cond world))
+            (when (is-not results None) (return results))
             (when (is missing.verdict MISSING)
               ;; 6.2: no ACTION when information is missing and no assumption applies
               (setv approaches (lfor a approaches :if (!= a "ACTION") a))))
         (= approach "ASSUMPTION")
-        (do (setv made (.assume self.assumption-maker pcs e cond missing))
-            (when made (return [#("db" alt)])))
+        (when (.assume self.assumption-maker pcs e cond missing)
+          (return [#("db" alt)]))
         (= approach "ACTION")
         (when (not (.unbound-vars? self cond))
           (return (.use-operators self alt pcs i e cond)))))
-    (when (and missing (is missing.verdict MISSING) self.hypothesize)
-      (.take self.assumption-maker e cond "HYPOTHESIS" missing.result)
-      (return [#("db" alt)]))
+    (.unsatisfied self alt pcs e cond missing))
+
+  (defn by-fact [self alt pcs i e cond world]
+    "FACT: the databases, then the UNKNOWN-TESTER (and a look, when the phase observes); (results or None, verdict)."
+    (setv hits (.find-facts self cond world))
+    (when hits (return #((.use-facts self alt pcs i e hits) None)))
+    (setv missing (.unknown self cond pcs))
+    (when (and (is missing.verdict MISSING) self.options.observe (self.options.observe cond missing.result))
+      ;; Just observed: the answer is in the real-world model now.
+      (setv hits (.find-facts self cond world))
+      (when hits (return #((.use-facts self alt pcs i e hits) None)))
+      (setv missing (.unknown self cond pcs)))
+    ;; A protection violation ends the alternative: nothing is missing, nothing to assume.
+    (when (is missing.verdict PROTECTED) (return #([] missing)))
+    #(None missing))
+
+  (defn unsatisfied [self alt pcs e cond missing]
+    "No approach satisfied cond: a HYPOTHESIS when hypothesizing, else its unknown-failure if a fact is missing; the results."
     (when (and missing (is missing.verdict MISSING))
+      (when self.options.hypothesize
+        (.take self.assumption-maker e cond "HYPOTHESIS" missing.result)
+        (return [#("db" alt)]))
       (setv failure (UnknownFailure cond missing.result pcs.name
                                     (.pcs-goal self alt pcs) pcs.op (dict pcs.bindings)))
       (.append alt.failures failure)
@@ -327,10 +420,9 @@
   (defn find-facts [self cond world]
     "Every (fact bindings label) that satisfies cond in the local world."
     (setv out [])
-    (setv #(ctx added) world)
-    (for [#(fact b) (.db.getall self cond ctx)]
-      (setv label (cond (in fact added) "PRESENT"
-                        (in fact self.labels) (get self.labels fact)
+    (for [#(fact b) (.db.getall self cond world.ctx)]
+      (setv label (cond (in fact world.added) "PRESENT"
+                        (in fact self.options.labels) (get self.options.labels fact)
                         (in fact self.session.learned) "REAL-PRESENT"
                         (and (.unbound-vars? self cond) (.domain.alterable? self cond)) "REAL-PRESENT"
                         True "INITIAL"))
@@ -355,7 +447,12 @@
 
   (defn unknown [self cond pcs]
     "The UNKNOWN-TESTER's verdict (6.3) on cond, a precondition of pcs, in this step's world."
-    (.test self.unknown-tester cond (S pcs.name) (get self.current 3) (fn [] (.sync-frame self pcs))))
+    (setv verdict (.test self.unknown-tester cond (S pcs.name) self.current.world (fn [] (.sync-frame self pcs))))
+    (when self.trace-steps
+      (.say self.trace 2 "UNKNOWN"
+            (+ f"{(.show self cond)} in {pcs.name}: {verdict.verdict}"
+               (if (is verdict.result None) "" f" {(.show self verdict.result)}"))))
+    verdict)
 
   ;; ------------------------------------------------------------------
   ;; ACTION: operators
@@ -364,7 +461,7 @@
     "Satisfy entry i by a sub-plan for each relevant operator (one alternative each)."
     (when (.ancestor-goal? self alt pcs cond) (return []))
     (when (.transposed? self alt cond) (return []))
-    (setv results [] ops (.operators-for self cond (get self.current 3)))
+    (setv results [] ops (.operators-for self cond self.current.world))
     (for [#(k #(op mb)) (enumerate ops)]
       (setv target (if (= k 0) alt (.clone alt)))
       (setv tpcs (.find-pcs self target pcs.name))
@@ -384,7 +481,8 @@
     (.add self.acted-on key)
     (when (in key alt.expanded) (return False))
     (setv before (.get g.expanded key))
-    (when (and (is-not before None) (<= before n) (> self.steps self.transpose-after)) (return True))
+    (setv after self.options.transpose-after)
+    (when (and (is-not before None) (<= before n) (is-not after None) (> self.steps after)) (return True))
     (when (or (is before None) (< n before)) (setv (get g.expanded key) n))
     (.add alt.expanded key)
     False)
@@ -401,7 +499,7 @@
     ;; one in its class are held wherever they are (their plans have not run yet).
     (setv held (+ (lfor p (.held-protections self)
                         :if (or (is world None) (.db.here-item self (car p) world)) p)
-                  self.protect))
+                  self.options.protect))
     (for [#(_ d) op.deletions]
       (setv pattern (instantiate d mb))
       ;; A deletion about no particular object could match anything; only one
@@ -417,7 +515,7 @@
 
   (defn held-protections [self]
     "The satisfied main goals' protections this planning holds (ignore-protection: all, or a rank)."
-    (setv ip self.ignore-protection)
+    (setv ip self.options.ignore-protection)
     (cond (is ip True) []
           (or (is ip False) (is ip None)) self.session.protected
           True (lfor p self.session.protected :if (>= (.domain.rank self (car p)) ip) p)))
@@ -438,17 +536,16 @@
   ;; World models (6.9.2): the local world at a point of a plan
 
   (defn local-world [self alt pcs i [e None]]
-    "The world just before entry i of pcs: (context, facts-added-by-the-plan)."
+    "The LocalWorld just before entry i of pcs."
     ;; e: the entry at i, for a search step; the world is then kept on the alternative
     ;; and the next step's carried on from it where it can be (carry-world).
     (setv w (when e (.carry-world self alt pcs i)))
     (when (is w None)
       (setv ctx (.push self.world) added (set))
       (.replay self alt.root ctx added pcs i)
-      (setv w #(ctx added)))
+      (setv w (LocalWorld ctx added)))
     (when e
-      (setv alt.world-at #(pcs e (dict pcs.bindings) (get w 0) (get w 1)
-                           (.stamp (get w 0)) (.stamp self.world))))
+      (setv alt.world-at (WorldAt pcs e (dict pcs.bindings) w (.stamp w.ctx) (.stamp self.world))))
     w)
 
   (defn carry-world [self alt pcs i]
@@ -459,15 +556,15 @@
     ;; changed meanwhile (an observation, a Lisp program), is replayed from the root.
     (setv at alt.world-at)
     (when (is at None) (return None))
-    (setv #(p e b ctx added s ws) at)
-    (when (or (!= (.stamp ctx) s) (!= (.stamp self.world) ws)) (return None))
+    (setv p at.pcs e at.entry #(ctx added) at.local)
+    (when (or (!= (.stamp ctx) at.stamp) (!= (.stamp self.world) at.world-stamp)) (return None))
     (setv j (next (gfor #(k x) (enumerate p.entries) :if (is x e) k) None))
     (cond (is j None) (return None)
           (and (is pcs p) (< j i)) (setv start j)
           (and (= e.kind SUB) (is pcs e.sub.ex.pcs)) (setv start 0)
           True (return None))
     ;; New bindings of e's frame may make an earlier assumption of it ground.
-    (when (and (!= p.bindings b)
+    (when (and (!= p.bindings at.bindings)
                (any (gfor x (cut p.entries 0 j) (= x.kind ASSUMPTION))))
       (return None))
     (for [k (range start i)]
@@ -477,7 +574,7 @@
         (= x.kind ASSUMPTION)
         (do (setv c (instantiate x.cond pcs.bindings))
             (when (.ground? self c) (.add ctx c) (.add added c)))))
-    #(ctx added))
+    (LocalWorld ctx added))
 
   (defn replay [self node ctx added stop-pcs stop-i]
     "Apply the effects of everything before the stop point; True once it is reached."
@@ -506,6 +603,35 @@
     (for [#(_ a) ex.op.additions]
       (setv c (instantiate a b))
       (when (.ground? self c) (.add ctx c) (.add added c))))
+
+  ;; ------------------------------------------------------------------
+  ;; The trace (trace.hy): PLANNER lines, level 1 a planning, 2 its steps, 3 its lookups
+
+  (defn say-begun [self root-lists]
+    "The trace line of a planning begun: its phase and goals."
+    (setv goals (lfor roots root-lists :if roots (.show self (. (get roots 0) goal))))
+    (.say self.trace 1 "PLANNER" f"{self.options.phase} planning begun: {(.join ", " goals)}"))
+
+  (defn say-ended [self steps found]
+    "The trace line of a planning ended: the steps taken and the plans found (None: stopped by an error)."
+    (.say self.trace 1 "PLANNER"
+          (+ f"{self.options.phase} planning ended: steps {steps}, "
+             (if (is found None) "stopped by an error" f"plans found {found}"))))
+
+  (defn say-step [self k pcs e cond results]
+    "The trace line of one search step: the alternative, the condition, how it was satisfied."
+    (setv n (len results)
+          how (cond (= e.kind FACT)
+                    (+ f"database {e.name} {(.show self e.cond)}" (if (> n 1) f", extensions {(- n 1)}" ""))
+                    (= e.kind ASSUMPTION) f"assumption {e.name} ({e.atype})"
+                    (= e.kind SUB) f"action, operators {n}"
+                    True "not satisfied: the alternative ends"))
+    (.say self.trace 2 "PLANNER"
+          f"step {self.steps} alternative {(+ k 1)}: {(.show self cond)} in {pcs.name}: {how}"))
+
+  (defn say-lookup [self pattern ctx answers]
+    "The trace line of one database lookup (the CONNIVER database's on-lookup)."
+    (.say self.trace 3 "PLANNER" f"lookup {(.show self pattern)}: answers {(len answers)}"))
 
   ;; ------------------------------------------------------------------
   ;; Helpers
@@ -544,9 +670,9 @@
     "Give the PCS frame the properties Lisp programs read: ALIST, GOAL-LIST, OPERATOR."
     ;; Once a step: the step's unknown theorem and assumption programs read one frame,
     ;; and nothing they do changes its bindings or the goals above it.
-    (when (and (is (get self.synced 0) self.current) (is (get self.synced 1) pcs)) (return))
-    (setv self.synced #(self.current pcs))
-    (setv alt (get self.current 0))
+    (when (and (is self.synced-at self.current) (is self.synced-pcs pcs)) (return))
+    (setv self.synced-at self.current self.synced-pcs pcs)
+    (setv alt self.current.alt)
     (setv f (get self.db.frames (S pcs.name)))
     (setv f.alist (dict pcs.bindings))
     (.putprop self.db.frames f (from-iter (.goal-chain self alt pcs)) (S "GOAL-LIST"))
@@ -567,3 +693,9 @@
   (defn show [self x]
     "The printed form of a datum."
     (to-string x)))
+
+;; The other components read a planner's options as its own fields (planner.phase,
+;; planner.max-steps): one read-only view per option, the record holding the value.
+(for [name OPTION-NAMES]
+  (setattr Planner name (property (fn [self [n name]] (getattr self.options n))
+                                  :doc (. (get OPTIONS (.index OPTION-NAMES name)) doc))))

@@ -285,10 +285,10 @@
     (setv ctx (.push (.session.initial self)) added (set))
     (when link (.replay planner link ctx added None None))
     (.replay planner alt.root ctx added None None)
-    ;; The trial links are thrown away: the frame names they took are given out
-    ;; again, so that the run's names are those of the plans it keeps.
-    (setv frames self.session.interp.db.frames counter frames.counter level 0)
-    (try
+    ;; The trial links are thrown away: their frames are dropped and the names they
+    ;; took given out again, so that the run's names are those of the plans it keeps.
+    (setv level 0)
+    (with [_ (.fork self.session.interp.db.frames)]
       (for [m others]
         (setv goals (lfor a m.alts :setv lcs (.linkconditions self a) :if lcs (. (get lcs 0) cond)))
         ;; A link that cannot be planned now either only makes the verdict 1; one is enough.
@@ -297,8 +297,7 @@
                    (not (any (gfor g goals (.can-link? self g ctx [m.goal])))))
           ;; Without the grades, the first plan cut off is the verdict.
           (when (not policy.stranding-grades) (return 1))
-          (if (.linkable-now? self m goals) (return 2) (setv level 1))))
-      (finally (setv frames.counter counter)))
+          (if (.linkable-now? self m goals) (return 2) (setv level 1)))))
     level)
 
   (defn linkable-now? [self m goals]
