@@ -10,7 +10,8 @@
 ;;; latter are set aside as a backpoint (6.8.2).  When an alternative has nothing
 ;;; left at its threshold, the threshold is lowered, down to the phase's minimum.
 
-(import time copy difflib
+(import time copy
+        interpreter.planner.policy [no-such]
         collections [namedtuple]
         interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [Entry PcsNode ExNode CondNode walk-entries first-pending executes
@@ -108,9 +109,7 @@
     ;; given: the keywords the Planner was made with
     (for [name given]
       (when (not-in name OPTION-NAMES)
-        (setv close (difflib.get-close-matches name OPTION-NAMES 1))
-        (raise (PlannerOptionError (+ f"no planner option {name}"
-                                      (if close f"; did you mean {(get close 0)}?" ""))))))
+        (raise (PlannerOptionError (no-such "planner option" name OPTION-NAMES)))))
     (for [o OPTIONS]
       (setattr self o.name
                (cond (in o.name given) (get given o.name)

@@ -7,6 +7,11 @@
 
 (import difflib)
 
+(defn no-such [what name names]
+  "The message for a name that is none of names: no WHAT NAME, with the closest one suggested."
+  (setv close (difflib.get-close-matches name names 1))
+  (+ f"no {what} {name}" (if close f"; did you mean {(get close 0)}?" "")))
+
 (defclass Field []
   "One field of the policy: its name, its value by default and in the thesis, what it does."
   (defn __init__ [self name default thesis doc section [kind "extension"]]
@@ -131,9 +136,7 @@
 
   (defn __setattr__ [self name value]
     (when (not-in name NAMES)
-      (setv close (difflib.get-close-matches name NAMES 1))
-      (raise (PolicyError (+ f"no policy field {name}"
-                             (if close f"; did you mean {(get close 0)}?" "")))))
+      (raise (PolicyError (no-such "policy field" name NAMES))))
     (object.__setattr__ self name value))
 
   (defn changed [self #** values]

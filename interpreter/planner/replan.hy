@@ -38,7 +38,7 @@
   (setv planner (Planner session :forbid broken :max_steps max-steps))
   ;; The world the part starts in: the real world now, with the plan's earlier steps.
   (setv planner.world (.initial session))
-  (setv world (if parent (get (.local-world planner alt parent i) 0) (.initial session)))
+  (setv world (if parent (. (.local-world planner alt parent i) ctx) (.initial session)))
   (setv trace session.trace)
   (when (.on? trace 2)
     (.say trace 2 "CONTROLLER"
