@@ -394,9 +394,13 @@
       (setv key (.pair-key self p.lc.cond))
       (when (not-in key links)
         (setv (get links key) (LinkFrame (.session.cgen self "LINK")))))
-    (setv shown (lfor p ordered
+    ;; One entry per LINK frame (9.1, 6:44:17): subplans that need the same link
+    ;; share its frame, and the first of them stands for it.
+    (setv firsts {})
+    (for [p ordered] (.setdefault firsts (. (get links (.pair-key self p.lc.cond)) name) p))
+    (setv shown (lfor #(name p) (.items firsts)
                       :setv lc p.lc.cond
-                      (lq (~(S (. (get links (.pair-key self lc)) name)) (~(.output-linkage self lc) ~lc)
+                      (lq (~(S name) (~(.output-linkage self lc) ~lc)
                            (~(S source) ~None ~(S p.mg.name) ~(S p.lc.name) ~(S p.alt.root.ex.pcs.name))))))
     (.say self.transcript (+ "INITIATE LINK PLANNING " (.join " " (gfor f shown (to-string f)))))
     (setv todo [])
