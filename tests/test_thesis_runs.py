@@ -43,3 +43,18 @@ def test_one_entry_per_link_frame(n):
 def test_link_listings_as_long_as_the_thesis(n):
     """Each link planning lists as many links as the thesis's does at the same point."""
     assert [len(f) for f in link_listings(our_lines(n))] == [len(f) for f in link_listings(thesis_lines(n))]
+
+
+# ---------------------------------------------------------------- the REVIEW's figures
+
+def figures(lines):
+    """The REVIEW's three figures, as numbers."""
+    return [int(l.rsplit(": ", 1)[1]) for l in lines
+            if l.startswith(("PRECONDITIONS SATISFIED", "PRECONDITION SATISFIED", "SHORTCUTS TAKEN"))]
+
+
+@pytest.mark.parametrize("n, expected", [(1, [77, 17, 1]), (2, [74, 17, 1])])
+def test_review_figures_are_the_thesiss(n, expected):
+    """The figures docs/fidelity.md's rule gives are those the thesis prints."""
+    assert figures(thesis_lines(n)) == expected
+    assert figures(our_lines(n)) == expected

@@ -109,9 +109,9 @@ def test_same_questions_as_the_thesis(n):
     assert questions(our_lines(n)) == questions(thesis_lines(n))
 
 
-@pytest.mark.xfail(strict=True, reason="our count of preconditions found in the database differs: 79 and 77 for 77 and 74")
 @pytest.mark.parametrize("n", [1, 2])
 def test_same_statistics_as_the_thesis(n):
+    """77/17/1 and 74/17/1: the REVIEW's figures as docs/fidelity.md reads them."""
     assert stats(our_lines(n)) == stats(thesis_lines(n))
 
 

@@ -13,6 +13,8 @@
         interpreter.planner.operators [ActionRefused]
         interpreter.lisp.printer [to-string])
 
+(setv UNCOUNTED #("DOMINANCE" "OBSERVATION"))   ; assumptions the REVIEW's first figure leaves out
+
 (defclass ExecutionError [HairryError]
   "An action that cannot be carried out, or a condition that cannot be planned for.")
 
@@ -127,22 +129,22 @@
       (.settle self deferred depth)
       (cond (= e.kind SUB) (.execute-node self e.sub depth)
             (= e.kind SHORTCUT) (.consider-shortcut self e)
-            True (.check-entry self (instantiate e.cond pcs.bindings) deferred depth)))
+            True (.check-entry self e (instantiate e.cond pcs.bindings) deferred depth)))
     (.settle self deferred depth)
     (.perform self ex depth))
 
-  (defn check-entry [self c deferred depth]
-    "A FACT or ASSUMPTION: go on if c holds, plan for it if not, wait if it is unknown."
+  (defn check-entry [self e c deferred depth]
+    "A FACT or ASSUMPTION entry e (its condition c): go on if c holds, plan for it if not, wait if it is unknown."
     ;; A pattern (an unbound variable) is left to the action's own check.
     (when (has-vars c) (return))
     (setv k (.known self c))
     (when (and (= k "UNKNOWN") (.observer.observe-if-possible self c))
       (setv k (.known self c)))
     (.trace-condition self "CONDITION" c k)
-    (cond (= k "TRUE") (.count-satisfied self depth)
+    (cond (= k "TRUE") (.count-satisfied self e depth)
           (= k "FALSE") (.plan-for-false self c depth)
           ;; Unknown and not visible here: decide once it is seen, or at the action.
-          True (.append deferred c)))
+          True (.append deferred #(c e))))
 
   (defn consider-shortcut [self e]
     "An IF element: take the shortcut when its condition is seen true."
@@ -155,23 +157,29 @@
 
   (defn settle [self deferred depth]
     "Deal with each deferred condition whose truth has become known since."
-    (for [c (list deferred)]
+    (for [ce (list deferred)]
+      (setv #(c e) ce)
       (setv k (.known self c))
       (when (!= k "UNKNOWN")
         (.trace-condition self "DEFERRED CONDITION" c k)
-        (.remove deferred c)
-        (if (= k "TRUE") (.count-satisfied self depth) (.plan-for-false self c depth)))))
+        (.remove deferred ce)
+        (if (= k "TRUE") (.count-satisfied self e depth) (.plan-for-false self c depth)))))
 
   (defn trace-condition [self what c k]
     "Trace (level 2) a condition checked in the real-world model and its truth there."
     (when (.session.trace.on? self 2)
       (.say self.session.trace 2 "EXECUTOR" f"{what} {(.show self c)}: {k}")))
 
-  (defn count-satisfied [self depth]
-    "Count a precondition of a main-goal or link plan found true when it came to be executed."
-    ;; Those of the plans made during execution are not counted: they were just
-    ;; planned from the present world (our reading of the REVIEW's first figure).
-    (when (= depth 0) (+= self.stats.database 1)))
+  (defn count-satisfied [self e depth]
+    "Count entry e of a main-goal or link plan found true when it came to be executed."
+    ;; Our reading of the REVIEW's first figure (docs/fidelity.md, "The REVIEW's
+    ;; figures"): not the entries of plans made during execution, just planned from
+    ;; the present world; not a DOMINANCE assumption, which stands for the dominated
+    ;; operator (6.4.3), not for a fact of any model; not an OBSERVATION assumption
+    ;; of a shortcut's plan, which stands for the observation the shortcut is taken
+    ;; at (6.7.2: planned in the world "expected to exist after the observation").
+    (when (and (= depth 0) (not-in e.atype UNCOUNTED))
+      (+= self.stats.database 1)))
 
   (defn perform [self ex depth]
     "Check the operator's preconditions in the real world, meet the unmet, then act."
