@@ -58,3 +58,36 @@ def test_review_figures_are_the_thesiss(n, expected):
     """The figures docs/fidelity.md's rule gives are those the thesis prints."""
     assert figures(thesis_lines(n)) == expected
     assert figures(our_lines(n)) == expected
+
+
+# ---------------------------------------------------------------- the plans kept
+
+@pytest.fixture(scope="module")
+def example_1():
+    """Example I's whole run, quietly: the RunResult."""
+    import os
+    from interpreter.cli.solve import example_spec, solve
+    from interpreter.lisp.paths import repo_root
+    goals, world = example_spec("1")
+    return solve(goals, None, os.path.join(repo_root(), world))
+
+
+def intermediate_tags(alt):
+    """The (MGn PCSm) labels of the FACT entries alt found in an intermediate model."""
+    from interpreter.lisp.printer import to_string
+    from interpreter.planner.plan import walk_entries
+    return {to_string(e.db) for _, _, e in walk_entries(alt.root)
+            if e.kind == "FACT" and e.db is not None and not isinstance(e.db, str)}
+
+
+def test_backpoints_kept_are_the_kept_plannings(example_1):
+    """A goal planned once after each subplan of an earlier plan keeps the backpoints of the
+    planning it keeps (6.8.2): its set-aside alternatives stand in the same intermediate model."""
+    after = [mg for mg in example_1.run.mgs if mg.deps]
+    assert after, "Example I plans (NEXTTO BOX5 BOX2) after (NEXTTO BOX4 BOX2)"
+    for mg in after:
+        kept = set().union(*(intermediate_tags(a) for a in mg.alts))
+        assert kept, mg.name
+        assert mg.set_aside, mg.name
+        aside = set().union(*(intermediate_tags(a) for a in mg.set_aside))
+        assert aside and aside <= kept, (mg.name, kept, aside)

@@ -222,9 +222,9 @@
 
   (defn plan-after [self name goal prior earlier others]
     "Plan goal once after each subplan of prior; keep the best: #(prior-subplan #(alts set-aside) model labels)."
-    ;; The set-aside alternatives are the last planning's, as the MainGoal has always
-    ;; kept them (not necessarily the best one's).
-    (setv best None objs (.objects self goal) err None set-aside [])
+    ;; The backpoints kept are those of the planning kept (6.8.2): its set-aside
+    ;; alternatives, and the Planner that made them.
+    (setv best None objs (.objects self goal) err None)
     (for [alt prior.alts]
       (setv #(model labels _) (.output-model self prior alt objs))
       (for [#(x mg) others] (.overlay self model labels mg x))
@@ -232,7 +232,7 @@
            (except [e PlanningError] (setv err e) (continue)))
       (setv cost (len (plan-actions (. (get alts 0) root) instantiate)))
       (when (or (is best None) (< cost (get best 0)))
-        (setv best #(cost alt alts model labels))))
+        (setv best #(cost alt alts set-aside model labels self.planner))))
     (when (is best None) (raise err))
-    (setv #(_ alt alts model labels) best)
+    (setv #(_ alt alts set-aside model labels self.planner) best)
     #(alt #(alts set-aside) model labels)))
