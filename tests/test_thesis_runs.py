@@ -91,3 +91,59 @@ def test_backpoints_kept_are_the_kept_plannings(example_1):
         assert mg.set_aside, mg.name
         aside = set().union(*(intermediate_tags(a) for a in mg.set_aside))
         assert aside and aside <= kept, (mg.name, kept, aside)
+
+
+# ---------------------------------------------------------------- the questions, room by room
+
+ENTERS = re.compile(r"^\*+ ?EXECUTE ACTION: (?:GOTHRUDR|PUSHTHRUDR) .* (R\d+)$")
+
+
+def stays(lines):
+    """[(room, [question ...]) ...]: each stay of the robot in a room and what it asked there, in order."""
+    out = [("R4", [])]                       # Appendix I: the robot starts in R4
+    for line in lines:
+        m = ENTERS.match(line)
+        if m:
+            out.append((m.group(1), []))
+        elif line.startswith("IS ") and line.endswith(" ?"):
+            out[-1][1].append(line[3:-2])
+    return out
+
+
+def score(n):
+    """(the thesis's questions, those we ask in the same stay, ours it does not ask, stays whose shared questions come in another order)."""
+    theirs, ours = stays(thesis_lines(n)), stays(our_lines(n))
+    assert [r for r, _ in ours] == [r for r, _ in theirs], "the runs enter the same rooms in order"
+    total = asked = extra = disorder = 0
+    for (_, tq), (_, oq) in zip(theirs, ours):
+        total += len(tq)
+        asked += sum(q in oq for q in tq)
+        extra += sum(q not in tq for q in oq)
+        disorder += [q for q in tq if q in oq] != [q for q in oq if q in tq]
+    return total, asked, extra, disorder
+
+
+def _scores():
+    """The scores of both runs added up."""
+    s = [score(n) for n in (1, 2)]
+    return tuple(sum(x[i] for x in s) for i in range(4))
+
+
+_TOTAL, _ASKED, _EXTRA, _DISORDER = _scores()
+
+
+def test_question_score_no_worse():
+    """The thesis's 24 and 22 questions; ours no further from them than the present rule's
+    42 asked, 3 extra, 5 stays out of order."""
+    assert [score(n)[0] for n in (1, 2)] == [24, 22]
+    assert _ASKED >= 42 and _EXTRA <= 3 and _DISORDER <= 5, (_ASKED, _EXTRA, _DISORDER)
+
+
+@pytest.mark.xfail(strict=True,
+                   reason=f"questions of both runs: {_ASKED} of the thesis's {_TOTAL} asked, {_EXTRA} it does "
+                          f"not ask, {_DISORDER} stays in another order (target: 44, at most 1, at most 3)")
+def test_questions_near_the_thesiss():
+    """The observation rule's target (chapter 8, "all relevant observations are made"): at least 44
+    of the thesis's 46 questions asked in the same stay, at most 1 it does not ask, and the thesis's
+    order in every stay but at most 3."""
+    assert _ASKED >= 44 and _EXTRA <= 1 and _DISORDER <= 3
