@@ -134,9 +134,9 @@ _TOTAL, _ASKED, _EXTRA, _DISORDER = _scores()
 
 def test_question_score_no_worse():
     """The thesis's 24 and 22 questions; ours no further from them than the present rule's
-    42 asked, 3 extra, 5 stays out of order."""
+    44 asked, 1 extra, 4 stays out of order."""
     assert [score(n)[0] for n in (1, 2)] == [24, 22]
-    assert _ASKED >= 42 and _EXTRA <= 3 and _DISORDER <= 5, (_ASKED, _EXTRA, _DISORDER)
+    assert _ASKED >= 44 and _EXTRA <= 1 and _DISORDER <= 4, (_ASKED, _EXTRA, _DISORDER)
 
 
 @pytest.mark.xfail(strict=True,

@@ -55,14 +55,24 @@
     (to-string x))
 
   (defn open-plans [self]
-    "The plans whose facts matter now: the main goals' still to run, those running, the links."
-    ;; This order puts the questions of 9.1 in the thesis's order in R2 and R12.
-    (setv running (set (map id self.executor.open)))
-    (+ (lfor mg self.mgs :if (not (or mg.executed mg.failed))
-             alt mg.alts :if (not-in (id alt.root) running) alt.root)
-       (list self.executor.open)
+    "The plans whose facts matter now, in the order the robot asks about them (chapter 8)."
+    ;; Our reading of "all relevant observations are made" (docs/fidelity.md): the
+    ;; main goals' plans in the order they were planned, the running one in its place
+    ;; (with the link and the plannings running for it), each followed by its subplans
+    ;; pruned (6.8.1, 7.3); then the links being planned; then the backpoints of the
+    ;; plans made in the initial model and never replanned.
+    (setv running (list self.executor.open) ids (set (map id running)) placed False out [])
+    (for [mg self.mgs :if (not mg.failed)]
+      (setv here (any (gfor alt mg.alts (in (id alt.root) ids))))
+      (when (and mg.executed (not here)) (continue))
+      (when (and here (not placed))
+        (.extend out running)
+        (setv placed True))
+      (.extend out (lfor alt (+ mg.alts mg.pruned) :if (not-in (id alt.root) ids) alt.root)))
+    (when (not placed) (.extend out running))
+    (+ out
        self.link-roots
-       (lfor mg self.mgs :if (not mg.failed) :if (not (and mg.executed (not-in mg.name (.running-names self))))
+       (lfor mg self.mgs :if (not (or mg.failed mg.executed mg.replanned (is-not mg.model None)))
              alt mg.set-aside alt.root)))
 
   (defn running-names [self]
@@ -252,6 +262,7 @@
     (setv made (replan-alternative self.session alt broken self.max-steps))
     (when (and made (get made 0))
       ;; The other subplans are pruned (9.1, 6:45:57: "Subplan PCS30 has been pruned").
+      (.extend mg.pruned (lfor a mg.alts :if (is-not a alt) a))
       (setv #(mg.alts mg.planner) made))
     (.append self.replans #(mg.name (.session.outline self mg.alts)))
     (.say self f"FINISHED REPLAN {mg.name} {(.show self mg.goal)}"))

@@ -18,7 +18,8 @@
   (defn __init__ [self name goal alts]
     (setv self.name name self.goal goal self.alts alts
           self.deps []             ; main goals whose plans must be executed first (6-34)
-          self.set-aside []        ; alternatives pruned or left on backpoints
+          self.set-aside []        ; the alternatives its search left on backpoints (6.8.2)
+          self.pruned []           ; its subplans pruned by a later plan (6.8.1) or a replan (7.3)
           self.planner None        ; the Planner that made (or last replanned) the plan
           self.model None          ; the intermediate model it was planned in (None: the initial)
           self.labels {}           ; that model's labels (fact -> the plan that put it there)
@@ -117,12 +118,12 @@
       ;; The plan uses the other plan's output: that one goes first, and its other
       ;; subplans are pruned (9.1, 6:38:42).
       (.append mg.deps prior)
-      (.extend prior.set-aside (lfor a prior.alts :if (is-not a alt) a))
+      (.extend prior.pruned (lfor a prior.alts :if (is-not a alt) a))
       (setv prior.alts [alt]))
     (for [#(_ o) others]
       ;; So do the plans that last moved the goal's other objects (overlay).
       (when (not-in o mg.deps) (.append mg.deps o))
-      (.extend o.set-aside (cut o.alts 1 None))
+      (.extend o.pruned (cut o.alts 1 None))
       (setv o.alts [(get o.alts 0)]))
     (when (.trace.on? self 1)
       (.trace.say self 1 "MAINGOAL"
