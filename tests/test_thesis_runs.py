@@ -123,27 +123,12 @@ def score(n):
     return total, asked, extra, disorder
 
 
-def _scores():
-    """The scores of both runs added up."""
-    s = [score(n) for n in (1, 2)]
-    return tuple(sum(x[i] for x in s) for i in range(4))
-
-
-_TOTAL, _ASKED, _EXTRA, _DISORDER = _scores()
-
-
-def test_question_score_no_worse():
-    """The thesis's 24 and 22 questions; ours no further from them than the present rule's
-    44 asked, 1 extra, 4 stays out of order."""
-    assert [score(n)[0] for n in (1, 2)] == [24, 22]
-    assert _ASKED >= 44 and _EXTRA <= 1 and _DISORDER <= 4, (_ASKED, _EXTRA, _DISORDER)
-
-
-@pytest.mark.xfail(strict=True,
-                   reason=f"questions of both runs: {_ASKED} of the thesis's {_TOTAL} asked, {_EXTRA} it does "
-                          f"not ask, {_DISORDER} stays in another order (target: 44, at most 1, at most 3)")
 def test_questions_near_the_thesiss():
-    """The observation rule's target (chapter 8, "all relevant observations are made"): at least 44
-    of the thesis's 46 questions asked in the same stay, at most 1 it does not ask, and the thesis's
-    order in every stay but at most 3."""
-    assert _ASKED >= 44 and _EXTRA <= 1 and _DISORDER <= 3
+    """The observation rule (chapter 8, "all relevant observations are made"; docs/fidelity.md):
+    of the thesis's 24 and 22 questions at least 44 asked in the same stay, at most 1 it does
+    not ask, and the thesis's order in every stay but at most 3."""
+    scores = [score(n) for n in (1, 2)]
+    assert [s[0] for s in scores] == [24, 22]
+    total, asked, extra, disorder = (sum(s[i] for s in scores) for i in range(4))
+    assert asked >= 44 and extra <= 1 and disorder <= 3, \
+        f"{asked} of the thesis's {total} asked, {extra} it does not ask, {disorder} stays in another order"

@@ -106,7 +106,10 @@
                 (+= self.stats.shortcuts 1)
                 (when (.session.trace.on? self 1)
                   (.say self.session.trace 1 "EXECUTOR" f"SHORTCUT TAKEN: {node.name} {(.show self node.goal)} REPLACED"))
-                (.execute-ex self sc.ex depth)))
+                ;; What the robot looks for from now on is the replacement, not the part replaced.
+                (setv (get self.observer.replaced (id node)) sc.ex)
+                (try (.execute-ex self sc.ex depth)
+                     (finally (.pop self.observer.replaced (id node) None)))))
          (except [g GoalHolds]
            (when (is-not g.node node) (raise)))
          (finally (.pop self.nodes))))
