@@ -18,7 +18,8 @@
   (defn __init__ [self name goal alts]
     (setv self.name name self.goal goal self.alts alts
           self.deps []             ; main goals whose plans must be executed first (6-34)
-          self.set-aside []        ; alternatives pruned or left on backpoints
+          self.set-aside []        ; the alternatives its search left on backpoints (6.8.2)
+          self.pruned []           ; its subplans pruned by a later plan (6.8.1) or a replan (7.3)
           self.planner None        ; the Planner that made (or last replanned) the plan
           self.model None          ; the intermediate model it was planned in (None: the initial)
           self.labels {}           ; that model's labels (fact -> the plan that put it there)
@@ -117,12 +118,12 @@
       ;; The plan uses the other plan's output: that one goes first, and its other
       ;; subplans are pruned (9.1, 6:38:42).
       (.append mg.deps prior)
-      (.extend prior.set-aside (lfor a prior.alts :if (is-not a alt) a))
+      (.extend prior.pruned (lfor a prior.alts :if (is-not a alt) a))
       (setv prior.alts [alt]))
     (for [#(_ o) others]
       ;; So do the plans that last moved the goal's other objects (overlay).
       (when (not-in o mg.deps) (.append mg.deps o))
-      (.extend o.set-aside (cut o.alts 1 None))
+      (.extend o.pruned (cut o.alts 1 None))
       (setv o.alts [(get o.alts 0)]))
     (when (.trace.on? self 1)
       (.trace.say self 1 "MAINGOAL"
@@ -222,9 +223,9 @@
 
   (defn plan-after [self name goal prior earlier others]
     "Plan goal once after each subplan of prior; keep the best: #(prior-subplan #(alts set-aside) model labels)."
-    ;; The set-aside alternatives are the last planning's, as the MainGoal has always
-    ;; kept them (not necessarily the best one's).
-    (setv best None objs (.objects self goal) err None set-aside [])
+    ;; The backpoints kept are those of the planning kept (6.8.2): its set-aside
+    ;; alternatives, and the Planner that made them.
+    (setv best None objs (.objects self goal) err None)
     (for [alt prior.alts]
       (setv #(model labels _) (.output-model self prior alt objs))
       (for [#(x mg) others] (.overlay self model labels mg x))
@@ -232,7 +233,7 @@
            (except [e PlanningError] (setv err e) (continue)))
       (setv cost (len (plan-actions (. (get alts 0) root) instantiate)))
       (when (or (is best None) (< cost (get best 0)))
-        (setv best #(cost alt alts model labels))))
+        (setv best #(cost alt alts set-aside model labels self.planner))))
     (when (is best None) (raise err))
-    (setv #(_ alt alts model labels) best)
+    (setv #(_ alt alts set-aside model labels self.planner) best)
     #(alt #(alts set-aside) model labels)))

@@ -1,0 +1,134 @@
+"""Examples I and II measured against the thesis's runs: link listings, statistics, plans."""
+
+import re
+
+import pytest
+
+from interpreter.cli.goldens import golden_path
+from tests.thesis_paths import THESIS_DIR
+
+LINK_ENTRY = re.compile(r"\(LINK(\d+) \(\(")
+
+
+def thesis_lines(n):
+    """The thesis's run n as its lines of text: cleaning notes and clock dropped."""
+    out = []
+    for line in (THESIS_DIR / f"example-{n}.transcript").read_text().splitlines():
+        if line.startswith(";;") or "\t" not in line:
+            continue
+        out.append(line.split("\t", 1)[1])
+    return out
+
+
+def our_lines(n):
+    """Our golden run n (tests/test_transcripts.py holds it to the code) as lines."""
+    return golden_path(f"example-{n}").read_text().splitlines()
+
+
+def link_listings(lines):
+    """The LINK frame numbers of each INITIATE LINK PLANNING line, in order."""
+    return [LINK_ENTRY.findall(l) for l in lines if l.startswith("INITIATE LINK PLANNING")]
+
+
+# ---------------------------------------------------------------- the link listings
+
+@pytest.mark.parametrize("n", [1, 2])
+def test_one_entry_per_link_frame(n):
+    """INITIATE LINK PLANNING lists each LINK frame once (9.1, 6:44:17), however many subplans need it."""
+    for frames in link_listings(our_lines(n)):
+        assert len(frames) == len(set(frames)), frames
+
+
+@pytest.mark.parametrize("n", [1, 2])
+def test_link_listings_as_long_as_the_thesis(n):
+    """Each link planning lists as many links as the thesis's does at the same point."""
+    assert [len(f) for f in link_listings(our_lines(n))] == [len(f) for f in link_listings(thesis_lines(n))]
+
+
+# ---------------------------------------------------------------- the REVIEW's figures
+
+def figures(lines):
+    """The REVIEW's three figures, as numbers."""
+    return [int(l.rsplit(": ", 1)[1]) for l in lines
+            if l.startswith(("PRECONDITIONS SATISFIED", "PRECONDITION SATISFIED", "SHORTCUTS TAKEN"))]
+
+
+@pytest.mark.parametrize("n, expected", [(1, [77, 17, 1]), (2, [74, 17, 1])])
+def test_review_figures_are_the_thesiss(n, expected):
+    """The figures docs/fidelity.md's rule gives are those the thesis prints."""
+    assert figures(thesis_lines(n)) == expected
+    assert figures(our_lines(n)) == expected
+
+
+# ---------------------------------------------------------------- the plans kept
+
+@pytest.fixture(scope="module")
+def example_1():
+    """Example I's whole run, quietly: the RunResult."""
+    import os
+    from interpreter.cli.solve import example_spec, solve
+    from interpreter.lisp.paths import repo_root
+    goals, world = example_spec("1")
+    return solve(goals, None, os.path.join(repo_root(), world))
+
+
+def intermediate_tags(alt):
+    """The (MGn PCSm) labels of the FACT entries alt found in an intermediate model."""
+    from interpreter.lisp.printer import to_string
+    from interpreter.planner.plan import walk_entries
+    return {to_string(e.db) for _, _, e in walk_entries(alt.root)
+            if e.kind == "FACT" and e.db is not None and not isinstance(e.db, str)}
+
+
+def test_backpoints_kept_are_the_kept_plannings(example_1):
+    """A goal planned once after each subplan of an earlier plan keeps the backpoints of the
+    planning it keeps (6.8.2): its set-aside alternatives stand in the same intermediate model."""
+    after = [mg for mg in example_1.run.mgs if mg.deps]
+    assert after, "Example I plans (NEXTTO BOX5 BOX2) after (NEXTTO BOX4 BOX2)"
+    for mg in after:
+        kept = set().union(*(intermediate_tags(a) for a in mg.alts))
+        assert kept, mg.name
+        assert mg.set_aside, mg.name
+        aside = set().union(*(intermediate_tags(a) for a in mg.set_aside))
+        assert aside and aside <= kept, (mg.name, kept, aside)
+
+
+# ---------------------------------------------------------------- the questions, room by room
+
+ENTERS = re.compile(r"^\*+ ?EXECUTE ACTION: (?:GOTHRUDR|PUSHTHRUDR) .* (R\d+)$")
+
+
+def stays(lines):
+    """[(room, [question ...]) ...]: each stay of the robot in a room and what it asked there, in order."""
+    out = [("R4", [])]                       # Appendix I: the robot starts in R4
+    for line in lines:
+        m = ENTERS.match(line)
+        if m:
+            out.append((m.group(1), []))
+        elif line.startswith("IS ") and line.endswith(" ?"):
+            out[-1][1].append(line[3:-2])
+    return out
+
+
+def score(n):
+    """(the thesis's questions, those we ask in the same stay, ours it does not ask, stays whose shared questions come in another order)."""
+    theirs, ours = stays(thesis_lines(n)), stays(our_lines(n))
+    assert [r for r, _ in ours] == [r for r, _ in theirs], "the runs enter the same rooms in order"
+    total = asked = extra = disorder = 0
+    for (_, tq), (_, oq) in zip(theirs, ours):
+        total += len(tq)
+        asked += sum(q in oq for q in tq)
+        extra += sum(q not in tq for q in oq)
+        disorder += [q for q in tq if q in oq] != [q for q in oq if q in tq]
+    return total, asked, extra, disorder
+
+
+def test_questions_near_the_thesiss():
+    """The observation rule (chapter 8, "all relevant observations are made"; docs/fidelity.md):
+    of the thesis's 24 and 22 questions at least 44 asked in the same stay, at most 1 it does
+    not ask, and the thesis's order in every stay but at most 3."""
+    scores = [score(n) for n in (1, 2)]
+    assert [s[0] for s in scores] == [24, 22]
+    total, asked, extra, disorder = (sum(s[i] for s in scores) for i in range(4))
+    assert asked >= 44 and extra <= 1 and disorder <= 3, \
+        f"{asked} of the thesis's {total} asked, {extra} it does not ask, {disorder} stays in another order"
