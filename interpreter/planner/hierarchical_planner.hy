@@ -476,7 +476,7 @@
         (= x.kind SUB) (.replay self x.sub ctx added None None)
         (= x.kind ASSUMPTION)
         (do (setv c (instantiate x.cond pcs.bindings))
-            (when (.ground? self c) (.add ctx c) (.add added c)))))
+            (when (.ground? self c) (.add-assumed self ctx added c)))))
     #(ctx added))
 
   (defn replay [self node ctx added stop-pcs stop-i]
@@ -489,9 +489,20 @@
         (when (.replay self e.sub ctx added stop-pcs stop-i) (return True))
         (= e.kind ASSUMPTION)
         (do (setv c (instantiate e.cond p.bindings))
-            (when (.ground? self c) (.add ctx c) (.add added c)))))
+            (when (.ground? self c) (.add-assumed self ctx added c)))))
     (.apply-effects self node.ex ctx added)
     False)
+
+  (defn add-assumed [self ctx added c]
+    "Add an assumed fact to a local world; a value of a one-value predicate replaces the others."
+    ;; The courier assumed at RB is no longer at RA, where the initial model has it.
+    (setv i (.domain.one-value self (car c)) items (lisp-items c))
+    (when (and (is-not i None) (< i (len items)))
+      (setv (get items i) (S "?"))
+      (for [#(fact _) (.db.getall self (from-iter items) ctx)]
+        (when (not (equal fact c)) (.remove ctx fact) (.discard added fact))))
+    (.add ctx c)
+    (.add added c))
 
   (defn apply-effects [self ex ctx added]
     "Apply an operator's DELETION and ADDITION lists to a context."
