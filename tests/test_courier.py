@@ -53,3 +53,67 @@ def test_an_assumed_place_replaces_the_agents_initial_place():
     assert actions(alt) == ["(PICKUP PKG1)", "(MOVE DAB RA)", "(PUTDOWN PKG1)"]
     links = [to_string(c) for (_, c, t, _) in plan_assumptions(alt.root, instantiate) if t == "LINKAGE"]
     assert links == ["(AT COURIER RB)"]
+
+
+# ---------------------------------------------------------------------------
+# World files, pictures and PDDL in the courier's words
+# ---------------------------------------------------------------------------
+
+
+def world(text):
+    from interpreter.world.simulator import World
+    s = session()
+    return World.from_text(text, list(s.initial().facts()), "world.lisp", s.domain.vocabulary)
+
+
+def test_world_file_locks_a_doorway_and_leaves_the_others_unlocked():
+    """LOCKED is a value only a precondition names (no operator locks): a world may still give it."""
+    w = world((WORLDS / "dab-locked.lisp").read_text())
+    facts = {to_string(f) for f in w.facts() if to_string(f).startswith("(LOCK")}
+    assert facts == {"(LOCK DAB LOCKED)", "(LOCK DBC UNLOCKED)", "(LOCK DCD UNLOCKED)", "(LOCK DAD UNLOCKED)"}
+
+
+@pytest.mark.parametrize("text, why", [
+    ("(LOCK DAB AJAR)", "AJAR is not an object"),
+    ("(LOCK DAB LOCKED)\n(LOCK DAB UNLOCKED)", r"the world also says \(LOCK DAB LOCKED\)"),
+    ("(LOCK RA LOCKED)", "RA is not a connection"),
+    ("(AT KEY1 DAB)", "DAB is not a place"),
+])
+def test_world_file_refuses_what_the_courier_domain_never_says(text, why):
+    from interpreter.world.simulator import WorldError
+    with pytest.raises(WorldError, match=why):
+        world(text)
+
+
+def test_draw_floor_draws_the_couriers_rooms_doorways_and_things():
+    import xml.etree.ElementTree as ET
+    from interpreter.cli.draw import draw_floor
+    root = ET.fromstring(draw_floor(domain=COURIER, world=str(WORLDS / "dab-locked.lisp")).svg().encode())
+    g = [x for x in root.iter("{http://www.w3.org/2000/svg}g") if x.get("class")]
+    assert [x.get("data-room") for x in g if x.get("class") == "room"] == ["RA", "RB", "RC", "RD"]
+    doors = {x.get("data-door"): x.get("data-state") for x in g if x.get("class") == "door"}
+    assert doors == {"DAB": "closed", "DBC": "open", "DCD": "open", "DAD": "open"}   # IMPASSABLE, PASSABLE
+    assert sorted(x.get("data-box") for x in g if x.get("class") == "box") == ["KEY1", "PKG1"]
+    assert [x.get("data-robot") for x in g if x.get("class") == "robot"] == ["COURIER"]
+
+
+def test_export_pddl_writes_the_courier_and_pyperplan_solves_it(tmp_path):
+    pytest.importorskip("pyperplan")
+    from pyperplan import grounding, search
+    from pyperplan.heuristics.lm_cut import LmCutHeuristic
+    from pyperplan.pddl.parser import Parser
+    from interpreter.export.pddl import export_session
+    s = session()
+    export = export_session(s, str(WORLDS / "dab-locked.lisp"), read_all("(AT PKG1 RC)"), name="courier")
+    export.write(tmp_path)
+    assert "(:action to-unlock" in export.domain and "(:action to-move" in export.domain
+    assert "(lock dab locked)" in export.problem and "(lock dab unlocked)" in export.free_space
+    plans = {}
+    for problem in ("problem.pddl", "problem-free-space.pddl"):
+        parser = Parser(str(tmp_path / "domain.pddl"), str(tmp_path / problem))
+        task = grounding.ground(parser.parse_problem(parser.parse_domain()), True, False)
+        plans[problem] = [op.name for op in search.astar_search(task, LmCutHeuristic(task))]
+    # DAB is locked and KEY1 fits only DBC: the true plan goes round by RD.
+    assert plans["problem.pddl"] == ["(to-pickup pkg1 ra)", "(to-move rd dad ra)", "(to-move rc dcd rd)",
+                                     "(to-putdown pkg1 rc)"]
+    assert len(plans["problem-free-space.pddl"]) == 4

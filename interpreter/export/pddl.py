@@ -965,7 +965,7 @@ def export_session(session: Any, world_file: Optional[str], goals: Sequence[Any]
         except (OSError, UnicodeDecodeError) as exc:
             raise InputFileError(f"cannot read the world file {world_file}: "
                                  f"{getattr(exc, 'strerror', None) or exc}") from None
-    comment = f"world {world_file}" if world_file else "the floor plan, every door closed"
+    comment = f"world {world_file}" if world_file else "the floor plan, with the world defaults its domain declares"
     return export(session.domain.operators, floor, world.facts(), goals, session.interp,
                   free_space=world_file is not None, name=name, comment=comment, encoding=encoding, costs=costs,
                   vocabulary=session.domain.vocabulary)

@@ -247,6 +247,10 @@ class _FloorPlan:
                 self.keys.setdefault(k[0], set()).add(k)
                 if f in self.facts:
                     self.given[k] = f
+        # A value the domain's operators ask for or give is one of its constants, though no
+        # operator adds it: (LOCK d LOCKED), which only a precondition names.
+        for vs in self.values.values():
+            self.objects |= vs
 
     def check(self, listed: List[Any]) -> None:
         """Raise WorldError at the first listed fact that contradicts the floor plan, its domain or another fact."""
