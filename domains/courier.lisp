@@ -16,6 +16,7 @@
 ;;;         (LOCK d LOCKED|UNLOCKED)           the doorway's lock (4)
 ;;;         (AT x r)                           the courier, a package or a key is in room r
 ;;;         (HOLDING x)                        the courier carries x (3)
+;;         (SECURE d)                         doorway d is usually kept locked (5)
 
 ;; LINKAGE-ASSUMPTION and FILE-DOMINANCE-ASSUMPTION (LOAD looks in lib/ last).
 (LOAD "assumptions.lisp")
@@ -108,6 +109,7 @@
 (ADD '(IF-NEEDED RANK-TYPE (TYPE ? ?) 5) 'RANK)
 (ADD '(IF-NEEDED RANK-JOINS (JOINS ? ? ?) 5) 'RANK)
 (ADD '(IF-NEEDED RANK-FITS (FITS ? ?) 5) 'RANK)
+(ADD '(IF-NEEDED RANK-SECURE (SECURE ?) 5) 'RANK)
 (ADD '(IF-NEEDED RANK-LOCK (LOCK ? ?) 4) 'RANK)
 (ADD '(IF-NEEDED RANK-AT-COURIER (AT COURIER ?) 2) 'RANK)
 (ADD '(IF-NEEDED RANK-AT (AT ? ?) 4) 'RANK)
@@ -156,10 +158,12 @@
 ;;; Assumption programs
 ;;; ==================================================================
 
-;; A-PASS: a doorway of unknown lock the courier must pass is assumed unlocked; if it
-;; proves locked, the executor deals with it when the courier sees it.
+;; A-PASS: a doorway of unknown lock the courier must pass is assumed unlocked, unless it
+;; is a SECURE one (a way through it is left to a shortcut); if it proves locked, the
+;; executor deals with it when the courier sees it.
 (ADD '(IF-NEEDED A-PASS (LOCK ?AD UNLOCKED)
         (AND (EQ (GET FRAME 'OPERATOR) 'TO-MOVE)
+             (NOT (HERE '(SECURE =?AD) INITIAL))
              (NOT (HERE '(LOCK =?AD ?) PRESENT))
              (NOT (HERE '(LOCK =?AD ?) INITIAL))
              (LIST (CGEN 'A) 'LOGIC FRAME)))

@@ -117,3 +117,26 @@ def test_export_pddl_writes_the_courier_and_pyperplan_solves_it(tmp_path):
     assert plans["problem.pddl"] == ["(to-pickup pkg1 ra)", "(to-move rd dad ra)", "(to-move rc dcd rd)",
                                      "(to-putdown pkg1 rc)"]
     assert len(plans["problem-free-space.pddl"]) == 4
+
+
+# ---------------------------------------------------------------------------
+# Shortcuts: the corridor's secure doorway
+# ---------------------------------------------------------------------------
+
+
+CORRIDOR = [str(DOMAINS / "courier.lisp"), str(DOMAINS / "courier" / "corridor.lisp")]
+
+
+def test_local_world_after_the_last_entry_of_a_frame_is_the_world_before_its_action():
+    """A shortcut's observation point may be the last entry of its frame, as (AT COURIER RA) is
+    in MOVE's: the world just after it holds what the plan did before, not the whole plan."""
+    from interpreter.planner.session import Session
+    from interpreter.planner.plan import walk_entries
+    s = Session(CORRIDOR)
+    (alt,) = s.plan_goal(read_all("(AT PKG1 RD)")[0])
+    (pcs,) = {p for (p, _, _) in walk_entries(alt.root) if p.op.name == "TO-MOVE"
+              and to_string(instantiate(p.entries[-1].cond, p.bindings)) == "(AT COURIER RA)"}
+    ctx, added = s.planner.local_world(alt, pcs, len(pcs.entries))
+    places = sorted(to_string(f) for f in ctx.facts() if to_string(f).startswith("(AT COURIER"))
+    assert places == ["(AT COURIER RA)"]      # not RD, where the whole plan leaves it
+    assert "(HOLDING PKG1)" in {to_string(f) for f in added}

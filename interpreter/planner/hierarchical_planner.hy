@@ -490,6 +490,8 @@
         (= e.kind ASSUMPTION)
         (do (setv c (instantiate e.cond p.bindings))
             (when (.ground? self c) (.add-assumed self ctx added c)))))
+    ;; A stop point just after the frame's last entry is before the frame's own action.
+    (when (is p stop-pcs) (return True))
     (.apply-effects self node.ex ctx added)
     False)
 
