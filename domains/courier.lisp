@@ -184,6 +184,10 @@
 ;; DOMINANCE for every precondition, tried after the programs above.
 (FILE-DOMINANCE-ASSUMPTION)
 
+;; A doorway assumed unlocked and found locked: unlock it, or find another way to where the
+;; courier was going, whichever takes fewer actions.
+(ADD '(IF-NEEDED ON-LOCKED (LOCK ? UNLOCKED) CHEAPER) 'FALSE-ASSUMPTION)
+
 ;;; ==================================================================
 ;;; The declaration: the words the general code reads (docs/domains.md)
 ;;; ==================================================================

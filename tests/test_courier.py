@@ -140,3 +140,25 @@ def test_local_world_after_the_last_entry_of_a_frame_is_the_world_before_its_act
     places = sorted(to_string(f) for f in ctx.facts() if to_string(f).startswith("(AT COURIER"))
     assert places == ["(AT COURIER RA)"]      # not RD, where the whole plan leaves it
     assert "(HOLDING PKG1)" in {to_string(f) for f in added}
+
+
+# ---------------------------------------------------------------------------
+# A false assumption: made true, or its frame's goal planned again (FALSE-ASSUMPTION)
+# ---------------------------------------------------------------------------
+
+
+def test_false_assumption_methods_say_what_the_executor_does():
+    s = session("(ADD '(IF-NEEDED ON-DAB (LOCK DAB LOCKED) REPLAN) 'FALSE-ASSUMPTION)")
+    d = s.domain
+    assert d.on_false(read_all("(LOCK DAB LOCKED)")[0]) == "REPLAN"
+    assert d.on_false(read_all("(LOCK DBC UNLOCKED)")[0]) == "CHEAPER"     # the courier's own method
+    assert d.on_false(read_all("(AT COURIER RB)")[0]) == "MAKE-TRUE"      # no method: the thesis's
+
+
+def test_a_false_assumption_method_of_another_answer_is_a_positioned_error():
+    from interpreter.lisp.errors import LispRuntimeError
+    s = session("\n(ADD '(IF-NEEDED ON-ANY (LOCK ? LOCKED) MAYBE) 'FALSE-ASSUMPTION)")
+    with pytest.raises(LispRuntimeError, match="FALSE-ASSUMPTION method ON-ANY gives MAYBE: it must be "
+                                               "MAKE-TRUE, REPLAN or CHEAPER") as err:
+        s.domain.on_false(read_all("(LOCK DAB LOCKED)")[0])
+    assert err.value.pos is not None

@@ -6,7 +6,7 @@
 ;;; lacks facts the robot cannot see from here, looking.hy goes where they can be.
 
 (import interpreter.planner.lisp [lisp-items]
-        interpreter.planner.plan [SUB SHORTCUT executes-ex]
+        interpreter.planner.plan [SUB SHORTCUT ASSUMPTION executes executes-ex]
         interpreter.planner.hierarchical_planner [Planner]
         interpreter.conniver.matcher [instantiate has-vars is-ground]
         interpreter.lisp.errors [HairryError PlanningError]
@@ -109,8 +109,9 @@
            (when (is-not g.node node) (raise)))
          (finally (.pop self.nodes))))
 
-  (defn plan-for-false [self c depth]
+  (defn plan-for-false [self c depth [ahead None]]
     "A condition found false: plan for it, unless a goal it serves has come to hold meanwhile."
+    ;; ahead: for an assumption, the actions of its frame's plan still to run
     ;; E.g. a door to be closed, its state assumed (6.4.2), is seen closed already:
     ;; the PROG whose goal holds is dropped (chapter 8), outermost first.
     (for [node self.nodes]
@@ -118,21 +119,44 @@
         (when (.session.trace.on? self 1)
           (.say self.session.trace 1 "EXECUTOR" f"{node.name} {(.show self node.goal)} HOLDS NOW: ABANDONED"))
         (raise (GoalHolds node))))
-    (.achieve self c depth))
+    (if (is ahead None) (.achieve self c depth) (.false-assumption self c depth ahead)))
+
+  (defn false-assumption [self c depth ahead]
+    "An assumption found false: make it true, or plan the goal its frame serves again, as the domain says."
+    ;; Not in the thesis, which always makes it true: the domain's FALSE-ASSUMPTION
+    ;; methods say MAKE-TRUE, REPLAN, or CHEAPER (the plan of fewer actions).
+    (setv node (get self.nodes -1) how (.session.domain.on-false self c))
+    (when (= how "CHEAPER")
+      (setv make (.plan-for self c) again (.plan-for self node.goal)
+            how (cond (is again.alts None) "MAKE-TRUE"
+                      (is make.alts None) "REPLAN"
+                      (< (len (executes (. (get again.alts 0) root)))
+                         (+ (len (executes (. (get make.alts 0) root))) ahead)) "REPLAN"
+                      True "MAKE-TRUE")))
+    (when (.session.trace.on? self 1)
+      (.say self.session.trace 1 "EXECUTOR" f"ASSUMPTION {(.show self c)} FALSE: {how}"))
+    (when (= how "MAKE-TRUE") (return (.achieve self c depth)))
+    (.achieve self node.goal depth)
+    (raise (GoalHolds node)))
 
   (defn execute-ex [self ex depth]
     "Run an EXECUTE frame: its preconditions in order, then its action."
-    (setv pcs ex.pcs deferred [])
-    (for [e (list pcs.entries)]
+    (setv pcs ex.pcs deferred [] entries (list pcs.entries))
+    (for [#(k e) (enumerate entries)]
       (.settle self deferred depth)
       (cond (= e.kind SUB) (.execute-node self e.sub depth)
             (= e.kind SHORTCUT) (.consider-shortcut self e)
-            True (.check-entry self (instantiate e.cond pcs.bindings) deferred depth)))
+            True (.check-entry self (instantiate e.cond pcs.bindings) deferred depth
+                               ;; an assumption's actions still ahead: the sub-plans after it, the action
+                               (when (= e.kind ASSUMPTION)
+                                 (+ 1 (sum (gfor x (cut entries (+ k 1) None) :if (= x.kind SUB)
+                                             (len (executes x.sub)))))))))
     (.settle self deferred depth)
     (.perform self ex depth))
 
-  (defn check-entry [self c deferred depth]
+  (defn check-entry [self c deferred depth [ahead None]]
     "A FACT or ASSUMPTION: go on if c holds, plan for it if not, wait if it is unknown."
+    ;; ahead: for an ASSUMPTION, the actions of its frame still to run (plan-for-false).
     ;; A pattern (an unbound variable) is left to the action's own check.
     (when (has-vars c) (return))
     (setv k (.known self c))
@@ -140,9 +164,9 @@
       (setv k (.known self c)))
     (.trace-condition self "CONDITION" c k)
     (cond (= k "TRUE") (.count-satisfied self depth)
-          (= k "FALSE") (.plan-for-false self c depth)
+          (= k "FALSE") (.plan-for-false self c depth ahead)
           ;; Unknown and not visible here: decide once it is seen, or at the action.
-          True (.append deferred c)))
+          True (.append deferred #(c ahead))))
 
   (defn consider-shortcut [self e]
     "An IF element: take the shortcut when its condition is seen true."
@@ -155,12 +179,12 @@
 
   (defn settle [self deferred depth]
     "Deal with each deferred condition whose truth has become known since."
-    (for [c (list deferred)]
-      (setv k (.known self c))
+    (for [d (list deferred)]
+      (setv #(c ahead) d k (.known self c))
       (when (!= k "UNKNOWN")
         (.trace-condition self "DEFERRED CONDITION" c k)
-        (.remove deferred c)
-        (if (= k "TRUE") (.count-satisfied self depth) (.plan-for-false self c depth)))))
+        (.remove deferred d)
+        (if (= k "TRUE") (.count-satisfied self depth) (.plan-for-false self c depth ahead)))))
 
   (defn trace-condition [self what c k]
     "Trace (level 2) a condition checked in the real-world model and its truth there."
