@@ -162,3 +162,17 @@ def test_a_false_assumption_method_of_another_answer_is_a_positioned_error():
                                                "MAKE-TRUE, REPLAN or CHEAPER") as err:
         s.domain.on_false(read_all("(LOCK DAB LOCKED)")[0])
     assert err.value.pos is not None
+
+
+# ---------------------------------------------------------------------------
+# The key whose room is unknown
+# ---------------------------------------------------------------------------
+
+
+@pytest.mark.xfail(strict=True, reason="a thing whose place is unknown is not searched for: the planner finds no "
+                                       "plan for (AT KEY1 ?RX), which depends on facts not yet known")
+def test_plan_searches_for_the_key_whose_room_is_unknown():
+    from interpreter.planner.session import Session
+    s = Session([str(DOMAINS / "courier.lisp"), str(DOMAINS / "courier" / "lost-key.lisp")])
+    alts = s.plan_goal(read_all("(AT PKG1 RC)")[0])
+    assert any("(PICKUP KEY1)" in actions(a) and "(UNLOCK DBC KEY1)" in actions(a) for a in alts)
