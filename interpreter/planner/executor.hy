@@ -125,7 +125,8 @@
     "An assumption found false: make it true, or plan the goal its frame serves again, as the domain says."
     ;; Not in the thesis, which always makes it true: the domain's FALSE-ASSUMPTION
     ;; methods say MAKE-TRUE, REPLAN, or CHEAPER (the plan of fewer actions).
-    (setv node (get self.nodes -1) how (.session.domain.on-false self c))
+    (setv node (get self.nodes -1)
+          how (if self.session.policy.weigh-false-assumptions (.session.domain.on-false self c) "MAKE-TRUE"))
     (when (= how "CHEAPER")
       (setv make (.plan-for self c) again (.plan-for self node.goal)
             how (cond (is again.alts None) "MAKE-TRUE"

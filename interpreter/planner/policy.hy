@@ -101,6 +101,9 @@
     (Field "forbid_unmakeable_assumptions" True False
            "an assumption known false that no plan can make true is not made again"
            "An assumption that cannot be made good is not made again")
+    (Field "weigh_false_assumptions" True False
+           "an assumption found false is made true or its frame's goal planned again, as the domain's FALSE-ASSUMPTION methods say (off: always made true)"
+           "A false assumption is handled as the domain says")
     (Field "link_rounds" 3 3
            "linking rounds a main goal may take, replanned once for a link"
            "Bounded linking" "bound")
