@@ -131,9 +131,11 @@ def test_local_world_after_the_last_entry_of_a_frame_is_the_world_before_its_act
     """A shortcut's observation point may be the last entry of its frame, as (AT COURIER RA) is
     in MOVE's: the world just after it holds what the plan did before, not the whole plan."""
     from interpreter.planner.session import Session
-    from interpreter.planner.plan import walk_entries
+    from interpreter.planner.plan import walk_entries, SHORTCUT
     s = Session(CORRIDOR)
     (alt,) = s.plan_goal(read_all("(AT PKG1 RD)")[0])
+    for (p, _, _) in walk_entries(alt.root):   # as the frame was when its shortcut was planned
+        p.entries = [e for e in p.entries if e.kind != SHORTCUT]
     (pcs,) = {p for (p, _, _) in walk_entries(alt.root) if p.op.name == "TO-MOVE"
               and to_string(instantiate(p.entries[-1].cond, p.bindings)) == "(AT COURIER RA)"}
     ctx, added = s.planner.local_world(alt, pcs, len(pcs.entries))
@@ -176,3 +178,55 @@ def test_plan_searches_for_the_key_whose_room_is_unknown():
     s = Session([str(DOMAINS / "courier.lisp"), str(DOMAINS / "courier" / "lost-key.lisp")])
     alts = s.plan_goal(read_all("(AT PKG1 RC)")[0])
     assert any("(PICKUP KEY1)" in actions(a) and "(UNLOCK DBC KEY1)" in actions(a) for a in alts)
+
+
+# ---------------------------------------------------------------------------
+# Whole runs (hairry solve)
+# ---------------------------------------------------------------------------
+
+
+def run(floor, world, goal, **changes):
+    """A solve of goal on a courier floor plan against a world: (RunResult, transcript)."""
+    import io
+    from interpreter.cli.solve import solve
+    from interpreter.planner.policy import Policy
+    out = io.StringIO()
+    r = solve([goal], [str(DOMAINS / "courier.lisp"), str(DOMAINS / "courier" / floor)],
+              str(WORLDS / world), out=out, policy=Policy().changed(**changes))
+    return r, out.getvalue()
+
+
+def review(r):
+    return [to_string(a) for a in r.run.review]
+
+
+@pytest.mark.slow
+def test_solve_asks_in_the_couriers_words_and_goes_round_a_locked_doorway():
+    r, text = run("ring.lisp", "dab-locked.lisp", "(AT PKG1 RC)")
+    assert "COURIER IS IN RA\nIS (LOCK DAB UNLOCKED) ?\n>>> no\n(LOCK DAB LOCKED)\n" in text
+    assert review(r) == ["(PICKUP PKG1)", "(MOVE DAD RD)", "(MOVE DCD RC)", "(PUTDOWN PKG1)"]
+    assert "HAIRRY" not in text and "INROOM" not in text
+
+
+@pytest.mark.slow
+def test_a_doorway_found_locked_is_gone_round_when_that_is_cheaper_than_unlocking_it():
+    """DBC, seen locked from RB: its key lies in RD, so the courier goes round by RA and RD
+    (6 actions) instead of fetching the key and unlocking DBC (the thesis's way, 8)."""
+    r, _ = run("ring.lisp", "dbc-locked.lisp", "(AT PKG1 RC)")
+    assert review(r) == ["(PICKUP PKG1)", "(MOVE DAB RB)", "(MOVE DAB RA)", "(MOVE DAD RD)", "(MOVE DCD RC)",
+                         "(PUTDOWN PKG1)"]
+    thesis, _ = run("ring.lisp", "dbc-locked.lisp", "(AT PKG1 RC)", weigh_false_assumptions=False)
+    assert "(UNLOCK DBC KEY1)" in review(thesis) and len(review(thesis)) == 8
+
+
+@pytest.mark.slow
+def test_solve_takes_the_shortcut_through_the_secure_doorway_seen_unlocked():
+    from interpreter.planner.plan import walk_entries, SHORTCUT
+    from interpreter.planner.session import Session
+    s = Session(CORRIDOR)
+    (alt,) = s.plan_goal(read_all("(AT PKG1 RD)")[0])
+    (sc,) = [e for (_, _, e) in walk_entries(alt.root) if e.kind == SHORTCUT]
+    assert to_string(sc.cond) == "(LOCK DAD UNLOCKED)" and sc.saving == 2   # 1 move for 3
+    r, text = run("corridor.lisp", "all-unlocked.lisp", "(AT PKG1 RD)")
+    assert review(r) == ["(PICKUP PKG1)", "(MOVE DAD RD)", "(PUTDOWN PKG1)"]
+    assert "SHORTCUTS TAKEN: 1" in text

@@ -122,23 +122,44 @@
     (if (is ahead None) (.achieve self c depth) (.false-assumption self c depth ahead)))
 
   (defn false-assumption [self c depth ahead]
-    "An assumption found false: make it true, or plan the goal its frame serves again, as the domain says."
+    "An assumption found false: make it true, or plan again the goal of a frame enclosing it, as the domain says."
     ;; Not in the thesis, which always makes it true: the domain's FALSE-ASSUMPTION
-    ;; methods say MAKE-TRUE, REPLAN, or CHEAPER (the plan of fewer actions).
-    (setv node (get self.nodes -1)
-          how (if self.session.policy.weigh-false-assumptions (.session.domain.on-false self c) "MAKE-TRUE"))
-    (when (= how "CHEAPER")
-      (setv make (.plan-for self c) again (.plan-for self node.goal)
-            how (cond (is again.alts None) "MAKE-TRUE"
-                      (is make.alts None) "REPLAN"
-                      (< (len (executes (. (get again.alts 0) root)))
-                         (+ (len (executes (. (get make.alts 0) root))) ahead)) "REPLAN"
-                      True "MAKE-TRUE")))
-    (when (.session.trace.on? self 1)
-      (.say self.session.trace 1 "EXECUTOR" f"ASSUMPTION {(.show self c)} FALSE: {how}"))
+    ;; methods say MAKE-TRUE, REPLAN, or CHEAPER.  A goal planned again is the one, of the
+    ;; frames of this plan that enclose the assumption, whose new plan and what is left
+    ;; above it take the fewest actions; CHEAPER weighs making c true among them.
+    (setv how (if self.session.policy.weigh-false-assumptions (.session.domain.on-false self c) "MAKE-TRUE"))
     (when (= how "MAKE-TRUE") (return (.achieve self c depth)))
+    (setv frames (.enclosing self) options [])
+    (when (= how "CHEAPER")
+      (setv make (.plan-for self c))
+      (when make.alts
+        (.append options #((+ (len (executes (. (get make.alts 0) root))) ahead (get (get frames 0) 1)) None))))
+    (for [#(node above) frames]
+      (setv again (.plan-for self node.goal))
+      (when again.alts
+        (.append options #((+ (len (executes (. (get again.alts 0) root))) above) node))))
+    ;; Ties go to making it true, then to the innermost frame.
+    (setv node (if options (get (min options :key (fn [o] (get o 0))) 1) None))
+    (when (.session.trace.on? self 1)
+      (.say self.session.trace 1 "EXECUTOR"
+            (+ f"ASSUMPTION {(.show self c)} FALSE: "
+               (if node f"{node.name} {(.show self node.goal)} PLANNED AGAIN" "MADE TRUE"))))
+    (when (is node None) (return (.achieve self c depth)))
     (.achieve self node.goal depth)
     (raise (GoalHolds node)))
+
+  (defn enclosing [self]
+    "The frames of the running plan from the innermost out: (node, actions its enclosing frames have left after it)."
+    ;; Up to the plan's root: a plan made during execution is no sub-plan of the frame it serves.
+    (setv chain [(get self.nodes -1)] rest [])
+    (for [node (cut self.nodes -2 None -1)]
+      (setv subs (lfor e node.ex.pcs.entries :if (= e.kind SUB) e.sub)
+            k (next (gfor #(i x) (enumerate subs) :if (is x (get chain -1)) i) None))
+      (when (is k None) (break))
+      (.append rest (+ 1 (sum (gfor x (cut subs (+ k 1) None) (len (executes x))))))
+      (.append chain node))
+    ;; rest[j]: the actions chain[j+1] has left once chain[j]'s goal holds
+    (lfor #(i node) (enumerate chain) #(node (sum (cut rest i None)))))
 
   (defn execute-ex [self ex depth]
     "Run an EXECUTE frame: its preconditions in order, then its action."
