@@ -230,3 +230,16 @@ def test_solve_takes_the_shortcut_through_the_secure_doorway_seen_unlocked():
     r, text = run("corridor.lisp", "all-unlocked.lisp", "(AT PKG1 RD)")
     assert review(r) == ["(PICKUP PKG1)", "(MOVE DAD RD)", "(PUTDOWN PKG1)"]
     assert "SHORTCUTS TAKEN: 1" in text
+
+
+@pytest.mark.slow
+def test_draw_floor_numbers_the_couriers_moves_of_a_run(tmp_path):
+    import xml.etree.ElementTree as ET
+    from interpreter.cli.draw import draw_floor
+    _, text = run("ring.lisp", "dbc-locked.lisp", "(AT PKG1 RC)")
+    path = tmp_path / "run.transcript"
+    path.write_text(text)
+    root = ET.fromstring(draw_floor(domain=COURIER, world=str(WORLDS / "dbc-locked.lisp"), run=str(path)).svg().encode())
+    steps = [(g.get("data-action"), g.get("data-door"), g.get("data-to"))
+             for g in root.iter("{http://www.w3.org/2000/svg}g") if g.get("class") == "step"]
+    assert steps == [("2", "DAB", "RB"), ("3", "DAB", "RA"), ("4", "DAD", "RD"), ("5", "DCD", "RC")]
