@@ -379,6 +379,24 @@
 (ADD '(IF-NEEDED ORDER-NBD (NEXTTO (!R ?OB BOX?) (!R ?OD DOOR?)) 0) 'GOAL-ORDER)
 
 ;;; ==================================================================
+;;; The planning environment as Appendix III's programs read it
+;;; ==================================================================
+;;; WHERE-IS (the places the place predicate gives a thing), PASSABLE-CONNECTION? and
+;;; PROTECTIONS are the planner's primitives, which read the declaration at the end of
+;;; this file; the thesis's names for what is boxes-and-rooms only are defined here.
+
+;; OPEN-DOOR-X?, Appendix III: a door of ROOM other than DOOR that is known to be open, or NIL.
+(DEFUN OPEN-DOOR-X? (ROOM DOOR &OPTIONAL FRAME)
+  (PASSABLE-CONNECTION? ROOM DOOR FRAME))
+
+;; PROTECTED-NEXTTO?, Appendix III: a protected (NEXTTO ...) condition naming BOX, as
+;; (condition LEVEL), or NIL.
+(DEFUN PROTECTED-NEXTTO? (BOX)
+  (DO ((PS (PROTECTIONS) (CDR PS)))
+      ((NULL PS) NIL)
+    (AND (EQ (CAAAR PS) 'NEXTTO) (MEMQ BOX (CDAAR PS)) (RETURN (CAR PS)))))
+
+;;; ==================================================================
 ;;; Assumption programs (section 6.4; Appendix III's ASSUMPTION-S-B etc.)
 ;;; ==================================================================
 ;;; Filed under ASSUMPTION; each runs with FRAME bound to the PCS frame whose

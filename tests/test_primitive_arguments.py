@@ -64,7 +64,7 @@ def planner_primitives():
 def test_a_session_adds_the_planner_primitives(planner_primitives):
     added, _ = planner_primitives
     assert {"LINKAID", "DOMINATED?", "FIRST-ACTION?", "KNOWN-FALSE?", "WHERE-IS", "PLANNING-PHASE",
-            "OPEN-DOOR-X?", "PROTECTED-NEXTTO?", "PROTECTED?"} <= {n for n, _ in added}
+            "PASSABLE-CONNECTION?", "PROTECTIONS", "PROTECTED?"} <= {n for n, _ in added}
 
 
 def test_planner_primitives_outside_a_planning(planner_primitives):
@@ -84,6 +84,7 @@ def test_planner_primitives_outside_a_planning(planner_primitives):
     ("(DOMINATED? 1 2)", "2 is not a frame"),
     ("(DOMINATED? '(INROOM BOX1 R1) NIL)", "only while a plan is being made"),
     ("(WHERE-IS 'BOX1 '(NOT A FRAME))", "is not a frame"),
+    ("(PASSABLE-CONNECTION? 'R1 'D1-2 '(NOT A FRAME))", "is not a frame"),
 ])
 def test_planner_primitive_errors_are_positioned(src, fragment):
     from interpreter.lisp.errors import LispRuntimeError

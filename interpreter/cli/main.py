@@ -39,7 +39,7 @@ def build_parser() -> argparse.ArgumentParser:
     """The argument parser with one subparser per command of COMMANDS."""
     parser = argparse.ArgumentParser(
         prog="hairry",
-        description="Weissman's 1976 planner (HAIRRY-REASONER) and its CONNIVER-style Lisp.",
+        description="Weissman's 1976 planner and its CONNIVER-style Lisp.",
     )
     add_lisp_limits(parser)
     # `hairry` alone is the planning REPL, so it takes the REPL's options too.

@@ -12,13 +12,13 @@ from interpreter.lisp.reader import read_all
 
 
 def _configure(p: argparse.ArgumentParser) -> None:
-    p.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, e.g. '(INROOM BOX6 R16)'")
+    p.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, a list such as '(INROOM BOX6 R16)' in the default domain")
     add_domain_option(p)
     p.add_argument("--reasons", action="store_true", help="also print each plan's reasons")
     p.add_argument("--why", action="append", metavar="FRAME", default=[],
                    help="say which goal a step serves, up to the main goal; FRAME is a frame name "
                         "(EXECUTE24, PC22, A43, ...) or an action, e.g. 'PUSHTHRUDR BOX6 D12-13 R13' "
-                        "(repeatable)")
+                        "in the default domain (repeatable)")
     p.add_argument("--rests-on", action="append", metavar="FRAME", default=[],
                    help="list the assumptions a step depends on, with their types and LINKAIDs (repeatable)")
     p.add_argument("--unknowns", action="store_true",
@@ -42,7 +42,7 @@ def parse_goals(texts):
     for n, text in enumerate(texts, 1):
         data = read_all(text, f"<goal {n}>")
         if len(data) != 1:
-            raise PlanningError(f"goal {n} must be exactly one list, such as (INROOM BOX6 R16); got {text!r}")
+            raise PlanningError(f"goal {n} must be exactly one list, such as (PREDICATE OBJECT ...); got {text!r}")
         check_goal_size(data[0])
         goals.append(data[0])
     return goals

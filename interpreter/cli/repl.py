@@ -32,7 +32,8 @@ COMMAND_PROMPT = "hairry> "
 GO = "go"
 
 HELP = """\
-At >>> type the goals, one form each, e.g. (INROOM BOX3 R5); a form may span lines.
+At >>> type the goals, one form each; a form may span lines.
+  A goal of the default domain: (INROOM BOX3 R5).
   go or Ctrl-D ends the list and starts the run; a bad goal is reported and left out.
   The robot's questions are answered at >>> with yes or no.
 Commands at hairry>:
@@ -393,7 +394,7 @@ class PlanningRepl(Repl):
             return
         if not words:
             self.complain(f"usage: {what} STEP -- a frame name (EXECUTE24, PC22, A43, ...) "
-                          "or an action (PUSHTHRUDR BOX6 D12-13 R13)")
+                          "or an action, written as the review prints it")
             return
         if not run.mgs:
             self.say("the last run planned no main goal")

@@ -51,7 +51,7 @@ def _common(p: argparse.ArgumentParser) -> None:
 
 
 def _configure_solve(p: argparse.ArgumentParser) -> None:
-    p.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, e.g. '(INROOM BOX3 R5)'")
+    p.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, e.g. '(INROOM BOX3 R5)' in the default domain")
     add_domain_option(p)
     source = p.add_mutually_exclusive_group()
     source.add_argument("--world", metavar="FILE", help="answer from the real world in this world file")

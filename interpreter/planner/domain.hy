@@ -94,9 +94,11 @@
     (setv agents (.of self "AGENT"))
     (when (> (len agents) 1)
       (raise (declaration-error (get agents 1) "a domain declares one agent")))
-    (setv self.agent None self.place-predicate None self.place-index None)
+    (setv self.agent None self.place-predicate None self.place-index None
+          self.agent-pattern None self.agent-index None)
     (when agents
       (setv d (get agents 0)
+            self.agent-pattern d.pattern
             self.place-predicate (fact-head d)
             self.place-index (role-index d "PLACE"))
       (setv names (lfor #(i x) (enumerate (lisp-items (cdr d.pattern)))
@@ -149,7 +151,14 @@
   (defn agent-at [self place]
     "The fact that puts the agent at place, e.g. (INROOM HAIRRY-REASONER R4); None if no agent is declared."
     (when (is-not self.agent None)
-      (instantiate (. (get (.of self "AGENT") 0) pattern) {(S "PLACE") place})))
+      (instantiate self.agent-pattern {(S "PLACE") place})))
+
+  (defn thing-at [self thing place]
+    "The fact of the place predicate that puts thing (the agent or another) at place; None if no agent is declared."
+    (when (is-not self.agent None)
+      (setv items (list (lisp-items self.agent-pattern)))
+      (setv (get items self.agent-index) thing (get items self.place-index) place)
+      (lisp-list #* items)))
 
   (defn agent-place [self fact]
     "The place a fact puts the agent at, or None when it is no such fact."

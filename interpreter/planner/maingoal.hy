@@ -11,8 +11,6 @@
         interpreter.lisp.errors [PlanningError]
         interpreter.lisp.printer [to-string])
 
-(setv ROBOT "HAIRRY-REASONER")
-
 (defclass MainGoal []
   "One main goal of a run: its MG frame name, its plan's subplans and its state."
   (defn __init__ [self name goal alts]
@@ -162,9 +160,9 @@
     "The objects a goal is about, other than the robot: those the initial model gives a TYPE."
     ;; A value such as CLOSED in (STATE D1-3 CLOSED) names no object: two doors'
     ;; states are about different doors (Appendix I types every box, door and room).
-    (setv initial (.session.initial self))
+    (setv initial (.session.initial self) agent (.session.domain.agent self))
     (lfor x (lisp-items (cdr goal))
-          :if (and (isinstance x Symbol) (!= x ROBOT)
+          :if (and (isinstance x Symbol) (!= x agent)
                    (.session.interp.db.here-item self (lisp-list (S "TYPE") x (S "?")) initial))
           x))
 

@@ -88,7 +88,7 @@
     "Ask IS c ? in the thesis's words, and incorporate the answer the model allows."
     (setv room (.session.robot-room self) key (to-string c) line (question c))
     (.add self.asked c)
-    (.say self.transcript f"HAIRRY-REASONER IN ROOM {room}")
+    (.say self.transcript (.session.domain.say-where self room))
     (.say self.transcript line)
     ;; An answer contradicting the model is refused before anything is learned from it;
     ;; the source asks again (a person, a script) or stops the run (the world).
@@ -113,7 +113,7 @@
     "The refusal of the answer yes (True) or no to IS c ?, or None when the model allows it."
     (setv seen (.seen-against self c yes))
     (when (is-not seen None)
-      (+ "THAT CONTRADICTS WHAT HAIRRY-REASONER HAS SEEN: " (to-string seen))))
+      (+ f"THAT CONTRADICTS WHAT {(to-string (.session.domain.agent self))} HAS SEEN: " (to-string seen))))
 
   (defn seen-against [self c yes]
     "What the real-world model holds that the answer contradicts, or None."

@@ -130,20 +130,24 @@
       (.remove initial f))
     (.add initial (lisp-list (S "NOT") pattern)))
 
+  ;; The agent and its place are the domain's declared words (docs/domains.md, AGENT):
+  ;; the methods keep the planner's word, the robot.
+
   (defn robot-room [self]
-    "The room HAIRRY-REASONER is in, by the real-world model."
-    (setv hits (.interp.db.getall self (.robot-in self (S "?R")) (.initial self)))
-    (when hits (get (get (get hits 0) 1) (S "R"))))
+    "The place the domain's agent is at, by the real-world model; None if the model places it nowhere."
+    (setv c (.robot-in self (S "?PLACE")))
+    (when (is c None) (return None))
+    (setv hits (.interp.db.getall self c (.initial self)))
+    (when hits (get (get (get hits 0) 1) (S "PLACE"))))
 
   (defn robot-in [self room]
-    "The condition that puts the robot in room: (INROOM HAIRRY-REASONER room)."
-    (lisp-list (S "INROOM") (S "HAIRRY-REASONER") room))
+    "The condition that puts the agent at room, as the domain declares it; None if it declares no agent."
+    (.domain.agent-at self room))
 
   (defn robot-at? [self c rooms]
-    "True when condition c puts the robot in one of rooms (names as strings)."
-    (setv items (lisp-items c))
-    (and (= (len items) 3) (= (get items 0) "INROOM") (= (get items 1) "HAIRRY-REASONER")
-         (in (str (get items 2)) rooms)))
+    "True when condition c puts the agent at one of rooms (names as strings)."
+    (setv place (.domain.agent-place self c))
+    (and (is-not place None) (in (str place) rooms)))
 
   (defn cgen [self prefix]
     "A new frame name from the shared counter (MG1, EX4, LINK357, ...)."
@@ -166,6 +170,8 @@
 
   (defn install-primitives [self]
     "Register PROTECTED?, WHERE-IS, LINKAID and the other planner primitives."
+    ;; Those that read facts of the domain (WHERE-IS, PASSABLE-CONNECTION?) find them by its
+    ;; declaration; the thesis's boxes-only ones are Lisp in domains/boxes-and-rooms.lisp.
     ;; Each checks its arguments first (-frame-arg, -list-arg) and those that work on the
     ;; condition being satisfied ask for it with -current: called from a domain's Lisp at
     ;; the wrong time or with the wrong data, they give a Lisp error, not a Python one.
@@ -176,9 +182,9 @@
                    (-list-arg "LINKAID" prefix) (-list-arg "LINKAID" doors) (-frame-arg i "LINKAID" frame)
                    (.current self "LINKAID")
                    (.linkaid self prefix c doors atype frame aname)) #(6 6))
-    (d "OPEN-DOOR-X?" (fn [i room door [frame None]] (-frame-arg i "OPEN-DOOR-X?" frame)
-                        (.open-door self room door)) #(2 3))
-    (d "PROTECTED-NEXTTO?" (fn [i box] (.protected-nextto? self box)) #(1 1))
+    (d "PASSABLE-CONNECTION?" (fn [i place via [frame None]] (-frame-arg i "PASSABLE-CONNECTION?" frame)
+                                (.passable-connection self place via)) #(2 3))
+    (d "PROTECTIONS" (fn [i] (from-iter self.protected)) #(0 0))
     (d "DOMINATED?" (fn [i c frame] (-frame-arg i "DOMINATED?" frame) (.current self "DOMINATED?")
                       (.dominated? self c)) #(2 2))
     (d "FIRST-ACTION?" (fn [i frame] (-frame-arg i "FIRST-ACTION?" frame) (.current self "FIRST-ACTION?")
@@ -199,25 +205,21 @@
       (when (equal (car p) c) (return p)))
     None)
 
-  (defn protected-nextto? [self box]
-    "A protected NEXTTO condition naming box, or NIL."
-    (for [p self.protected]
-      (setv c (car p))
-      (when (and (= (car c) "NEXTTO") (in box (lisp-items (cdr c)))) (return p)))
-    None)
+  (defn where-is [self thing]
+    "The places where thing is before the plan being made, by the real-world model's place facts."
+    (setv c (.domain.vocabulary.thing-at self thing (S "?PLACE")))
+    (when (is c None) (return None))
+    (from-iter (lfor #(f b) (.interp.db.getall self c (.initial self)) (get b (S "PLACE")))))
 
-  (defn where-is [self box]
-    "The rooms where box is before the plan being made: the real world model's."
-    (from-iter (lfor #(f b) (.interp.db.getall self (lisp-list (S "INROOM") box (S "?R")) (.initial self))
-                     (get b (S "R")))))
-
-  (defn open-door [self room door]
-    "A door of room, other than door, known to be open; NIL if none."
-    (for [#(f b) (.interp.db.getall self (lisp-list (S "CONNECTS") (S "?D") room (S "?")) (.initial self))]
-      (setv d (get b (S "D")))
-      (when (and (!= d door)
-                 (.interp.db.here-item self (lisp-list (S "STATE") d (S "OPEN")) (.initial self)))
-        (return d)))
+  (defn passable-connection [self place via]
+    "A connection of place, other than via, that the real-world model says can be passed; NIL if none."
+    (setv vocab self.domain.vocabulary initial (.initial self))
+    (for [d (.of vocab "CONNECTION")]
+      (setv pattern (instantiate d.pattern {(S "FROM") place}))
+      (for [#(f b) (.interp.db.getall self pattern initial)]
+        (setv other (get b (S "VIA")) fact (.passable-fact vocab other))
+        (when (and (!= other via) (is-not fact None) (.interp.db.here-item self fact initial))
+          (return other))))
     None)
 
   (defn linkaid [self prefix c doors atype frame aname]
