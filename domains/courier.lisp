@@ -136,12 +136,19 @@
      'UNKNOWN)
 
 ;; U-KEY: a key that no model places (and the courier does not hold) is in some room:
-;; it is seen in the room sought, and seen not to be there from any other.
+;; it is seen in the room sought, and seen not to be there from any other.  Asked where
+;; it is (the room a variable), it may be seen in any room not yet seen without it.
 (ADD '(IF-NEEDED U-KEY (AT (!R ?UK KEY?) ?UR)
         (COND ((OR (HERE '(AT =?UK ?) PRESENT) (HERE '(AT =?UK ?) INITIAL)
                    (HERE '(HOLDING =?UK) PRESENT) (HERE '(HOLDING =?UK) INITIAL)) NIL)
+              ((NULL ?UR) (LIST 'CONCLUSIVE (UNSEEN-ROOMS ?UK)))
               (T (LIST 'CONCLUSIVE (LIST ?UR) 'INCONCLUSIVE (DELETE ?UR (ALL-ROOMS))))))
      'UNKNOWN)
+
+;; UNSEEN-ROOMS: the rooms where X has not been seen to be absent.
+(DEFUN UNSEEN-ROOMS (X)
+  (MAPCAN (FUNCTION (LAMBDA (R) (AND (NOT (KNOWN-FALSE? (LIST 'AT X R))) (LIST R))))
+          (ALL-ROOMS)))
 
 ;;; ==================================================================
 ;;; Answers

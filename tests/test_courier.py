@@ -172,7 +172,8 @@ def test_a_false_assumption_method_of_another_answer_is_a_positioned_error():
 
 
 @pytest.mark.xfail(strict=True, reason="a thing whose place is unknown is not searched for: the planner finds no "
-                                       "plan for (AT KEY1 ?RX), which depends on facts not yet known")
+                                       "plan for (AT KEY1 ?RX), which depends on facts not yet known, and "
+                                       "solve goes to look in RA but asks nothing about a fact with a variable")
 def test_plan_searches_for_the_key_whose_room_is_unknown():
     from interpreter.planner.session import Session
     s = Session([str(DOMAINS / "courier.lisp"), str(DOMAINS / "courier" / "lost-key.lisp")])
@@ -243,3 +244,14 @@ def test_draw_floor_numbers_the_couriers_moves_of_a_run(tmp_path):
     steps = [(g.get("data-action"), g.get("data-door"), g.get("data-to"))
              for g in root.iter("{http://www.w3.org/2000/svg}g") if g.get("class") == "step"]
     assert steps == [("2", "DAB", "RB"), ("3", "DAB", "RA"), ("4", "DAD", "RD"), ("5", "DCD", "RC")]
+
+
+def test_u_key_sends_the_courier_to_look_where_the_key_may_be():
+    """Asked where the key is, U-KEY names the rooms not yet seen without it (not NIL)."""
+    from interpreter.planner.session import Session
+    s = Session([str(DOMAINS / "courier.lisp"), str(DOMAINS / "courier" / "lost-key.lisp")])
+    s.interp.eval_text("(ADD '(NOT (AT KEY1 RB)) INITIAL)")
+    missing, env = s.unknown_env(read_all("(AT KEY1 ?RX)")[0])
+    assert missing and to_string(env) == "(CONCLUSIVE (RA RC))"
+    missing, env = s.unknown_env(read_all("(AT KEY1 RA)")[0])
+    assert missing and to_string(env) == "(CONCLUSIVE (RA) INCONCLUSIVE (RB RC))"
