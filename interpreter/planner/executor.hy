@@ -38,6 +38,10 @@
     (setv self.alts alts self.planner planner self.err err self.searched searched)
     None))
 
+(defn actions-after [entries k]
+  "The actions a frame has left after its entry k: those of the sub-plans after it, and its own."
+  (+ 1 (sum (gfor e (cut entries (+ k 1) None) :if (= e.kind SUB) (len (executes e.sub))))))
+
 (defclass Executor []
   "Executes plans against the real world (simulated or asked), planning as it goes."
   (defn __init__ [self run]
@@ -111,7 +115,7 @@
 
   (defn plan-for-false [self c depth [ahead None]]
     "A condition found false: plan for it, unless a goal it serves has come to hold meanwhile."
-    ;; ahead: for an assumption, the actions of its frame's plan still to run
+    ;; ahead: for an assumption, where it stands, (entries index) of its frame
     ;; E.g. a door to be closed, its state assumed (6.4.2), is seen closed already:
     ;; the PROG whose goal holds is dropped (chapter 8), outermost first.
     (for [node self.nodes]
@@ -133,7 +137,9 @@
     (when (= how "CHEAPER")
       (setv make (.plan-for self c))
       (when make.alts
-        (.append options #((+ (len (executes (. (get make.alts 0) root))) ahead (get (get frames 0) 1)) None))))
+        (.append options #((+ (len (executes (. (get make.alts 0) root))) (actions-after #* ahead)
+                              (get (get frames 0) 1))
+                           None))))
     (for [#(node above) frames]
       (setv again (.plan-for self node.goal))
       (when again.alts
@@ -153,10 +159,10 @@
     ;; Up to the plan's root: a plan made during execution is no sub-plan of the frame it serves.
     (setv chain [(get self.nodes -1)] rest [])
     (for [node (cut self.nodes -2 None -1)]
-      (setv subs (lfor e node.ex.pcs.entries :if (= e.kind SUB) e.sub)
-            k (next (gfor #(i x) (enumerate subs) :if (is x (get chain -1)) i) None))
+      (setv entries node.ex.pcs.entries
+            k (next (gfor #(i e) (enumerate entries) :if (and (= e.kind SUB) (is e.sub (get chain -1))) i) None))
       (when (is k None) (break))
-      (.append rest (+ 1 (sum (gfor x (cut subs (+ k 1) None) (len (executes x))))))
+      (.append rest (actions-after entries k))
       (.append chain node))
     ;; rest[j]: the actions chain[j+1] has left once chain[j]'s goal holds
     (lfor #(i node) (enumerate chain) #(node (sum (cut rest i None)))))
@@ -169,16 +175,13 @@
       (cond (= e.kind SUB) (.execute-node self e.sub depth)
             (= e.kind SHORTCUT) (.consider-shortcut self e)
             True (.check-entry self (instantiate e.cond pcs.bindings) deferred depth
-                               ;; an assumption's actions still ahead: the sub-plans after it, the action
-                               (when (= e.kind ASSUMPTION)
-                                 (+ 1 (sum (gfor x (cut entries (+ k 1) None) :if (= x.kind SUB)
-                                             (len (executes x.sub)))))))))
+                               (when (= e.kind ASSUMPTION) #(entries k)))))
     (.settle self deferred depth)
     (.perform self ex depth))
 
   (defn check-entry [self c deferred depth [ahead None]]
     "A FACT or ASSUMPTION: go on if c holds, plan for it if not, wait if it is unknown."
-    ;; ahead: for an ASSUMPTION, the actions of its frame still to run (plan-for-false).
+    ;; ahead: for an ASSUMPTION, (entries index) of where it stands (plan-for-false).
     ;; A pattern (an unbound variable) is left to the action's own check.
     (when (has-vars c) (return))
     (setv k (.known self c))
