@@ -6,7 +6,7 @@
 ;;; lacks facts the robot cannot see from here, looking.hy goes where they can be.
 
 (import interpreter.planner.lisp [lisp-items]
-        interpreter.planner.plan [SUB SHORTCUT executes-ex]
+        interpreter.planner.plan [SUB SHORTCUT ASSUMPTION executes executes-ex]
         interpreter.planner.hierarchical_planner [Planner]
         interpreter.conniver.matcher [instantiate has-vars is-ground]
         interpreter.lisp.errors [HairryError PlanningError]
@@ -39,6 +39,10 @@
   (defn __init__ [self alts planner err searched]
     (setv self.alts alts self.planner planner self.err err self.searched searched)
     None))
+
+(defn actions-after [entries k]
+  "The actions a frame has left after its entry k: those of the sub-plans after it, and its own."
+  (+ 1 (sum (gfor e (cut entries (+ k 1) None) :if (= e.kind SUB) (len (executes e.sub))))))
 
 (defclass Executor []
   "Executes plans against the real world (simulated or asked), planning as it goes."
@@ -114,8 +118,9 @@
            (when (is-not g.node node) (raise)))
          (finally (.pop self.nodes))))
 
-  (defn plan-for-false [self c depth]
+  (defn plan-for-false [self c depth [ahead None]]
     "A condition found false: plan for it, unless a goal it serves has come to hold meanwhile."
+    ;; ahead: for an assumption, where it stands, (entries index) of its frame
     ;; E.g. a door to be closed, its state assumed (6.4.2), is seen closed already:
     ;; the PROG whose goal holds is dropped (chapter 8), outermost first.
     (for [node self.nodes]
@@ -123,21 +128,65 @@
         (when (.session.trace.on? self 1)
           (.say self.session.trace 1 "EXECUTOR" f"{node.name} {(.show self node.goal)} HOLDS NOW: ABANDONED"))
         (raise (GoalHolds node))))
-    (.achieve self c depth))
+    (if (is ahead None) (.achieve self c depth) (.false-assumption self c depth ahead)))
+
+  (defn false-assumption [self c depth ahead]
+    "An assumption found false: make it true, or plan again the goal of a frame enclosing it, as the domain says."
+    ;; Not in the thesis, which always makes it true: the domain's FALSE-ASSUMPTION
+    ;; methods say MAKE-TRUE, REPLAN, or CHEAPER.  A goal planned again is the one, of the
+    ;; frames of this plan that enclose the assumption, whose new plan and what is left
+    ;; above it take the fewest actions; CHEAPER weighs making c true among them.
+    (setv how (if self.session.policy.weigh-false-assumptions (.session.domain.on-false self c) "MAKE-TRUE"))
+    (when (= how "MAKE-TRUE") (return (.achieve self c depth)))
+    (setv frames (.enclosing self) options [])
+    (when (= how "CHEAPER")
+      (setv make (.plan-for self c))
+      (when make.alts
+        (.append options #((+ (len (executes (. (get make.alts 0) root))) (actions-after #* ahead)
+                              (get (get frames 0) 1))
+                           None))))
+    (for [#(node above) frames]
+      (setv again (.plan-for self node.goal))
+      (when again.alts
+        (.append options #((+ (len (executes (. (get again.alts 0) root))) above) node))))
+    ;; Ties go to making it true, then to the innermost frame.
+    (setv node (if options (get (min options :key (fn [o] (get o 0))) 1) None))
+    (when (.session.trace.on? self 1)
+      (.say self.session.trace 1 "EXECUTOR"
+            (+ f"ASSUMPTION {(.show self c)} FALSE: "
+               (if node f"{node.name} {(.show self node.goal)} PLANNED AGAIN" "MADE TRUE"))))
+    (when (is node None) (return (.achieve self c depth)))
+    (.achieve self node.goal depth)
+    (raise (GoalHolds node)))
+
+  (defn enclosing [self]
+    "The frames of the running plan from the innermost out: (node, actions its enclosing frames have left after it)."
+    ;; Up to the plan's root: a plan made during execution is no sub-plan of the frame it serves.
+    (setv chain [(get self.nodes -1)] rest [])
+    (for [node (cut self.nodes -2 None -1)]
+      (setv entries node.ex.pcs.entries
+            k (next (gfor #(i e) (enumerate entries) :if (and (= e.kind SUB) (is e.sub (get chain -1))) i) None))
+      (when (is k None) (break))
+      (.append rest (actions-after entries k))
+      (.append chain node))
+    ;; rest[j]: the actions chain[j+1] has left once chain[j]'s goal holds
+    (lfor #(i node) (enumerate chain) #(node (sum (cut rest i None)))))
 
   (defn execute-ex [self ex depth]
     "Run an EXECUTE frame: its preconditions in order, then its action."
-    (setv pcs ex.pcs deferred [])
-    (for [e (list pcs.entries)]
+    (setv pcs ex.pcs deferred [] entries (list pcs.entries))
+    (for [#(k e) (enumerate entries)]
       (.settle self deferred depth)
       (cond (= e.kind SUB) (.execute-node self e.sub depth)
             (= e.kind SHORTCUT) (.consider-shortcut self e)
-            True (.check-entry self e (instantiate e.cond pcs.bindings) deferred depth)))
+            True (.check-entry self e (instantiate e.cond pcs.bindings) deferred depth
+                               (when (= e.kind ASSUMPTION) #(entries k)))))
     (.settle self deferred depth)
     (.perform self ex depth))
 
-  (defn check-entry [self e c deferred depth]
+  (defn check-entry [self e c deferred depth [ahead None]]
     "A FACT or ASSUMPTION entry e (its condition c): go on if c holds, plan for it if not, wait if it is unknown."
+    ;; ahead: for an ASSUMPTION, (entries index) of where it stands (plan-for-false).
     ;; A pattern (an unbound variable) is left to the action's own check.
     (when (has-vars c) (return))
     (setv k (.known self c))
@@ -145,9 +194,9 @@
       (setv k (.known self c)))
     (.trace-condition self "CONDITION" c k)
     (cond (= k "TRUE") (.count-satisfied self e depth)
-          (= k "FALSE") (.plan-for-false self c depth)
+          (= k "FALSE") (.plan-for-false self c depth ahead)
           ;; Unknown and not visible here: decide once it is seen, or at the action.
-          True (.append deferred #(c e))))
+          True (.append deferred #(c e ahead))))
 
   (defn consider-shortcut [self e]
     "An IF element: take the shortcut when its condition is seen true."
@@ -160,13 +209,12 @@
 
   (defn settle [self deferred depth]
     "Deal with each deferred condition whose truth has become known since."
-    (for [ce (list deferred)]
-      (setv #(c e) ce)
-      (setv k (.known self c))
+    (for [d (list deferred)]
+      (setv #(c e ahead) d k (.known self c))
       (when (!= k "UNKNOWN")
         (.trace-condition self "DEFERRED CONDITION" c k)
-        (.remove deferred ce)
-        (if (= k "TRUE") (.count-satisfied self e depth) (.plan-for-false self c depth)))))
+        (.remove deferred d)
+        (if (= k "TRUE") (.count-satisfied self e depth) (.plan-for-false self c depth ahead)))))
 
   (defn trace-condition [self what c k]
     "Trace (level 2) a condition checked in the real-world model and its truth there."
