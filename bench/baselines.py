@@ -63,7 +63,8 @@ from interpreter.world.simulator import ActionRefused, World
 ROBOT = Symbol("HAIRRY-REASONER")
 S_STATE, S_OPEN, S_CLOSED = Symbol("STATE"), Symbol("OPEN"), Symbol("CLOSED")
 S_INROOM, S_NEXTTO, S_CONNECTS, S_TYPE = Symbol("INROOM"), Symbol("NEXTTO"), Symbol("CONNECTS"), Symbol("TYPE")
-S_DOOR, S_OBJECT = Symbol("DOOR"), Symbol("OBJECT")
+S_DOOR, S_OBJECT, S_OPEN_INTO = Symbol("DOOR"), Symbol("OBJECT"), Symbol("OPEN-INTO")
+S_CLOSE = Symbol("CLOSE")
 
 # The export's encoding: "flags" keeps the grounding small (interpreter/export/pddl.py); Fast Downward
 # reads its :action-costs (release steps cost 0), so plan costs and A*'s bounds count hairry actions.
@@ -331,13 +332,20 @@ class Task:
         return all(world.holds(g) for g in (self.goals if goals is None else goals))
 
     def plan_checked(self, facts: Sequence[Any], config: str, cpu_limit: Optional[float] = None,
-                     reground_unsolvable: bool = True) -> Search:
+                     reground_unsolvable: bool = True, goals: Optional[Sequence[Any]] = None) -> Search:
         """`search`, its plan replayed in the simulator; if it does not replay, ground again from `facts`.
 
         If the search from a patched state finds no plan, the task is grounded again from
         `facts` and searched again (unless `reground_unsolvable` is false: the caller has
-        a reason to expect no plan, and something else to try first).
+        a reason to expect no plan, and something else to try first).  With `goals` (a
+        part of the task's goals) nothing is grounded again: a plan that does not replay
+        is dropped.
         """
+        if goals is not None:
+            r = self.search(facts, config, cpu_limit, goals=goals)
+            if r.plan is not None and not self.replays(facts, r.plan, goals):
+                r.plan, r.status = None, "error"
+            return r
         r = self.search(facts, config, cpu_limit)
         if r.status == "unsolvable" and reground_unsolvable and frozenset(facts) != self._translated_from:
             # The task grounded from another state may lack what this one needs: ground it from this one.
@@ -378,12 +386,19 @@ class FloorInfo:
         self.doors: List[Any] = []
         self.boxes: List[Any] = []
         self.known_state: Dict[Any, Any] = {}
+        self.rooms_of: Dict[Any, List[Any]] = {}     # door -> the two rooms it joins
+        self.opens_into: Dict[Any, Any] = {}          # door -> the room it opens into
         for f in floor:
             it = _items(f)
             if len(it) == 4 and it[0] == S_CONNECTS:
                 lst = self.doors_of.setdefault(it[2], [])
                 if it[1] not in lst:
                     lst.append(it[1])
+                rooms = self.rooms_of.setdefault(it[1], [])
+                if it[2] not in rooms:
+                    rooms.append(it[2])
+            elif len(it) == 3 and it[0] == S_OPEN_INTO:
+                self.opens_into[it[1]] = it[2]
             elif len(it) == 3 and it[0] == S_TYPE and it[2] == S_DOOR:
                 self.doors.append(it[1])
             elif len(it) == 3 and it[0] == S_TYPE and it[2] == S_OBJECT:
@@ -441,6 +456,95 @@ def look(truth: World, belief: List[Any], room: Any, info: FloorInfo) -> Tuple[L
     return kept + [f for f in new if f not in have], changed
 
 
+def door_goals(goals: Sequence[Any], state: Any) -> Dict[Any, Any]:
+    """The goals (STATE door `state`), by door."""
+    out = {}
+    for g in goals:
+        it = _items(g)
+        if len(it) == 3 and it[0] == S_STATE and it[2] == state:
+            out[it[1]] = g
+    return out
+
+
+def with_doors(belief: Sequence[Any], doors: Iterable[Any], state: Any) -> List[Any]:
+    """The belief with each of `doors` in `state`."""
+    doors = set(doors)
+    kept = [f for f in belief if not (_items(f)[0] == S_STATE and _items(f)[1] in doors)]
+    return kept + [lisp_list(S_STATE, d, state) for d in sorted(doors, key=str)]
+
+
+def beliefs(belief: Sequence[Any], unknown: Iterable[Any], goals: Sequence[Any]) -> List[Tuple[str, List[Any]]]:
+    """The beliefs consistent with what the robot has seen, in the order the replanner tries them.
+
+    Only the doors in `unknown` (never seen) vary.  A door no goal names is best assumed OPEN
+    (whatever a plan does with it closed it can do with it open, minus the opening); a door a
+    goal wants OPEN likewise.  A door a goal wants CLOSED is not: closed, the goal holds; open,
+    it can be passed.  So after the belief as it is: every unknown door OPEN; then every unknown
+    door OPEN except those a goal wants CLOSED, which are CLOSED.
+    """
+    unknown = set(unknown)
+    want_closed = set(door_goals(goals, S_CLOSED)) & unknown
+    out = [("as believed", list(belief)),
+           ("every unknown door open", with_doors(belief, unknown, S_OPEN)),
+           ("goal doors to close assumed closed",
+            with_doors(with_doors(belief, unknown - want_closed, S_OPEN), want_closed, S_CLOSED))]
+    seen, kept = set(), []
+    for why, b in out:
+        key = frozenset(b)
+        if key not in seen:
+            seen.add(key)
+            kept.append((why, b))
+    return kept
+
+
+def reachable(info: FloorInfo, states: Dict[Any, Any], start: Any) -> set:
+    """The rooms the robot can walk to from `start`: through an OPEN door, or one it can push open.
+
+    A door not OPEN in `states` is passed only towards the room it opens into (TO-SDO opens
+    it from the other side); boxes are not in the way of walking."""
+    seen, todo = {start}, [start]
+    while todo:
+        room = todo.pop()
+        for d in info.doors_of.get(room, []):
+            for other in info.rooms_of.get(d, []):
+                if other not in seen and (states.get(d) == S_OPEN or info.opens_into.get(d) == other):
+                    seen.add(other)
+                    todo.append(other)
+    return seen
+
+
+def door_state_map(facts: Iterable[Any]) -> Dict[Any, Any]:
+    """Each door's STATE in `facts`."""
+    return {_items(f)[1]: _items(f)[2] for f in facts if _items(f)[0] == S_STATE and len(_items(f)) == 3}
+
+
+def prune_closes(task: "Task", belief: Sequence[Any], plan: List[Any], keep: Iterable[Any],
+                 goals: Optional[Sequence[Any]] = None) -> List[Any]:
+    """The plan without the closing of doors not in `keep` (and their later re-opening), where it still works.
+
+    A satisficing search's plans carry steps no goal needs; a needless CLOSE is the one that
+    can do harm: from the room a door opens into, a closed door cannot be opened again, and a
+    robot that assumed a way round can shut itself off from its goals."""
+    keep = set(keep)
+    i = 0
+    while i < len(plan):
+        it = _items(plan[i])
+        if it and it[0] == S_CLOSE and it[1] not in keep:
+            cut = [i]
+            for j in range(i + 1, len(plan)):
+                jt = _items(plan[j])
+                if len(jt) == 2 and jt[1] == it[1] and jt[0] in (S_CLOSE, Symbol("OPEN")):
+                    if jt[0] == Symbol("OPEN"):
+                        cut.append(j)
+                    break
+            candidate = [a for k, a in enumerate(plan) if k not in cut]
+            if task.replays(belief, candidate, goals):
+                plan = candidate
+                continue
+        i += 1
+    return plan
+
+
 # ---------------------------------------------------------------------------
 # The two baselines
 # ---------------------------------------------------------------------------
@@ -495,12 +599,23 @@ class Replanning:
     satisfied: bool
     why: str = ""                # why it stopped short, if it did
     searches: List[Search] = field(default_factory=list)
+    # beliefs: plans made on a belief other than the one it held; deferred: door goals that
+    # waited because closing was not yet safe; forced: closings done unsafe, nothing else left;
+    # pruned: needless steps cut from plans.
+    stats: Dict[str, int] = field(default_factory=dict)
 
 
 def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
                          cpu_limit: Optional[float] = 120.0, max_actions: int = 2000,
                          max_replans: int = 200) -> Replanning:
-    """Plan on the free-space belief, execute in `truth`, look in each room entered, replan on contradiction."""
+    """Plan on the free-space belief, execute in `truth`, look in each room entered, replan on contradiction.
+
+    When the belief has no plan it tries the other beliefs consistent with what it has seen
+    (`beliefs`), and gives up only when none has one.  It keeps out of dead ends it can
+    foresee: needless CLOSE steps are cut from each plan (`prune_closes`), and a door a goal
+    wants closed is closed only when that is safe (`safe_close`); otherwise that goal waits
+    while other goals are unmet.
+    """
     info = FloorInfo(task.floor)
     belief = free_space_belief(task.floor, task.goals)
     done: List[Any] = []
@@ -509,66 +624,129 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
     room = robot_room(truth)
     belief, n = look(truth, belief, room, info)
     looks += n
-    seen = set(info.doors_of.get(room, []))
-    pessimistic = {_items(f)[1] for f in belief if _items(f)[0] == S_STATE and _items(f)[2] == S_CLOSED
-                   and _items(f)[1] not in info.known_state}
+    seen = set(info.doors_of.get(room, [])) | set(info.known_state)
+    goal_closed = door_goals(task.goals, S_CLOSED)
+    deferred: List[Any] = []          # goals whose door it was not yet safe to close
+    stats = {"beliefs": 0, "deferred": 0, "forced": 0, "pruned": 0}
+    target: List[Any] = list(task.goals)
 
     def plan() -> Optional[List[Any]]:
+        """A plan for `target` from the first belief consistent with what was seen that has one."""
         nonlocal belief
-        unseen = pessimistic - seen
-        # With goal doors assumed closed the belief may really have no plan (such a door can
-        # only be opened from its far side): then assume them open before grounding again.
-        r = task.plan_checked(belief, config, cpu_limit, reground_unsolvable=not unseen)
+        sub = None if len(target) == len(task.goals) else target
+        tried = beliefs(belief, set(info.doors) - seen, task.goals)
+        cpu = 0.0
+        for k, (why, b) in enumerate(tried):
+            last = k == len(tried) - 1
+            r = task.plan_checked(b, config, cpu_limit, reground_unsolvable=last, goals=sub)
+            cpu += r.cpu
+            if r.plan is not None or r.status not in ("unsolvable", "error"):
+                break
+        r.cpu = cpu
         searches.append(r)
-        if r.status == "unsolvable" and unseen:
-            # A door a goal wants OPEN, assumed closed, may make the goals look impossible
-            # (it can only be opened from a room the robot cannot reach): assume it open after all.
-            belief = [f for f in belief if not (_items(f)[0] == S_STATE and _items(f)[1] in unseen)]
-            belief += [lisp_list(S_STATE, d, S_OPEN) for d in sorted(unseen)]
-            pessimistic.clear()
-            r = task.plan_checked(belief, config, cpu_limit)
-            r.cpu += searches.pop().cpu
+        if r.plan is None:
+            return None
+        if k:
+            stats["beliefs"] += 1
+        belief = b
+        keep = [d for d, g in goal_closed.items() if g in target]
+        pruned = prune_closes(task, belief, list(r.plan), keep, sub)
+        stats["pruned"] += len(r.plan) - len(pruned)
+        return pruned
+
+    verdicts: Dict[Any, bool] = {}
+
+    def safe_close(action: Any) -> bool:
+        """True if closing the door leaves the goals reachable whatever the unseen doors are.
+
+        Safe if the robot can still get round to the door's other side (and open it again)
+        through doors it has seen open or can push open, taking every unseen door as closed;
+        else if the goals have a plan from that pessimistic belief after the closing."""
+        key = (frozenset(belief), action)
+        if key in verdicts:
+            return verdicts[key]
+        b = World(belief)
+        b.execute(action, task.operators, task.interp)
+        after = b.facts()
+        pessimistic = with_doors(after, set(info.doors) - seen, S_CLOSED)
+        d = _items(action)[1]
+        here = robot_room(b)
+        other = [r for r in info.rooms_of.get(d, []) if r != here]
+        ok = bool(other) and other[0] in reachable(info, door_state_map(pessimistic), here)
+        if not ok:
+            r = task.plan_checked(pessimistic, config, cpu_limit, goals=target)
             searches.append(r)
-        return list(r.plan) if r.plan is not None else None
+            ok = r.plan is not None
+        verdicts[key] = ok
+        return ok
 
     def result(ok: bool, why: str = "") -> Replanning:
-        return Replanning(done, max(0, len(searches) - 1), looks, sum(s.cpu for s in searches), ok, why, searches)
+        return Replanning(done, max(0, len(searches) - 1), looks, sum(s.cpu for s in searches), ok, why,
+                          searches, dict(stats))
 
-    if all(truth.holds(g) for g in task.goals):
+    def met(goals: Sequence[Any]) -> bool:
+        return all(truth.holds(g) for g in goals)
+
+    def replan() -> Optional[List[Any]]:
+        target[:] = [g for g in task.goals if g not in deferred] or list(task.goals)
+        return plan()
+
+    if met(task.goals):
         return result(True)
     rest = plan()
     while True:
         if rest is None:
-            return result(False, f"no plan from the belief ({searches[-1].status})")
+            if deferred:                     # no plan for the goals that did not wait: plan for all
+                deferred.clear()
+                rest = replan()
+                continue
+            return result(False, "no plan from any belief consistent with what it has seen "
+                                 f"({searches[-1].status})")
         if not rest:
-            if all(truth.holds(g) for g in task.goals):
+            if met(task.goals):
                 return result(True)
             if len(searches) > max_replans:
                 return result(False, "too many replans")
-            rest = plan()
+            if met(target):
+                deferred.clear()
+            rest = replan()
             continue
-        action = rest.pop(0)
+        action = rest[0]
+        it = _items(action)
+        if it[0] == S_CLOSE and it[1] in goal_closed and goal_closed[it[1]] in target:
+            others = [g for g in task.goals if g is not goal_closed[it[1]] and not World(belief).holds(g)]
+            waiting = [g for g in others if g not in deferred]
+            if waiting and not safe_close(action):
+                if len(searches) > max_replans:
+                    return result(False, "too many replans")
+                deferred.append(goal_closed[it[1]])
+                stats["deferred"] += 1
+                rest = replan()
+                continue
+            if others and not waiting and not safe_close(action):
+                stats["forced"] += 1         # only goals that wait are left: close it anyway
+        rest.pop(0)
         try:
             truth.execute(action, task.operators, task.interp)
         except ActionRefused:
             # Cannot happen while the robot sees its own room; replan from what it believes.
             if len(searches) > max_replans:
                 return result(False, "too many replans")
-            rest = plan()
+            rest = replan()
             continue
         done.append(action)
         b = World(belief)
         b.execute(action, task.operators, task.interp)
         belief = b.facts()
         if len(done) >= max_actions:
-            return result(all(truth.holds(g) for g in task.goals), "action limit")
+            return result(met(task.goals), "action limit")
         here = robot_room(truth)
         if here != room:
             room = here
             seen.update(info.doors_of.get(room, []))
             belief, n = look(truth, belief, room, info)
             looks += n
-            if n and not task.replays(belief, rest):
+            if n and not task.replays(belief, rest, target):
                 if len(searches) > max_replans:
                     return result(False, "too many replans")
-                rest = plan()
+                rest = replan()
