@@ -64,7 +64,7 @@ ROBOT = Symbol("HAIRRY-REASONER")
 S_STATE, S_OPEN, S_CLOSED = Symbol("STATE"), Symbol("OPEN"), Symbol("CLOSED")
 S_INROOM, S_NEXTTO, S_CONNECTS, S_TYPE = Symbol("INROOM"), Symbol("NEXTTO"), Symbol("CONNECTS"), Symbol("TYPE")
 S_DOOR, S_OBJECT, S_OPEN_INTO = Symbol("DOOR"), Symbol("OBJECT"), Symbol("OPEN-INTO")
-S_CLOSE = Symbol("CLOSE")
+S_CLOSE, S_GOTHRUDR, S_PUSHTHRUDR = Symbol("CLOSE"), Symbol("GOTHRUDR"), Symbol("PUSHTHRUDR")
 
 # The export's encoding: "flags" keeps the grounding small (interpreter/export/pddl.py); Fast Downward
 # reads its :action-costs (release steps cost 0), so plan costs and A*'s bounds count hairry actions.
@@ -263,9 +263,12 @@ class Task:
         tail = self._tail
         if goals is not None:
             pairs = []
+            # Only the goals' own predicates: state() also derives the encoding's flags (none-nextto-...)
+            # and statics from the facts it is given, which are no goals.
+            named = {str(_items(g)[0]).lower() for g in goals}
             for p, args in self.export.state(goals):
-                if self.export.predicates.get(p) is None:
-                    continue             # the statics and flags state() adds: not goals
+                if self.export.predicates.get(p) is None or p not in named:
+                    continue
                 atom = f"{p}({', '.join(args)})"
                 hit = [(i, atoms[atom]) for i, atoms in enumerate(self._atom_values) if atom in atoms]
                 if not hit:
@@ -607,7 +610,7 @@ class Replanning:
 
 def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
                          cpu_limit: Optional[float] = 120.0, max_actions: int = 2000,
-                         max_replans: int = 200) -> Replanning:
+                         max_replans: int = 500) -> Replanning:
     """Plan on the free-space belief, execute in `truth`, look in each room entered, replan on contradiction.
 
     When the belief has no plan it tries the other beliefs consistent with what it has seen
@@ -618,6 +621,7 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
     """
     info = FloorInfo(task.floor)
     belief = free_space_belief(task.floor, task.goals)
+    start_belief = frozenset(free_space_belief(task.floor))   # what bench/run grounds the task from
     done: List[Any] = []
     searches: List[Search] = []
     looks = 0
@@ -627,8 +631,9 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
     seen = set(info.doors_of.get(room, [])) | set(info.known_state)
     goal_closed = door_goals(task.goals, S_CLOSED)
     deferred: List[Any] = []          # goals whose door it was not yet safe to close
-    stats = {"beliefs": 0, "deferred": 0, "forced": 0, "pruned": 0}
+    stats = {"beliefs": 0, "deferred": 0, "trips": 0, "forced": 0, "pruned": 0}
     target: List[Any] = list(task.goals)
+    exploring = False                 # every goal left waits: looking before a closing
 
     def plan() -> Optional[List[Any]]:
         """A plan for `target` from the first belief consistent with what was seen that has one."""
@@ -636,10 +641,19 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
         sub = None if len(target) == len(task.goals) else target
         tried = beliefs(belief, set(info.doors) - seen, task.goals)
         cpu = 0.0
-        for k, (why, b) in enumerate(tried):
-            last = k == len(tried) - 1
-            r = task.plan_checked(b, config, cpu_limit, reground_unsolvable=last, goals=sub)
-            cpu += r.cpu
+        for again in (False, True):
+            if again:
+                # A task grounded again from a later state (a plan that did not replay) may lack atoms
+                # the free-space start reaches: ground from the start once more and try again.
+                if task._translated_from == start_belief:
+                    break
+                task.why_translated.append("no belief has a plan on a task grounded from a later state")
+                task.translate(start_belief)
+            for k, (why, b) in enumerate(tried):
+                r = task.plan_checked(b, config, cpu_limit, reground_unsolvable=False, goals=sub)
+                cpu += r.cpu
+                if r.plan is not None or r.status not in ("unsolvable", "error"):
+                    break
             if r.plan is not None or r.status not in ("unsolvable", "error"):
                 break
         r.cpu = cpu
@@ -657,28 +671,42 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
     verdicts: Dict[Any, bool] = {}
 
     def safe_close(action: Any) -> bool:
-        """True if closing the door leaves the goals reachable whatever the unseen doors are.
+        """True if, after closing the door, the goals have a plan from the belief with every unseen door closed.
 
-        Safe if the robot can still get round to the door's other side (and open it again)
-        through doors it has seen open or can push open, taking every unseen door as closed;
-        else if the goals have a plan from that pessimistic belief after the closing."""
+        Doors are the only dead ends of the domain: from the room a door opens into, a closed
+        door cannot be opened again, and the free-space belief always sees a way round."""
         key = (frozenset(belief), action)
         if key in verdicts:
             return verdicts[key]
         b = World(belief)
         b.execute(action, task.operators, task.interp)
-        after = b.facts()
-        pessimistic = with_doors(after, set(info.doors) - seen, S_CLOSED)
-        d = _items(action)[1]
-        here = robot_room(b)
-        other = [r for r in info.rooms_of.get(d, []) if r != here]
-        ok = bool(other) and other[0] in reachable(info, door_state_map(pessimistic), here)
-        if not ok:
-            r = task.plan_checked(pessimistic, config, cpu_limit, goals=target)
-            searches.append(r)
-            ok = r.plan is not None
+        pessimistic = with_doors(b.facts(), set(info.doors) - seen, S_CLOSED)
+        # No grounding again from this state: a task grounded from it would lack what the others need.
+        r = task.plan_checked(pessimistic, config, cpu_limit, reground_unsolvable=False)
+        searches.append(r)
+        ok = r.plan is not None
         verdicts[key] = ok
         return ok
+
+    def trip(plan_rest: Sequence[Any]) -> List[Any]:
+        """Rooms to go and look from: where `plan_rest` first goes through a door the robot has not
+        seen, then the rooms of the unseen doors that goals name (goals it takes as met on an assumption)."""
+        rooms: List[Any] = []
+        w = World(belief)
+        for a in plan_rest:
+            it = _items(a)
+            if it[0] in (S_GOTHRUDR, S_PUSHTHRUDR) and it[-2] not in seen:
+                rooms.append(robot_room(w))
+                break
+            try:
+                w.execute(a, task.operators, task.interp)
+            except ActionRefused:
+                break
+        for state in (S_OPEN, S_CLOSED):
+            for d in door_goals(task.goals, state):
+                if d not in seen:
+                    rooms += info.rooms_of.get(d, [])
+        return rooms
 
     def result(ok: bool, why: str = "") -> Replanning:
         return Replanning(done, max(0, len(searches) - 1), looks, sum(s.cpu for s in searches), ok, why,
@@ -715,16 +743,35 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
         it = _items(action)
         if it[0] == S_CLOSE and it[1] in goal_closed and goal_closed[it[1]] in target:
             others = [g for g in task.goals if g is not goal_closed[it[1]] and not World(belief).holds(g)]
-            waiting = [g for g in others if g not in deferred]
-            if waiting and not safe_close(action):
+            if others and not safe_close(action):
                 if len(searches) > max_replans:
                     return result(False, "too many replans")
-                deferred.append(goal_closed[it[1]])
-                stats["deferred"] += 1
-                rest = replan()
-                continue
-            if others and not waiting and not safe_close(action):
-                stats["forced"] += 1         # only goals that wait are left: close it anyway
+                if not exploring and any(g not in deferred for g in others):
+                    deferred.append(goal_closed[it[1]])      # do the other goals first
+                    stats["deferred"] += 1
+                    rest = replan()
+                    continue
+                if not exploring or len(target) < len(task.goals):
+                    # Every goal left waits: plan for them all, and look before closing.
+                    exploring = True
+                    deferred.clear()
+                    rest = replan()
+                    continue
+                # Go and see a door the rest of the plan passes on an assumption, or a door a goal
+                # names that it has not seen, and plan again; with none left, close it anyway.
+                trip_plan = None
+                for room in trip(rest)[:4]:
+                    target[:] = [lisp_list(S_INROOM, ROBOT, room)]
+                    trip_plan = plan()
+                    if trip_plan:
+                        break
+                if trip_plan:
+                    stats["trips"] += 1
+                    rest = trip_plan
+                    continue
+                target[:] = list(task.goals)
+                stats["forced"] += 1
+            exploring = False
         rest.pop(0)
         try:
             truth.execute(action, task.operators, task.interp)
