@@ -25,7 +25,15 @@ Two baselines:
   belief, the rest of the plan is replayed on the belief (hairry's simulator); if
   it no longer executes or no longer reaches the goals, the robot replans from
   the belief.  A discovery that only helps (a box found next to its door) leaves
-  a still valid plan alone.
+  a still valid plan alone.  When the belief has no plan it tries the other
+  beliefs consistent with what it has seen (`beliefs`: every unseen door open;
+  then the unseen doors that goals want closed closed), and gives up only when
+  none has a plan.  It keeps out of the domain's dead ends (a door closed from
+  the room it opens into cannot be opened from there): needless CLOSE steps are
+  cut from its plans, and a door a goal wants closed is closed only if the goals
+  still have a plan with every unseen door closed; else that goal waits while
+  others are unmet, and when only such goals are left the robot first goes to see
+  the unseen doors its plan or its goals rely on.
 
 Grounding.  Fast Downward's translator grounds the exported task once per
 (floor plan, goals): `Task` translates the free-space problem (every unknown door
@@ -63,7 +71,7 @@ from interpreter.world.simulator import ActionRefused, World
 ROBOT = Symbol("HAIRRY-REASONER")
 S_STATE, S_OPEN, S_CLOSED = Symbol("STATE"), Symbol("OPEN"), Symbol("CLOSED")
 S_INROOM, S_NEXTTO, S_CONNECTS, S_TYPE = Symbol("INROOM"), Symbol("NEXTTO"), Symbol("CONNECTS"), Symbol("TYPE")
-S_DOOR, S_OBJECT, S_OPEN_INTO = Symbol("DOOR"), Symbol("OBJECT"), Symbol("OPEN-INTO")
+S_DOOR, S_OBJECT = Symbol("DOOR"), Symbol("OBJECT")
 S_CLOSE, S_GOTHRUDR, S_PUSHTHRUDR = Symbol("CLOSE"), Symbol("GOTHRUDR"), Symbol("PUSHTHRUDR")
 
 # The export's encoding: "flags" keeps the grounding small (interpreter/export/pddl.py); Fast Downward
@@ -390,7 +398,6 @@ class FloorInfo:
         self.boxes: List[Any] = []
         self.known_state: Dict[Any, Any] = {}
         self.rooms_of: Dict[Any, List[Any]] = {}     # door -> the two rooms it joins
-        self.opens_into: Dict[Any, Any] = {}          # door -> the room it opens into
         for f in floor:
             it = _items(f)
             if len(it) == 4 and it[0] == S_CONNECTS:
@@ -400,8 +407,6 @@ class FloorInfo:
                 rooms = self.rooms_of.setdefault(it[1], [])
                 if it[2] not in rooms:
                     rooms.append(it[2])
-            elif len(it) == 3 and it[0] == S_OPEN_INTO:
-                self.opens_into[it[1]] = it[2]
             elif len(it) == 3 and it[0] == S_TYPE and it[2] == S_DOOR:
                 self.doors.append(it[1])
             elif len(it) == 3 and it[0] == S_TYPE and it[2] == S_OBJECT:
@@ -498,27 +503,6 @@ def beliefs(belief: Sequence[Any], unknown: Iterable[Any], goals: Sequence[Any])
             seen.add(key)
             kept.append((why, b))
     return kept
-
-
-def reachable(info: FloorInfo, states: Dict[Any, Any], start: Any) -> set:
-    """The rooms the robot can walk to from `start`: through an OPEN door, or one it can push open.
-
-    A door not OPEN in `states` is passed only towards the room it opens into (TO-SDO opens
-    it from the other side); boxes are not in the way of walking."""
-    seen, todo = {start}, [start]
-    while todo:
-        room = todo.pop()
-        for d in info.doors_of.get(room, []):
-            for other in info.rooms_of.get(d, []):
-                if other not in seen and (states.get(d) == S_OPEN or info.opens_into.get(d) == other):
-                    seen.add(other)
-                    todo.append(other)
-    return seen
-
-
-def door_state_map(facts: Iterable[Any]) -> Dict[Any, Any]:
-    """Each door's STATE in `facts`."""
-    return {_items(f)[1]: _items(f)[2] for f in facts if _items(f)[0] == S_STATE and len(_items(f)) == 3}
 
 
 def prune_closes(task: "Task", belief: Sequence[Any], plan: List[Any], keep: Iterable[Any],
