@@ -19,8 +19,12 @@ from interpreter.planner.session import Session  # noqa: E402
 from interpreter.lisp.reader import read_all  # noqa: E402
 from interpreter.world.simulator import World  # noqa: E402
 
-# Only after the project's modules, so that a broken one fails here rather than being skipped.
-pytest.importorskip("up_fast_downward")
+# Only after the project's modules, so that a broken one fails here rather than being skipped.  Not
+# importorskip("up_fast_downward"): its __init__ imports unified_planning, which the bench extra does
+# not install and the driver does not need, so that skipped the tests with Fast Downward installed.
+if baselines.fd_driver() is None:
+    pytest.skip("Fast Downward is not installed: pip install -e '.[bench]' (up-fast-downward)",
+                allow_module_level=True)
 
 
 def setup(tmp_path, seed, goals):
