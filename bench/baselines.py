@@ -588,7 +588,8 @@ class Replanning:
     searches: List[Search] = field(default_factory=list)
     # beliefs: plans made on a belief other than the one it held; deferred: door goals that
     # waited because closing was not yet safe; forced: closings done unsafe, nothing else left;
-    # pruned: needless steps cut from plans.
+    # pruned: needless steps cut from plans; checks: searches that judged a closing safe or not
+    # (in `cpu`, not in `replans`).
     stats: Dict[str, int] = field(default_factory=dict)
 
 
@@ -615,7 +616,7 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
     seen = set(info.doors_of.get(room, [])) | set(info.known_state)
     goal_closed = door_goals(task.goals, S_CLOSED)
     deferred: List[Any] = []          # goals whose door it was not yet safe to close
-    stats = {"beliefs": 0, "deferred": 0, "trips": 0, "forced": 0, "pruned": 0}
+    stats = {"beliefs": 0, "deferred": 0, "trips": 0, "forced": 0, "pruned": 0, "checks": 0}
     target: List[Any] = list(task.goals)
     exploring = False                 # every goal left waits: looking before a closing
 
@@ -668,6 +669,7 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
         # No grounding again from this state: a task grounded from it would lack what the others need.
         r = task.plan_checked(pessimistic, config, cpu_limit, reground_unsolvable=False)
         searches.append(r)
+        stats["checks"] += 1
         ok = r.plan is not None
         verdicts[key] = ok
         return ok
@@ -693,7 +695,7 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
         return rooms
 
     def result(ok: bool, why: str = "") -> Replanning:
-        return Replanning(done, max(0, len(searches) - 1), looks, sum(s.cpu for s in searches), ok, why,
+        return Replanning(done, max(0, len(searches) - stats["checks"] - 1), looks, sum(s.cpu for s in searches), ok, why,
                           searches, dict(stats))
 
     def met(goals: Sequence[Any]) -> bool:
