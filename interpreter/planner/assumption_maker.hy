@@ -11,13 +11,16 @@
 ;;; observed (OBSERVATION, 6.7.2), and the planner's hypotheses (HYPOTHESIS, not in
 ;;; the thesis: a plan made only to read which unknown facts it rests on).
 
-(import interpreter.planner.lisp [S car cadr]
+(import interpreter.planner.lisp [S car cadr lisp-items]
         interpreter.planner.plan [ASSUMPTION]
+        interpreter.planner.domain [method-error]
         interpreter.conniver.matcher [instantiate]
-        interpreter.lisp.data [equal]
-        interpreter.lisp.errors [PlanningError])
+        interpreter.lisp.data [Cons Symbol equal]
+        interpreter.lisp.errors [LispRuntimeError PlanningError]
+        interpreter.lisp.printer [show])
 
-(setv -ASSUMPTION (S "ASSUMPTION") -FRAME (S "FRAME") -PRESENT (S "PRESENT") -CONDITION (S "CONDITION"))
+(setv -ASSUMPTION (S "ASSUMPTION") -FRAME (S "FRAME") -PRESENT (S "PRESENT") -CONDITION (S "CONDITION")
+      -GOAL-LIST (S "GOAL-LIST"))
 
 (defn entry-index [pcs e]
   "Where entry e stands now in pcs (LINKAID may have moved entries)."
@@ -43,10 +46,26 @@
                                          -CONDITION (instantiate e.cond pcs.bindings)}))
       (when (is-not r None)
         ;; An assumption program returns (name TYPE frame).
+        (.check-result self m r pcs cond)
         (.record self (get pcs.entries (entry-index pcs e)) cond (str (car r)) (str (cadr r))
                  (when missing missing.result))
         (return True)))
     False)
+
+  (defn check-result [self m r pcs cond]
+    "Raise a Lisp error at method m unless r is (name TYPE frame) and cond is no goal the plan is for."
+    (when (not (and (isinstance r Cons) (isinstance r.car Symbol)
+                    (isinstance r.cdr Cons) (isinstance r.cdr.car Symbol)))
+      (raise (method-error m r "an assumption program must give NIL or (name TYPE frame)")))
+    ;; Assuming a goal in its own plan would send the EXECUTOR planning it again inside
+    ;; itself whenever the assumption proves false.
+    ;; The goals are those sync-frame gave the frame (GOAL-LIST): no second walk of the plan.
+    (setv frames self.db.frames)
+    (for [g (lisp-items (.getprop frames (get frames (S pcs.name)) -GOAL-LIST))]
+      (when (equal g cond)
+        (raise (LispRuntimeError (+ f"{m.cls} method {m.name} assumes {(show cond)} in a plan for "
+                                    f"{(show g)}: an assumption must not rest on its own goal")
+                                 (getattr m.form "pos" None))))))
 
   (defn take [self e cond atype [missing None]]
     "Make entry e an assumption of cond of type atype (OBSERVATION, HYPOTHESIS) in a new A frame."

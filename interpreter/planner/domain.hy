@@ -11,17 +11,18 @@
         interpreter.conniver.contexts [item-key]
         interpreter.lisp.errors [LispRuntimeError PlanningError]
         interpreter.lisp.printer [show]
-        interpreter.planner.operators [operator-from-method _filed-method])
+        interpreter.planner.operators [operator-from-method _filed-method MAX-RANK])
 
 (defn method-error [m gives wants]
   "The error for a method whose result the planner cannot use, at the method's form."
   (LispRuntimeError f"{m.cls} method {m.name} gives {(show gives)}: {wants}"
                     (getattr m.form "pos" None)))
 
-(defn number-body [m wants]
-  "The body of method m, which must be a number (a rank, an order)."
+(defn number-body [m wants [low None] [high None]]
+  "The body of method m, which must be a number (a rank, an order), from low to high where given."
   (setv b m.body)
-  (when (or (isinstance b bool) (not (isinstance b #(int float))))
+  (when (or (isinstance b bool) (not (isinstance b #(int float)))
+            (and (is-not low None) (< b low)) (and (is-not high None) (> b high)))
     (raise (method-error m b wants)))
   b)
 
@@ -284,7 +285,7 @@
           ;; lists, and Figures 9-1 and 9-2 list TO-NBB-2's subplan before TO-NBB-1's.
           self.operators (lfor m (reversed (.methods self.db (S "TO")))
                                (operator-from-method m.form))
-          self.max-rank 5
+          self.max-rank MAX-RANK
           self.-rank-cache {}
           self.-by-predicate {}
           self.-always-alterable {})
@@ -292,7 +293,7 @@
     ;; What the planner reads of each method's body, checked once: a Lisp error at the
     ;; method's form, not a Python one deep inside a planning.
     (for [m (.methods self.db (S "RANK"))]
-      (number-body m "a rank must be a number from 1 to 5"))
+      (number-body m f"a rank must be a number from 1 to {self.max-rank}" 1 self.max-rank))
     (for [m (.methods self.db (S "GOAL-ORDER"))]
       (number-body m "a goal order must be a number"))
     (.check-initial self))

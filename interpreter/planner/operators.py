@@ -10,11 +10,16 @@ from types import MappingProxyType
 from typing import Any, Dict, Iterable, List, Optional, Tuple
 
 from interpreter.lisp.data import Cons, Symbol
-from interpreter.lisp.errors import HairryError, InputDataError
+from interpreter.lisp.errors import HairryError, LispRuntimeError
+from interpreter.lisp.printer import show
 
 
-class OperatorError(InputDataError):
-    """An operator that cannot be used: a malformed IF-NEEDED method filed under TO (exit 65)."""
+# Ranks run from 1 (the least critical) to MAX_RANK (a condition no operator may change, 6.1).
+MAX_RANK = 5
+
+
+class OperatorError(LispRuntimeError):
+    """An operator that cannot be used: a malformed IF-NEEDED method filed under TO (exit 70, a mistake in the domain's program)."""
 
 
 class ActionRefused(HairryError):
@@ -87,6 +92,9 @@ def _ranked(name: Symbol, entry: Any) -> Tuple[int, Any]:
     elems = elements(entry)
     if not elems or len(elems) != 2 or type(elems[0]) is not int:
         raise OperatorError(f"operator {name}: want (rank. condition)", getattr(entry, "pos", None))
+    if not 1 <= elems[0] <= MAX_RANK:
+        raise OperatorError(f"operator {name}: rank {elems[0]} of {show(elems[1])} must be from 1 to {MAX_RANK}",
+                            getattr(entry, "pos", None))
     return elems[0], elems[1]
 
 

@@ -7,15 +7,17 @@
 ;;;   (CONCLUSIVE ...) / (INCONCLUSIVE ...)
 ;;;                                    a fact is missing; the list is its observation
 ;;;                                    environments (where looking settles it);
-;;;   anything else                    a protection violation: nothing is missing, but
+;;;   another list                     a protection violation: nothing is missing, but
 ;;;                                    an operator achieving it would undo a protected
-;;;                                    condition (PROTECTED?'s answer).
+;;;                                    condition (PROTECTED?'s answer, (condition LEVEL));
+;;;   anything else (T, a number)      a Lisp error at the theorem, naming what it gave.
 ;;;
 ;;; The search asks it when FACT is on the APPROACH-LIST and the databases failed
 ;;; (hierarchical_planner.hy); the session asks it of the real-world model (what the
 ;;; robot knows now, what is worth looking at).
 
 (import interpreter.planner.lisp [S]
+        interpreter.planner.domain [method-error]
         interpreter.lisp.data [Cons])
 
 (setv KNOWN "KNOWN" MISSING "MISSING" PROTECTED "PROTECTED")
@@ -48,6 +50,9 @@
       (return
         (cond
           (is r None) -NOTHING-MISSING
-          (and (isinstance r Cons) (in r.car #("CONCLUSIVE" "INCONCLUSIVE"))) (UnknownTest MISSING r)
+          (not (isinstance r Cons))
+            (raise (method-error m r (+ "an unknown theorem must give NIL, observation environments "
+                                        "(CONCLUSIVE ...) or a protection (condition LEVEL)")))
+          (in r.car #("CONCLUSIVE" "INCONCLUSIVE")) (UnknownTest MISSING r)
           True (UnknownTest PROTECTED r))))
     -NOTHING-MISSING))
