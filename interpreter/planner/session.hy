@@ -55,7 +55,8 @@
           self.learned (set)         ; facts learned by looking or acting: REAL-PRESENT
           self.protected []          ; ((cond LEVEL) ...): satisfied main goals
           self.plans []
-          self.-negations #(None {}))  ; (stamp of INITIAL, negations by predicate)
+          self.-negations #(None {})  ; (stamp of INITIAL, negations by predicate)
+          self.-robot-pattern None)   ; #(the agent's place fact with ?PLACE), made on first use
     (.install-primitives self)
     None)
 
@@ -135,14 +136,17 @@
 
   (defn robot-room [self]
     "The place the domain's agent is at, by the real-world model; None if the model places it nowhere."
-    (setv c (.robot-in self (S "?PLACE")))
+    ;; The pattern is made once: the EXECUTOR and the Observer ask this at every step.
+    (when (is self.-robot-pattern None)
+      (setv self.-robot-pattern #((.robot-in self (S "?PLACE")))))
+    (setv c (get self.-robot-pattern 0))
     (when (is c None) (return None))
     (setv hits (.interp.db.getall self c (.initial self)))
     (when hits (get (get (get hits 0) 1) (S "PLACE"))))
 
   (defn robot-in [self room]
     "The condition that puts the agent at room, as the domain declares it; None if it declares no agent."
-    (.domain.agent-at self room))
+    (.domain.vocabulary.agent-at self room))
 
   (defn robot-at? [self c rooms]
     "True when condition c puts the agent at one of rooms (names as strings)."
