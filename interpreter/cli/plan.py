@@ -1,4 +1,4 @@
-"""`hairry plan`: plan main goals from the initial world and print their outlines."""
+"""`hairry plan`: plan main goals from the initial world, as the CONTROLLER does, and print their outlines."""
 
 import argparse
 import json
@@ -11,7 +11,17 @@ from interpreter.lisp.printer import pretty, to_string
 from interpreter.lisp.reader import read_all
 
 
+DESCRIPTION = (
+    "Plan main goals from the initial world and print their outlines, linking and executing nothing. "
+    "One goal is planned on its own. Several are planned as `hairry solve` plans them: in goal classes "
+    "(GOAL-CLASS), in a class by rank, GOAL-ORDER and last typed first, each in the intermediate model "
+    "of the earlier plan that last changes its objects, the earlier goals protected; a later class is "
+    "planned after the earlier classes' plans, as nothing is executed. The outlines are printed in "
+    "the order the goals were planned, each after a line naming its MG frame, goal and class.")
+
+
 def _configure(p: argparse.ArgumentParser) -> None:
+    p.description = DESCRIPTION
     p.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, a list such as '(INROOM BOX6 R16)' in the default domain")
     add_domain_option(p)
     p.add_argument("--reasons", action="store_true", help="also print each plan's reasons")
@@ -98,7 +108,7 @@ def _explanations(args):
     return [("why", s) for s in args.why] + [("rests-on", s) for s in args.rests_on]
 
 
-def _print_explanations(session, alts, args, found):
+def _print_explanations(session, alts, args, found, planner=None):
     """Print --why, --rests-on and --unknowns for one goal's plan; note in found the steps it has."""
     from interpreter.planner.explain import explain_unknowns
     several = len(args.goals) > 1
@@ -114,7 +124,7 @@ def _print_explanations(session, alts, args, found):
             print(line)
     if args.unknowns:
         print(";; unknowns")
-        for line in explain_unknowns(session.planner, alts):
+        for line in explain_unknowns(planner or session.planner, alts):
             print(line)
 
 
@@ -122,13 +132,15 @@ def _check_found(plans, args, found):
     """Raise an error naming a frame for each step that is in no goal's plan."""
     from interpreter.planner.explain import valid_names
     for what, step in _explanations(args):
+        if (what, step) not in found and not plans:
+            raise PlanningError(f"--{what} {step}: no goal needed a plan, each holds in the initial model")
         if (what, step) not in found:
             raise PlanningError(f"--{what} {step}: no such step in the plan of "
                                 + ", ".join(to_string(a[0].root.goal) for a in plans)
                                 + f"; give a frame name such as {valid_names(plans[0])}")
 
 
-def _plan_json(session, alts, reasons=False, args=None, found=None):
+def _plan_json(session, alts, reasons=False, args=None, found=None, planner=None):
     """The JSON object of one planned goal; its reasons and explanations if asked."""
     from interpreter.planner.plan import plan_actions, plan_assumptions, plan_shortcuts
     from interpreter.conniver.matcher import instantiate
@@ -160,7 +172,7 @@ def _plan_json(session, alts, reasons=False, args=None, found=None):
                 obj.setdefault(what.replace("-", "_"), {})[step] = lines or []
             if args.unknowns:
                 from interpreter.planner.explain import explain_unknowns
-                obj["unknowns"] = explain_unknowns(session.planner, [alt])
+                obj["unknowns"] = explain_unknowns(planner or session.planner, [alt])
         return obj
     if len(alts) == 1:
         return one(alts[0])
@@ -171,10 +183,15 @@ def _plan_json(session, alts, reasons=False, args=None, found=None):
 
 
 def _plan_one(session, goal, max_steps):
-    """Plan one goal; a fault inside the planner is reported as a message, not a traceback."""
+    """Plan one goal on its own: its subplans."""
+    return _guarded(lambda: session.plan_goal(goal, max_steps=max_steps), goal)
+
+
+def _guarded(planning, goal):
+    """planning()'s value; a fault inside the planner is reported as a message about goal, not a traceback."""
     from interpreter.lisp.errors import HairryError
     try:
-        return session.plan_goal(goal, max_steps=max_steps)
+        return planning()
     except HairryError:
         raise
     except RecursionError:
@@ -185,28 +202,66 @@ def _plan_one(session, goal, max_steps):
                             f"{type(exc).__name__}: {exc}", getattr(goal, "pos", None))
 
 
+def _plan_as_controller(session, goals, max_steps):
+    """Plan goals as the CONTROLLER does, executing nothing: [(goal class MainGoal-or-None) ...] in planning order."""
+    from interpreter.planner.controller import Run
+    from interpreter.planner.transcript import Transcript
+    run = Run(session, None, Transcript(None), None, max_steps)
+    classes, mgs = _guarded(lambda: run.plan_only(goals), goals[0])
+    for goal, why in run.unmet:
+        raise PlanningError(f"no plan found for {to_string(goal)}: {why}", getattr(goal, "pos", None))
+    by_goal = {id(mg.goal): mg for mg in mgs}
+    return [(g, k, by_goal.get(id(g))) for k, members in classes for g in members]
+
+
+def _heading(goal, klass, mg):
+    """The line before a goal's outline: its MG frame, goal and class, and the plans it is planned after."""
+    if mg is None:
+        return f";; {to_string(goal)}, class {klass}: holds in the initial model, nothing to plan"
+    after = f", after {' '.join(d.name for d in mg.deps)}" if mg.deps else ""
+    return f";; {mg.name} {to_string(goal)}, class {klass}{after}"
+
+
+def _print_plan(session, alts, args, found, planner=None):
+    """Print one goal's outline, and its reasons and explanations if asked."""
+    print(session.outline_text(alts, one_line=args.one_line))
+    if args.reasons:
+        _print_reasons(session, alts)
+    _print_explanations(session, alts, args, found, planner)
+
+
 def plan_command(args: argparse.Namespace) -> int:
-    """Plan each goal, print the outlines (or JSON)."""
+    """Plan the goals (several as the CONTROLLER does), print the outlines (or JSON)."""
     from interpreter.planner.session import Session
     goals = parse_goals(args.goals)
     check_readable(args.domain, "domain file")
     session = Session(args.domain, make_interpreter(args), **planning_options(args))
     plans, objects, found = [], [], set()
-    for g in goals:
-        alts = _plan_one(session, g, args.max_steps)
+    if len(goals) == 1:
+        alts = _plan_one(session, goals[0], args.max_steps)
         plans.append(alts)
         if args.json:
-            # Now, while session.planner is this goal's (its unknown-failures).
             objects.append(_plan_json(session, alts, args.reasons, args, found))
         else:
-            print(session.outline_text(alts, one_line=args.one_line))
-            if args.reasons:
-                _print_reasons(session, alts)
-            _print_explanations(session, alts, args, found)
+            _print_plan(session, alts, args, found)
+    else:
+        for goal, klass, mg in _plan_as_controller(session, goals, args.max_steps):
+            if mg is not None:
+                plans.append(mg.alts)
+            if args.json:
+                obj = ({"goal": to_string(goal), "holds": True} if mg is None else
+                       _plan_json(session, mg.alts, args.reasons, args, found, mg.planner))
+                obj.update({"class": klass, "after": [d.name for d in mg.deps] if mg else []})
+                objects.append(obj)
+                continue
+            print(_heading(goal, klass, mg))
+            if mg is not None:
+                _print_plan(session, mg.alts, args, found, mg.planner)
     _check_found(plans, args, found)
     if args.json:
         print(json.dumps({"plans": objects}, indent=1))
     return 0
 
 
-PLAN = Command("plan main goals from the initial world and print their outlines", _configure, plan_command)
+PLAN = Command("plan main goals from the initial world, as the CONTROLLER does, and print their outlines",
+               _configure, plan_command)

@@ -88,24 +88,12 @@
 
   (defn solve [self goals]
     "Plan, link and execute goals (ground conditions); True when all hold at the end."
-    (setv start (time.process-time))
-    (for [g goals] (.session.domain.check-goal self g))
-    (setv self.goals (list goals) seen [] classes (.classes self goals) trace self.trace)
-    (when (.on? trace 1)
-      (.say trace 1 "CONTROLLER" f"{(len classes)} goal class(es), planned in this order:")
-      (with [(.nested trace)]
-        (for [#(klass members) classes]
-          (.say trace 1 "CONTROLLER" f"class {klass}: {(.join " " (map self.show members))}"))))
+    (setv start (time.process-time) seen [] classes (.begin self goals) trace self.trace)
     (for [#(klass members) classes]
       (.extend seen members)
       (when (.on? trace 1) (.say trace 1 "CONTROLLER" f"class {klass} begun"))
       (with [(.nested trace)]
-        (setv planned [])
-        (for [goal members]
-          (setv #(mg why) (.maingoal.satisfy self goal planned))
-          (when mg (.append self.mgs mg) (.append planned mg))
-          (when why (.append self.unmet #(goal why))))
-        (.execute-class self planned)
+        (.execute-class self (.plan-class self members []))
         (.restore-goals self seen)))
     ;; A goal given up on for a while and met later (restore-goals) is not unmet.
     (setv self.unmet (lfor #(g why) self.unmet :if (!= (.session.known self g) "TRUE") #(g why)))
@@ -115,6 +103,38 @@
         (.append self.unmet #(g "it does not hold at the end"))))
     (.review-lines self (- (time.process-time) start))
     (not self.unmet))
+
+  (defn begin [self goals]
+    "Check the goals and take them as the run's; their classes, in the order they are planned (traced)."
+    (for [g goals] (.session.domain.check-goal self g))
+    (setv self.goals (list goals) classes (.classes self goals) trace self.trace)
+    (when (.on? trace 1)
+      (.say trace 1 "CONTROLLER" f"{(len classes)} goal class(es), planned in this order:")
+      (with [(.nested trace)]
+        (for [#(klass members) classes]
+          (.say trace 1 "CONTROLLER" f"class {klass}: {(.join " " (map self.show members))}"))))
+    classes)
+
+  (defn plan-class [self members earlier]
+    "Have the MAINGOAL planner satisfy each goal of a class in order, each after earlier and those before it: the MainGoals made."
+    (setv planned [])
+    (for [goal members]
+      (setv #(mg why) (.maingoal.satisfy self goal (+ earlier planned)))
+      (when mg (.append self.mgs mg) (.append planned mg))
+      (when why (.append self.unmet #(goal why))))
+    planned)
+
+  (defn plan-only [self goals]
+    "Plan goals class by class as solve does, linking and executing nothing: #(classes MainGoals)."
+    ;; Nothing is executed, so a later class is planned in the models the earlier
+    ;; classes' plans leave (not in the world their execution would leave), and the
+    ;; robot does not go to look when a planning lacks facts.
+    (setv self.maingoal.max-looks 0 classes (.begin self goals))
+    (for [#(klass members) classes]
+      (when (.trace.on? self 1) (.trace.say self 1 "CONTROLLER" f"class {klass} begun"))
+      (with [(.nested self.trace)]
+        (.plan-class self members (list self.mgs))))
+    #(classes self.mgs))
 
   (defn restore-goals [self goals]
     "Plan again from the present world for each goal so far that does not hold now."
