@@ -124,3 +124,12 @@ def test_help_says_what_several_goals_do(capsys):
     assert main(["plan", "--help"]) == 0
     out = " ".join(capsys.readouterr().out.split())
     assert "as `hairry solve` plans them: in goal classes" in out and "intermediate model" in out
+
+
+def test_unknowns_of_each_goal_are_its_own_plannings(capsys):
+    """--unknowns after each outline names the unknown-failures of that goal's own planning."""
+    status, out, err = plan(capsys, "--unknowns", "(inroom box3 r5)", "(inroom box6 r16)")
+    assert status == 0, err
+    said = re.findall(r"^\d+ unknown-failures? met planning (\(.*?\)) \[(MG\d+)\]", out, re.M)
+    assert said == [(goal, name) for name, goal, _, _, _ in sections(out)]
+    assert [goal for goal, _ in said] == ["(INROOM BOX6 R16)", "(INROOM BOX3 R5)"]
