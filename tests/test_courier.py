@@ -251,7 +251,7 @@ def test_u_key_sends_the_courier_to_look_where_the_key_may_be():
     from interpreter.planner.session import Session
     s = Session([str(DOMAINS / "courier.lisp"), str(DOMAINS / "courier" / "lost-key.lisp")])
     s.interp.eval_text("(ADD '(NOT (AT KEY1 RB)) INITIAL)")
-    missing, env = s.unknown_env(read_all("(AT KEY1 ?RX)")[0])
-    assert missing and to_string(env) == "(CONCLUSIVE (RA RC))"
-    missing, env = s.unknown_env(read_all("(AT KEY1 RA)")[0])
-    assert missing and to_string(env) == "(CONCLUSIVE (RA) INCONCLUSIVE (RB RC))"
+    t = s.unknown_test(read_all("(AT KEY1 ?RX)")[0])
+    assert t.missing and to_string(t.result) == "(CONCLUSIVE (RA RC))"
+    t = s.unknown_test(read_all("(AT KEY1 RA)")[0])
+    assert t.missing and to_string(t.result) == "(CONCLUSIVE (RA) INCONCLUSIVE (RB RC))"

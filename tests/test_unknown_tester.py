@@ -25,7 +25,8 @@ def test_a_door_never_seen_is_missing_and_observable_from_its_two_rooms(session)
     t = session.unknown_tester.test(datum("(STATE D4-11 OPEN)"), None, session.initial())
     assert t.verdict is MISSING
     assert to_string(t.result) == "(CONCLUSIVE (R11 R4))"
-    assert session.unknown_env(datum("(STATE D4-11 OPEN)")) == [True, t.result]
+    u = session.unknown_test(datum("(STATE D4-11 OPEN)"))
+    assert u.missing and u.result == t.result
     assert session.known(datum("(STATE D4-11 OPEN)")) == "UNKNOWN"
 
 
@@ -33,7 +34,8 @@ def test_a_condition_no_unknown_theorem_matches_is_known(session):
     from interpreter.planner.unknown_tester import KNOWN
     t = session.unknown_tester.test(datum("(PUSHABLE R4)"), None, session.initial())
     assert (t.verdict, t.result) == (KNOWN, None)
-    assert session.unknown_env(datum("(PUSHABLE R4)")) == [False, None]
+    u = session.unknown_test(datum("(PUSHABLE R4)"))
+    assert not u.missing and u.result is None
 
 
 def test_a_door_whose_other_state_is_protected_is_a_protection_violation_not_a_missing_fact(session):
@@ -44,7 +46,8 @@ def test_a_door_whose_other_state_is_protected_is_a_protection_violation_not_a_m
         t = session.unknown_tester.test(datum("(STATE D4-11 CLOSED)"), None, session.initial())
         assert t.verdict is PROTECTED
         assert to_string(t.result) == "((STATE D4-11 OPEN) MAINGOAL)"
-        assert session.unknown_env(datum("(STATE D4-11 CLOSED)")) == [False, t.result]
+        u = session.unknown_test(datum("(STATE D4-11 CLOSED)"))
+        assert not u.missing and u.verdict is PROTECTED and u.result == t.result
         assert session.known(datum("(STATE D4-11 CLOSED)")) == "FALSE"
     finally:
         session.protected.clear()

@@ -287,7 +287,7 @@
     "The rooms, not in tried, from which one of facts can be seen (CONCLUSIVE), in order."
     (setv rooms [])
     (for [f facts]
-      (setv #(missing env) (.session.unknown-env self f))
-      (for [r (or (and missing (conclusive-rooms env)) [])]
+      (setv t (.session.unknown-test self f))
+      (for [r (or (and t.missing (conclusive-rooms t.result)) [])]
         (when (and (not-in r tried) (not-in r rooms)) (.append rooms r))))
     rooms))

@@ -8,7 +8,7 @@
         interpreter.planner.policy [Policy]
         interpreter.planner.trace [Trace]
         interpreter.planner.hierarchical_planner [Planner]
-        interpreter.planner.unknown_tester [UnknownTester MISSING]
+        interpreter.planner.unknown_tester [UnknownTester]
         interpreter.planner.plan [walk-entries alternatives-form outline-text SUB PENDING executes]
         interpreter.conniver.matcher [match :as pmatch instantiate is-var]
         interpreter.conniver.contexts [item-key]
@@ -80,7 +80,7 @@
     (setv initial (.initial self))
     (when (.interp.db.here-item self c initial) (return "TRUE"))
     (when (.known-false? self c) (return "FALSE"))
-    (if (get (.unknown-env self c) 0) "UNKNOWN" "FALSE"))
+    (if (. (.unknown-test self c) missing) "UNKNOWN" "FALSE"))
 
   (defn known-false? [self c]
     "True when the real-world model holds (NOT p) for a pattern p that c matches."
@@ -106,10 +106,9 @@
     (setv self.-negations #(stamp index))
     index)
 
-  (defn unknown-env [self c [present None]]
-    "The UNKNOWN-TESTER on c in the real-world model, outside planning: [missing? env-or-result]."
-    (setv t (.test self.unknown-tester c None (or present (.initial self))))
-    [(is t.verdict MISSING) t.result])
+  (defn unknown-test [self c [present None]]
+    "The UNKNOWN-TESTER's verdict on c in the real-world model, outside planning (an UnknownTest)."
+    (.test self.unknown-tester c None (or present (.initial self))))
 
   (defn learn [self fact]
     "Make fact true in the real-world model (and forget that it was false)."
@@ -228,7 +227,7 @@
 
   (defn linkaid [self prefix c doors atype frame aname]
     "Move the pending preconditions that start with prefix before the assumption, noting the LINKAID."
-    (setv #(alt pcs here _) self.planner.current)
+    (setv step self.planner.current pcs step.pcs here step.entry)
     (setv prefix (lisp-items prefix) moved [])
     ;; Only entries after the assumption move: an earlier tag already put them
     ;; before it, and "this system finds the first tag" (6.5).
@@ -249,8 +248,8 @@
 
   (defn first-action? [self]
     "T when no action of the plan comes before the precondition being satisfied."
-    (setv #(alt pcs here _) self.planner.current)
-    (for [#(p k e) (walk-entries alt.root)]
+    (setv step self.planner.current here step.entry)
+    (for [#(p k e) (walk-entries step.alt.root)]
       (when (is e here) (return (S "T")))
       (when (= e.kind SUB) (return None)))
     (S "T"))
@@ -259,7 +258,7 @@
     "(T pending...) when the current operator dominates one that achieves c (6.4.3), else NIL."
     ;; The pending conditions listed are those of the cover still to be planned:
     ;; the assumption rests on them, so they are planned before it (6.5, tag M2).
-    (setv #(alt pcs here _) self.planner.current)
+    (setv step self.planner.current pcs step.pcs here step.entry)
     (setv own (lfor e pcs.entries :if (is-not e here)
                     #((instantiate e.cond pcs.bindings) e)))
     ;; The answer rests on c, the other entries (as written, and which are still

@@ -30,6 +30,9 @@
   (defn __init__ [self verdict result]
     ;; result: the observation environments when MISSING, the protection when PROTECTED
     (setv self.verdict verdict self.result result))
+  (defn [property] missing [self]
+    "True when the fact is missing: unknown, and observable where result says."
+    (is self.verdict MISSING))
   (defn __repr__ [self] f"UnknownTest({self.verdict}, {self.result !r})"))
 
 (setv -NOTHING-MISSING (UnknownTest KNOWN None))
