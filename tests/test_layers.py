@@ -4,6 +4,7 @@ Every import counts, at the top of a module or inside a function, in Python and 
 """
 
 import ast
+import functools
 from pathlib import Path
 from typing import Dict, List, Optional, Set
 
@@ -75,8 +76,9 @@ def hy_imports(path: Path) -> Set[str]:
     return found
 
 
+@functools.lru_cache(maxsize=1)
 def import_graph() -> Dict[str, List[str]]:
-    """Module -> the project modules it imports."""
+    """Module -> the project modules it imports (read once: the tests below share it)."""
     files = [p for p in PACKAGE.rglob("*") if p.suffix in (".py", ".hy") and "__pycache__" not in p.parts]
     imports = {module_name(p): (python_imports(p, _package(p)) if p.suffix == ".py" else hy_imports(p))
                for p in files}

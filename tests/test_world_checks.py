@@ -91,6 +91,7 @@ def test_the_boxes_defaults_come_from_its_declaration():
     assert "(STATE D4-7 OPEN)" in states and "(STATE D6-7 CLOSED)" in states and len(states) == 25
 
 
+@pytest.mark.slow
 def test_solve_refuses_such_a_world_with_its_position(tmp_path):
     (tmp_path / "locks.lisp").write_text(LOCKS)
     (tmp_path / "w.lisp").write_text("(LOCKSTATE G1 AJAR)\n")
