@@ -83,7 +83,7 @@
     (setv hits (.session.interp.db.getall self pattern (.session.initial self)))
     (if hits (get (get hits 0) 0) pattern))
 
-  (defn choose [self mgs source [strict True] [pending None]]
+  (defn choose [self mgs source [pending None]]
     "Link one of mgs: a Choice (its broken LINKAIDs, if any, call for a replan, 7.3), or None."
     ;; pending: every plan of the class still to run (mgs are those that may run now)
     (setv pending (or pending mgs) self.wanted [] self.live {})
@@ -101,7 +101,7 @@
           candidates (.candidates self pairs links))
     (when (.trace.on? self 1) (.trace-links self pairs links candidates))
     (when (not candidates) (return fallback))
-    (setv pick (.pick-shortest self candidates strict) look-first False)
+    (setv pick (.pick-shortest self candidates) look-first False)
     (setv level (.strands? self pick.mg pick.alt pick.la.root pending))
     (when level
       (when (.trace.on? self 1)
@@ -115,7 +115,7 @@
                      (if look-first ", after a look for the facts the other links lacked" ""))))
     (.say self.transcript f"LINKS SUCCESSFULLY PLANNED ({pick.name})")
     ;; A goal is replanned once; after that its link is taken as it is.
-    (Choice pick.mg pick.alt pick.la.root (if (and strict (not pick.mg.replanned)) pick.broken [])
+    (Choice pick.mg pick.alt pick.la.root (if (not pick.mg.replanned) pick.broken [])
             pick.la.root.goal look-first))
 
   (defn sort-subplans [self mgs]
@@ -161,7 +161,7 @@
     (Candidate (len (plan-actions la.root instantiate)) p.mg p.alt la name
                (.broken-linkaids self la p.lc.aids)))
 
-  (defn pick-shortest [self candidates strict]
+  (defn pick-shortest [self candidates]
     "The candidate chosen by 7.2: a shortest link keeping its LINKAIDs, else one to replan for (7.3)."
     ;; Only the shortest links are considered (7.2); when none of them keeps its
     ;; plan's LINKAIDs, that plan is replanned to accept the link (7.3).
@@ -172,7 +172,7 @@
       ;; No shortest link keeps its plan's LINKAIDs: the link is chosen all the same
       ;; and the plan is replanned to accept it (7.3), unless that was tried.
       (setv fresh (lfor c best-ones :if (not c.mg.replanned) c))
-      (if (and fresh strict)
+      (if fresh
           (setv ok [(get fresh 0)])
           (setv kept (lfor c candidates :if (not c.broken) c)
                 ok (if kept
@@ -188,7 +188,7 @@
                            (if (> (len ok) 1)
                                f"a shortest link that keeps its LINKAIDs, chosen of {(len ok)} (one-in-one-out, then the fewest known actions)"
                                "the shortest link that keeps its LINKAIDs")
-                           (and strict (not pick.mg.replanned))
+                           (not pick.mg.replanned)
                            f"no shortest link keeps its LINKAIDs; {pick.mg.name} is to be replanned for it (7.3)"
                            True
                            "no link keeps its LINKAIDs and a replan was tried; taken as it is"))))
