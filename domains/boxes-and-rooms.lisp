@@ -539,3 +539,7 @@
 
 ;; The words of the transcript's line before each question: HAIRRY-REASONER IN ROOM R4.
 (ADD '(IF-NEEDED SAY-WHERE (WHERE ?AGENT ?PLACE) (?AGENT IN ROOM ?PLACE)) 'SAY)
+;; The words of pictures and summaries for places, connections and things: singular, plural.
+(ADD '(IF-NEEDED SAY-PLACE (NAME PLACE) (ROOM ROOMS)) 'SAY)
+(ADD '(IF-NEEDED SAY-CONNECTION (NAME CONNECTION) (DOOR DOORS)) 'SAY)
+(ADD '(IF-NEEDED SAY-THING (NAME THING) (BOX BOXES)) 'SAY)

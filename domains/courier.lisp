@@ -219,3 +219,7 @@
 
 ;; The transcript's line before each question: COURIER IS IN RB.
 (ADD '(IF-NEEDED SAY-WHERE (WHERE ?AGENT ?PLACE) (?AGENT IS IN ?PLACE)) 'SAY)
+;; The words of pictures and summaries for places, connections and things: singular, plural.
+(ADD '(IF-NEEDED SAY-PLACE (NAME PLACE) (ROOM ROOMS)) 'SAY)
+(ADD '(IF-NEEDED SAY-CONNECTION (NAME CONNECTION) (DOORWAY DOORWAYS)) 'SAY)
+(ADD '(IF-NEEDED SAY-THING (NAME THING) (THING THINGS)) 'SAY)

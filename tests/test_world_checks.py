@@ -120,7 +120,7 @@ def test_draw_floor_draws_the_places_and_connections_the_domain_declares(tmp_pat
     (tmp_path / "locks.lisp").write_text(LOCKS)
     (tmp_path / "w.lisp").write_text("(LOCKSTATE G2 UNLOCKED)\n")
     svg = draw_floor(domain=[str(tmp_path / "locks.lisp")], world=str(tmp_path / "w.lisp")).svg()
-    assert "2 rooms, 2 doors, 1 boxes" in svg
+    assert "2 places, 2 connections, 1 thing" in svg   # no NAME words declared: the kinds' own
     assert 'data-door="G1" data-state="closed"' in svg and 'data-door="G2" data-state="open"' in svg
     assert "ROBBY where it starts" in svg
 

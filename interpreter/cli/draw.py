@@ -20,12 +20,13 @@ def _configure(p: argparse.ArgumentParser) -> None:
     # (--run is stored as run_file: `run` is the attribute that names the command to run.)
     sub = p.add_subparsers(dest="kind", metavar="KIND", required=True)
     f = sub.add_parser("floor", help="the floor plan as an SVG, with a run's moves if given",
-                       description="Draw the floor plan: rooms, doors (the side they open into, their state), "
-                                   "boxes and the robot; with --run or --example, the robot's path numbered by "
-                                   "action, the boxes' paths and the doors asked about.")
+                       description="Draw the floor plan in the domain's words: places, connections (the side they open "
+                                   "into, their state), things and the agent (in the default domain: rooms, doors, boxes "
+                                   "and the robot); with --run or --example, the agent's path numbered by action, the "
+                                   "things' paths and the connections asked about.")
     add_domain_option(f)
     f.add_argument("--world", metavar="FILE",
-                   help="a world file: draw the doors as that world has them (unlisted doors closed), "
+                   help="a world file: draw the connections as that world has them (unlisted ones as the domain declares), "
                         "or, with --run, the world the run was made in")
     run = f.add_mutually_exclusive_group()
     run.add_argument("--run", dest="run_file", metavar="FILE", help="a run to draw: `hairry solve ... --json` output or a transcript")
@@ -106,10 +107,10 @@ def draw_floor(domain=None, world=None, run=None, example=None, title=None, make
         for x, r in real.where.items():
             floor.where.setdefault(x, r)  # a world may place what the floor plan does not
         if trace is None:
-            states, note = real.states, f"doors as in {os.path.basename(world)} (unlisted doors closed)"
+            states, note = real.states, f"{floor.say('CONNECTION', 2)} as in {os.path.basename(world)} (unlisted ones as the domain declares)"
     if trace is not None:
         states = known_states(floor, trace)
-        note = "doors as the robot knew them at the end of the run"
+        note = f"{floor.say('CONNECTION', 2)} as {floor.robot} knew them at the end of the run"
     return render_floor(floor, trace, title or "Floor plan", states, note)
 
 

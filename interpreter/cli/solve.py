@@ -115,6 +115,7 @@ def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file:
     check_readable(domain, "domain file")
     session = Session(domain or None, interp, policy, trace)
     session.max_seconds = max_seconds
+    session.domain.vocabulary.require_agent("solving (observing and acting)")
     world = None
     if world_file is not None:
         world = World.from_file(world_file, list(session.initial().facts()), session.domain.vocabulary)

@@ -108,6 +108,10 @@ class Floor:
         f.doors = dict(sorted(f.doors.items(), key=lambda kv: natural_key(kv[0])))
         return f
 
+    def say(self, kind: str, n: int = 1) -> str:
+        """The domain's word for n things of kind (PLACE, CONNECTION or THING), in lower case."""
+        return (self.vocabulary if self.vocabulary is not None else _default_vocabulary()).noun(kind, n)
+
     def boxes(self) -> List[str]:
         """Everything in a room but the robot, in natural order."""
         return sorted((x for x in self.where if x != self.robot), key=natural_key)
@@ -810,8 +814,11 @@ def render_floor(floor: Floor, trace: Optional[RunTrace] = None, title: str = ""
     colour = {b: BOX_COLOURS[i % len(BOX_COLOURS)] for i, b in enumerate(boxes)}
     heading = title or "Floor plan"
     c.text(MARGIN, MARGIN + 4, heading, size=18, bold=True)
-    c.text(MARGIN, MARGIN + 22, f"{len(floor.rooms)} rooms, {len(floor.doors)} doors, {len(boxes)} boxes"
-           + (f"; {len(trace.actions)} actions, {len(moves)} moves through doors, {len(trace.questions)} questions"
+    say = floor.say
+    c.text(MARGIN, MARGIN + 22, f"{len(floor.rooms)} {say('PLACE', len(floor.rooms))}, "
+           f"{len(floor.doors)} {say('CONNECTION', len(floor.doors))}, {len(boxes)} {say('THING', len(boxes))}"
+           + (f"; {len(trace.actions)} actions, {len(moves)} moves through {say('CONNECTION', 2)}, "
+              f"{len(trace.questions)} questions"
               if trace else "") + (f"; {states_note}" if states_note else ""), size=11, fill="#555")
 
     # Corridors and door positions (bent round rooms they would cross), drawn under everything.
@@ -1111,29 +1118,33 @@ class _Panel:
                        dash=None if state == "closed" else (4, 2))
             c.circle(hinge[0], hinge[1], 2, fill=ROOM_STROKE, stroke=None)
 
-        for state, label in (("open", "door known open (its leaf swung in)"), ("closed", "door known closed"),
-                             ("unknown", "door state unknown")):
+        v, say = self.floor.vocabulary, self.floor.say
+        door, thing, agent = say("CONNECTION"), say("THING"), self.floor.robot
+        passable, impassable = v.state_word(True), v.state_word(False)
+        for state, label in (("open", f"{door} known {passable}" + (" (its leaf swung in)" if self.floor.opens_into
+                                                                     else "")),
+                             ("closed", f"{door} known {impassable}"), ("unknown", f"{door} state unknown")):
             door_glyph(row(label), state)
         c.text(x + 46, yy + 4, "the dashed arc: the room it opens into", size=10.5)
         c.text(x + 46, yy + 4 + 13, "(here the one to the right)", size=10.5, fill="#555")
         yy += H + 6
-        gy = row("a box where it starts")
+        gy = row(f"a {thing} where it starts")
         c.rect(x + 12, gy - 6, 12, 12, fill=BOX_COLOURS[0], stroke="#222")
         gy = row(f"{self.floor.robot} where it starts")
         c.circle(x + 18, gy, 7, fill=ROBOT_COLOUR, stroke="#0b2f66")
         if self.trace is not None:
-            gy = row("the robot's path; n = action number")
+            gy = row(f"{agent}'s path; n = action number")
             c.line(x + 2, gy, x + 36, gy, stroke=ROBOT_COLOUR, width=2.2)
             c.circle(x + 18, gy, 7, fill="#fff", stroke=ROBOT_COLOUR, width=1.5)
             c.text(x + 18, gy + 3, "n", size=8, bold=True, fill=ROBOT_COLOUR, anchor="middle")
-            gy = row("a box's path (pushed by the robot)")
+            gy = row(f"a {thing}'s path (moved by {agent})")
             c.line(x + 2, gy, x + 36, gy, stroke=BOX_COLOURS[0], width=2.5, dash=(7, 4))
-            gy = row("where a box / the robot ends")
+            gy = row(f"where a {thing} / {agent} ends")
             c.rect(x + 4, gy - 6, 12, 12, fill="#fff", stroke=BOX_COLOURS[0], width=2, dash=(3, 2))
             c.circle(x + 30, gy, 6, fill="#fff", stroke=ROBOT_COLOUR, width=2.5)
-            gy = row("the robot asked: found open")
+            gy = row(f"asked: found {passable}")
             c.circle(x + 18, gy, 9, stroke=STATE_COLOURS["open"], width=1.6, dash=(3, 2))
-            gy = row("the robot asked: found closed")
+            gy = row(f"asked: found {impassable}")
             c.circle(x + 18, gy, 9, stroke=STATE_COLOURS["closed"], width=1.6, dash=(3, 2))
         c.end()
         if self.trace is None:

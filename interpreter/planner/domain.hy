@@ -266,6 +266,35 @@
         (return (.join " " (lfor x (lisp-items (instantiate d.body b)) (show x))))))
     f"{(show agent)} AT {(show place)}")
 
+  (defn noun [self kind [n 1]]
+    "The domain's word, in lower case, for n things of kind (PLACE, CONNECTION or THING): its SAY method's for (NAME kind)."
+    ;; (IF-NEEDED SAY-PLACE (NAME PLACE) (ROOM ROOMS)) 'SAY: the singular, then the plural.
+    (setv words None)
+    (for [d (.of self "SAY")]
+      (when (is-not (pmatch d.pattern (lisp-list (S "NAME") (S kind)) {}) None)
+        (setv words (list (lisp-items d.body)))
+        (break)))
+    (when (or (not words) (not (all (gfor w words (isinstance w Symbol)))))
+      (setv words [(.lower kind) (+ (.lower kind) "S")]))
+    (.lower (str (get words (if (and (!= n 1) (> (len words) 1)) 1 0)))))
+
+  (defn state-word [self [passable True]]
+    "The word, in lower case, of a PASSABLE (or IMPASSABLE) fact's constant value, e.g. open; else passable / impassable."
+    (setv ds (.of self (if passable "PASSABLE" "IMPASSABLE")))
+    (when ds
+      (setv words (lfor x (lisp-items (cdr (. (get ds 0) pattern)))
+                        :if (and (isinstance x Symbol) (not (is-var x))) x))
+      (when (= (len words) 1) (return (.lower (str (get words 0))))))
+    (if passable "passable" "impassable"))
+
+  (defn require-agent [self what]
+    "Raise a Lisp error unless the domain declares an agent, which what (e.g. solving) needs."
+    (when (is self.agent None)
+      (raise (LispRuntimeError
+               (+ f"the domain declares no agent, and {what} needs one: add an AGENT method, "
+                  "(ADD '(IF-NEEDED name (predicate agent ?PLACE) T) 'AGENT) (docs/domains.md)")
+               None))))
+
   ;; -- the domain's constants ------------------------------------------------
 
   (defn constants [self]
