@@ -90,3 +90,19 @@ def test_an_assumption_that_rests_on_its_own_goal(tmp_path, capsys):
                       "ASSUMPTION method A-PAINT assumes (PAINTED BOX3) in a plan for (PAINTED BOX3): "
                       "an assumption must not rest on its own goal")
     assert "nested too deep" not in err
+
+
+def test_an_assumption_refused_on_its_own_goal_leaves_the_other_plans(tmp_path, capsys):
+    # A-PAINT would rest TO-PAINT's plan on its own goal; TO-COAT paints the box where it
+    # stands, and the planner takes that plan instead of stopping.
+    extra = (PAINT + "(ADD '(IF-NEEDED A-PAINT (PAINTED ?B) (LIST (CGEN 'A) 'LOGIC FRAME)) 'ASSUMPTION)\n"
+             "(ADD '(IF-NEEDED TO-COAT (PAINTED (!R ?BX BOX?))\n"
+             "  (() (ACTION (COAT =?BX)) (PRECONDITIONS (4. (INROOM =?BX R6))) (ADDITION (4. (PAINTED =?BX)))))\n"
+             "  'TO)\n")
+    domain = tmp_path / "faulty.lisp"
+    domain.write_text(BOXES + extra, encoding="utf-8")
+    status = main(["solve", "(painted box3)", "--domain", str(domain), "--domain", FLOOR, "--world", WORLD])
+    captured = capsys.readouterr()
+    assert status == 0, captured.err
+    assert "EXECUTE ACTION: COAT BOX3" in captured.out, captured.out
+    assert "own goal" not in captured.err + captured.out

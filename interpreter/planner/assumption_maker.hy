@@ -33,7 +33,9 @@
   (defn __init__ [self planner]
     ;; planner: its forbid (conditions not to be assumed), the step it is at
     ;; (current), its frames (sync-frame) and names (cgen)
-    (setv self.planner planner self.db planner.db))
+    (setv self.planner planner self.db planner.db)
+    ;; The assumptions refused because they rested on their own goal: (method condition goal).
+    (setv self.refused []))
 
   (defn assume [self pcs e cond missing]
     "Try the assumption programs on cond, entry e of pcs; True when one made it an ASSUMPTION."
@@ -46,26 +48,42 @@
                                          -CONDITION (instantiate e.cond pcs.bindings)}))
       (when (is-not r None)
         ;; An assumption program returns (name TYPE frame).
-        (.check-result self m r pcs cond)
+        (.check-result self m r)
+        (setv goal (.own-goal self pcs cond))
+        (when (is-not goal None)
+          ;; Assuming a goal in its own plan would send the EXECUTOR planning it again
+          ;; inside itself whenever the assumption proved false: this alternative may not
+          ;; rest on it (a route to a door through that door, say), others may serve.
+          (.append self.refused #(m cond goal))
+          (continue))
         (.record self (get pcs.entries (entry-index pcs e)) cond (str (car r)) (str (cadr r))
                  (when missing missing.result))
         (return True)))
     False)
 
-  (defn check-result [self m r pcs cond]
-    "Raise a Lisp error at method m unless r is (name TYPE frame) and cond is no goal the plan is for."
+  (defn check-result [self m r]
+    "Raise a Lisp error at method m unless r is (name TYPE frame)."
     (when (not (and (isinstance r Cons) (isinstance r.car Symbol)
                     (isinstance r.cdr Cons) (isinstance r.cdr.car Symbol)))
-      (raise (method-error m r "an assumption program must give NIL or (name TYPE frame)")))
-    ;; Assuming a goal in its own plan would send the EXECUTOR planning it again inside
-    ;; itself whenever the assumption proves false.
+      (raise (method-error m r "an assumption program must give NIL or (name TYPE frame)"))))
+
+  (defn own-goal [self pcs cond]
+    "The goal of pcs's plan that cond is, or None."
     ;; The goals are those sync-frame gave the frame (GOAL-LIST): no second walk of the plan.
     (setv frames self.db.frames)
     (for [g (lisp-items (.getprop frames (get frames (S pcs.name)) -GOAL-LIST))]
-      (when (equal g cond)
-        (raise (LispRuntimeError (+ f"{m.cls} method {m.name} assumes {(show cond)} in a plan for "
-                                    f"{(show g)}: an assumption must not rest on its own goal")
-                                 (getattr m.form "pos" None))))))
+      (when (equal g cond) (return g)))
+    None)
+
+  (defn check-refused [self]
+    "Raise, at its method, the first assumption refused for resting on its own goal, if any."
+    ;; Called when a planning found no plan and no fact it lacked: the refusal is then
+    ;; why, and a domain program's doing (an operator that needs what it achieves, say).
+    (when self.refused
+      (setv #(m cond g) (get self.refused 0))
+      (raise (LispRuntimeError (+ f"{m.cls} method {m.name} assumes {(show cond)} in a plan for "
+                                  f"{(show g)}: an assumption must not rest on its own goal")
+                               (getattr m.form "pos" None)))))
 
   (defn take [self e cond atype [missing None]]
     "Make entry e an assumption of cond of type atype (OBSERVATION, HYPOTHESIS) in a new A frame."

@@ -162,6 +162,7 @@
     (setv done (.search-roots self roots))
     (.shortcuts self done)
     (when (not done)
+      (when (not self.failures) (.check-refused self.assumption-maker))
       (setv unknown (sorted (set (lfor f self.failures (.show self f.cond)))))
       (raise (PlanningError
                (+ f"no plan found for {(.show self goal)}"
