@@ -21,6 +21,8 @@
 
 ;; The domain-independent assumption programs (LINKAGE, DOMINANCE) this file files.
 (LOAD "../lib/assumptions.lisp")
+;; PLACE-ENVIRONMENT, for the unknown theorem of a box's room (U-IBR).
+(LOAD "../lib/places.lisp")
 
 ;;; ==================================================================
 ;;; Type predicates (the restrictions in Appendix II's patterns)
@@ -304,14 +306,15 @@
      'UNKNOWN)
 
 ;; U-IBR, (6-3): a box is in some room; if no model places it, the room sought is the
-;; CONCLUSIVE environment and every other room the INCONCLUSIVE one.
+;; CONCLUSIVE environment and every other room the INCONCLUSIVE one.  Not in the thesis's
+;; words, its reading (lib/places.lisp): a room the robot has been told the box is not in
+;; is known, and left out of both; asked where the box is (the room a variable), every
+;; room not ruled out is CONCLUSIVE.
 (ADD '(IF-NEEDED U-IBR (INROOM (!R ?UBX BOX?) ?URX)
-        (PROG (ROOMS)
-          (COND ((OR (HERE '(INROOM =?UBX ?UR) PRESENT)
-                     (HERE '(INROOM =?UBX ?UR) INITIAL))
-                 (RETURN NIL)))
-          (SETQ ROOMS (DELETE ?URX (ALL-ROOMS)))
-          (RETURN (LIST 'CONCLUSIVE (LIST ?URX) 'INCONCLUSIVE ROOMS))))
+        (COND ((OR (HERE '(INROOM =?UBX ?UR) PRESENT)
+                   (HERE '(INROOM =?UBX ?UR) INITIAL))
+               NIL)
+              (T (PLACE-ENVIRONMENT 'INROOM ?UBX ?URX (ALL-ROOMS)))))
      'UNKNOWN)
 
 ;; U-NBD, (6-4): a box can only be next to a door of the room it is in; if it is in
