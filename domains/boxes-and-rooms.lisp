@@ -357,6 +357,8 @@
 
 (ADD '(IF-NEEDED DENIED-OPEN (STATE ?D OPEN) (LIST (LIST 'STATE ?D 'CLOSED))) 'DENIED)
 (ADD '(IF-NEEDED DENIED-CLOSED (STATE ?D CLOSED) (LIST (LIST 'STATE ?D 'OPEN))) 'DENIED)
+;; Not in the thesis: a box seen not to be in every room but one is in that one.
+(ADD '(IF-NEEDED DENIED-INROOM (INROOM (!R ?B BOX?) ?R) (PLACE-DENIED 'INROOM ?B ?R (ALL-ROOMS))) 'DENIED)
 
 ;; A QUESTION method gives the fact the robot asks about to learn the one its
 ;; pattern matches: it looks whether a door is open (9.2: IS (STATE D6-7 OPEN) ?

@@ -20,6 +20,8 @@
 
 ;; LINKAGE-ASSUMPTION and FILE-DOMINANCE-ASSUMPTION (LOAD looks in lib/ last).
 (LOAD "assumptions.lisp")
+;; PLACE-ENVIRONMENT and PLACE-DENIED, for the key whose room may be unknown.
+(LOAD "places.lisp")
 
 ;;; ==================================================================
 ;;; Type predicates (the restrictions in the operators' patterns)
@@ -136,19 +138,14 @@
      'UNKNOWN)
 
 ;; U-KEY: a key that no model places (and the courier does not hold) is in some room:
-;; it is seen in the room sought, and seen not to be there from any other.  Asked where
-;; it is (the room a variable), it may be seen in any room not yet seen without it.
+;; it is seen in the room sought, and seen not to be there from any other room not yet
+;; seen without it.  Asked where it is (the room a variable), it may be seen in any room
+;; not yet seen without it (PLACE-ENVIRONMENT, lib/places.lisp).
 (ADD '(IF-NEEDED U-KEY (AT (!R ?UK KEY?) ?UR)
         (COND ((OR (HERE '(AT =?UK ?) PRESENT) (HERE '(AT =?UK ?) INITIAL)
                    (HERE '(HOLDING =?UK) PRESENT) (HERE '(HOLDING =?UK) INITIAL)) NIL)
-              ((NULL ?UR) (LIST 'CONCLUSIVE (UNSEEN-ROOMS ?UK)))
-              (T (LIST 'CONCLUSIVE (LIST ?UR) 'INCONCLUSIVE (DELETE ?UR (ALL-ROOMS))))))
+              (T (PLACE-ENVIRONMENT 'AT ?UK ?UR (ALL-ROOMS)))))
      'UNKNOWN)
-
-;; UNSEEN-ROOMS: the rooms where X has not been seen to be absent.
-(DEFUN UNSEEN-ROOMS (X)
-  (MAPCAN (FUNCTION (LAMBDA (R) (AND (NOT (KNOWN-FALSE? (LIST 'AT X R))) (LIST R))))
-          (ALL-ROOMS)))
 
 ;;; ==================================================================
 ;;; Answers
@@ -157,6 +154,8 @@
 
 (ADD '(IF-NEEDED DENIED-UNLOCKED (LOCK ?D UNLOCKED) (LIST (LIST 'LOCK ?D 'LOCKED))) 'DENIED)
 (ADD '(IF-NEEDED DENIED-LOCKED (LOCK ?D LOCKED) (LIST (LIST 'LOCK ?D 'UNLOCKED))) 'DENIED)
+;; A key seen not to be in every room but one is in that one.
+(ADD '(IF-NEEDED DENIED-AT (AT (!R ?K KEY?) ?R) (PLACE-DENIED 'AT ?K ?R (ALL-ROOMS))) 'DENIED)
 
 ;; The courier asks whether a doorway is unlocked to learn whether it is locked.
 (ADD '(IF-NEEDED QUESTION-LOCKED (LOCK ?D LOCKED) (LIST 'LOCK ?D 'UNLOCKED)) 'QUESTION)

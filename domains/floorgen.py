@@ -3,8 +3,9 @@
 `generate(seed, rooms=N, boxes=K)` lays out N rooms in a grid (some doors left out,
 the rooms kept connected) or as a random connected graph, turns each door to open
 into one of its two rooms, and puts the boxes and HAIRRY-REASONER in rooms.  It
-also draws the true world the robot does not know: which doors are open and which
-boxes stand next to a door of their room.  The same seed and options always give
+also draws the true world the robot does not know: which doors are open, which
+boxes stand next to a door of their room, and (with `p_unplaced`) the rooms of the
+boxes the floor plan leaves out, which the robot must search for.  The same seed and options always give
 the same plan (one `random.Random(seed)`); generation is linear in the number of
 rooms and doors, for benchmarks of a few hundred rooms.
 
@@ -65,6 +66,7 @@ class FloorPlan:
     box_rooms: Dict[str, str]
     open_doors: List[str]                 # the doors open in the true world; the rest are closed
     box_nextto: Dict[str, str]            # box -> the door of its room it stands next to
+    unplaced: List[str] = field(default_factory=list)   # the boxes whose room the floor plan leaves out
     _doors_of: Dict[str, List[Door]] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
@@ -104,6 +106,9 @@ class FloorPlan:
             f";;; {len(self.rooms)} rooms, {len(self.doors)} doors, {len(self.boxes)} boxes; "
             f"{ROBOT} starts in {self.robot_room}.",
             ";;; Door states and NEXTTO facts are not given: the world file holds them.",
+        ] + ([f";;; Left out, for the robot to look for: the rooms of {', '.join(self.unplaced)}."]
+             if self.unplaced else []) + [
+
             "",
             f"(LOAD {_lisp_string(lib)})",
             "",
@@ -124,7 +129,7 @@ class FloorPlan:
             "",
             ";; Where the robot and the boxes start.",
             _add_facts([f"(INROOM {ROBOT} {self.robot_room})"]
-                       + [f"(INROOM {b} {self.box_rooms[b]})" for b in self.boxes]),
+                       + [f"(INROOM {b} {self.box_rooms[b]})" for b in self.boxes if b not in self.unplaced]),
         ]
         return "\n".join(out) + "\n"
 
@@ -137,6 +142,7 @@ class FloorPlan:
         ]
         out += [f"(STATE {d} OPEN)" for d in self.open_doors]
         out += [f"(NEXTTO {b} {self.box_nextto[b]})" for b in self.boxes if b in self.box_nextto]
+        out += [f"(INROOM {b} {self.box_rooms[b]})" for b in self.unplaced]
         return "\n".join(out) + "\n"
 
     def write(self, directory: str) -> Tuple[str, str]:
@@ -195,7 +201,8 @@ class FloorPlan:
 
 
 def generate(seed: int, rooms: int = 6, boxes: int = 2, layout: str = "grid", cols: Optional[int] = None,
-             extra_doors: float = 0.3, p_open: float = 0.5, p_nextto: float = 0.3) -> FloorPlan:
+             extra_doors: float = 0.3, p_open: float = 0.5, p_nextto: float = 0.3,
+             p_unplaced: float = 0.0) -> FloorPlan:
     """A random floor plan with its true world, the same for the same arguments.
 
     rooms        how many rooms (at least 1)
@@ -207,6 +214,8 @@ def generate(seed: int, rooms: int = 6, boxes: int = 2, layout: str = "grid", co
                  about extra_doors * rooms further doors between random rooms.
     p_open       the chance that a door is open in the true world
     p_nextto     the chance that a box stands next to one of its room's doors
+    p_unplaced   the chance that a box's room is left out of the floor plan (the world
+                 file gives it); at 0 the plan is the same as without the option
     """
     if rooms < 1:
         raise ValueError("a floor plan needs at least one room")
@@ -235,6 +244,10 @@ def generate(seed: int, rooms: int = 6, boxes: int = 2, layout: str = "grid", co
         here = plan.doors_of(box_rooms[b])
         if here and rng.random() < p_nextto:
             plan.box_nextto[b] = rng.choice(here).name
+    if p_unplaced > 0:
+        # Drawn last, so that the rest of the plan is the one the seed gives without them.
+        plan.options["p_unplaced"] = p_unplaced
+        plan.unplaced = [b for b in box_names if rng.random() < p_unplaced]
     return plan
 
 
@@ -322,11 +335,14 @@ def main(argv: Optional[List[str]] = None) -> int:
     p.add_argument("--extra-doors", type=float, default=0.3)
     p.add_argument("--p-open", type=float, default=0.5)
     p.add_argument("--p-nextto", type=float, default=0.3)
+    p.add_argument("--p-unplaced", type=float, default=0.0,
+                   help="the chance that a box's room is left out of the floor plan")
     p.add_argument("--goals", type=int, default=2, metavar="K", help="how many random goals to print")
     p.add_argument("--out", metavar="DIR", help="write floor.lisp and world.lisp here (default: print them)")
     args = p.parse_args(argv)
     plan = generate(args.seed, rooms=args.rooms, boxes=args.boxes, layout=args.layout, cols=args.cols,
-                    extra_doors=args.extra_doors, p_open=args.p_open, p_nextto=args.p_nextto)
+                    extra_doors=args.extra_doors, p_open=args.p_open, p_nextto=args.p_nextto,
+                    p_unplaced=args.p_unplaced)
     goals = plan.goals(args.goals)
     if args.out:
         floor, world = plan.write(args.out)

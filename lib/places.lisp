@@ -3,7 +3,8 @@
 ;;; Section 6.3: a box whose room is not given is in some room; it can be seen in the
 ;;; room sought (the CONCLUSIVE environment) and seen not to be in any other (the
 ;;; INCONCLUSIVE one).  Once seen there or not, it is never unknown again: a room the
-;;; robot was told the thing is not in is left out of both.
+;;; robot was told the thing is not in is left out of both, and when told it is not in
+;;; every place but one, it is known to be in that one.
 
 ;; UNSEEN-PLACES: the places of PLACES where (PRED THING place) is not known false.
 (DEFUN UNSEEN-PLACES (PRED THING PLACES)
@@ -20,3 +21,11 @@
           ((NULL PLACE) (RETURN (LIST 'CONCLUSIVE LEFT)))
           ((NOT (MEMQ PLACE LEFT)) (RETURN NIL)))
     (RETURN (LIST 'CONCLUSIVE (LIST PLACE) 'INCONCLUSIVE (DELETE PLACE LEFT)))))
+
+;; PLACE-DENIED: what a no to IS (PRED THING PLACE) ? implies: THING is in the one place
+;; of PLACES left, when every other is ruled out; else nothing (a DENIED method's value).
+(DEFUN PLACE-DENIED (PRED THING PLACE PLACES)
+  (PROG (LEFT)
+    (SETQ LEFT (DELETE PLACE (UNSEEN-PLACES PRED THING PLACES)))
+    (COND ((AND LEFT (NULL (CDR LEFT))) (RETURN (LIST (LIST PRED THING (CAR LEFT))))))
+    (RETURN NIL)))

@@ -171,14 +171,27 @@ def test_a_false_assumption_method_of_another_answer_is_a_positioned_error():
 # ---------------------------------------------------------------------------
 
 
-@pytest.mark.xfail(strict=True, reason="a thing whose place is unknown is not searched for: the planner finds no "
-                                       "plan for (AT KEY1 ?RX), which depends on facts not yet known, and "
-                                       "solve goes to look in RA but asks nothing about a fact with a variable")
 def test_plan_searches_for_the_key_whose_room_is_unknown():
     from interpreter.planner.session import Session
     s = Session([str(DOMAINS / "courier.lisp"), str(DOMAINS / "courier" / "lost-key.lisp")])
     alts = s.plan_goal(read_all("(AT PKG1 RC)")[0])
     assert any("(PICKUP KEY1)" in actions(a) and "(UNLOCK DBC KEY1)" in actions(a) for a in alts)
+    # The plan kept is the cheapest: the key taken to be (a SEARCH assumption) where the courier stands.
+    searched = {to_string(c) for alt in alts for (_, c, atype, _) in plan_assumptions(alt.root, instantiate)
+                if atype == "SEARCH"}
+    assert searched == {"(AT KEY1 RB)"}
+
+
+def test_without_the_search_no_plan_rests_on_where_the_key_may_be():
+    from interpreter.planner.policy import Policy
+    from interpreter.planner.session import Session
+    s = Session([str(DOMAINS / "courier.lisp"), str(DOMAINS / "courier" / "lost-key.lisp")],
+                policy=Policy().changed(search_unknown_places=False))
+    try:
+        alts = s.plan_goal(read_all("(AT PKG1 RC)")[0])
+    except Exception:
+        alts = []
+    assert not any("(PICKUP KEY1)" in actions(a) for a in alts)
 
 
 # ---------------------------------------------------------------------------
@@ -234,6 +247,17 @@ def test_solve_takes_the_shortcut_through_the_secure_doorway_seen_unlocked():
 
 
 @pytest.mark.slow
+def test_solve_looks_for_the_key_room_by_room_and_keeps_each_no():
+    """KEY1 lies in RA: not seen in RB, the courier goes to RA, finds it, and unlocks DBC."""
+    r, text = run("lost-key.lisp", "key-in-ra.lisp", "(AT PKG1 RC)")
+    assert "COURIER IS IN RB\nIS (AT KEY1 RB) ?\n>>> no\n" in text
+    assert "COURIER IS IN RA\nIS (AT KEY1 RA) ?\n>>> yes\n" in text
+    assert text.count("IS (AT KEY1 RB) ?") == 1
+    assert review(r) == ["(PICKUP PKG1)", "(MOVE DAB RA)", "(PICKUP KEY1)", "(MOVE DAB RB)", "(UNLOCK DBC KEY1)",
+                         "(MOVE DBC RC)", "(PUTDOWN PKG1)"]
+
+
+@pytest.mark.slow
 def test_draw_floor_numbers_the_couriers_moves_of_a_run(tmp_path):
     import xml.etree.ElementTree as ET
     from interpreter.cli.draw import draw_floor
@@ -247,11 +271,12 @@ def test_draw_floor_numbers_the_couriers_moves_of_a_run(tmp_path):
 
 
 def test_u_key_sends_the_courier_to_look_where_the_key_may_be():
-    """Asked where the key is, U-KEY names the rooms not yet seen without it (not NIL)."""
+    """Asked where the key is, U-KEY names the rooms not yet seen without it (not NIL); a room seen is known."""
     from interpreter.planner.session import Session
     s = Session([str(DOMAINS / "courier.lisp"), str(DOMAINS / "courier" / "lost-key.lisp")])
     s.interp.eval_text("(ADD '(NOT (AT KEY1 RB)) INITIAL)")
     t = s.unknown_test(read_all("(AT KEY1 ?RX)")[0])
     assert t.missing and to_string(t.result) == "(CONCLUSIVE (RA RC))"
     t = s.unknown_test(read_all("(AT KEY1 RA)")[0])
-    assert t.missing and to_string(t.result) == "(CONCLUSIVE (RA) INCONCLUSIVE (RB RC))"
+    assert t.missing and to_string(t.result) == "(CONCLUSIVE (RA) INCONCLUSIVE (RC))"
+    assert not s.unknown_test(read_all("(AT KEY1 RB)")[0]).missing

@@ -7,15 +7,16 @@
 ;;; program may add preconditions to the assumption (LINKAID moves them before it,
 ;;; 6.5) -- through the session's primitives, on the frame the planner is at.
 ;;;
-;;; Two assumptions are made without a program: a shortcut's condition, taken as
-;;; observed (OBSERVATION, 6.7.2), and the planner's hypotheses (HYPOTHESIS, not in
-;;; the thesis: a plan made only to read which unknown facts it rests on).
+;;; Three assumptions are made without a program: a shortcut's condition, taken as
+;;; observed (OBSERVATION, 6.7.2), the planner's hypotheses (HYPOTHESIS, not in
+;;; the thesis: a plan made only to read which unknown facts it rests on), and the
+;;; places a thing whose place is unknown may be in (SEARCH, not in the thesis).
 
 (import interpreter.planner.lisp [S car cadr lisp-items]
-        interpreter.planner.plan [ASSUMPTION]
+        interpreter.planner.plan [ASSUMPTION conclusive-rooms]
         interpreter.planner.domain [method-error]
-        interpreter.conniver.matcher [instantiate]
-        interpreter.lisp.data [Cons Symbol equal]
+        interpreter.conniver.matcher [instantiate var-name]
+        interpreter.lisp.data [Cons Symbol equal lisp-list]
         interpreter.lisp.errors [LispRuntimeError PlanningError]
         interpreter.lisp.printer [show to-string])
 
@@ -51,6 +52,37 @@
                  (when missing missing.result))
         (return True)))
     False)
+
+  (defn search [self alt pcs i e cond missing]
+    "Where a thing is, its place a variable and unknown: one alternative a place it may be in, each a SEARCH assumption; None if cond is none such."
+    ;; Not in the thesis (the policy's search_unknown_places): a one-value fact of the
+    ;; place predicate (the domain's AGENT and ONE-VALUE declarations) whose place is
+    ;; left a variable, missing, is taken to hold at each place of its CONCLUSIVE
+    ;; environment -- the places where it has not been seen not to be -- one alternative
+    ;; each, so that the search finds the plan that goes there.  The EXECUTOR asks there
+    ;; and, told no, plans again what rested on it (executor.hy, false-assumption).
+    (setv planner self.planner vocab planner.domain.vocabulary)
+    (when (or (not planner.session.policy.search-unknown-places)
+              (is missing None) (not missing.missing)
+              (is (.placed vocab cond) None) (is (.one-value-key vocab cond) None))
+      (return None))
+    (setv place (get (.placed vocab cond) 1) name (var-name place))
+    (when (is name None) (return None))
+    (setv places (lfor p (or (conclusive-rooms missing.result) [])
+                       :if (not (any (gfor f planner.options.forbid (equal f (instantiate cond {name p})))))
+                       p)
+          ;; The copies are made before alt itself is changed.
+          targets (+ [#(alt pcs)] (lfor _ (cut places 1 None)
+                                        :setv c (.clone alt)
+                                        #(c (.find-pcs planner c pcs.name))))
+          results [])
+    (for [#(p #(target tpcs)) (zip places targets)]
+      (setv c (instantiate cond {name p}))
+      (when (is-not tpcs pcs) (setv tpcs.name (.cgen planner "PCS")))
+      (setv (get tpcs.bindings name) p)
+      (.take self (get tpcs.entries i) c "SEARCH" (lisp-list (S "CONCLUSIVE") (lisp-list p)))
+      (.append results #("db" target)))
+    (or results None))
 
   (defn check-result [self m r pcs cond]
     "Raise a Lisp error at method m unless r is (name TYPE frame) and cond is no goal the plan is for."

@@ -377,14 +377,14 @@
       (return q))
     fact)
 
-  (defn on-false [self c]
-    "What the executor does with an assumption c found false: MAKE-TRUE, REPLAN or CHEAPER (FALSE-ASSUMPTION methods)."
+  (defn on-false [self c [default "MAKE-TRUE"]]
+    "What the executor does with an assumption c found false: MAKE-TRUE, REPLAN or CHEAPER (FALSE-ASSUMPTION methods), else default."
     (for [m (.methods self.db (S "FALSE-ASSUMPTION"))]
       (when (is-not (.match-method self m.pattern c) None)
         (when (not-in (show m.body) #("MAKE-TRUE" "REPLAN" "CHEAPER"))
           (raise (method-error m m.body "it must be MAKE-TRUE, REPLAN or CHEAPER")))
         (return (show m.body))))
-    "MAKE-TRUE")
+    default)
 
   (defn denied [self fact]
     "The facts that a no to IS fact ? implies, from the DENIED methods."

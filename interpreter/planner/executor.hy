@@ -136,7 +136,13 @@
     ;; methods say MAKE-TRUE, REPLAN, or CHEAPER.  A goal planned again is the one, of the
     ;; frames of this plan that enclose the assumption, whose new plan and what is left
     ;; above it take the fewest actions; CHEAPER weighs making c true among them.
-    (setv how (if self.session.policy.weigh-false-assumptions (.session.domain.on-false self c) "MAKE-TRUE"))
+    ;; A SEARCH assumption (a place a thing may be in) found false is planned again, unless
+    ;; the domain says otherwise: the thing is not there, and bringing it there is no search.
+    (setv search (= (. (get #* ahead) atype) "SEARCH")
+          how (cond self.session.policy.weigh-false-assumptions
+                      (.session.domain.on-false self c (if search "REPLAN" "MAKE-TRUE"))
+                    search "REPLAN"
+                    True "MAKE-TRUE"))
     (when (= how "MAKE-TRUE") (return (.achieve self c depth)))
     (setv frames (.enclosing self) options [])
     (when (= how "CHEAPER")

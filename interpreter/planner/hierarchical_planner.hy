@@ -369,8 +369,11 @@
               ;; 6.2: no ACTION when information is missing and no assumption applies
               (setv approaches (lfor a approaches :if (!= a "ACTION") a))))
         (= approach "ASSUMPTION")
-        (when (.assume self.assumption-maker pcs e cond missing)
-          (return [#("db" alt)]))
+        (do (when (.assume self.assumption-maker pcs e cond missing)
+              (return [#("db" alt)]))
+            ;; A thing whose place is unknown: the places it may be in (SEARCH).
+            (setv found (.search self.assumption-maker alt pcs i e cond missing))
+            (when found (return found)))
         (= approach "ACTION")
         (when (not (.unbound-vars? self cond))
           (return (.use-operators self alt pcs i e cond)))))

@@ -14,6 +14,14 @@
   "The robot's question about fact, as the transcript shows it: IS (STATE D4-11 OPEN) ?"
   f"IS {(to-string fact)} ?")
 
+(defn inconclusive-rooms [env]
+  "The rooms of an observation environment's INCONCLUSIVE part (6.3), or [] when it has none."
+  (setv items (list (lisp-items env)))
+  (for [#(k x) (enumerate items)]
+    (when (and (= x "INCONCLUSIVE") (< (+ k 1) (len items)))
+      (return (list (lisp-items (get items (+ k 1)))))))
+  [])
+
 (defclass Question [(namedtuple "Question" #("room" "fact" "answer"))]
   "One question asked: the robot's room, the fact asked about, and the answer (True: yes)."
   (setv __slots__ #()))
@@ -41,7 +49,9 @@
 
   (defn observe-if-possible [self c]
     "Ask about c if it is unknown, observable here and not yet asked; True if asked."
-    (when (has-vars c) (return False))
+    (when (has-vars c)
+      ;; Where a thing is, its place a variable: asked of the robot's place (6.3).
+      (return (.observe-sighting self c)))
     ;; The cheap tests first: the question already asked needs no unknown theorem run.
     (setv q (.session.domain.question self c))
     (when (in q self.asked)
@@ -52,8 +62,43 @@
           (.conclusive-here? self t.result) (do (.trace-why self c q "ASKED, VISIBLE HERE")
                                            (.ask self q)
                                            (return True))
+          (.inconclusive-here? self t.result) (return (.observe-sighting self c))
           True (.trace-why self c q "NOT ASKED, NOT VISIBLE HERE"))
     False)
+
+  (defn inconclusive-here? [self env]
+    "True when the robot's room is among the INCONCLUSIVE rooms of an environment."
+    (in (.session.robot-room self) (inconclusive-rooms env)))
+
+  (defn sighting [self c]
+    "The fact that puts c's thing at the robot's place, when c is a one-value fact of the place predicate; else None."
+    ;; 6.3: a box whose room is unknown can be seen, or seen not to be, in every room;
+    ;; what the robot looks at from where it stands is whether the thing is here.  The
+    ;; domain's declaration says which facts those are: the agent's place predicate
+    ;; (AGENT), of one value at a time (ONE-VALUE).  Not in the thesis: the policy's
+    ;; search_unknown_places.
+    (when (not self.session.policy.search-unknown-places) (return None))
+    (setv vocab self.session.domain.vocabulary placed (.placed vocab c))
+    (when (or (is placed None) (is (.one-value-key vocab c) None)) (return None))
+    (setv room (.session.robot-room self))
+    (when (is room None) (return None))
+    (.thing-at vocab (get placed 0) room))
+
+  (defn observe-sighting [self c]
+    "Ask whether c's thing is at the robot's place, if that is unknown, visible here and not yet asked; True if asked."
+    (setv s (.sighting self c))
+    (when (or (is s None) (has-vars s)) (return False))
+    (setv q (.session.domain.question self s))
+    (when (in q self.asked)
+      (.trace-why self c q "NOT ASKED, ASKED BEFORE")
+      (return False))
+    (setv t (.session.unknown-test self s))
+    (when (not (and t.missing (.conclusive-here? self t.result)))
+      (.trace-why self c q "NOT ASKED, NOT VISIBLE HERE")
+      (return False))
+    (.trace-why self c q "ASKED, WHERE IT IS")
+    (.ask self q)
+    True)
 
   (defn trace-why [self c q why]
     "Trace (level 2) why the question q about c is asked or not."

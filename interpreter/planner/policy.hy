@@ -109,6 +109,9 @@
     (Field "weigh_false_assumptions" True False
            "an assumption found false is made true or its frame's goal planned again, as the domain's FALSE-ASSUMPTION methods say (off: always made true)"
            "A false assumption is handled as the domain says")
+    (Field "search_unknown_places" True False
+           "a thing whose place is unknown and left a variable is planned for at each place it has not been seen not to be in, one alternative each (a SEARCH assumption)"
+           "Searching for a thing whose place is unknown")
     (Field "link_rounds" 3 3
            "linking rounds a main goal may take, replanned once for a link"
            "Bounded linking" "bound")

@@ -323,8 +323,12 @@ class _FloorPlan:
 
 
 def _match(pattern: Any, datum: Any, bindings: dict, env: Any = None) -> Optional[dict]:
-    """The CONNIVER matcher (?X binds, or must equal X's value if bound; =?X; ?; !R)."""
-    from interpreter.conniver.matcher import match
+    """The CONNIVER matcher (?X binds, or must equal X's value if bound; =?X; ?; !R), restrictions tested in `env`."""
+    from interpreter.conniver.matcher import MatchEnv, match
+    if env is not None and not isinstance(env, MatchEnv):
+        # The real world reads no Lisp variable: a =?X the action leaves unbound binds,
+        # whatever value a domain program's HERE may have left in the interpreter's X.
+        env = MatchEnv(apply=env.apply)
     return match(pattern, datum, bindings, env)
 
 
