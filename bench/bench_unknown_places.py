@@ -1,6 +1,7 @@
 """The share of generated worlds with unknown box rooms whose goals hairry meets, against an oracle.
 
-    .venv/bin/python bench/bench_unknown_places.py [N] [P]   # N worlds (200), each box's room left out with chance P (0.5)
+    .venv/bin/python bench/bench_unknown_places.py [N] [P] [FIELD...]
+        # N worlds (200), each box's room left out with chance P (0.5), each policy FIELD turned off
 
 World s (s = 0, 1, ...) is domains.floorgen.generate(5000 + s, 4-9 rooms, 1-3 boxes,
 grid or graph, p_unplaced=P) with plan.goals(1-3); a world whose floor plan gives every
@@ -28,6 +29,7 @@ import test_random_runs as T  # noqa: E402
 from domains.floorgen import generate  # noqa: E402
 from domains.oracle import Oracle  # noqa: E402
 from interpreter.cli.solve import solve  # noqa: E402
+from interpreter.planner.policy import Policy  # noqa: E402
 
 DOMAIN = os.path.join(ROOT, "domains", "boxes-and-rooms.lisp")
 
@@ -47,13 +49,13 @@ def worlds(n, p):
         yield f"s{s} r{len(plan.rooms)} b{len(plan.boxes)} u{len(plan.unplaced)}", plan, plan.goals(rng.randint(1, 3))
 
 
-def run(plan, goals):
-    """Solve goals on plan against its true world: 'met', 'unmet', or 'error: ...'."""
+def run(plan, goals, policy):
+    """Solve goals on plan against its true world under policy: 'met', 'unmet', or 'error: ...'."""
     with tempfile.TemporaryDirectory() as tmp:
         floor, world = plan.write(tmp)
         dog = T.Watchdog(max_lines=600, max_seconds=60.0)
         try:
-            result = solve(goals, domain=[DOMAIN, floor], world_file=world, out=dog)
+            result = solve(goals, domain=[DOMAIN, floor], world_file=world, out=dog, policy=policy)
         except Exception as err:  # noqa: BLE001 -- any exception is a failed run, counted
             return f"error: {type(err).__name__}: {str(err).splitlines()[0][:160]}"
     return "met" if result.satisfied() else "unmet"
@@ -62,11 +64,13 @@ def run(plan, goals):
 def main(argv):
     n = int(argv[1]) if len(argv) > 1 else 200
     p = float(argv[2]) if len(argv) > 2 else 0.5
+    off = argv[3:]
+    policy = Policy().changed(**{f: False for f in off})
     counts = {}
     start = time.perf_counter()
     for name, plan, goals in worlds(n, p):
         verdict = Oracle(plan, goals).decide()
-        outcome = run(plan, goals)
+        outcome = run(plan, goals, policy)
         kind = {True: "solvable", False: "unsolvable", None: "undecided"}[verdict]
         key = (kind, outcome if not outcome.startswith("error") else "error")
         counts[key] = counts.get(key, 0) + 1
@@ -75,7 +79,7 @@ def main(argv):
     solvable = sum(v for (k, _), v in counts.items() if k == "solvable")
     met = counts.get(("solvable", "met"), 0)
     unsolvable = sum(v for (k, _), v in counts.items() if k == "unsolvable")
-    print(f"worlds {n} (p_unplaced {p:g}), {seconds:.0f} s")
+    print(f"worlds {n} (p_unplaced {p:g}{', off: ' + ' '.join(off) if off else ''}), {seconds:.0f} s")
     print(f"solvable {solvable}: goals met {met} ({100 * met / max(solvable, 1):.1f}%), "
           f"unmet {counts.get(('solvable', 'unmet'), 0)}, error {counts.get(('solvable', 'error'), 0)}")
     print(f"unsolvable {unsolvable}: ended unmet {counts.get(('unsolvable', 'unmet'), 0)}, "

@@ -472,12 +472,13 @@
 
 ;; A-S-B: (STATE door OPEN) while a box is pushed through it (TO-IBR), Appendix III.
 (ADD '(IF-NEEDED A-S-B (STATE ?ADX OPEN)
-        (AND (EQ (GET FRAME 'OPERATOR) 'TO-IBR) (ASSUMPTION-S-B ?ADX FRAME)))
+        (AND (EQ (GET FRAME 'OPERATOR) 'TO-IBR) (NOT (OWN-GOAL? CONDITION FRAME)) (ASSUMPTION-S-B ?ADX FRAME)))
      'ASSUMPTION)
 
-;; A-S-R: (STATE door OPEN) while the robot goes through it (TO-IRR).
+;; A-S-R: (STATE door OPEN) while the robot goes through it (TO-IRR); neither this nor
+;; A-S-B assumes a door open on the way to open it (OWN-GOAL?, lib/assumptions.lisp).
 (ADD '(IF-NEEDED A-S-R (STATE ?ADX OPEN)
-        (AND (EQ (GET FRAME 'OPERATOR) 'TO-IRR) (ASSUMPTION-S-R ?ADX FRAME)))
+        (AND (EQ (GET FRAME 'OPERATOR) 'TO-IRR) (NOT (OWN-GOAL? CONDITION FRAME)) (ASSUMPTION-S-R ?ADX FRAME)))
      'ASSUMPTION)
 
 ;; ASSUMPTION-S-D, the LOGIC assumption for the state a door must be in before it is

@@ -7,6 +7,15 @@
 ;;; a domain files them for the predicates it wants them on.
 
 ;;; ==================================================================
+;;; A goal of the plan itself
+;;; ==================================================================
+
+;; OWN-GOAL?: true when C is a goal of the plan FRAME is in (its GOAL-LIST); such a
+;; condition must not be assumed, for the plan would rest on what it is made to achieve
+;; (a door assumed open on the way to open it).
+(DEFUN OWN-GOAL? (C FRAME) (MEMBER C (GET FRAME 'GOAL-LIST)))
+
+;;; ==================================================================
 ;;; LINKAGE (6.4.4)
 ;;; ==================================================================
 
@@ -27,6 +36,7 @@
   (PROG (COVER NAME)
     ;; Planning during execution is detailed: nothing is assumed by dominance there.
     (AND (EQ (PLANNING-PHASE) 'EXECUTION) (RETURN NIL))
+    (AND (OWN-GOAL? CONDITION FRAME) (RETURN NIL))
     (OR (SETQ COVER (DOMINATED? CONDITION FRAME)) (RETURN NIL))
     (SETQ NAME (CGEN 'A))
     ;; 6.5, (6-19): the conditions the assumption rests on that are still to be

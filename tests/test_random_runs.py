@@ -62,8 +62,9 @@ class Case(NamedTuple):
     def reproduction(self) -> str:
         """The commands that reproduce the run."""
         o = self.opts
+        unplaced = f" --p-unplaced {o['p_unplaced']}" if o.get("p_unplaced") else ""
         return (f"reproduce: .venv/bin/python -m domains.floorgen {self.seed} --rooms {o['rooms']} "
-                f"--boxes {o['boxes']} --layout {o['layout']} --goals {self.k} --out /tmp/hairry-{self.name}"
+                f"--boxes {o['boxes']} --layout {o['layout']}{unplaced} --goals {self.k} --out /tmp/hairry-{self.name}"
                 f"  (it prints the hairry solve command to run), or: .venv/bin/python -m pytest -q "
                 f"tests/test_random_runs.py -k '{self.name}]'")
 
@@ -78,6 +79,17 @@ def case(seed: int) -> Case:
 
 # HAIRRY_FUZZ_WORLDS=N runs seeds 0..N-1 (the README's reliability section gives the long run).
 SEEDS = list(range(int(os.environ.get("HAIRRY_FUZZ_WORLDS", "40"))))
+
+
+def unplaced_case(seed: int) -> Case:
+    """The case of `seed` with each box's room left out of the floor plan with chance 1/2: the robot searches."""
+    c = case(seed)
+    return Case(f"unplaced{seed}", seed, dict(c.opts, p_unplaced=0.5), c.k)
+
+
+# Worlds whose floor plans leave out box rooms: HAIRRY_FUZZ_UNPLACED=N runs those of seeds 0..N-1
+# that leave out at least one.
+UNPLACED_SEEDS = list(range(int(os.environ.get("HAIRRY_FUZZ_UNPLACED", "40"))))
 
 # Tiny plans found by running many seeds, each the smallest seen to show one of the
 # failures below; kept as their minimal reproductions.
@@ -139,8 +151,9 @@ REGRESSIONS: Dict[int, str] = {
 
 
 def cases() -> List[Case]:
-    """Every run case: the seeds, the regression seeds not among them, then the tiny reproductions."""
-    return [case(s) for s in SEEDS] + [case(s) for s in REGRESSIONS if s not in SEEDS] + TINY
+    """Every run case: the seeds, the regression seeds not among them, the tiny reproductions, then the unplaced seeds."""
+    return ([case(s) for s in SEEDS] + [case(s) for s in REGRESSIONS if s not in SEEDS] + TINY
+            + [c for c in map(unplaced_case, UNPLACED_SEEDS) if c.plan()[0].unplaced])
 
 
 def case_params():
