@@ -10,7 +10,7 @@ search for.  domains/oracle.py decides, by a breadth-first search over the true 
 whether the goals can be met with full knowledge.  Each run is stopped after 600
 transcript lines or 60 seconds (tests/test_random_runs.py's watchdog).  One line per
 world on stderr; then the counts: solvable worlds and how many of them ended with every
-goal met, unsolvable ones and how many ended without (as they must) and without an error,
+goal met (and of those whose goals name a box left out, how many), unsolvable ones and how many ended without (as they must) and without an error,
 runs that raised or ran away, and the seconds taken.
 """
 
@@ -32,6 +32,11 @@ from interpreter.cli.solve import solve  # noqa: E402
 from interpreter.planner.policy import Policy  # noqa: E402
 
 DOMAIN = os.path.join(ROOT, "domains", "boxes-and-rooms.lisp")
+
+
+def names_unplaced(plan, goals):
+    """True when a goal names a box whose room the floor plan leaves out."""
+    return any(b in g.replace("(", " ").replace(")", " ").split() for g in goals for b in plan.unplaced)
 
 
 def worlds(n, p):
@@ -74,17 +79,21 @@ def main(argv):
         kind = {True: "solvable", False: "unsolvable", None: "undecided"}[verdict]
         key = (kind, outcome if not outcome.startswith("error") else "error")
         counts[key] = counts.get(key, 0) + 1
+        if names_unplaced(plan, goals):
+            counts[key + ("named",)] = counts.get(key + ("named",), 0) + 1
         print(f"{name:20} {kind:10} {outcome}  {' '.join(goals)}", file=sys.stderr, flush=True)
     seconds = time.perf_counter() - start
-    solvable = sum(v for (k, _), v in counts.items() if k == "solvable")
+    solvable = sum(v for (k, *rest), v in counts.items() if k == "solvable" and not rest[1:])
     met = counts.get(("solvable", "met"), 0)
-    unsolvable = sum(v for (k, _), v in counts.items() if k == "unsolvable")
+    named = sum(v for (k, *rest), v in counts.items() if k == "solvable" and rest[1:])
+    unsolvable = sum(v for (k, *rest), v in counts.items() if k == "unsolvable" and not rest[1:])
     print(f"worlds {n} (p_unplaced {p:g}{', off: ' + ' '.join(off) if off else ''}), {seconds:.0f} s")
     print(f"solvable {solvable}: goals met {met} ({100 * met / max(solvable, 1):.1f}%), "
-          f"unmet {counts.get(('solvable', 'unmet'), 0)}, error {counts.get(('solvable', 'error'), 0)}")
+          f"unmet {counts.get(('solvable', 'unmet'), 0)}, error {counts.get(('solvable', 'error'), 0)}; "
+          f"of the {named} whose goals name a box left out, met {counts.get(('solvable', 'met', 'named'), 0)}")
     print(f"unsolvable {unsolvable}: ended unmet {counts.get(('unsolvable', 'unmet'), 0)}, "
           f"error {counts.get(('unsolvable', 'error'), 0)}, met {counts.get(('unsolvable', 'met'), 0)}")
-    undecided = sum(v for (k, _), v in counts.items() if k == "undecided")
+    undecided = sum(v for (k, *rest), v in counts.items() if k == "undecided" and not rest[1:])
     if undecided:
         print(f"undecided by the oracle: {undecided}")
     return 0

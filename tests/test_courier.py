@@ -255,6 +255,8 @@ def test_solve_looks_for_the_key_room_by_room_and_keeps_each_no():
     assert text.count("IS (AT KEY1 RB) ?") == 1
     assert review(r) == ["(PICKUP PKG1)", "(MOVE DAB RA)", "(PICKUP KEY1)", "(MOVE DAB RB)", "(UNLOCK DBC KEY1)",
                          "(MOVE DBC RC)", "(PUTDOWN PKG1)"]
+    thesis, _ = run("lost-key.lisp", "key-in-ra.lisp", "(AT PKG1 RC)", search_unknown_places=False)
+    assert not thesis.satisfied() and "(PICKUP KEY1)" not in review(thesis)
 
 
 @pytest.mark.slow
