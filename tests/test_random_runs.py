@@ -1,12 +1,15 @@
 """Whole runs on random floor plans (domains.floorgen): properties every run must have.
 
 For each seed a small plan (4-9 rooms, 1-3 boxes) and 1-3 random goals are drawn, and
-`solve` runs them against the plan's true world.  Then:
+`solve` runs them against the plan's true world; the unplaced cases are the same plans with
+each box's room left out of the floor plan with chance 1/2 (only the true world gives it),
+so that the robot must search for the box.  Then:
 
 * every executed action was legal: nothing refused, and the REVIEW replays on a fresh
   World built from the same texts;
 * every question was asked from inside the fact's observation environment (a door's
-  state from one of its two rooms, a box's NEXTTO a door from the room holding both),
+  state from one of its two rooms, a box's NEXTTO a door from the room holding both, a
+  box's room from that room),
   the robot's and the boxes' rooms being tracked by replaying the transcript's actions
   in order between its questions; and the world's answer is the one recorded;
 * no fact was asked about twice;
