@@ -92,16 +92,26 @@ def test_an_assumption_that_rests_on_its_own_goal(tmp_path, capsys):
     assert "nested too deep" not in err
 
 
-def test_an_assumption_refused_on_its_own_goal_leaves_the_other_plans(tmp_path, capsys):
-    # A-PAINT would rest TO-PAINT's plan on its own goal; TO-COAT paints the box where it
-    # stands, and the planner takes that plan instead of stopping.
-    extra = (PAINT + "(ADD '(IF-NEEDED A-PAINT (PAINTED ?B) (LIST (CGEN 'A) 'LOGIC FRAME)) 'ASSUMPTION)\n"
-             "(ADD '(IF-NEEDED TO-COAT (PAINTED (!R ?BX BOX?))\n"
-             "  (() (ACTION (COAT =?BX)) (PRECONDITIONS (4. (INROOM =?BX R6))) (ADDITION (4. (PAINTED =?BX)))))\n"
-             "  'TO)\n")
+def test_an_assumption_of_a_goal_above_is_refused_and_the_other_plans_go_on(tmp_path, capsys):
+    # TO-VARNISH needs the box dry, and TO-DRY needs it varnished: A-VARNISH would rest that
+    # plan on the goal above it.  The planner leaves that alternative to go on without the
+    # assumption and takes TO-COAT's plan, though it is longer (BOX3 is pushed to R5 first);
+    # assumed, the shorter plan would stop the run when the assumption proved false.
+    extra = ("(ADD '(IF-NEEDED TO-VARNISH (VARNISHED (!R ?BX BOX?))\n"
+             "  (() (ACTION (VARNISH =?BX)) (PRECONDITIONS (4. (DRY =?BX))) (ADDITION (4. (VARNISHED =?BX)))))\n"
+             "  'TO)\n"
+             "(ADD '(IF-NEEDED TO-DRY (DRY (!R ?BX BOX?))\n"
+             "  (() (ACTION (DRY =?BX)) (PRECONDITIONS (4. (VARNISHED =?BX))) (ADDITION (4. (DRY =?BX)))))\n"
+             "  'TO)\n"
+             "(ADD '(IF-NEEDED TO-COAT (VARNISHED (!R ?BX BOX?))\n"
+             "  (() (ACTION (COAT =?BX)) (PRECONDITIONS (4. (INROOM =?BX R5))) (ADDITION (4. (VARNISHED =?BX)))))\n"
+             "  'TO)\n"
+             "(ADD '(IF-NEEDED RANK-VARNISHED (VARNISHED ?) 4) 'RANK)\n"
+             "(ADD '(IF-NEEDED RANK-DRY (DRY ?) 4) 'RANK)\n"
+             "(ADD '(IF-NEEDED A-VARNISH (VARNISHED ?B) (LIST (CGEN 'A) 'LOGIC FRAME)) 'ASSUMPTION)\n")
     domain = tmp_path / "faulty.lisp"
     domain.write_text(BOXES + extra, encoding="utf-8")
-    status = main(["solve", "(painted box3)", "--domain", str(domain), "--domain", FLOOR, "--world", WORLD])
+    status = main(["solve", "(varnished box3)", "--domain", str(domain), "--domain", FLOOR, "--world", WORLD])
     captured = capsys.readouterr()
     assert status == 0, captured.err
     assert "EXECUTE ACTION: COAT BOX3" in captured.out, captured.out

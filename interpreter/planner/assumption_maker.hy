@@ -7,15 +7,16 @@
 ;;; program may add preconditions to the assumption (LINKAID moves them before it,
 ;;; 6.5) -- through the session's primitives, on the frame the planner is at.
 ;;;
-;;; Two assumptions are made without a program: a shortcut's condition, taken as
-;;; observed (OBSERVATION, 6.7.2), and the planner's hypotheses (HYPOTHESIS, not in
-;;; the thesis: a plan made only to read which unknown facts it rests on).
+;;; Three assumptions are made without a program: a shortcut's condition, taken as
+;;; observed (OBSERVATION, 6.7.2), the planner's hypotheses (HYPOTHESIS, not in
+;;; the thesis: a plan made only to read which unknown facts it rests on), and the
+;;; places a thing whose place is unknown may be in (SEARCH, not in the thesis).
 
 (import interpreter.planner.lisp [S car cadr lisp-items]
-        interpreter.planner.plan [ASSUMPTION]
+        interpreter.planner.plan [ASSUMPTION conclusive-rooms]
         interpreter.planner.domain [method-error]
-        interpreter.conniver.matcher [instantiate]
-        interpreter.lisp.data [Cons Symbol equal]
+        interpreter.conniver.matcher [instantiate var-name]
+        interpreter.lisp.data [Cons Symbol equal lisp-list]
         interpreter.lisp.errors [LispRuntimeError PlanningError]
         interpreter.lisp.printer [show to-string])
 
@@ -33,9 +34,7 @@
   (defn __init__ [self planner]
     ;; planner: its forbid (conditions not to be assumed), the step it is at
     ;; (current), its frames (sync-frame) and names (cgen)
-    (setv self.planner planner self.db planner.db)
-    ;; The assumptions refused because they rested on their own goal: (method condition goal).
-    (setv self.refused []))
+    (setv self.planner planner self.db planner.db))
 
   (defn assume [self pcs e cond missing]
     "Try the assumption programs on cond, entry e of pcs; True when one made it an ASSUMPTION."
@@ -49,17 +48,47 @@
       (when (is-not r None)
         ;; An assumption program returns (name TYPE frame).
         (.check-result self m r)
-        (setv goal (.own-goal self pcs cond))
-        (when (is-not goal None)
+        (when (.own-goal? self m pcs cond)
           ;; Assuming a goal in its own plan would send the EXECUTOR planning it again
           ;; inside itself whenever the assumption proved false: this alternative may not
-          ;; rest on it (a route to a door through that door, say), others may serve.
-          (.append self.refused #(m cond goal))
+          ;; rest on it (a route to a door through that door, say), others may serve,
+          ;; as an operator is not applied to a goal above it (ancestor-goal?).
           (continue))
         (.record self (get pcs.entries (entry-index pcs e)) cond (str (car r)) (str (cadr r))
                  (when missing missing.result))
         (return True)))
     False)
+
+  (defn search [self alt pcs i e cond missing]
+    "Where a thing is, its place a variable and unknown: one alternative a place it may be in, each a SEARCH assumption; None if cond is none such."
+    ;; Not in the thesis (the policy's search_unknown_places): a one-value fact of the
+    ;; place predicate (the domain's AGENT and ONE-VALUE declarations) whose place is
+    ;; left a variable, missing, is taken to hold at each place of its CONCLUSIVE
+    ;; environment -- the places where it has not been seen not to be -- one alternative
+    ;; each, so that the search finds the plan that goes there.  The EXECUTOR asks there
+    ;; and, told no, plans again what rested on it (executor.hy, false-assumption).
+    (setv planner self.planner vocab planner.domain.vocabulary)
+    (when (or (not planner.session.policy.search-unknown-places)
+              (is missing None) (not missing.missing)
+              (is (.placed vocab cond) None) (is (.one-value-key vocab cond) None))
+      (return None))
+    (setv place (get (.placed vocab cond) 1) name (var-name place))
+    (when (is name None) (return None))
+    (setv places (lfor p (or (conclusive-rooms missing.result) [])
+                       :if (not (any (gfor f planner.options.forbid (equal f (instantiate cond {name p})))))
+                       p)
+          ;; The copies are made before alt itself is changed.
+          targets (+ [#(alt pcs)] (lfor _ (cut places 1 None)
+                                        :setv c (.clone alt)
+                                        #(c (.find-pcs planner c pcs.name))))
+          results [])
+    (for [#(p #(target tpcs)) (zip places targets)]
+      (setv c (instantiate cond {name p}))
+      (when (is-not tpcs pcs) (setv tpcs.name (.cgen planner "PCS")))
+      (setv (get tpcs.bindings name) p)
+      (.take self (get tpcs.entries i) c "SEARCH" (lisp-list (S "CONCLUSIVE") (lisp-list p)))
+      (.append results #("db" target)))
+    (or results None))
 
   (defn check-result [self m r]
     "Raise a Lisp error at method m unless r is (name TYPE frame)."
@@ -67,23 +96,19 @@
                     (isinstance r.cdr Cons) (isinstance r.cdr.car Symbol)))
       (raise (method-error m r "an assumption program must give NIL or (name TYPE frame)"))))
 
-  (defn own-goal [self pcs cond]
-    "The goal of pcs's plan that cond is, or None."
-    ;; The goals are those sync-frame gave the frame (GOAL-LIST): no second walk of the plan.
-    (setv frames self.db.frames)
-    (for [g (lisp-items (.getprop frames (get frames (S pcs.name)) -GOAL-LIST))]
-      (when (equal g cond) (return g)))
-    None)
-
-  (defn check-refused [self]
-    "Raise, at its method, the first assumption refused for resting on its own goal, if any."
-    ;; Called when a planning found no plan and no fact it lacked: the refusal is then
-    ;; why, and a domain program's doing (an operator that needs what it achieves, say).
-    (when self.refused
-      (setv #(m cond g) (get self.refused 0))
+  (defn own-goal? [self m pcs cond]
+    "True when cond is a goal above pcs in its plan; a Lisp error at method m when it is pcs's own."
+    ;; The goals are those sync-frame gave the frame (GOAL-LIST), pcs's own first: no
+    ;; second walk of the plan.  An operator that needs what it achieves, assumed so,
+    ;; can only be a domain program's mistake.
+    (setv frames self.db.frames
+          goals (lisp-items (.getprop frames (get frames (S pcs.name)) -GOAL-LIST)))
+    (when (and goals (equal (get goals 0) cond))
       (raise (LispRuntimeError (+ f"{m.cls} method {m.name} assumes {(show cond)} in a plan for "
-                                  f"{(show g)}: an assumption must not rest on its own goal")
-                               (getattr m.form "pos" None)))))
+                                  f"{(show cond)}: an assumption must not rest on its own goal")
+                               (getattr m.form "pos" None))))
+    (and self.planner.session.policy.refuse-assuming-goals-above
+         (any (gfor g goals (equal g cond)))))
 
   (defn take [self e cond atype [missing None]]
     "Make entry e an assumption of cond of type atype (OBSERVATION, HYPOTHESIS) in a new A frame."

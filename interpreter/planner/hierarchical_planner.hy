@@ -162,7 +162,6 @@
     (setv done (.search-roots self roots))
     (.shortcuts self done)
     (when (not done)
-      (when (not self.failures) (.check-refused self.assumption-maker))
       (setv unknown (sorted (set (lfor f self.failures (.show self f.cond)))))
       (raise (PlanningError
                (+ f"no plan found for {(.show self goal)}"
@@ -370,8 +369,11 @@
               ;; 6.2: no ACTION when information is missing and no assumption applies
               (setv approaches (lfor a approaches :if (!= a "ACTION") a))))
         (= approach "ASSUMPTION")
-        (when (.assume self.assumption-maker pcs e cond missing)
-          (return [#("db" alt)]))
+        (do (when (.assume self.assumption-maker pcs e cond missing)
+              (return [#("db" alt)]))
+            ;; A thing whose place is unknown: the places it may be in (SEARCH).
+            (setv found (.search self.assumption-maker alt pcs i e cond missing))
+            (when found (return found)))
         (= approach "ACTION")
         (when (not (.unbound-vars? self cond))
           (return (.use-operators self alt pcs i e cond)))))
