@@ -119,9 +119,8 @@ def test_figure_9_3_plan_in_the_intermediate_model_of_mg132():
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="we also keep an equally long subplan through R11 and R4 "
-                                       "that Figure 9-3 does not have (docs/fidelity.md)")
 def test_figure_9_3_is_the_only_subplan():
+    """The subplan through R11 and R4 is as long but has no shortcut: inferior by 6.8, it is dropped."""
     session, mgs = first_class_plans()
     from interpreter.lisp.printer import to_string
     mg233 = [mg for mg in mgs if to_string(mg.goal) == "(NEXTTO BOX5 BOX2)"][0]

@@ -49,7 +49,7 @@ def test_example_1_at_trace_1(capsys):
     assert "class 1 begun" in control and "class 2 begun" in control
 
     planned = texts(err, "MAINGOAL")
-    assert planned[0] == "MG1 (INROOM BOX3 R5): 1 subplan(s) PCS4"
+    assert planned[0] == "MG1 (INROOM BOX3 R5): 1 subplan(s) PCS3"
     started = [l.split(" ", 3)[2:] for l in transcript if l.startswith("INITIATING PLANNING")]
     assert [t.split(":")[0].split(" ", 1) for t in planned] == started
 
@@ -57,7 +57,7 @@ def test_example_1_at_trace_1(capsys):
     announced = [l[len("LINKS SUCCESSFULLY PLANNED ("):-1] for l in transcript
                  if l.startswith("LINKS SUCCESSFULLY PLANNED")]
     assert [t.split()[2] for t in chosen] == announced
-    assert chosen[0].startswith(f"link chosen: {announced[0]} into MG1 PCS4")
+    assert chosen[0].startswith(f"link chosen: {announced[0]} into MG1 PCS3")
     replanned = [t for t in control if "replanned for its link (7.3)" in t]
     assert [t.split()[0] for t in replanned] == [l.split()[2] for l in transcript
                                                 if l.startswith("INITIATING REPLAN")]
@@ -82,12 +82,12 @@ def test_stranding_verdicts_and_nesting_at_trace_2(tmp_path):
     solve(goals, domain, w, trace=Trace(2, out))
     err = out.getvalue()
     linker = texts(err, "LINKER")
-    assert ("MG21 PCS24 is already linked: its LINKCONDITION holds here; "
+    assert ("MG21 PCS23 is already linked: its LINKCONDITION holds here; "
             "it strands the robot for good (a link plannable now is cut off)") in linker
-    i = linker.index("LINK32 into MG11 PCS14 strands the robot blindly (links not plannable now either)")
+    i = linker.index("LINK32 into MG11 PCS13 strands the robot blindly (links not plannable now either)")
     assert linker[i + 1:i + 3] == ["no other plan strands the robot less",
-                                   "link chosen: LINK32 into MG11 PCS14, after a look for the facts the other links lacked"]
-    assert any(t.startswith("candidate LINK32 into MG11 PCS14: 1 action") for t in linker)
+                                   "link chosen: LINK32 into MG11 PCS13, after a look for the facts the other links lacked"]
+    assert any(t.startswith("candidate LINK32 into MG11 PCS13: 1 action") for t in linker)
     assert texts(err, "CONTROLLER")[3].startswith("linking round 1: may run now MG1 MG11 MG21")
     assert any(t.startswith("to look before linking, for ") for t in texts(err, "CONTROLLER"))
     round_depth = next(d for d, t in lines_of(err, "CONTROLLER") if t.startswith("linking round 1"))
@@ -102,24 +102,24 @@ def test_a_plan_that_waits_for_the_other_is_traced(tmp_path):
     out = io.StringIO()
     solve(["(state d2-3 closed)", "(state d1-2 closed)"], domain, w, trace=Trace(1, out))
     linker = texts(out.getvalue(), "LINKER")
-    assert linker[0] == ("MG1 PCS4 is already linked: its LINKCONDITION holds here; "
+    assert linker[0] == ("MG1 PCS3 is already linked: its LINKCONDITION holds here; "
                          "it strands the robot for good (a link plannable now is cut off)")
-    assert "link chosen: LINK21 into MG11 PCS14" in linker
+    assert "link chosen: LINK21 into MG11 PCS13" in linker
 
 
 @pytest.mark.slow
 def test_example_1_replan_at_trace_2():
-    """7.3 in Example I: the part of MG22's plan resting on (STATE D2-12 OPEN) is planned again,
+    """7.3 in Example I: the part of MG18's plan resting on (STATE D2-12 OPEN) is planned again,
     one step inside the replan's line; the linking rounds of level 2 are there too."""
     from interpreter.cli.solve import example_spec
     goals, w = example_spec("1")
     out = io.StringIO()
     solve(goals, None, w, trace=Trace(2, out))
     control = lines_of(out.getvalue(), "CONTROLLER")
-    i = next(k for k, (_, t) in enumerate(control) if t.startswith("MG22 replanned for its link (7.3)"))
+    i = next(k for k, (_, t) in enumerate(control) if t.startswith("MG18 replanned for its link (7.3)"))
     depth = control[i][0]
-    assert control[i + 1] == (depth + 1, "replanning PC68 (INROOM BOX1 R12) without (STATE D2-12 OPEN)")
-    assert control[i + 2] == (depth + 1, "1 new way(s) for PC68")
-    assert control[i + 3] == (depth, "MG22's new subplan PCS25 accepts the link")
+    assert control[i + 1] == (depth + 1, "replanning PC60 (INROOM BOX1 R12) without (STATE D2-12 OPEN)")
+    assert control[i + 2] == (depth + 1, "1 new way(s) for PC60")
+    assert control[i + 3] == (depth, "MG18's new subplan PCS20 accepts the link")
     rounds = [t for _, t in control if t.startswith("linking round")]
-    assert rounds[0] == "linking round 1: may run now MG1 MG22 MG201; waiting MG345"
+    assert rounds[0] == "linking round 1: may run now MG1 MG18 MG155; waiting MG273"

@@ -15,7 +15,7 @@
         collections [namedtuple]
         interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [Entry PcsNode ExNode CondNode walk-entries first-pending executes
-                                  PENDING FACT ASSUMPTION SUB]
+                                  PENDING FACT ASSUMPTION SUB SHORTCUT DEFERRED]
         interpreter.planner.unknown_tester [MISSING PROTECTED]
         interpreter.planner.assumption_maker [AssumptionMaker]
         interpreter.planner.shortcut_generator [add-shortcuts]
@@ -43,13 +43,21 @@
   (defn __init__ [self root threshold]
     ;; expanded: the conditions this plan or its ancestors planned by an action
     ;; world-at: the local world of its last search step (Planner.local-world)
+    ;; deferred: #(PCS-name index) of its DEFERRED entry, whose sub-plans are made
+    ;; when the search takes it up (Planner.expand); None when it has none
+    ;; model: #(context labels) of the intermediate model it is planned in, when a
+    ;; search plans in several (6.8.1); None: the planner's world and labels
     (setv self.root root self.threshold threshold self.failures [] self.expanded #{}
-          self.world-at None))
+          self.world-at None self.deferred None self.model None))
   (defn clone [self]
     "A copy that can go its own way."
     (setv a (Alternative (.clone self.root) self.threshold))
-    (setv a.failures (list self.failures) a.expanded (set self.expanded))
-    a))
+    (setv a.failures (list self.failures) a.expanded (set self.expanded) a.deferred self.deferred
+          a.model self.model)
+    a)
+  (defn operators [self]
+    "How many operators the plan has, a deferred one counted."
+    (+ (len (executes self.root)) (if (is self.deferred None) 0 1))))
 
 (defclass UnknownFailure []
   "A path that failed only for missing information (6.7): kept for shortcuts."
@@ -143,15 +151,21 @@
           self.set-aside []          ; the alternatives left on backpoints by the last search
           self.dominated {}          ; DOMINATED?'s answers in this planning (session.hy)
           self.started None          ; when this planner began searching (CPU seconds)
+          self.models None           ; [#(context labels) ...] a search plans in at once (plan's models)
           self.steps 0)              ; steps taken, against max-steps
     (setv self.assumption-maker (AssumptionMaker self)))
 
   ;; ------------------------------------------------------------------
   ;; Entry point
 
-  (defn plan [self kind goal world [name None]]
-    "Plan goal from world (a context); return the completed alternatives, best first."
-    (setv self.world world)
+  (defn plan [self kind goal world [name None] [models None]]
+    "Plan goal from world (a context), or from each of models at once; return the completed alternatives, best first."
+    ;; models: [#(context labels) ...], the intermediate models of an earlier plan's
+    ;; subplans: "two parallel approaches will be developed ... with local planning
+    ;; world models W2,1/1,1 and W2,2/1,2" (6.8.1), in one breadth-first search.
+    ;; A plan is tied to a model by the first fact it takes from one model only
+    ;; (by-fact); until then it is planned in the first.
+    (setv self.models models self.world (if models (get models 0 0) world))
     (setv name (or name (.cgen self kind)))
     (setv roots (.roots self kind name goal))
     (when (not roots)
@@ -161,6 +175,7 @@
                    f"no operator can achieve {(.show self goal)}"))))
     (setv done (.search-roots self roots))
     (.shortcuts self done)
+    (when (= self.options.phase "MAINGOAL") (setv done (.without-inferior self done)))
     (when (not done)
       (setv unknown (sorted (set (lfor f self.failures (.show self f.cond)))))
       (raise (PlanningError
@@ -186,6 +201,20 @@
     "Give completed plans their shortcuts (6.7.2), in the phases that make them."
     (when (and done (in self.options.phase #("MAINGOAL" "LINK")))
       (for [alt done] (add-shortcuts self alt))))
+
+  (defn without-inferior [self done]
+    "The completed plans less those another of as many operators beats on shortcuts and their savings."
+    ;; 6.8: "The system examines the number of shortcuts as well as the possible
+    ;; potential savings in terms of operations by these shortcuts.  Plans which are
+    ;; determined to be inferior according to these criteria are eliminated."
+    (setv scores (lfor a done
+                       #((len (executes a.root))
+                         (len (setx cuts (lfor #(_ _ e) (walk-entries a.root) :if (= e.kind SHORTCUT) e)))
+                         (sum (gfor e cuts e.saving)))))
+    (setv beaten (lfor #(n k s) scores
+                       (any (gfor #(n2 k2 s2) scores
+                                  (and (= n2 n) (>= k2 k) (>= s2 s) (or (> k2 k) (> s2 s)))))))
+    (lfor #(a b) (zip done beaten) :if (not b) a))
 
   (defn sub-planner [self #** kw]
     "A new planner in the same session with these options (the SHORTCUT-GENERATOR's plans)."
@@ -231,7 +260,19 @@
     ;; The paths set aside are kept: a replan may resume them, and what they rest on
     ;; may still be worth seeing.
     (setv self.set-aside (lfor g groups bp g.backpoints a bp a))
+    (for [g groups] (.name-actions self g.done))
     (lfor g groups g.done))
+
+  (defn name-actions [self alts]
+    "Name the EXECUTE frames of completed plans: the last plan first, each in execution order."
+    ;; As the thesis's outlines: an EXECUTE frame is named when its plan is output
+    ;; (Figure 9-1's EXECUTE125-127 are its second subplan's, 128-130 its first's).
+    (for [alt (reversed alts) ex (executes alt.root) :if (is ex.exec-name None)]
+      (setv ex.exec-name (.cgen self "EXECUTE"))))
+
+  (defn world-of [self alt]
+    "The world alt is planned from: its model's context, or the planner's world."
+    (if alt.model (get alt.model 0) self.world))
 
   (defn search-rounds [self groups first-only until-done]
     "Take rounds of every unfinished goal's search until they end (search-goals), then shorten."
@@ -254,7 +295,7 @@
     ;; longer than a route set aside early (a box pushed round a ring of doors).
     (when (not g.done) (return))
     (setv bound (- (min (gfor a g.done (len (executes a.root)))) self.options.shorten))
-    (setv live (lfor bp g.backpoints a bp :if (<= (len (executes a.root)) bound) (.clone a)))
+    (setv live (lfor bp g.backpoints a bp :if (<= (.operators a) bound) (.clone a)))
     (when (not live) (return))
     (setv nfail (len self.failures) steps self.steps max-steps self.options.max-steps
           sub (SearchGroup live))
@@ -263,6 +304,7 @@
       (.say self.trace 2 "PLANNER" f"shortening: {(len live)} routes set aside, to at most {bound} operators"))
     ;; A trial: its frames and their names are kept only with a shorter plan.
     (with [trial (.fork self.db.frames)]
+      (setv sub.live (.expand self sub.live))
       (try
         (while (not sub.finished) (.search-round self sub))
         (except [err PlanningError]
@@ -293,7 +335,7 @@
       (when (or g.done (not g.backpoints))
         (setv g.finished True)
         (return))
-      (setv g.live (.pop g.backpoints))
+      (setv g.live (.expand self (.pop g.backpoints)))
       (when self.trace-steps
         (.say self.trace 2 "PLANNER" f"backpoint resumed, alternatives {(len g.live)}")))
     (setv results [] self.group g)
@@ -307,18 +349,19 @@
         (raise (.limit-error self "seconds" f"search limit of {self.options.max-seconds} CPU seconds reached")))
       (.extend results (.step self alt k)))
     (when (is-not g.bound None)
-      (setv results (lfor #(k a) results :if (<= (len (executes a.root)) g.bound) #(k a))))
+      (setv results (lfor #(k a) results :if (<= (.operators a) g.bound) #(k a))))
     (setv db-like (lfor #(k a) results :if (in k #("db" "lowered")) a)
           actions (lfor #(k a) results :if (= k "action") a))
     (.extend g.done (lfor #(k a) results :if (= k "complete") a))
     ;; Paths that need an action while others go on from a database or by
-    ;; assumption are set aside as a backpoint (6.8.2).
+    ;; assumption are set aside as a backpoint (6.8.2), their sub-plans not made:
+    ;; "the j paths would be terminated and the nodes saved".
     (if (and actions (or db-like g.done))
         (do (.append g.backpoints actions) (setv g.live db-like)
             (when self.trace-steps
               (.say self.trace 2 "PLANNER"
                     f"backpoint: set aside {(len actions)} needing an action, going on with {(len db-like)}")))
-        (setv g.live (+ db-like actions)))
+        (setv g.live (+ db-like (.expand self actions))))
     ;; Alternatives of equal promise finish in the same round; later ones are longer.
     (when (and g.done (not g.live)) (setv g.finished True)))
 
@@ -378,12 +421,12 @@
 
   (defn by-fact [self alt pcs i e cond world]
     "FACT: the databases, then the UNKNOWN-TESTER (and a look, when the phase observes); (results or None, verdict)."
-    (setv hits (.find-facts self cond world))
+    (setv hits (.model-facts self alt pcs i cond world))
     (when hits (return #((.use-facts self alt pcs i e hits) None)))
     (setv missing (.unknown self cond pcs))
     (when (and (is missing.verdict MISSING) self.options.observe (self.options.observe cond missing.result))
       ;; Just observed: the answer is in the real-world model now.
-      (setv hits (.find-facts self cond world))
+      (setv hits (.model-facts self alt pcs i cond world))
       (when hits (return #((.use-facts self alt pcs i e hits) None)))
       (setv missing (.unknown self cond pcs)))
     ;; A protection violation ends the alternative: nothing is missing, nothing to assume.
@@ -416,27 +459,49 @@
   ;; ------------------------------------------------------------------
   ;; FACT: the databases
 
-  (defn find-facts [self cond world]
-    "Every (fact bindings label) that satisfies cond in the local world."
+  (defn find-facts [self cond world [labels None]]
+    "Every (fact bindings label) that satisfies cond in the local world (labels: its model's, or the planning's)."
+    (when (is labels None) (setv labels self.options.labels))
     (setv out [])
     (for [#(fact b) (.db.getall self cond world.ctx)]
       (setv label (cond (in fact world.added) "PRESENT"
-                        (in fact self.options.labels) (get self.options.labels fact)
+                        (in fact labels) (get labels fact)
                         (in fact self.session.learned) "REAL-PRESENT"
                         (and (.unbound-vars? self cond) (.domain.alterable? self cond)) "REAL-PRESENT"
                         True "INITIAL"))
       (.append out #(fact b label)))
     out)
 
+  (defn model-facts [self alt pcs i cond world]
+    "Every (fact bindings label model) for cond: model is the one of the search's models it holds in alone, else None."
+    ;; 6.8.1: "satisfying a precondition leads to an inspection of W1,1 and W1,2.  If
+    ;; the precondition is satisfied in two different ways (one for each subplan), two
+    ;; parallel approaches will be developed".  A fact alike in every model ties the
+    ;; plan to none.
+    (when (or (is-not alt.model None) (not self.models))
+      (return (lfor #(f b l) (.find-facts self cond world (when alt.model (get alt.model 1)))
+                    #(f b l None))))
+    (setv per (lfor #(k m) (enumerate self.models)
+                    (.find-facts self cond
+                                 (if (= k 0) world (.world-in self alt pcs i (get m 0)))
+                                 (get m 1)))
+          key (fn [h] #((.show self (get h 0)) (.show self (get h 2))))
+          keys (lfor hits per (set (map key hits)))
+          common (set.intersection #* keys))
+    (+ (lfor #(f b l) (get per 0) :if (in (key #(f b l)) common) #(f b l None))
+       (lfor #(m hits) (zip self.models per) #(f b l) hits :if (not-in (key #(f b l)) common)
+             #(f b l m))))
+
   (defn use-facts [self alt pcs i e hits]
     "Satisfy entry i by the first hit; each further hit becomes an EXTENSION (6.6.3)."
     (setv results [])
-    (for [#(k #(fact b label)) (enumerate hits)]
+    (for [#(k #(fact b label model)) (enumerate hits)]
       (if (= k 0)
           (setv target alt tpcs pcs)
           (setv target (.clone alt)
                 tpcs (.find-pcs self target pcs.name)
                 tpcs.name (.cgen self "PCS")))
+      (when (is-not model None) (setv target.model model target.world-at None))
       (.update tpcs.bindings (.bare-bindings self b))
       (setv te (get tpcs.entries i))
       (setv te.kind FACT te.cond fact te.db (if (isinstance label str) (S label) label)
@@ -457,18 +522,30 @@
   ;; ACTION: operators
 
   (defn use-operators [self alt pcs i e cond]
-    "Satisfy entry i by a sub-plan for each relevant operator (one alternative each)."
+    "Mark entry i to be satisfied by the relevant operators (their sub-plans made by expand)."
     (when (.ancestor-goal? self alt pcs cond) (return []))
     (when (.transposed? self alt cond) (return []))
-    (setv results [] ops (.operators-for self cond self.current.world))
-    (for [#(k #(op mb)) (enumerate ops)]
-      (setv target (if (= k 0) alt (.clone alt)))
-      (setv tpcs (.find-pcs self target pcs.name))
-      (setv te (get tpcs.entries i))
-      (setv te.kind SUB te.cond cond
-            te.sub (CondNode "PC" (.cgen self "PC") cond (.make-ex self op mb)))
-      (.append results #("action" target)))
-    results)
+    (setv ops (.operators-for self cond self.current.world))
+    (when (not ops) (return []))
+    (setv e.kind DEFERRED e.cond cond e.ops ops alt.deferred #(pcs.name i))
+    [#("action" alt)])
+
+  (defn expand [self alts]
+    "The alternatives with each DEFERRED entry made a sub-plan, one alternative per operator."
+    ;; The frames of an action are made when the search goes on with it, not when a
+    ;; backpoint sets it aside (6.8.2).
+    (setv out [])
+    (for [alt alts]
+      (when (is alt.deferred None) (.append out alt) (continue))
+      (setv #(name i) alt.deferred alt.deferred None
+            e (get (. (.find-pcs self alt name) entries) i)
+            ops e.ops targets (+ [alt] (lfor _ (cut ops 1 None) (.clone alt))))
+      (for [#(target #(op mb)) (zip targets ops)]
+        (setv te (get (. (.find-pcs self target name) entries) i))
+        (setv te.kind SUB te.ops None
+              te.sub (CondNode "PC" (.cgen self "PC") te.cond (.make-ex self op mb)))
+        (.append out target)))
+    out)
 
   (defn transposed? [self alt cond]
     "True when another plan of this search planned cond by an action with no more operators so far."
@@ -522,7 +599,7 @@
   (defn make-ex [self op mb]
     "A new EXECUTE frame with its PCS frame, every precondition pending."
     (setv entries (lfor #(rank c) op.preconditions (Entry PENDING rank c)))
-    (ExNode (.cgen self "EX") (.cgen self "EXECUTE") op
+    (ExNode (.cgen self "EX") None op
             (PcsNode (.cgen self "PCS") op (.bare-bindings self mb) entries)))
 
   (defn ancestor-goal? [self alt pcs cond]
@@ -539,13 +616,16 @@
     ;; e: the entry at i, for a search step; the world is then kept on the alternative
     ;; and the next step's carried on from it where it can be (carry-world).
     (setv w (when e (.carry-world self alt pcs i)))
-    (when (is w None)
-      (setv ctx (.push self.world) added (set))
-      (.replay self alt.root ctx added pcs i)
-      (setv w (LocalWorld ctx added)))
+    (when (is w None) (setv w (.world-in self alt pcs i (.world-of self alt))))
     (when e
-      (setv alt.world-at (WorldAt pcs e (dict pcs.bindings) w (.stamp w.ctx) (.stamp self.world))))
+      (setv alt.world-at (WorldAt pcs e (dict pcs.bindings) w (.stamp w.ctx) (.stamp (.world-of self alt)))))
     w)
+
+  (defn world-in [self alt pcs i base]
+    "The LocalWorld just before entry i of pcs, alt's plan replayed on the context base."
+    (setv ctx (.push base) added (set))
+    (.replay self alt.root ctx added pcs i)
+    (LocalWorld ctx added))
 
   (defn carry-world [self alt pcs i]
     "The world before entry i of pcs carried on from the one the alternative's last step had, or None."
@@ -556,7 +636,7 @@
     (setv at alt.world-at)
     (when (is at None) (return None))
     (setv p at.pcs e at.entry #(ctx added) at.local)
-    (when (or (!= (.stamp ctx) at.stamp) (!= (.stamp self.world) at.world-stamp)) (return None))
+    (when (or (!= (.stamp ctx) at.stamp) (!= (.stamp (.world-of self alt)) at.world-stamp)) (return None))
     (setv j (next (gfor #(k x) (enumerate p.entries) :if (is x e) k) None))
     (cond (is j None) (return None)
           (and (is pcs p) (< j i)) (setv start j)
@@ -636,7 +716,7 @@
           how (cond (= e.kind FACT)
                     (+ f"database {e.name} {(.show self e.cond)}" (if (> n 1) f", extensions {(- n 1)}" ""))
                     (= e.kind ASSUMPTION) f"assumption {e.name} ({e.atype})"
-                    (= e.kind SUB) f"action, operators {n}"
+                    (= e.kind DEFERRED) f"action, operators {(len e.ops)}"
                     True "not satisfied: the alternative ends"))
     (.say self.trace 2 "PLANNER"
           f"step {self.steps} alternative {(+ k 1)}: {(.show self cond)} in {pcs.name}: {how}"))

@@ -134,14 +134,14 @@
     (.say self f"FINISHED PLANNING {name} {(.show self goal)}")
     #(mg None))
 
-  (defn plan [self name goal world labels [earlier []]]
-    "#(subplans set-aside) of goal planned as main goal name from world, earlier plans' goals protected."
+  (defn plan [self name goal world labels [earlier []] [models None]]
+    "#(subplans set-aside) of goal planned as main goal name from world (or from each of models), earlier plans' goals protected."
     (setv protect (lfor mg earlier (lisp-list mg.goal (S "MAINGOAL")))
           max-steps self.run.max-steps shorten self.run.shorten)
     (setv planner (Planner self.session :max_steps max-steps :labels labels :protect protect
                            :shorten shorten)
           self.planner planner)
-    (try (setv done (.plan planner "MG" goal world name))
+    (try (setv done (.plan planner "MG" goal world name models))
          (except [err PlanningError]
            (when (not protect) (raise))
            ;; The goals may conflict: plan this one on its own, as if alone.
@@ -150,7 +150,7 @@
            (setv planner (Planner self.session :max_steps max-steps :labels labels
                                   :shorten shorten)
                  self.planner planner)
-           (setv done (.plan planner "MG" goal world name))))
+           (setv done (.plan planner "MG" goal world name models))))
     (setv self.planner planner)
     #(done planner.set-aside))
 
@@ -220,18 +220,26 @@
         (when (in f out-labels) (setv (get labels f) (get out-labels f))))))
 
   (defn plan-after [self name goal prior earlier others]
-    "Plan goal once after each subplan of prior; keep the best: #(prior-subplan #(alts set-aside) model labels)."
-    ;; The backpoints kept are those of the planning kept (6.8.2): its set-aside
-    ;; alternatives, and the Planner that made them.
-    (setv best None objs (.objects self goal) err None)
+    "Plan goal in the models prior's subplans leave, in one search; keep the best: #(prior-subplan #(alts set-aside) model labels)."
+    ;; 6.8.1: the search develops the approaches of every model in parallel; the
+    ;; model whose first plan has the fewest actions is kept (the earlier subplan's
+    ;; on a tie), and its plans with it.  The backpoints kept are those of that
+    ;; model (6.8.2).  Afterwards the plans read their model from the planner, as a
+    ;; plan made in one model does.
+    (setv objs (.objects self goal) models [])
     (for [alt prior.alts]
       (setv #(model labels _) (.output-model self prior alt objs))
       (for [#(x mg) others] (.overlay self model labels mg x))
-      (try (setv #(alts set-aside) (.plan self name goal model labels earlier))
-           (except [e PlanningError] (setv err e) (continue)))
-      (setv cost (len (plan-actions (. (get alts 0) root) instantiate)))
-      (when (or (is best None) (< cost (get best 0)))
-        (setv best #(cost alt alts set-aside model labels self.planner))))
-    (when (is best None) (raise err))
-    (setv #(_ alt alts set-aside model labels self.planner) best)
-    #(alt #(alts set-aside) model labels)))
+      (.append models #(model labels)))
+    (setv #(done set-aside) (.plan self name goal (get models 0 0) {} earlier models))
+    ;; A plan tied to no model (its facts alike in all) goes with any.
+    (setv in-model (fn [a m] (or (is a.model None) (is a.model m)))
+          cost (fn [m] (min (gfor a done :if (in-model a m) (len (plan-actions a.root instantiate)))
+                            :default (float "inf")))
+          k (min (range (len models)) :key (fn [j] (cost (get models j))))
+          model (get models k) alts (lfor a done :if (in-model a model) a))
+    (setv set-aside (lfor a set-aside :if (in-model a model) a))
+    (for [a (+ done set-aside)] (setv a.model None))
+    (setv self.planner.world (get model 0) self.planner.options.labels (get model 1)
+          self.planner.models None)
+    #((get prior.alts k) #(alts set-aside) #* model)))

@@ -11,7 +11,10 @@
 (import interpreter.planner.lisp [S lisp-items]
         interpreter.lisp.data [Symbol from-iter lisp-list])
 
-(setv PENDING "PENDING" FACT "FACT" ASSUMPTION "ASSUMPTION" SUB "SUB" SHORTCUT "SHORTCUT")
+(setv PENDING "PENDING" FACT "FACT" ASSUMPTION "ASSUMPTION" SUB "SUB" SHORTCUT "SHORTCUT"
+      ;; A precondition to be planned by an action whose sub-plans are not made yet:
+      ;; the marker a backpoint keeps in its PCS frame (6.8.2), expanded when resumed.
+      DEFERRED "DEFERRED")
 
 (defclass Entry []
   "One precondition of a PCS frame and how it is satisfied."
@@ -23,6 +26,7 @@
           self.db (.get kw "db")            ; FACT: the model it held in
           self.atype (.get kw "atype")      ; ASSUMPTION: LOGIC, DOMINANCE, ...
           self.sub (.get kw "sub")          ; SUB: the PC condition node; SHORTCUT: the EX node
+          self.ops (.get kw "ops")          ; DEFERRED: the operators (op bindings) to plan it by
           self.replace (.get kw "replace")  ; SHORTCUT: the name of the node it replaces
           self.saving (.get kw "saving" 0)  ; SHORTCUT: the actions it saves when taken
           self.linkaids (.get kw "linkaids" [])  ; ((assumption-name cond doors) ...)
@@ -122,7 +126,8 @@
   "The outline form of an EXECUTE node with its PCS."
   (setv pcs ex.pcs
         forms (lfor e pcs.entries (entry-form e instantiate pcs.bindings)))
-  (.append forms (lq (~(S ex.exec-name) ACTION ~(.action ex instantiate))))
+  ;; An EXECUTE frame is named when its plan is complete (executes-named).
+  (.append forms (lq (~(S (or ex.exec-name "EXECUTE")) ACTION ~(.action ex instantiate))))
   (lq (~(S ex.name) PROG (~(S pcs.name) PROG ~@forms))))
 
 (defn node-form [node instantiate]
