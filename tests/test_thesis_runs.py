@@ -132,3 +132,50 @@ def test_questions_near_the_thesiss():
     total, asked, extra, disorder = (sum(s[i] for s in scores) for i in range(4))
     assert asked >= 44 and extra <= 1 and disorder <= 3, \
         f"{asked} of the thesis's {total} asked, {extra} it does not ask, {disorder} stays in another order"
+
+
+# ---------------------------------------------------------------- the size of the first class's search
+
+PLANNING = re.compile(r"^INITIATING PLANNING MG(\d+) ")
+
+
+def first_class_frames(lines):
+    """The frames each main goal of the first class spends: from its MG frame to the next, the last to the first link."""
+    starts = [int(m.group(1)) for m in map(PLANNING.match, lines[:lines.index(next(
+        l for l in lines if l.startswith("INITIATE LINK PLANNING")))]) if m]
+    first_link = min(int(x) for x in link_listings(lines)[0])
+    bounds = starts + [first_link]
+    return [b - a for a, b in zip(bounds, bounds[1:])]
+
+
+def test_the_thesiss_first_class_frames():
+    """The thesis's first class: MG1 MG23 MG132 MG233, first link LINK357 (9.1, 9.2)."""
+    assert first_class_frames(thesis_lines(1)) == first_class_frames(thesis_lines(2)) == [22, 109, 101, 124]
+
+
+@pytest.mark.parametrize("n", [1, 2])
+def test_first_class_frames(n):
+    """The frames our search spends on the first class, goal by goal: 530 where the thesis
+    spends 356; (NEXTTO BOX5 BOX2), planned in both of MG132's output models, is the most over
+    (docs/fidelity.md)."""
+    assert first_class_frames(our_lines(n)) == [17, 137, 118, 258]
+
+
+@pytest.mark.xfail(strict=True, reason="(NEXTTO BOX5 BOX2) takes 258 frames where the thesis takes 124 "
+                                       "(docs/fidelity.md)")
+@pytest.mark.parametrize("n", [1, 2])
+def test_first_class_frames_near_the_thesiss(n):
+    """Within 15% of the thesis's 356 frames in all, each goal within 25% of its count."""
+    ours, theirs = first_class_frames(our_lines(n)), first_class_frames(thesis_lines(n))
+    assert abs(sum(ours) - sum(theirs)) <= 0.15 * sum(theirs)
+    assert all(abs(a - b) <= 0.25 * b for a, b in zip(ours, theirs)), (ours, theirs)
+
+
+def test_the_first_class_is_planned_alike_in_both_examples():
+    """Examples I and II type (NEXTTO BOX4 BOX2) and (NEXTTO BOX2 BOX4): the same plans, the
+    same frames and the same first links, as in the thesis (9.2: "the same four linkages")."""
+    def first(lines):
+        k = next(i for i, l in enumerate(lines) if l.startswith("INITIATE LINK PLANNING"))
+        return [l.replace("(NEXTTO BOX2 BOX4)", "(NEXTTO BOX4 BOX2)") for l in lines[:k + 1]
+                if not l.startswith(">>>")]
+    assert first(our_lines(1)) == first(our_lines(2))

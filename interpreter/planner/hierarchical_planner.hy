@@ -20,7 +20,7 @@
         interpreter.planner.assumption_maker [AssumptionMaker]
         interpreter.planner.shortcut_generator [add-shortcuts]
         interpreter.conniver.matcher [match :as pmatch instantiate has-vars is-ground UNBOUND]
-        interpreter.lisp.data [Symbol from-iter equal]
+        interpreter.lisp.data [Symbol Cons from-iter equal]
         interpreter.lisp.errors [PlanningError]
         interpreter.lisp.printer [to-string])
 
@@ -565,7 +565,20 @@
 
   (defn operators-for [self cond [world None]]
     "The operators that achieve cond without undoing a protected condition (that holds in world)."
-    (lfor #(op mb) (.domain.operators-for self cond) :if (not (.violates? self op mb world)) #(op mb)))
+    (.in-action-order self
+      (lfor #(op mb) (.domain.operators-for self cond) :if (not (.violates? self op mb world)) #(op mb))))
+
+  (defn in-action-order [self ops]
+    "ops, the instances of one action in the order of their printed actions, the actions in the domain's order."
+    ;; Two methods may give one action for a goal's two argument orders (Appendix II's
+    ;; TO-NBB-1 and TO-NBB-2); which is first must not depend on how the goal was
+    ;; typed: Examples I and II, given (NEXTTO BOX4 BOX2) and (NEXTTO BOX2 BOX4), make
+    ;; the same subplans (PCS136 and PCS139) and the same first links.
+    (setv head (fn [op] (str (if (isinstance op.action Cons) (car op.action) op.name)))
+          firsts {})
+    (for [#(k #(op _)) (enumerate ops)] (.setdefault firsts (head op) k))
+    (sorted ops :key (fn [x] #((get firsts (head (get x 0)))
+                               (.show self (instantiate (. (get x 0) action) (.bare-bindings self (get x 1))))))))
 
   (defn violates? [self op mb [world None]]
     "True when op (bound by mb) deletes a protected condition it does not add back."
