@@ -64,16 +64,10 @@ def test_figure_9_5_replan_of_example_2(example_2):
 
 @pytest.mark.slow
 def test_figure_9_4_replan_of_example_1(example_1):
-    """Figure 9-4 up to one entry: it resumes the backpoint's frames, where (STATE D3-12 OPEN)
-    was assumed (A90); we plan the part afresh, and by then D3-12 has been seen open."""
+    """Figure 9-4 exactly: the replan takes up the backpoint's alternative through D3-12, whose
+    (STATE D3-12 OPEN) was assumed in the first planning (A90), and plans on from there."""
     (name, outline), = example_1.run.replans
-    ours, theirs = entries(outline), entries(figure("figure-9-4.lisp"))
-    seen = read_all("(G FACT (STATE D3-12 OPEN) REAL-PRESENT)")[0]
-    assumed = read_all("(A ASSUMPTION (STATE D3-12 OPEN) LOGIC)")[0]
-    assert seen in ours and assumed in theirs
-    ours.remove(seen)
-    theirs.remove(assumed)
-    assert ours == theirs
+    assert entries(outline) == entries(figure("figure-9-4.lisp"))
 
 
 class Planned(Exception):

@@ -279,7 +279,8 @@
     "Replan the part of the linked subplan that rests on the assumptions the link broke (7.3)."
     (setv mg.replanned True)
     (.say self f"INITIATING REPLAN {mg.name} {(.show self mg.goal)}")
-    (setv made (replan-alternative self.session alt broken self.max-steps))
+    (setv made (replan-alternative self.session alt broken self.max-steps mg.set-aside
+                                   (if mg.planner mg.planner.failures [])))
     (when (and made (get made 0))
       ;; The other subplans are pruned (9.1, 6:45:57: "Subplan PCS30 has been pruned").
       (.extend mg.pruned (lfor a mg.alts :if (is-not a alt) a))

@@ -232,13 +232,26 @@
     (setv roots (.roots self kind (.cgen self kind) goal))
     (bool (and roots (any (.search-goals self [roots] :until-done True)))))
 
+  (defn resume [self alts world]
+    "Go on with the search from alts (alternatives a backpoint set aside) in world; the completed alternatives."
+    ;; 7.3: "The information on the backpoint list can be used to isolate the
+    ;; appropriate approaches": their frames are taken up again as they were.
+    (setv self.world world)
+    (setv done (get (.search-alternatives self [(.expand self alts)] [(lfor a alts a.root)]) 0))
+    (.shortcuts self done)
+    done)
+
   (defn search-goals [self root-lists [first-only False] [until-done False]]
     "Search for several goals at once, in lockstep (links, 7.1); each goal's completions."
+    (.search-alternatives self (lfor roots root-lists (lfor r roots (Alternative r self.domain.max-rank)))
+                          root-lists first-only until-done))
+
+  (defn search-alternatives [self alt-lists root-lists [first-only False] [until-done False]]
+    "Search from each list of alternatives at once, in lockstep; each list's completions."
     ;; With first-only the search ends with the round in which some goal is done:
     ;; "all of these linkages have the same number of planned operators" (7.1).
     ;; With until-done it ends with the round in which some plan completes.
-    (setv groups (lfor roots root-lists
-                       (SearchGroup (lfor r roots (Alternative r self.domain.max-rank)))))
+    (setv groups (lfor alts alt-lists (SearchGroup alts)))
     ;; The session's Lisp primitives (LINKAID, FIRST-ACTION?, ...) work on the
     ;; planner that is running.
     (setv outer self.session.planner self.session.planner self

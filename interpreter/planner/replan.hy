@@ -7,7 +7,7 @@
 
 (import interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [walk-entries ASSUMPTION SUB PENDING SHORTCUT]
-        interpreter.planner.hierarchical_planner [Planner]
+        interpreter.planner.hierarchical_planner [Planner UnknownFailure]
         interpreter.planner.shortcut_generator [add-shortcuts]
         interpreter.conniver.matcher [instantiate]
         interpreter.lisp.data [equal]
@@ -29,8 +29,39 @@
     (when (and (= e.kind SUB) (is e.sub.ex.pcs pcs)) (return #(p i e.sub))))
   None)
 
-(defn replan-alternative [session alt broken max-steps]
+(defn find-node [root name]
+  "The condition node of a plan called name, or None."
+  (when (= root.name name) (return root))
+  (for [#(_ _ e) (walk-entries root)]
+    (when (and (= e.kind SUB) (= e.sub.name name)) (return e.sub)))
+  None)
+
+(defn resumable [session set-aside node broken]
+  "The backpoints' alternatives for node's part that rest on none of broken nor on a fact known false: each a copy rooted at the part."
+  (setv out [])
+  (for [a set-aside]
+    (setv n (find-node a.root node.name))
+    (when (is n None) (continue))
+    (setv ok True)
+    (for [#(pcs _ e) (walk-entries n)]
+      (when (= e.kind ASSUMPTION)
+        (setv c (instantiate e.cond pcs.bindings))
+        (when (or (any (gfor b broken (equal b c))) (= (.known session c) "FALSE"))
+          (setv ok False)
+          (break))))
+    (when ok
+      (setv b (.clone a))
+      (setv b.root (find-node b.root node.name) b.world-at None)
+      (.append out b)))
+  out)
+
+(defn replan-alternative [session alt broken max-steps [set-aside []] [failures []]]
   "(new alternatives, the Planner that made them) for alt, the part resting on broken planned again; None if none."
+  ;; set-aside: the alternatives the plan's search left on backpoints; those for the
+  ;; part are taken up again first (Figure 9-4: A90, (STATE D3-12 OPEN), assumed in
+  ;; the first planning), and the part is planned afresh only when none completes.
+  ;; failures: the unknown-failures of the planning that set them aside, which may
+  ;; give the new plan shortcuts as they would a planning afresh.
   (setv found (broken-entry alt broken))
   (when (is found None) (return None))
   (setv #(pcs e) found)
@@ -44,10 +75,26 @@
     (.say trace 2 "CONTROLLER"
           (+ f"replanning {node.name} {(to-string node.goal)} without "
              (.join " " (map to-string broken)))))
-  (try (setv parts (.plan planner "PC" node.goal world node.name))
-       (except [PlanningError]
-         (.say trace 2 "CONTROLLER" "no new plan for that part: the plan is kept")
-         (return None)))
+  (setv parts [] again (resumable session set-aside node broken))
+  (when again
+    (.extend planner.failures failures)
+    ;; A broken assumption still unknown is an unknown-failure, as a planning afresh
+    ;; meets it: its shortcut runs the old plan (restore-old-plan).
+    (for [#(p _ x) (walk-entries node)]
+      (setv c (instantiate x.cond p.bindings))
+      (when (and (= x.kind ASSUMPTION) x.missing (any (gfor b broken (equal b c)))
+                 (= (.known session c) "UNKNOWN"))
+        (.append planner.failures (UnknownFailure c x.missing p.name (.pcs-goal planner alt p) p.op
+                                                  (dict p.bindings)))))
+    (when (.on? trace 2)
+      (.say trace 2 "CONTROLLER" f"{(len again)} alternative(s) for {node.name} taken up from the backpoints"))
+    (try (setv parts (.resume planner again world))
+         (except [PlanningError] (setv parts []))))
+  (when (not parts)
+    (try (setv parts (.plan planner "PC" node.goal world node.name))
+         (except [PlanningError]
+           (.say trace 2 "CONTROLLER" "no new plan for that part: the plan is kept")
+           (return None))))
   (when (.on? trace 2)
     (.say trace 2 "CONTROLLER" f"{(len parts)} new way(s) for {node.name}"))
   (for [part parts] (restore-old-plan session part node broken))
