@@ -1,10 +1,9 @@
 """`--thesis`: Examples I and II under the thesis's own system (every extension off).
 
-Example II runs exactly as with the default policy. Example I needs one extension to run
-the thesis's 42 actions: `prefer_fewest_known_actions`, the tie-break among the shortest
-links that picks Figure 9-3's subplan for (NEXTTO BOX5 BOX2) over the extra one hairry
-keeps (docs/fidelity.md, "Among the shortest links, the fewest actions as the world is
-known now"). Without it the robot still meets every goal, by the other subplan, in 46.
+Both run exactly as with the default policy: their golden transcripts, the thesis's 42 and
+40 actions.  The switch reaches the run all the same: on a generated world whose main goal
+cannot be planned for want of facts, the default goes to look and the thesis's system does
+not (docs/fidelity.md, "Going to look").
 """
 
 import io
@@ -39,21 +38,29 @@ def test_example_2_under_the_thesis_is_its_golden_transcript():
     assert text == golden(2)
 
 
-def test_example_1_under_the_thesis_needs_only_the_link_tie_break():
-    _, text, ok = run("1", Policy.thesis().changed(prefer_fewest_known_actions=True))
-    assert ok and text == golden(1)
-
-
-def test_example_1_under_the_thesis_takes_the_other_subplan_of_nextto_box5_box2():
-    actions, text, ok = run("1", Policy.thesis())
-    default, _, _ = run("1", Policy())
-    assert ok and len(default) == 42 and len(actions) == 46
-    # The runs are the same up to the plan for (NEXTTO BOX5 BOX2), the fourth box goal.
-    same = next(i for i, (a, b) in enumerate(zip(actions, default)) if a != b)
-    assert actions[:same] == default[:same] and same > 20
-    assert "(NEXTTO BOX5 BOX2)" in text
-
-
-def test_the_thesis_switch_reaches_the_run():
+def test_example_1_under_the_thesis_is_its_golden_transcript():
     status, text = run_scenario(["example", "1", "--thesis"])
-    assert status == 0 and text != golden(1)
+    assert status == 0
+    assert text == golden(1)
+
+
+def test_example_1_under_the_thesis_runs_the_thesiss_actions_without_the_link_tie_break():
+    """Figure 9-3 is the only subplan of (NEXTTO BOX5 BOX2): there is no tie for
+    prefer_fewest_known_actions to break."""
+    actions, _, ok = run("1", Policy.thesis())
+    tie_broken, _, _ = run("1", Policy.thesis().changed(prefer_fewest_known_actions=True))
+    assert ok and len(actions) == 42 and actions == tie_broken
+
+
+def test_the_thesis_switch_reaches_the_run(tmp_path):
+    from tests.test_random_runs import case
+    plan, goals = case(28).plan()
+    floor, world = plan.write(str(tmp_path))
+    argv = ["solve", *goals, "--domain", "domains/boxes-and-rooms.lisp",
+            "--domain", floor, "--world", world]
+    _, default = run_scenario(argv)
+    _, thesis = run_scenario(["--thesis", *argv])
+    first = "INITIATING PLANNING MG1 (INROOM BOX1 R5)"
+    assert first in default and first in thesis
+    assert "NO PLAN FOUND FOR MG1 (INROOM BOX1 R5)" in thesis
+    assert "NO PLAN FOUND FOR MG1 (INROOM BOX1 R5)" not in default

@@ -222,7 +222,7 @@
   (defn plan-after [self name goal prior earlier others]
     "Plan goal in the models prior's subplans leave, in one search; keep the best: #(prior-subplan #(alts set-aside) model labels)."
     ;; 6.8.1: the search develops the approaches of every model in parallel; the
-    ;; model whose first plan has the fewest actions is kept (the earlier subplan's
+    ;; model whose best plan has the fewest actions is kept (the earlier subplan's
     ;; on a tie), and its plans with it.  The backpoints kept are those of that
     ;; model (6.8.2).  Afterwards the plans read their model from the planner, as a
     ;; plan made in one model does.

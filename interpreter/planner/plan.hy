@@ -126,7 +126,7 @@
   "The outline form of an EXECUTE node with its PCS."
   (setv pcs ex.pcs
         forms (lfor e pcs.entries (entry-form e instantiate pcs.bindings)))
-  ;; An EXECUTE frame is named when its plan is complete (executes-named).
+  ;; An EXECUTE frame is named when its plan is complete (the planner's name-actions).
   (.append forms (lq (~(S (or ex.exec-name "EXECUTE")) ACTION ~(.action ex instantiate))))
   (lq (~(S ex.name) PROG (~(S pcs.name) PROG ~@forms))))
 
