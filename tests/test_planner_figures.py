@@ -91,3 +91,20 @@ def test_thesis_text_prints_ranks_with_point(session):
     text = session.outline_text(alts, one_line=True)
     assert "(1. (NEXTTO HAIRRY-REASONER BOX6))" in text
     assert text.startswith("(MG")
+
+
+@pytest.mark.slow
+def test_draw_plan_plans_several_goals_as_the_controller():
+    """`hairry draw plan` with Example I's five goals plans them as `hairry plan` does: goal
+    classes and order, (NEXTTO BOX5 BOX2) after MG132's plan, in its intermediate model, with
+    Figure 9-3's shortcut through D3-12."""
+    from interpreter.cli.draw import draw_plans
+    goals = ["(nextto box5 box2)", "(nextto box4 box2)", "(nextto box6 box1)", "(state d6-7 closed)",
+             "(inroom box3 r5)"]
+    _, texts = draw_plans(goals)
+    heads = [t.splitlines()[0].split(" ", 1)[1] for t in texts]
+    assert heads == ["(INROOM BOX3 R5)", "(NEXTTO BOX6 BOX1)", "(NEXTTO BOX4 BOX2)", "(NEXTTO BOX5 BOX2)",
+                     "(STATE D6-7 CLOSED)"]
+    mg132 = texts[2].split(" ", 1)[0]
+    assert re.search(rf"G\d+ FACT \(INROOM BOX2 R3\) \({mg132} PCS\d+\)", texts[3])
+    assert re.search(r"SC\d+ IF \(STATE D3-12 OPEN\) REPLACE PC\d+", texts[3])

@@ -37,9 +37,11 @@ def _configure(p: argparse.ArgumentParser) -> None:
     add_lisp_limits(f)
 
     pl = sub.add_parser("plan", help="plan goals and draw their outlines as trees",
-                        description="Plan each goal from the initial world (as `hairry plan` does) and draw its "
+                        description="Plan the goals as `hairry plan` does (one goal from the initial world; "
+                                    "several as the CONTROLLER plans them, executing nothing: goal classes and "
+                                    "order, each in the intermediate model of the plans before it) and draw each "
                                     "outline as a tree: MG, EX, PCS, PC, G, A (coloured by type), SC (dashed) "
-                                    "and OR.")
+                                    "and OR.  A goal that holds in the initial model is left out.")
     pl.add_argument("goals", nargs="+", metavar="GOAL", help="a main goal, a list of the domain's words, '(PREDICATE ARG ...)'")
     add_domain_option(pl)
     pl.add_argument("--text", action="store_true", help="also print each plan as an indented text tree")
@@ -117,18 +119,23 @@ def draw_plans(goal_texts, domain=None, max_steps=20000, interp=None):
     """Plan each goal (in interp, if given); return (canvas, [text tree per goal])."""
     import hy  # noqa: F401
     from interpreter.draw.plantree import frame_goals, parse_outline, plan_tree_text, render_plans
-    from interpreter.cli.plan import _plan_one, parse_goals
+    from interpreter.cli.plan import _plan_as_controller, _plan_one, parse_goals
     from interpreter.planner.session import Session
     from interpreter.lisp.printer import to_string
 
     check_readable(domain, "domain file")
     goals = parse_goals(goal_texts)
     session = Session(domain, interp)
+    if len(goals) == 1:
+        planned = [(f"Plan for {to_string(goals[0])}", _plan_one(session, goals[0], max_steps))]
+    else:
+        planned = [(f"Plan {mg.name} for {to_string(g)}, class {k}"
+                    + (f", after {' '.join(d.name for d in mg.deps)}" if mg.deps else ""), mg.alts)
+                   for g, k, mg in _plan_as_controller(session, goals, max_steps) if mg is not None]
     plans, texts = [], []
-    for g in goals:
-        alts = _plan_one(session, g, max_steps)
+    for title, alts in planned:
         tree = parse_outline(session.outline(alts), frame_goals(alts))
-        plans.append((f"Plan for {to_string(g)}", tree))
+        plans.append((title, tree))
         texts.append(plan_tree_text(tree))
     return render_plans(plans, "plans"), texts
 
