@@ -14,7 +14,7 @@ import pytest
 
 from interpreter.lisp.printer import to_string
 from interpreter.lisp.reader import read_all
-from interpreter.cli.solve import example_spec, solve
+from interpreter.cli.solve import solve
 from interpreter.planner.policy import FIELDS, Policy
 from tests.test_random_runs import DOMAIN, case
 from tests.test_run_behaviour import _bench_world, actions, corridor, cut_off_world
@@ -101,15 +101,12 @@ def test_a_trial_link_may_assume_its_plans_goal_only_with_the_rule_off(tmp_path,
     assert linker.hyx_can_linkXquestion_markX(room, s.initial(), [door]) is linkable
 
 
-@pytest.mark.slow
-def test_prefer_fewest_known_actions_off_takes_the_other_subplan_of_figure_9_3():
-    """Example I under the thesis's linking rules: without the tie-break by what is known now,
-    (NEXTTO BOX5 BOX2) runs by our extra subplan (through R11), not Figure 9-3's."""
-    goals, w = example_spec("1")
-    base = actions(solve(goals, None, w))
-    other = actions(solve(goals, None, w, policy=thesis("prefer_fewest_known_actions")))
-    assert base != other and base[:25] == other[:25]
-    assert "(PUSHTHRUDR BOX5 D12-15 R12)" in base and "(PUSHTHRUDR BOX5 D12-15 R12)" not in other
+def test_prefer_fewest_known_actions_off_takes_the_first_link_of_the_shortest(tmp_path):
+    """Seed 65: among the shortest links, the one into the subplan with the fewest actions as
+    the world is known now runs in 18 actions; without the tie-break the run takes 19."""
+    base = actions(seeded(65, Policy(), tmp_path))
+    other = actions(seeded(65, thesis("prefer_fewest_known_actions"), tmp_path))
+    assert (len(base), len(other)) == (18, 19)
 
 
 # ---------------------------------------------------------------------------

@@ -109,8 +109,9 @@ def test_a_plan_that_waits_for_the_other_is_traced(tmp_path):
 
 @pytest.mark.slow
 def test_example_1_replan_at_trace_2():
-    """7.3 in Example I: the part of MG18's plan resting on (STATE D2-12 OPEN) is planned again,
-    one step inside the replan's line; the linking rounds of level 2 are there too."""
+    """7.3 in Example I: the part of MG18's plan resting on (STATE D2-12 OPEN) is planned again
+    from the backpoints' alternatives for it, one step inside the replan's line; the linking
+    rounds of level 2 are there too."""
     from interpreter.cli.solve import example_spec
     goals, w = example_spec("1")
     out = io.StringIO()
@@ -119,7 +120,8 @@ def test_example_1_replan_at_trace_2():
     i = next(k for k, (_, t) in enumerate(control) if t.startswith("MG18 replanned for its link (7.3)"))
     depth = control[i][0]
     assert control[i + 1] == (depth + 1, "replanning PC60 (INROOM BOX1 R12) without (STATE D2-12 OPEN)")
-    assert control[i + 2] == (depth + 1, "1 new way(s) for PC60")
-    assert control[i + 3] == (depth, "MG18's new subplan PCS20 accepts the link")
+    assert control[i + 2] == (depth + 1, "3 alternative(s) for PC60 taken up from the backpoints")
+    assert control[i + 3] == (depth + 1, "1 new way(s) for PC60")
+    assert control[i + 4] == (depth, "MG18's new subplan PCS20 accepts the link")
     rounds = [t for _, t in control if t.startswith("linking round")]
     assert rounds[0] == "linking round 1: may run now MG1 MG18 MG155; waiting MG273"
