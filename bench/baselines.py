@@ -56,13 +56,14 @@ import os
 import re
 import resource
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
+from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence, Tuple
 
 from interpreter.lisp.data import Cons, Symbol, lisp_list
 from interpreter.export.pddl import export
@@ -111,18 +112,37 @@ def _children_cpu() -> float:
     return r.ru_utime + r.ru_stime
 
 
-def run_fd(args: Sequence[str], cwd: str, timeout: Optional[float] = None) -> Tuple[int, str, float]:
-    """Run Fast Downward's driver with `args` in `cwd`: (exit code, output, CPU seconds of its processes)."""
+# CPU seconds the driver and each process it starts may use beyond a search's own limit before the
+# kernel stops them (the driver's start-up, reading the task): a backstop, not the limit.
+CPU_MARGIN = 60
+
+
+def cpu_rlimit(seconds: Optional[float]) -> Optional[Callable[[], None]]:
+    """A preexec_fn that caps the child's CPU time at `seconds` (RLIMIT_CPU, inherited by its children), or None."""
+    if seconds is None:
+        return None
+    soft = max(1, int(seconds + 0.999))
+
+    def limit() -> None:
+        resource.setrlimit(resource.RLIMIT_CPU, (soft, soft + 1))
+    return limit
+
+
+def run_fd(args: Sequence[str], cwd: str, cpu_limit: Optional[float] = None) -> Tuple[int, str, float]:
+    """Run Fast Downward's driver with `args` in `cwd`: (exit code, output, CPU seconds of its processes).
+
+    `cpu_limit` caps the CPU time of the driver and of each process it starts (RLIMIT_CPU); no
+    wall-clock limit, so that a loaded machine, which stretches wall time, does not end a search
+    early.  The search's own limit (`--search-time-limit`) is RLIMIT_CPU too, set by the driver."""
     driver = fd_driver()
     if driver is None:
         raise BaselineError("Fast Downward is not installed: pip install -e '.[bench]' (up-fast-downward)")
     before = _children_cpu()
-    try:
-        p = subprocess.run([sys.executable, driver, *args], cwd=cwd, capture_output=True, text=True,
-                           timeout=timeout)
-        rc, out = p.returncode, p.stdout + p.stderr
-    except subprocess.TimeoutExpired as exc:
-        rc, out = 23, (exc.stdout or b"").decode(errors="replace") if isinstance(exc.stdout, bytes) else (exc.stdout or "")
+    p = subprocess.run([sys.executable, driver, *args], cwd=cwd, capture_output=True, text=True,
+                       preexec_fn=cpu_rlimit(cpu_limit))
+    rc, out = p.returncode, p.stdout + p.stderr
+    if rc == -signal.SIGXCPU or rc == -signal.SIGKILL:
+        rc = 23          # the driver itself reached the backstop: out of time, as Fast Downward says it
     return rc, out, _children_cpu() - before
 
 
@@ -319,8 +339,7 @@ class Task:
             args = ["--alias", config] + args + [sas.name]
         else:
             args += [sas.name, "--search", config]
-        wall_limit = None if cpu_limit is None else 3 * cpu_limit + 120
-        rc, out, cpu = run_fd(args, str(self.dir), timeout=wall_limit)
+        rc, out, cpu = run_fd(args, str(self.dir), None if cpu_limit is None else cpu_limit + CPU_MARGIN)
         plans = sorted(self.dir.glob(f"{tag}.plan*"), key=lambda p: (len(p.name), p.name))
         steps = _read_plan(plans[-1]) if plans else None
         for p in plans:

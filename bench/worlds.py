@@ -17,6 +17,7 @@ order and each kept only if the omniscient planner still solves the set.
 """
 
 import os
+import re
 from dataclasses import dataclass
 from typing import List, Optional, Tuple
 
@@ -112,3 +113,16 @@ FULL: List[Spec] = EXAMPLES + [
     _chosen(70, 1, "grid", GRID70), _g(100, 3, 1),
     _chosen(200, 1, "grid", GRID200[:3]), _chosen(200, 1, "grid", GRID200),
 ]
+
+
+# XL: 500 and 1000 rooms, plan.goals(k)'s mix (seed 1 of each size; the run checks that the
+# omniscient planner solves them).  `bench/run --xl`.
+XL: List[Spec] = [_g(500, 10, 1), _g(1000, 20, 1)]
+
+
+def matching(specs: List[Spec], only: Optional[List[str]]) -> List[Spec]:
+    """The specs whose name contains one of `only` as whole words ("Example I" is not "Example II"); all without `only`."""
+    if not only:
+        return list(specs)
+    pats = [re.compile(r"(?<!\S)" + re.escape(o.strip()) + r"(?!\S)") for o in only]
+    return [s for s in specs if any(p.search(s.name) for p in pats)]

@@ -110,3 +110,114 @@ def test_grounding_of_a_200_room_world_stays_small(tmp_path):
     assert doors > 200
     assert task.ground["operators"] < 20_000          # rooms x boxes x boxes pushes dominate
     assert task.ground["task size"] < 200_000
+
+
+# ---------------------------------------------------------------------------
+# bench/run's pieces and the Lab experiment, without running a planner
+# ---------------------------------------------------------------------------
+
+
+def bench_run():
+    """bench/run (a script without .py) as a module."""
+    import types
+    # Compiled by hand: with Hy's import hooks a source loader takes a file without .py for Hy.
+    path = BENCH / "run"
+    module = types.ModuleType("bench_run")
+    module.__file__ = str(path)
+    exec(compile(path.read_text(), str(path), "exec"), module.__dict__)
+    return module
+
+
+def test_only_matches_whole_words_of_a_name():
+    names = [s.name for s in worlds.matching(worlds.FULL, ["Example I"])]
+    assert names == ["Example I"]                       # not Example II
+    assert [s.name for s in worlds.matching(worlds.FULL, ["Example II"])] == ["Example II"]
+    assert {s.name for s in worlds.matching(worlds.FULL, ["r200"])} == {"grid r200 s1 g3", "grid r200 s1 g9"}
+    assert worlds.matching(worlds.FULL, None) == worlds.FULL
+
+
+def test_growth_fits_the_exponent_of_planning_cpu_with_rooms():
+    run = bench_run()
+    rows = [{"name": f"w{n}", "rooms": n, "hairry": {"planning_cpu": 0.001 * n ** 2},
+             "export_cpu": 0.0, "fd_translate_cpu": 0.01 * n, "replanner": {"retranslate_cpu": 0.0, "search_cpu": 0.0}}
+            for n in (10, 20, 50, 100, 200)]
+    fits = run.growths(rows)
+    assert list(fits) == ["full"]
+    assert abs(fits["full"]["hairry"]["exponent"] - 2.0) < 1e-9
+    assert abs(fits["full"]["replanner"]["exponent"] - 1.0) < 1e-9
+    assert fits["full"]["hairry"]["r2"] > 0.999
+    line = run.growth_lines(rows, "lama-first")[0]
+    assert "hairry ∝ rooms^2.00" in line and "rooms^1.00" in line and line.endswith("is larger.")
+    xl = [dict(r, suite="xl", rooms=r["rooms"] * 10) for r in rows]
+    assert list(run.growths(rows + xl)) == ["full", "xl", "full+xl"]
+
+
+def test_optimum_cell_says_proved_or_best_found():
+    run = bench_run()
+    row = {"name": "nowhere", "goals": ["(G)"], "replanner": {"satisfied": True, "actions": 40},
+           "optimum": {"status": "optimal", "length": 35, "lower_bound": 35}}
+    assert run.optimum_cell(row) == "35 (proved)"
+    row["optimum"] = {"status": "best-found", "length": 37, "lower_bound": 31}
+    assert run.optimum_cell(row) == "≤ 37 (best found; ≥ 31)"
+    row["replanner"]["actions"] = 36                      # the replanner's plan is the better bound
+    assert run.optimum_cell(row) == "≤ 36* (best found; ≥ 31)"
+
+
+def test_cpu_rlimit_stops_a_child_by_its_cpu_time():
+    import signal
+    import subprocess
+    p = subprocess.run([sys.executable, "-c", "while True: pass"], preexec_fn=baselines.cpu_rlimit(1))
+    assert p.returncode in (-signal.SIGXCPU, -signal.SIGKILL)
+    assert baselines.cpu_rlimit(None) is None
+
+
+CANNED = """world: grid r14 s4 g3
+planner: hairry
+rooms: 14
+goals: 3
+actions: 49
+goals_met: 3
+satisfied: 1
+planning_cpu: 0.172
+questions: 14
+capped: 0
+"""
+
+
+def lab_experiment():
+    pytest.importorskip("lab", reason="Downward Lab is not installed: pip install -e '.[bench]'")
+    import lab_experiment as module
+    return module
+
+
+def test_lab_parser_reads_the_figures_of_a_run(tmp_path):
+    exp = lab_experiment()
+    from lab import tools
+    (tmp_path / "run.log").write_text(CANNED)
+    props = tools.Properties(filename=str(tmp_path / "properties"))
+    exp.make_parser().parse(str(tmp_path), props)
+    assert props["actions"] == 49 and props["goals_met"] == 3 and props["satisfied"] == 1
+    assert props["planning_cpu"] == 0.172 and props["questions"] == 14 and props["goals"] == 3
+    assert "unexplained_errors" not in props or not props["unexplained_errors"]
+    (tmp_path / "run.log").write_text("Traceback (most recent call last):\n")
+    props = tools.Properties(filename=str(tmp_path / "properties"))
+    exp.make_parser().parse(str(tmp_path), props)
+    assert "actions" not in props and props["unexplained_errors"]
+
+
+def test_lab_slurm_switch_builds_a_slurm_environment(tmp_path):
+    exp = lab_experiment()
+    from lab.environments import LocalEnvironment, SlurmEnvironment
+    import argparse
+    parser = argparse.ArgumentParser()
+    exp.add_options(parser)
+    local = exp.build(parser.parse_args(["--path", str(tmp_path / "local")]))
+    assert type(local.environment) is LocalEnvironment
+    assert len(local.runs) == len(exp.SMALL) * len(exp.PLANNERS)
+    slurm = exp.build(parser.parse_args(["--slurm", "--partition", "p1", "--suite", "full",
+                                         "--path", str(tmp_path / "grid")]))
+    env = slurm.environment
+    assert isinstance(env, SlurmEnvironment) and isinstance(env, exp.HairrySlurmEnvironment)
+    assert env.partition == "p1" and env.qos == "normal"
+    assert len(slurm.runs) == len(worlds.FULL) * len(exp.PLANNERS)
+    assert [s.name for s in slurm.steps] == ["build", "start", "parse", "fetch", "report"]
