@@ -121,10 +121,14 @@ def cpu_rlimit(seconds: Optional[float]) -> Optional[Callable[[], None]]:
     """A preexec_fn that caps the child's CPU time at `seconds` (RLIMIT_CPU, inherited by its children), or None."""
     if seconds is None:
         return None
-    soft = max(1, int(seconds + 0.999))
+    wanted = max(1, int(seconds + 0.999))
 
     def limit() -> None:
-        resource.setrlimit(resource.RLIMIT_CPU, (soft, soft + 1))
+        # Under a harness that caps this process already (Downward Lab's runs), the hard limit can
+        # only be lowered: keep within it.
+        _, cap = resource.getrlimit(resource.RLIMIT_CPU)
+        hard = wanted + 1 if cap == resource.RLIM_INFINITY else min(wanted + 1, cap)
+        resource.setrlimit(resource.RLIMIT_CPU, (min(wanted, hard), hard))
     return limit
 
 

@@ -37,8 +37,8 @@ import worlds  # noqa: E402
 
 PLANNERS = ("hairry", "replanner", "optimum")
 
-# A few small worlds: what the local run shows (about two minutes on an idle 2-core machine).
-SMALL = ("Example I", "grid r14 s1 g1", "grid r14 s4 g3")
+# A few small worlds, each planner a few CPU seconds on it: what the local run shows.
+SMALL = ("grid r14 s1 g1", "grid r14 s4 g3", "grid r50 s1 g3")
 
 # CPU seconds Lab allows each run (the run's own limits are bench/run's LIMITS; this is a backstop).
 TIME_LIMIT = {"small": 600, "full": 1800, "xl": 7200}
@@ -127,6 +127,8 @@ def parse_figures(content: str, props) -> None:
                 props.add_unexplained_error(f"{name}: not a number: {value!r}")
         elif name in ("optimum_status", "skipped"):
             props[name] = value
+        elif name == "error":           # the planner's run stopped with an error: a defect to see
+            props.add_unexplained_error(f"the run stopped with an error: {value}")
     if "actions" not in props and "skipped" not in props:
         props.add_unexplained_error("no figures in the run's output")
 
@@ -142,8 +144,9 @@ def build(args: argparse.Namespace) -> Experiment:
     """The experiment: one run per (world, planner), the parse, fetch and report steps."""
     path = args.path or str(HERE / "data" / "lab_experiment")
     exp = Experiment(path=path, environment=environment(args))
-    # A link: bench/run finds its modules (baselines, worlds) beside the file it resolves to.
-    exp.add_resource("bench_run", str(HERE / "run"), symlink=True)
+    # A link, so that bench/run finds its modules (baselines, worlds) beside the file it resolves to;
+    # not named "run", which is the name of Lab's own script in the experiment directory.
+    exp.add_resource("bench_run", str(HERE / "run"), dest="bench-run", symlink=True)
     exp.add_parser(make_parser())
     limit = TIME_LIMIT[args.suite]
     for spec in specs(args):

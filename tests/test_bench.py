@@ -171,6 +171,22 @@ def test_cpu_rlimit_stops_a_child_by_its_cpu_time():
     assert baselines.cpu_rlimit(None) is None
 
 
+def test_cpu_rlimit_keeps_within_a_cap_the_parent_already_has():
+    import resource
+    import subprocess
+
+    def under_cap(seconds):
+        def preexec():
+            resource.setrlimit(resource.RLIMIT_CPU, (4, 5))     # a harness's cap, as Lab sets one
+            baselines.cpu_rlimit(seconds)()
+        out = subprocess.run([sys.executable, "-c", "import resource; print(*resource.getrlimit(resource.RLIMIT_CPU))"],
+                             preexec_fn=preexec, capture_output=True, text=True, check=True).stdout
+        return tuple(int(x) for x in out.split())
+
+    assert under_cap(100) == (5, 5)                # not raised above the cap
+    assert under_cap(2) == (2, 3)                  # lowered below it
+
+
 CANNED = """world: grid r14 s4 g3
 planner: hairry
 rooms: 14
@@ -199,6 +215,10 @@ def test_lab_parser_reads_the_figures_of_a_run(tmp_path):
     assert props["actions"] == 49 and props["goals_met"] == 3 and props["satisfied"] == 1
     assert props["planning_cpu"] == 0.172 and props["questions"] == 14 and props["goals"] == 3
     assert "unexplained_errors" not in props or not props["unexplained_errors"]
+    (tmp_path / "run.log").write_text(CANNED + "error: ASSUMPTION method A-S-R assumes (STATE D1-2 OPEN)\n")
+    props = tools.Properties(filename=str(tmp_path / "properties"))
+    exp.make_parser().parse(str(tmp_path), props)
+    assert props["actions"] == 49 and any("A-S-R" in e for e in props["unexplained_errors"])
     (tmp_path / "run.log").write_text("Traceback (most recent call last):\n")
     props = tools.Properties(filename=str(tmp_path / "properties"))
     exp.make_parser().parse(str(tmp_path), props)
