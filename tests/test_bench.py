@@ -241,3 +241,31 @@ def test_lab_slurm_switch_builds_a_slurm_environment(tmp_path):
     assert env.partition == "p1" and env.qos == "normal"
     assert len(slurm.runs) == len(worlds.FULL) * len(exp.PLANNERS)
     assert [s.name for s in slurm.steps] == ["build", "start", "parse", "fetch", "report"]
+
+
+def test_lab_slurm_switch_submits_array_jobs_with_sbatch(tmp_path):
+    """--slurm writes Lab's job files and submits them with sbatch (a stand-in here that records its calls)."""
+    import os
+    import subprocess
+    lab_experiment()
+    bin_dir = tmp_path / "bin"
+    bin_dir.mkdir()
+    calls = tmp_path / "sbatch-calls"
+    sbatch = bin_dir / "sbatch"
+    sbatch.write_text(f"#!/bin/sh\necho \"$@\" >> {calls}\necho Submitted batch job 4$(wc -l < {calls})\n")
+    sbatch.chmod(0o755)
+    env = dict(os.environ, PATH=f"{bin_dir}{os.pathsep}{os.environ['PATH']}")
+    exp = tmp_path / "exp"
+    p = subprocess.run([sys.executable, str(BENCH / "lab_experiment.py"), "--slurm", "--partition", "p1",
+                        "--qos", "q1", "--worlds", "grid r14 s1 g1", "--path", str(exp), "--all"],
+                       env=env, capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    submitted = calls.read_text().splitlines()
+    assert len(submitted) == 5                                  # build, start, parse, fetch, report
+    assert all("--export PATH,VIRTUAL_ENV" in c for c in submitted)
+    assert "afterany:41" in submitted[1]                        # each step waits for the one before
+    jobs = sorted((tmp_path / "exp-grid-steps").iterdir())
+    start = next(j for j in jobs if j.name.endswith("-start")).read_text()
+    assert "#SBATCH --partition=p1" in start and "#SBATCH --qos=q1" in start
+    assert "#SBATCH --array=1-3" in start                       # three runs: one a planner
+    assert f'export PATH="{Path(sys.executable).parent}:$PATH"' in start
