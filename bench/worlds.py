@@ -115,9 +115,14 @@ FULL: List[Spec] = EXAMPLES + [
 ]
 
 
-# XL: 500 and 1000 rooms, plan.goals(k)'s mix (seed 1 of each size; the run checks that the
-# omniscient planner solves them).  `bench/run --xl`.
-XL: List[Spec] = [_g(500, 10, 1), _g(1000, 20, 1)]
+# XL: 500 rooms, 10 goals grown by `bench/run --select 500:10 --grow --first-seed 3 --tries 1
+# --select-limit 30` (10 kept of the first 35 candidates).  Seeds 1 and 2 leave the robot 56 and
+# 28 of the 500 rooms it can reach at all (doors closed against it) with one box; seed 3, 185
+# rooms and two boxes, so most candidates are unsolvable there too.  `bench/run --xl`.
+GRID500 = ("(STATE D444-466 OPEN)", "(STATE D320-321 CLOSED)", "(STATE D453-475 OPEN)", "(STATE D297-319 CLOSED)",
+           "(STATE D450-472 CLOSED)", "(INROOM BOX3 R446)", "(STATE D249-271 CLOSED)", "(STATE D445-467 OPEN)",
+           "(STATE D292-293 OPEN)", "(STATE D476-477 OPEN)")
+XL: List[Spec] = [_chosen(500, 3, "grid", GRID500)]
 
 
 def matching(specs: List[Spec], only: Optional[List[str]]) -> List[Spec]:
