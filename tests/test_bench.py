@@ -150,6 +150,13 @@ def test_growth_fits_the_exponent_of_planning_cpu_with_rooms():
     assert "hairry ∝ rooms^2.00" in line and "rooms^1.00" in line and line.endswith("is larger.")
     xl = [dict(r, suite="xl", rooms=r["rooms"] * 10) for r in rows]
     assert list(run.growths(rows + xl)) == ["full", "xl", "full+xl"]
+    # A world where hairry's run stopped with an error is left out of both fits, and named.
+    stopped = dict(rows[-1], name="w400", rooms=400, hairry={"planning_cpu": 1e-3, "error": "a Lisp error"},
+                   fd_translate_cpu=1e3)
+    fit = run.growths(rows + [stopped])["full"]
+    assert fit["left_out"] == ["w400"] and fit["hairry"]["worlds"] == fit["replanner"]["worlds"] == 5
+    assert abs(fit["replanner"]["exponent"] - 1.0) < 1e-9
+    assert "left out, hairry's run stopped by an error: w400" in run.growth_lines(rows + [stopped], "lama-first")[0]
 
 
 def test_optimum_cell_says_proved_or_best_found():
