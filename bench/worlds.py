@@ -17,6 +17,7 @@ order and each kept only if the omniscient planner still solves the set.
 """
 
 import os
+import re
 from dataclasses import dataclass
 from typing import List, Optional, Tuple
 
@@ -112,3 +113,21 @@ FULL: List[Spec] = EXAMPLES + [
     _chosen(70, 1, "grid", GRID70), _g(100, 3, 1),
     _chosen(200, 1, "grid", GRID200[:3]), _chosen(200, 1, "grid", GRID200),
 ]
+
+
+# XL: 500 rooms, 10 goals grown by `bench/run --select 500:10 --grow --first-seed 3 --tries 1
+# --select-limit 30` (10 kept of the first 35 candidates).  Seeds 1 and 2 leave the robot 56 and
+# 28 of the 500 rooms it can reach at all (doors closed against it) with one box; seed 3, 185
+# rooms and two boxes, so most candidates are unsolvable there too.  `bench/run --xl`.
+GRID500 = ("(STATE D444-466 OPEN)", "(STATE D320-321 CLOSED)", "(STATE D453-475 OPEN)", "(STATE D297-319 CLOSED)",
+           "(STATE D450-472 CLOSED)", "(INROOM BOX3 R446)", "(STATE D249-271 CLOSED)", "(STATE D445-467 OPEN)",
+           "(STATE D292-293 OPEN)", "(STATE D476-477 OPEN)")
+XL: List[Spec] = [_chosen(500, 3, "grid", GRID500)]
+
+
+def matching(specs: List[Spec], only: Optional[List[str]]) -> List[Spec]:
+    """The specs whose name contains one of `only` as whole words ("Example I" is not "Example II"); all without `only`."""
+    if not only:
+        return list(specs)
+    pats = [re.compile(r"(?<!\S)" + re.escape(o.strip()) + r"(?!\S)") for o in only]
+    return [s for s in specs if any(p.search(s.name) for p in pats)]
