@@ -277,6 +277,29 @@ def test_shared_structure_is_not_circular():
     assert to_string(lisp_list(shared, shared)) == "((B) (B))"
 
 
+def test_cons_repr_is_the_lisp_form():
+    """repr of a list (pytest's failure messages) prints its Lisp form, nested and dotted too."""
+    x = lisp_list(sym("STATE"), sym("D4-11"), lisp_list(sym("QUOTE"), "a b"), Cons(1, 2))
+    assert repr(x) == '(STATE D4-11 (QUOTE "a b") (1 . 2))'
+    assert repr([x.cdr.cdr.cdr]) == "[((1 . 2))]"
+
+
+def test_cons_repr_is_bounded():
+    """repr of a long, circular or exponentially shared list is short and ends."""
+    long = from_iter(range(100_000))
+    assert len(repr(long)) <= 300 and repr(long).startswith("(0 1 2 ") and repr(long).endswith("...")
+    loop = lisp_list(sym("A"), sym("B"))
+    loop.cdr.cdr = loop
+    assert repr(loop) == "(A B . #<CIRCULAR>)"
+    inner = lisp_list(sym("A"), None)
+    inner.cdr.car = inner
+    assert repr(inner) == "(A #<CIRCULAR>)"
+    dag = lisp_list(sym("A"))
+    for _ in range(60):
+        dag = lisp_list(dag, dag)
+    assert len(repr(dag)) <= 300
+
+
 # ---------------------------------------------------------------------------
 # Pretty printing
 # ---------------------------------------------------------------------------
