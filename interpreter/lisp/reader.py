@@ -70,6 +70,9 @@ def atom_value(text: str, pos: Optional[Pos] = None) -> Any:
     return Symbol(name, pos)
 
 
+# The printer asks this of every symbol it prints: a pure function of the name, its
+# answers kept for the names printed most (a run prints the same few hundred again and again).
+@functools.lru_cache(maxsize=4096)
 def symbol_reads_back(name: str) -> bool:
     """True if `name` written without |...| reads back as the symbol of that name."""
     if name == "." or not _ATOM_RE.match(name) or name.startswith("#|"):
