@@ -42,7 +42,10 @@ QUOTE = Symbol("QUOTE")
 
 
 class Cons:
-    """A cons cell.  `pos` is the position of the list's open paren when read."""
+    """A cons cell.  `pos` is the position of the list's open paren when read.
+
+    Its repr is the Lisp form, given by the printer (interpreter/lisp/printer.py), which
+    this module is below."""
 
     __slots__ = ("car", "cdr", "pos")
 
@@ -63,16 +66,6 @@ class Cons:
 
     def __hash__(self) -> int:
         return _cons_hash(self, [HASH_CELLS], 0)
-
-    def __repr__(self) -> str:
-        """The Lisp form as PRIN1 prints it, cut to REPR_CHARS characters (a loop prints #<CIRCULAR>)."""
-        from interpreter.lisp.printer import show  # the printer imports this module
-
-        return show(self, REPR_CHARS)
-
-
-# A cons's repr (pytest's failure messages, a debugger) prints at most this many characters.
-REPR_CHARS = 300
 
 
 # A cons's hash reads at most this many cells, this many levels deep: a circular or huge

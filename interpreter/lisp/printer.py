@@ -324,3 +324,16 @@ def show(x: Any, limit: int = 70, readable: bool = True) -> str:
     except Exception:  # the message must not fail because the printer did
         text = f"#<{type(x).__name__}>"
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+# A cons's repr (pytest's failure messages, a debugger) prints at most this many characters.
+REPR_CHARS = 300
+
+
+def _cons_repr(x: Cons) -> str:
+    """The Lisp form as PRIN1 prints it, cut to REPR_CHARS characters (a loop prints #<CIRCULAR>)."""
+    return show(x, REPR_CHARS)
+
+
+# Cons is defined below the printer (data.py), so its repr is given to it here.
+Cons.__repr__ = _cons_repr
