@@ -255,6 +255,17 @@ def test_long_list_prints():
     assert to_string(x).startswith("(0 1 2 ") and to_string(x).endswith(" 19999)")
 
 
+@pytest.mark.parametrize("n", [1, 31, 32, 33, 64])
+def test_lists_of_atoms_print_alike_at_any_length(n):
+    """A list of n atoms (strings, odd symbols, numbers) prints as its atoms' texts, short or long."""
+    atoms = [["a b", Symbol("x y"), 1.5, None, T][i % 5] for i in range(n)]
+    expected = "(" + " ".join(to_string(a) for a in atoms) + ")"
+    assert to_string(from_iter(atoms)) == expected
+    assert to_display(from_iter(atoms)) == "(" + " ".join(to_display(a) for a in atoms) + ")"
+    dotted = from_iter(atoms, 7)
+    assert to_string(dotted) == expected[:-1] + " . 7)"
+
+
 def test_circular_cdr():
     """A list whose tail loops prints #<CIRCULAR> where it would repeat."""
     x = lisp_list(sym("A"), sym("B"))

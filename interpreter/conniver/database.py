@@ -14,8 +14,8 @@ from interpreter.lisp.printer import show as to_str
 from interpreter.lisp.errors import LispRuntimeError
 from interpreter.conniver.contexts import ABSENT, NOKEY, Context, Layer, atom_key, item_key
 from interpreter.conniver.frames import Frames, alist_to_dict, dict_to_alist
-from interpreter.conniver.matcher import UNBOUND, Link, MatchEnv, _m, check_pattern, instantiate, is_ground, interp_env, match, \
-    match_two_way
+from interpreter.conniver.matcher import UNBOUND, Link, MatchEnv, _m, bare_name, check_pattern, instantiate, is_ground, \
+    interp_env, match, match_two_way
 from interpreter.conniver.methods import Method, MethodTable, is_method_form
 from interpreter.conniver.restrictions import RestrictionMemo
 
@@ -128,38 +128,41 @@ class Database:
             if b is not None:
                 self.run_method(m, b)
 
-    def _keys(self, pattern: Any, bindings: Optional[dict]):
-        """Index keys (predicate, first, second, third argument) usable for `pattern`, NOKEY where variable.
+    def _index(self, pattern: Any, bindings: Optional[dict]):
+        """(mode, key) of the index bucket to search for `pattern`: Database.search's modes.
 
-        Only the first argument's key that is constant is given: that bucket is used."""
+        Mode 0: every item (the predicate is variable); 1: by predicate, key pk; 2-4: by
+        (pk, k), k the key of the first constant argument among the first three."""
         if type(pattern) is not Cons:
-            return NOKEY, NOKEY, NOKEY, NOKEY
+            return 0, None
         pk = self._const_key(pattern.car, bindings)
         if pk is NOKEY:
-            return NOKEY, NOKEY, NOKEY, NOKEY
-        keys = [pk, NOKEY, NOKEY, NOKEY]
+            return 0, None
         cell = pattern.cdr
-        for i in (1, 2, 3):
+        for mode in (2, 3, 4):
             if type(cell) is not Cons:
                 break
             k = self._const_key(cell.car, bindings)
             if k is not NOKEY:
-                keys[i] = k
-                break
+                return mode, (pk, k)
             cell = cell.cdr
-        return keys
+        return 1, pk
 
     def _const_key(self, x: Any, bindings: Optional[dict]) -> Any:
-        if type(x) is Symbol:
-            if x[:1] == "?":
+        """The index key of pattern element `x`: its own, or a bound =?X's value's; NOKEY where it varies."""
+        t = type(x)
+        if t is Symbol:
+            c = x[:1]
+            if c == "?":
                 return NOKEY
-            if x[:2] == "=?":
-                v = bindings.get(x[2:], UNBOUND) if bindings else UNBOUND
+            if c == "=" and x[1:2] == "?":
+                name = bare_name(x)
+                v = bindings.get(name, UNBOUND) if bindings else UNBOUND
                 if v is UNBOUND:
-                    v = self.env.lookup(Symbol(x[2:]))
+                    v = self.env.lookup(name)
                 return NOKEY if v is UNBOUND or type(v) is Link else atom_key(v)
             return x
-        if type(x) is Cons:
+        if t is Cons:
             return NOKEY
         return atom_key(x)
 
@@ -168,28 +171,18 @@ class Database:
         """(item, bindings) for every visible item matching `pattern` (only the first if `first`)."""
         if type(ctx) is not Context:
             ctx = self.context(ctx, pattern)
-        pk, ak, a2k, a3k = self._keys(pattern, bindings)
+        mode, key = self._index(pattern, bindings)
         env = self.env
         b0 = bindings or {}
         out = []
         layers = ctx.layers
         # Inline of Context.candidates: this loop is the planner's hot path.
         seen = set() if len(layers) > 1 else None
-        if pk is NOKEY:
-            mode = 0
-        elif ak is not NOKEY:
-            mode, k2 = 2, (pk, ak)
-        elif a2k is not NOKEY:
-            mode, k2 = 3, (pk, a2k)
-        elif a3k is not NOKEY:
-            mode, k2 = 4, (pk, a3k)
-        else:
-            mode = 1
         if self.reads is not None:
-            self.reads.note(ctx, _INDEX_OF_MODE[mode], pk if mode == 1 else k2 if mode > 1 else None, pattern)
+            self.reads.note(ctx, _INDEX_OF_MODE[mode], key, pattern)
         for layer in layers:
-            bucket = (layer.by_arg.get(k2) if mode == 2 else layer.by_pred.get(pk) if mode == 1
-                      else layer.by_arg2.get(k2) if mode == 3 else layer.by_arg3.get(k2) if mode == 4
+            bucket = (layer.by_arg.get(key) if mode == 2 else layer.by_pred.get(key) if mode == 1
+                      else layer.by_arg2.get(key) if mode == 3 else layer.by_arg3.get(key) if mode == 4
                       else layer.entries)
             if not bucket:
                 continue

@@ -293,7 +293,7 @@ def bare_name(p: Symbol) -> Any:
 
 def _inst_var(p: Symbol, b: dict, env: MatchEnv) -> Any:
     """The value of variable symbol p (?X or =?X) where bound, else p; p itself for other symbols."""
-    name = bare_name(p)
+    name = _INST_NAMES.get(p) or bare_name(p)  # the memo's probe inline: most names are in it
     if name is False:
         return p
     # var_value inline: instantiate is the planner's hot path (a call here costs ~1% of a run).

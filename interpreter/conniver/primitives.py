@@ -43,7 +43,7 @@ def _ctx(interp: Any, args: tuple, i: int) -> Any:
 
 def _setq_all(interp: Any, bindings: dict) -> None:
     for k, v in bindings.items():
-        interp.setq(Symbol(str(k)), v)
+        interp.setq(k if type(k) is Symbol else Symbol(str(k)), v)
 
 
 # ---------------------------------------------------------------- contexts

@@ -668,9 +668,10 @@ def _var_name(x: Any) -> Any:
     """The variable a symbol reads: `?X` and `=?X` read X (a lone `?` reads itself)."""
     if x is None:
         return "NIL"
-    if x[:1] == "?" and len(x) > 1:
+    c = x[:1]
+    if c == "?" and len(x) > 1:
         return Symbol(x[1:])
-    if x[:2] == "=?" and len(x) > 2:
+    if c == "=" and x[1:2] == "?" and len(x) > 2:
         return Symbol(x[2:])
     return x
 

@@ -108,6 +108,10 @@ def _write(x: Any, readable: bool, limit: Optional[int] = None) -> str:
     """Print `x` without recursion; raise _TooLong once the text passes `limit` chars."""
     if type(x) is not Cons:
         return _atom(x, readable)
+    if limit is None:
+        flat = _flat_list(x, readable)
+        if flat is not None:
+            return flat
     out: List[str] = []
     size = 0
     # `check` is the limit, or first the point at which to count what is left (see _CHECK_AT).
@@ -160,6 +164,26 @@ def _write(x: Any, readable: bool, limit: Optional[int] = None) -> str:
             open_cells.difference_update(frames.pop()[1])
         else:
             return "".join(out)
+
+
+# Most printed lists are short lists of atoms (a fact, a goal): _flat_list prints those
+# without _write's frames; it gives up past this many cells, so a loop cannot hold it.
+_FLAT_CELLS = 32
+
+
+def _flat_list(x: Cons, readable: bool) -> Optional[str]:
+    """The printed form of a proper list of at most _FLAT_CELLS atoms, else None."""
+    atoms = []
+    cell = x
+    while type(cell) is Cons:
+        a = cell.car
+        if type(a) is Cons or len(atoms) == _FLAT_CELLS:
+            return None
+        atoms.append(_atom(a, readable))
+        cell = cell.cdr
+    if cell is not None:
+        return None
+    return "(" + " ".join(atoms) + ")"
 
 
 def _past_check(x: Cons, check: int, limit: int) -> int:
