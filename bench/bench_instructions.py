@@ -1,10 +1,14 @@
 """One warm-up run of a thesis Example, then N more: run under callgrind, N=1 minus N=0 is one run's instructions.
 
+    export PYTHONHASHSEED=0
     valgrind --tool=callgrind --callgrind-out-file=/dev/null .venv/bin/python bench/bench_instructions.py 0
     valgrind --tool=callgrind --callgrind-out-file=/dev/null .venv/bin/python bench/bench_instructions.py 1
 
 (the "Collected" line of each; optional second argument: the Example, 1 or 2).  Run it once
 without valgrind first, with bytecode caching on, so that Hy's compiling is not counted.
+A fixed hash seed keeps the counts from moving with the order of sets and dicts of strings.
+To see where the instructions go, give --callgrind-out-file a real file for each N and
+compare `callgrind_annotate FILE` of the two.
 """
 
 import io
