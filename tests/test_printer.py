@@ -255,6 +255,17 @@ def test_long_list_prints():
     assert to_string(x).startswith("(0 1 2 ") and to_string(x).endswith(" 19999)")
 
 
+@pytest.mark.parametrize("n", [1, 31, 32, 33, 64])
+def test_lists_of_atoms_print_alike_at_any_length(n):
+    """A list of n atoms (strings, odd symbols, numbers) prints as its atoms' texts, short or long."""
+    atoms = [["a b", Symbol("x y"), 1.5, None, T][i % 5] for i in range(n)]
+    expected = "(" + " ".join(to_string(a) for a in atoms) + ")"
+    assert to_string(from_iter(atoms)) == expected
+    assert to_display(from_iter(atoms)) == "(" + " ".join(to_display(a) for a in atoms) + ")"
+    dotted = from_iter(atoms, 7)
+    assert to_string(dotted) == expected[:-1] + " . 7)"
+
+
 def test_circular_cdr():
     """A list whose tail loops prints #<CIRCULAR> where it would repeat."""
     x = lisp_list(sym("A"), sym("B"))
@@ -275,6 +286,29 @@ def test_shared_structure_is_not_circular():
     """A sublist shared twice (not a cycle) prints in full both times."""
     shared = lisp_list(sym("B"))
     assert to_string(lisp_list(shared, shared)) == "((B) (B))"
+
+
+def test_cons_repr_is_the_lisp_form():
+    """repr of a list (pytest's failure messages) prints its Lisp form, nested and dotted too."""
+    x = lisp_list(sym("STATE"), sym("D4-11"), lisp_list(sym("QUOTE"), "a b"), Cons(1, 2))
+    assert repr(x) == '(STATE D4-11 (QUOTE "a b") (1 . 2))'
+    assert repr([x.cdr.cdr.cdr]) == "[((1 . 2))]"
+
+
+def test_cons_repr_is_bounded():
+    """repr of a long, circular or exponentially shared list is short and ends."""
+    long = from_iter(range(100_000))
+    assert len(repr(long)) <= 300 and repr(long).startswith("(0 1 2 ") and repr(long).endswith("...")
+    loop = lisp_list(sym("A"), sym("B"))
+    loop.cdr.cdr = loop
+    assert repr(loop) == "(A B . #<CIRCULAR>)"
+    inner = lisp_list(sym("A"), None)
+    inner.cdr.car = inner
+    assert repr(inner) == "(A #<CIRCULAR>)"
+    dag = lisp_list(sym("A"))
+    for _ in range(60):
+        dag = lisp_list(dag, dag)
+    assert len(repr(dag)) <= 300
 
 
 # ---------------------------------------------------------------------------

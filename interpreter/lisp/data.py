@@ -42,7 +42,10 @@ QUOTE = Symbol("QUOTE")
 
 
 class Cons:
-    """A cons cell.  `pos` is the position of the list's open paren when read."""
+    """A cons cell.  `pos` is the position of the list's open paren when read.
+
+    Its repr is the Lisp form, given by the printer (interpreter/lisp/printer.py), which
+    this module is below."""
 
     __slots__ = ("car", "cdr", "pos")
 
