@@ -15,8 +15,10 @@ world file leaves unsaid, come from the domain's declaration (docs/domains.md).
 
 from typing import Any, Dict, Iterable, Iterator, List, NamedTuple, Optional, Tuple
 
+from interpreter.conniver.matcher import MatchEnv, instantiate, is_ground, is_var, match
 from interpreter.lisp.data import Cons, Symbol, lisp_list
 from interpreter.lisp.errors import InputDataError
+from interpreter.lisp.printer import to_string
 # The operators and the refusal of an action are the planner's: the world carries
 # out the actions of the operators the planner reads from the domain.
 from interpreter.planner.operators import ActionRefused, Operator, elements as _elements, is_sym as _is_sym
@@ -324,7 +326,6 @@ class _FloorPlan:
 
 def _match(pattern: Any, datum: Any, bindings: dict, env: Any = None) -> Optional[dict]:
     """The CONNIVER matcher (?X binds, or must equal X's value if bound; =?X; ?; !R), restrictions tested in `env`."""
-    from interpreter.conniver.matcher import MatchEnv, match
     if env is not None and not isinstance(env, MatchEnv):
         # The real world reads no Lisp variable: a =?X the action leaves unbound binds,
         # whatever value a domain program's HERE may have left in the interpreter's X.
@@ -334,7 +335,6 @@ def _match(pattern: Any, datum: Any, bindings: dict, env: Any = None) -> Optiona
 
 def _instantiate(form: Any, bindings: dict) -> Any:
     """`form` with its bound ?X / =?X replaced by their values."""
-    from interpreter.conniver.matcher import instantiate
     return instantiate(form, bindings)
 
 
@@ -353,13 +353,11 @@ def _bind_action(op: Operator, action: Any, interp: Any) -> Optional[dict]:
 
 def _is_variable(x: Any) -> bool:
     """True for a pattern variable ?X or =?X, or the lone ?."""
-    from interpreter.conniver.matcher import is_var
     return is_var(x)
 
 
 def _is_ground(x: Any) -> bool:
     """True if `x` holds no pattern variable and no (!R ...) restriction."""
-    from interpreter.conniver.matcher import is_ground
     return is_ground(x)
 
 
@@ -370,5 +368,4 @@ def _head(fact: Any) -> Any:
 
 def _show(x: Any) -> str:
     """The printed form of `x`, as PRIN1 prints it."""
-    from interpreter.lisp.printer import to_string
     return to_string(x)
