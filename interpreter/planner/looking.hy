@@ -15,10 +15,10 @@
         interpreter.lisp.printer [to-string])
 
 (defclass Trip []
-  "A trip to look under way: the facts, still unknown when it set out, that it went for."
-  (setv __slots__ #("facts"))
-  (defn __init__ [self facts]
-    (setv self.facts facts)
+  "A trip to look under way: the facts, still unknown when it set out, that it went for, and those its route hopes true."
+  (setv __slots__ #("facts" "hoped"))
+  (defn __init__ [self facts [hoped #()]]
+    (setv self.facts facts self.hoped hoped)
     None))
 
 (defclass LookDone [Exception]
@@ -180,6 +180,7 @@
     (when (.on? tr 1)
       (.say tr 1 "EXECUTOR" (+ "GOING TO LOOK FOR " (.join ", " (map self.show facts)))))
     (when (.ask-here self facts) (return True))
+    (setv hs [])
     (when (and guess self.session.policy.hypothesize-where-to-look
                (.viewpoints self facts #{(.session.robot-room self)}))
       (setv hs (lfor h (guess) :if (= (.known self h) "UNKNOWN") h))
@@ -187,7 +188,7 @@
       (setv facts (.distinct self (+ hs facts))))
     (setv before (len self.observer.asked))
     (+= self.looking 1)
-    (try (.go-look self facts depth)
+    (try (.go-look self facts depth (and hs self.session.policy.hope-on-routes-to-look))
          (finally (-= self.looking 1)))
     (> (len self.observer.asked) before))
 
@@ -197,19 +198,26 @@
       (when (.observer.observe-if-possible self f) (return True)))
     False)
 
-  (defn go-look [self facts depth]
+  (defn go-look [self facts depth [hope False]]
     "Go to a room one of facts can be seen from, ring by ring outwards, until something is seen."
     ;; Each room the facts can be seen from (their CONCLUSIVE environments) in turn,
     ;; as EXECUTION PLANNING.  When no route to any of them can be planned for want
     ;; of facts, the rooms those can be seen from are tried next, and so on outwards
     ;; from the robot; the caller plans again with what it has learned.
     (setv before (len self.observer.asked) tried #{(.session.robot-room self)} seen (set facts))
-    (for [_ (range self.session.policy.look-rings)]
-      (setv rooms (.viewpoints self facts tried))
+    (for [ring (range self.session.policy.look-rings)]
+      (setv rooms (.viewpoints self facts tried) early [])
       (when (not rooms) (break))
+      (when (and (= ring 0) hope)
+        ;; The first fact a hypothetical plan rests on is looked at first, by a known
+        ;; route or else by a hoped one (hope-for-ring), before the other facts.
+        (setv firsts (next (gfor f facts :setv vs (.viewpoints self [f] tried) :if vs vs))
+              early (.visit-ring self firsts tried seen before depth))
+        (when (or (is early None) (.hope-for-ring self firsts seen before depth)) (break)))
       (setv wanted (.visit-ring self rooms tried seen before depth))
       (when (is wanted None) (break))
-      (setv facts (lfor f (.distinct self wanted) :if (not-in f seen) f))
+      (setv wanted (+ early wanted)
+            facts (lfor f (.distinct self wanted) :if (not-in f seen) f))
       (.update seen facts))
     (for [f facts] (.observer.observe-if-possible self f)))
 
@@ -240,10 +248,36 @@
       (.skip-unreachable self route.planner route.err rooms tried))
     route)
 
+  (defn hope-for-ring [self rooms seen before depth]
+    "Go to the first of rooms a route reaches that hopes every unknown fact true: True once something is seen."
+    ;; Not in the thesis: no route to a room the facts can be seen from could be
+    ;; planned for want of facts.  Rather than look for those facts, ring by ring
+    ;; outwards (often far from the robot), the robot sets out as a free-space
+    ;; replanner does, hoping each unknown fact on the way true (an ASSUMPTION of type
+    ;; HYPOTHESIS, looked at where it can be seen); the trip ends at the first seen
+    ;; false (check-trips), and the caller plans again with what was seen.
+    (for [r rooms]
+      (setv goal (.session.robot-in self r)
+            h (Planner self.session :phase "EXECUTION" :min_rank 1 :max_steps self.run.max-steps
+                       :forbid (list self.executor.forbid) :hypothesize True))
+      (+= self.stats.planned 1)
+      (.say self.transcript f"EXECUTION PLANNING BEGINNING {(.show self goal)}")
+      (setv alts (try (.plan h "MG" goal (.session.initial self))
+                      (except [PlanningError] None)))
+      (when alts
+        (when (.session.trace.on? self 1)
+          (.say self.session.trace 1 "EXECUTOR"
+                (+ f"ROUTE TO {r} TO LOOK FROM HOPES FOR: "
+                   (.join ", " (map self.show (hypothesized (. (get alts 0) root) instantiate))))))
+        (.take-trip self alts r seen depth)
+        (return (> (len self.observer.asked) before))))
+    False)
+
   (defn take-trip [self alts r seen depth]
     "Execute the route alts into room r to look for the facts of seen still unknown; False if it failed."
     (setv root (. (get alts 0) root) tr self.session.trace
-          trip (Trip (lfor f seen :if (= (.known self f) "UNKNOWN") f)))
+          trip (Trip (lfor f seen :if (= (.known self f) "UNKNOWN") f)
+                     (hypothesized root instantiate)))
     (.say self.transcript f"FINISHED PLANNING {root.name} {(.show self (.session.robot-in self r))}")
     (when (.on? tr 1)
       (.say tr 1 "EXECUTOR" (+ f"TRIP TO LOOK: TO {r} BY {root.name} FOR "
@@ -258,15 +292,19 @@
     made)
 
   (defn check-trips [self]
-    "End the outermost trip to look whose facts have one now known: the caller plans again."
-    ;; The rest of the way to the viewpoint was for facts now known.
-    (when (not self.session.policy.end-trip-when-seen) (return))
+    "End the outermost trip to look whose facts have one now known, or whose route hoped for a fact now false: the caller plans again."
+    ;; The rest of the way to the viewpoint was for facts now known; a route that
+    ;; hoped for a fact seen false is planned again from here, with it known.
+    (setv seen self.session.policy.end-trip-when-seen)
     (for [trip self.trips]
-      (when (any (gfor f trip.facts (!= (.known self f) "UNKNOWN")))
+      (setv known (if seen (lfor f trip.facts :if (!= (.known self f) "UNKNOWN") f) [])
+            broken (lfor f trip.hoped :if (= (.known self f) "FALSE") f))
+      (when (or known broken)
         (when (.session.trace.on? self 1)
           (.say self.session.trace 1 "EXECUTOR"
-                (+ "TRIP TO LOOK ENDED, NOW KNOWN: "
-                   (.join ", " (gfor f trip.facts :if (!= (.known self f) "UNKNOWN") (.show self f))))))
+                (if known
+                    (+ "TRIP TO LOOK ENDED, NOW KNOWN: " (.join ", " (map self.show known)))
+                    (+ "TRIP TO LOOK ENDED, HOPED FOR IN VAIN: " (.join ", " (map self.show broken))))))
         (raise (LookDone trip)))))
 
   (defn skip-unreachable [self planner err rooms tried]

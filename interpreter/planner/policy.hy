@@ -40,6 +40,9 @@
     (Field "end_trip_when_seen" True False
            "a trip to look ends as soon as one of the facts it went for is known"
            "Going to look")
+    (Field "hope_on_routes_to_look" True False
+           "look first at the first fact a hypothetical plan rests on; when no known route reaches a room it can be seen from, go by a route that hopes each unknown fact on the way true, until one is seen false"
+           "A route to look from hopes for what it cannot see")
     (Field "max_main_looks" 64 0
            "looks one main goal's planning may take"
            "Going to look")
