@@ -1,7 +1,7 @@
 """hope_on_routes_to_look: the robot goes to look by a route that hopes unknown facts true.
 
 The world is the benchmark's grid r200 s1 g3 (domains.floorgen, seed 1, 200 rooms, 6 boxes,
-the first three of its goals).  Its main goal (INROOM BOX4 R144) rests, in the hypothetical
+and bench/worlds.py's three goals).  Its main goal (INROOM BOX4 R144) rests, in the hypothetical
 plan, on a door next to the box that no route through doors known to be open reaches.
 """
 
@@ -15,12 +15,14 @@ from interpreter.cli.solve import solve
 from interpreter.planner.policy import Policy
 from tests.test_random_runs import DOMAIN
 
+GOALS = ["(INROOM BOX4 R144)", "(NEXTTO BOX6 BOX5)", "(STATE D178-192 CLOSED)"]
+
 
 def run(tmp_path, **changes):
     """grid r200 s1 g3 under the default policy with changes."""
     plan = generate(1, rooms=200, boxes=6, layout="grid")
     floor, world = plan.write(str(tmp_path))
-    return solve(plan.goals(3), [DOMAIN, floor], world, out=io.StringIO(), policy=Policy().changed(**changes))
+    return solve(GOALS, [DOMAIN, floor], world, out=io.StringIO(), policy=Policy().changed(**changes))
 
 
 def gave_up(r, goal):
