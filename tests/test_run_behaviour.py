@@ -562,13 +562,20 @@ def test_when_no_link_can_be_planned_a_goal_of_unknown_truth_is_looked_at_first(
 def test_the_hypothetical_plan_that_chooses_where_to_look_takes_a_shorter_route_set_aside(tmp_path):
     """Not in the thesis: the hypothetical planning (looking.hy hypotheses) searches on its
     set-aside routes too, so the robot looks along the shorter route; on this generated
-    world (bench/bench_actions.py's mid set) the run takes 22 actions instead of 27."""
+    world (bench/bench_actions.py's mid set) the run takes 22 actions instead of 27, the
+    robot going to look by known routes only (hope_on_routes_to_look off); by default it
+    sets out by a hoped route and takes 14."""
     from domains.floorgen import generate
+    from interpreter.planner.policy import Policy
     plan = generate(1051, rooms=12, boxes=3, layout="grid")
     floor, w = plan.write(str(tmp_path))
-    r = solve(plan.goals(2), [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w)
+    files = [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor]
+    r = solve(plan.goals(2), files, w, policy=Policy().changed(hope_on_routes_to_look=False))
     assert r.satisfied() and not r.run.unmet
     assert len(r.run.review) == 22
+    hoped = solve(plan.goals(2), files, w)
+    assert hoped.satisfied() and not hoped.run.unmet
+    assert len(hoped.run.review) == 14
 
 
 @pytest.mark.slow
