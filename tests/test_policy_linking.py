@@ -166,12 +166,13 @@ def test_a_main_goal_that_cannot_be_planned_for_want_of_facts_looks_only_with_th
 
 @pytest.mark.slow
 def test_backpoint_shortening_off_keeps_the_first_plan_found(tmp_path):
-    """bench/bench_actions.py's mid world 1051: 22 actions with the routes set aside searched
-    on (tests/test_run_behaviour.py), 27 with the plans found first."""
+    """bench/bench_actions.py's mid world 1051, the robot going to look by known routes only
+    (hope_on_routes_to_look off, which takes 14 either way): 22 actions with the routes set
+    aside searched on (tests/test_run_behaviour.py), 27 with the plans found first."""
     from domains.floorgen import generate
     plan = generate(1051, rooms=12, boxes=3, layout="grid")
     floor, w = plan.write(str(tmp_path))
-    r = solve(plan.goals(2), [DOMAIN, floor], w, policy=thesis("backpoint_shortening"))
+    r = solve(plan.goals(2), [DOMAIN, floor], w, policy=thesis("backpoint_shortening", "hope_on_routes_to_look"))
     assert r.run.shorten is None and r.satisfied() and len(r.run.review) == 27
 
 
