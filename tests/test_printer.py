@@ -298,7 +298,7 @@ def test_cons_repr_is_the_lisp_form():
 def test_cons_repr_is_bounded():
     """repr of a long, circular or exponentially shared list is short and ends."""
     long = from_iter(range(100_000))
-    assert len(repr(long)) <= 300 and repr(long).startswith("(0 1 2 ") and repr(long).endswith("...")
+    assert len(repr(long)) <= 80 and repr(long).startswith("(0 1 2 ") and repr(long).endswith("...")
     loop = lisp_list(sym("A"), sym("B"))
     loop.cdr.cdr = loop
     assert repr(loop) == "(A B . #<CIRCULAR>)"
@@ -308,7 +308,7 @@ def test_cons_repr_is_bounded():
     dag = lisp_list(sym("A"))
     for _ in range(60):
         dag = lisp_list(dag, dag)
-    assert len(repr(dag)) <= 300
+    assert len(repr(dag)) <= 80
 
 
 # ---------------------------------------------------------------------------

@@ -351,7 +351,7 @@ def show(x: Any, limit: int = 70, readable: bool = True) -> str:
 
 
 # A cons's repr (pytest's failure messages, a debugger) prints at most this many characters.
-REPR_CHARS = 300
+REPR_CHARS = 80
 
 
 def _cons_repr(x: Cons) -> str:
