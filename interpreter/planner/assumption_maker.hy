@@ -67,12 +67,12 @@
     ;; environment -- the places where it has not been seen not to be -- one alternative
     ;; each, so that the search finds the plan that goes there.  The EXECUTOR asks there
     ;; and, told no, plans again what rested on it (executor.hy, false-assumption).
-    (setv planner self.planner vocab planner.domain.vocabulary)
+    (setv planner self.planner vocab planner.domain.vocabulary placed (.placed vocab cond))
     (when (or (not planner.session.policy.search-unknown-places)
               (is missing None) (not missing.missing)
-              (is (.placed vocab cond) None) (is (.one-value-key vocab cond) None))
+              (is placed None) (is (.one-value-key vocab cond) None))
       (return None))
-    (setv place (get (.placed vocab cond) 1) name (var-name place))
+    (setv name (var-name (get placed 1)))
     (when (is name None) (return None))
     (setv places (lfor p (or (conclusive-rooms missing.result) [])
                        :if (not (any (gfor f planner.options.forbid (equal f (instantiate cond {name p})))))
@@ -111,7 +111,7 @@
          (any (gfor g goals (equal g cond)))))
 
   (defn take [self e cond atype [missing None]]
-    "Make entry e an assumption of cond of type atype (OBSERVATION, HYPOTHESIS) in a new A frame."
+    "Make entry e an assumption of cond of type atype (OBSERVATION, HYPOTHESIS, SEARCH) in a new A frame."
     (.record self e cond (.cgen self.planner "A") atype missing))
 
   (defn record [self e cond name atype missing]

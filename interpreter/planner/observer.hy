@@ -4,7 +4,7 @@
 
 (import collections [namedtuple]
         interpreter.planner.lisp [car cdr cadr S lisp-items]
-        interpreter.planner.plan [walk-entries conclusive-rooms CondNode FACT ASSUMPTION PENDING SHORTCUT SUB]
+        interpreter.planner.plan [walk-entries conclusive-rooms CondNode FACT ASSUMPTION PENDING SHORTCUT]
         interpreter.conniver.matcher [instantiate has-vars]
         interpreter.conniver.contexts [ground-key]
         interpreter.lisp.data [Cons lisp-list]
@@ -117,7 +117,7 @@
     "The ground conditions the plans assume, leave unplanned or take shortcuts on, once each."
     (setv seen (set) out [])
     (defn visit [root]
-      (for [#(pcs _ e) (if self.replaced (.walk-running self root) (walk-entries root))]
+      (for [#(pcs _ e) (walk-entries root (when self.replaced self.running-ex))]
         (when (in e.kind #(ASSUMPTION PENDING SHORTCUT))
           ;; Keyed by item-key (a tuple hashes and compares in C), made without building
           ;; the condition: most are met again in another plan or entry.
@@ -130,19 +130,11 @@
     (for [root plans] (visit root))
     out)
 
-  (defn walk-running [self root]
-    "Yield (pcs index entry) of root's plan in execution order, a replaced node's replacement in its place."
-    ;; As walk-entries; a part a taken shortcut replaced will not run, so what it
-    ;; assumes is not looked for (chapter 8: the IF element removes it from the stack).
-    (setv ex (.get self.replaced (id root) root.ex)
-          stack [#(ex.pcs (enumerate ex.pcs.entries))])
-    (while stack
-      (setv #(pcs it) (get stack -1) nxt (next it None))
-      (cond (is nxt None) (.pop stack)
-            (= (. (get nxt 1) kind) SUB)
-            (do (setv sub (. (get nxt 1) sub) sub-ex (.get self.replaced (id sub) sub.ex))
-                (.append stack #(sub-ex.pcs (enumerate sub-ex.pcs.entries))))
-            True (yield #(pcs #* nxt)))))
+  (defn running-ex [self node]
+    "The EXECUTE frame that runs for node: a taken shortcut's in place of the part it replaced."
+    ;; A part a taken shortcut replaced will not run, so what it assumes is not looked
+    ;; for (chapter 8: the IF element removes it from the stack).
+    (.get self.replaced (id node) node.ex))
 
   (defn ask [self c]
     "Ask IS c ? in the thesis's words, and incorporate the answer the model allows."

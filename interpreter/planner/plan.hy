@@ -71,21 +71,31 @@
 ;;; ====================================================================
 ;;; Walking a plan in execution order
 
-(defn walk-entries [node]
-  "Yield (pcs, index, entry) for every entry of the plan, in execution order."
+(defn walk-entries [node [ex-of None]]
+  "Yield (pcs, index, entry) for every entry of the plan, in execution order; ex-of(node), if given, is the EXECUTE frame walked for a node."
   ;; With a stack, not a generator per level: a route across a large floor plan is
   ;; a plan nested as deep as it is long, and each yield would pass every level.
-  (setv stack [#(node.ex.pcs (enumerate node.ex.pcs.entries))] after [])
+  ;; ex-of lets the EXECUTOR's observer walk a taken shortcut's plan in place of the
+  ;; part it replaced.
+  (setv ex (if ex-of (ex-of node) node.ex)
+        stack [#(ex.pcs (enumerate ex.pcs.entries))] after [])
   (while stack
     (setv #(pcs it) (get stack -1) nxt (next it None))
     (cond (is nxt None)
           (do (.pop stack)
               (when after (yield (.pop after))))
           (= (. (get nxt 1) kind) SUB)
-          (do (setv e (get nxt 1) sub e.sub.ex.pcs)
+          (do (setv e (get nxt 1) sub (. (if ex-of (ex-of e.sub) e.sub.ex) pcs))
               (.append after #(pcs (get nxt 0) e))
               (.append stack #(sub (enumerate sub.entries))))
           True (yield #(pcs #* nxt)))))
+
+(defn node-named [root name]
+  "The condition node called name in the plan under root (root itself, or a sub-plan's), or None."
+  (when (= root.name name) (return root))
+  (for [#(_ _ e) (walk-entries root)]
+    (when (and (= e.kind SUB) (= e.sub.name name)) (return e.sub)))
+  None)
 
 (defn first-pending [node threshold]
   "The first PENDING entry at or above threshold, in execution order: (pcs index entry), or None."

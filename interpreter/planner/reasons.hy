@@ -41,7 +41,7 @@
 
 (require interpreter.planner.lisp [lq])
 (import interpreter.planner.lisp [S lisp-items]
-        interpreter.planner.plan [walk-entries FACT ASSUMPTION SUB SHORTCUT PENDING]
+        interpreter.planner.plan [walk-entries node-named FACT ASSUMPTION SUB SHORTCUT PENDING]
         interpreter.conniver.matcher [match :as pmatch]
         interpreter.lisp.data [Symbol from-iter equal])
 
@@ -98,10 +98,8 @@
 
 (defn find-goal [root name]
   "The goal of the condition frame named name in the plan under root, or None."
-  (when (= root.name name) (return root.goal))
-  (for [#(_ _ e) (walk-entries root)]
-    (when (and (= e.kind SUB) (= e.sub.name name)) (return e.sub.goal)))
-  None)
+  (setv node (node-named root name))
+  (when node node.goal))
 
 (defn fetch-reasons [reasons pattern [interp None]]
   "Every (reason bindings) whose reason matches the CONNIVER pattern, in order."

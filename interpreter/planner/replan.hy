@@ -6,7 +6,7 @@
 ;;; comes back as a shortcut (Figure 7-1's SC592).
 
 (import interpreter.planner.lisp [car cdr S lisp-items]
-        interpreter.planner.plan [walk-entries ASSUMPTION SUB PENDING SHORTCUT]
+        interpreter.planner.plan [walk-entries node-named ASSUMPTION SUB PENDING SHORTCUT]
         interpreter.planner.hierarchical_planner [Planner UnknownFailure]
         interpreter.planner.shortcut_generator [add-shortcuts]
         interpreter.conniver.matcher [instantiate]
@@ -29,18 +29,11 @@
     (when (and (= e.kind SUB) (is e.sub.ex.pcs pcs)) (return #(p i e.sub))))
   None)
 
-(defn find-node [root name]
-  "The condition node of a plan called name, or None."
-  (when (= root.name name) (return root))
-  (for [#(_ _ e) (walk-entries root)]
-    (when (and (= e.kind SUB) (= e.sub.name name)) (return e.sub)))
-  None)
-
 (defn resumable [session set-aside node broken]
   "The backpoints' alternatives for node's part that rest on none of broken nor on a fact known false: each a copy rooted at the part."
   (setv out [])
   (for [a set-aside]
-    (setv n (find-node a.root node.name))
+    (setv n (node-named a.root node.name))
     (when (is n None) (continue))
     (setv ok True)
     (for [#(pcs _ e) (walk-entries n)]
@@ -51,7 +44,7 @@
           (break))))
     (when ok
       (setv b (.clone a))
-      (setv b.root (find-node b.root node.name) b.world-at None)
+      (setv b.root (node-named b.root node.name) b.world-at None)
       (.append out b)))
   out)
 
