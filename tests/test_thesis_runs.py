@@ -96,42 +96,63 @@ def test_backpoints_kept_are_the_kept_plannings(example_1):
 # ---------------------------------------------------------------- the questions, room by room
 
 ENTERS = re.compile(r"^\*+ ?EXECUTE ACTION: (?:GOTHRUDR|PUSHTHRUDR) .* (R\d+)$")
+ACTION = re.compile(r"^\*+ ?EXECUTE ACTION: ")
 
 
 def stays(lines):
-    """[(room, [question ...]) ...]: each stay of the robot in a room and what it asked there, in order."""
+    """[(room, [(question, actions before it in the stay) ...]) ...]: each stay of the robot in a room and what it asked there, in order."""
     out = [("R4", [])]                       # Appendix I: the robot starts in R4
+    done = 0                                 # actions executed in this stay so far
     for line in lines:
         m = ENTERS.match(line)
         if m:
             out.append((m.group(1), []))
+            done = 0
+        elif ACTION.match(line):
+            done += 1
         elif line.startswith("IS ") and line.endswith(" ?"):
-            out[-1][1].append(line[3:-2])
+            out[-1][1].append((line[3:-2], done))
     return out
 
 
 def score(n):
-    """(the thesis's questions, those we ask in the same stay, ours it does not ask, stays whose shared questions come in another order)."""
+    """(the thesis's questions, those we ask in the same stay, ours it does not ask, [rooms of the stays whose shared questions come in another order])."""
     theirs, ours = stays(thesis_lines(n)), stays(our_lines(n))
     assert [r for r, _ in ours] == [r for r, _ in theirs], "the runs enter the same rooms in order"
-    total = asked = extra = disorder = 0
-    for (_, tq), (_, oq) in zip(theirs, ours):
+    total = asked = extra = 0
+    disorder = []
+    for k, ((room, tq), (_, oq)) in enumerate(zip(theirs, ours)):
+        tf, of = [q for q, _ in tq], [q for q, _ in oq]
         total += len(tq)
-        asked += sum(q in oq for q in tq)
-        extra += sum(q not in tq for q in oq)
-        disorder += [q for q in tq if q in oq] != [q for q in oq if q in tq]
+        asked += sum(q in of for q in tf)
+        extra += sum(q not in tf for q in of)
+        # In order: the questions both ask come in the same order, and each between
+        # the same actions of the stay (asked on entering, or after an action).
+        if [x for x in tq if x[0] in of] != [x for x in oq if x[0] in tf]:
+            disorder.append(f"{room}#{k + 1}")
     return total, asked, extra, disorder
 
 
+def test_questions_as_today():
+    """The questions as the observation rule gives them today (docs/fidelity.md, "Where our
+    questions differ"): 44 of the thesis's 46 asked in the same stay, 1 it does not ask, and
+    four stays whose shared questions come in another order or between other actions."""
+    assert score(1) == (24, 23, 0, ["R2#5", "R12#9", "R11#10"])
+    assert score(2) == (22, 21, 1, ["R2#4"])
+
+
+@pytest.mark.xfail(strict=True, reason="four stays ask in another order: docs/fidelity.md, Observation")
 def test_questions_near_the_thesiss():
     """The observation rule (chapter 8, "all relevant observations are made"; docs/fidelity.md):
     of the thesis's 24 and 22 questions at least 44 asked in the same stay, at most 1 it does
-    not ask, and the thesis's order in every stay but at most 3."""
+    not ask, and the thesis's order in every stay but at most 3 (the shared questions in the
+    same order and between the same actions)."""
     scores = [score(n) for n in (1, 2)]
     assert [s[0] for s in scores] == [24, 22]
-    total, asked, extra, disorder = (sum(s[i] for s in scores) for i in range(4))
-    assert asked >= 44 and extra <= 1 and disorder <= 3, \
-        f"{asked} of the thesis's {total} asked, {extra} it does not ask, {disorder} stays in another order"
+    total, asked, extra = (sum(s[i] for s in scores) for i in range(3))
+    disorder = [r for s in scores for r in s[3]]
+    assert asked >= 44 and extra <= 1 and len(disorder) <= 3, \
+        f"{asked} of the thesis's {total} asked, {extra} it does not ask, stays in another order: {disorder}"
 
 
 # ---------------------------------------------------------------- the size of the first class's search
