@@ -136,12 +136,11 @@ def score(n):
 def test_questions_as_today():
     """The questions as the observation rule gives them today (docs/fidelity.md, "Where our
     questions differ"): 44 of the thesis's 46 asked in the same stay, 1 it does not ask, and
-    four stays whose shared questions come in another order or between other actions."""
-    assert score(1) == (24, 23, 0, ["R2#5", "R12#9", "R11#10"])
+    three stays whose shared questions come in another order or between other actions."""
+    assert score(1) == (24, 23, 0, ["R12#9", "R11#10"])
     assert score(2) == (22, 21, 1, ["R2#4"])
 
 
-@pytest.mark.xfail(strict=True, reason="four stays ask in another order: docs/fidelity.md, Observation")
 def test_questions_near_the_thesiss():
     """The observation rule (chapter 8, "all relevant observations are made"; docs/fidelity.md):
     of the thesis's 24 and 22 questions at least 44 asked in the same stay, at most 1 it does

@@ -68,7 +68,12 @@
       (when (and here (not placed))
         (.extend out running)
         (setv placed True))
-      (.extend out (lfor alt (+ mg.alts mg.pruned) :if (not-in (id alt.root) ids) alt.root)))
+      (setv live (lfor alt mg.alts :if (not-in (id alt.root) ids) alt.root))
+      ;; A goal's subplans still unresolved (an OR) are looked at together (observer.hy).
+      (if (and (not here) (> (len live) 1))
+          (.append out (tuple live))
+          (.extend out live))
+      (.extend out (lfor alt mg.pruned :if (not-in (id alt.root) ids) alt.root)))
     (when (not placed) (.extend out running))
     (+ out
        self.link-roots

@@ -115,19 +115,39 @@
 
   (defn relevant-facts [self plans]
     "The ground conditions the plans assume, leave unplanned or take shortcuts on, once each."
+    ;; plans: plan roots, and tuples of the roots of one goal's unresolved subplans (an OR).
     (setv seen (set) out [])
+    (for [p plans]
+      (for [#(k c b) (if (isinstance p tuple) (.or-facts self p) (.plan-facts self p))]
+        (when (not-in k seen)
+          (.add seen k) (.append out (instantiate c b)))))
+    out)
+
+  (defn or-facts [self roots]
+    "[(key pattern bindings) ...] of a goal's unresolved subplans: those only some of them rest on first, then those all rest on."
+    ;; Chapter 8: subplans are left unresolved so that new information may prune them
+    ;; (6.8.1); what only some rest on is what can decide between them (9.1, R2 asks
+    ;; (NEXTTO BOX1 D2-12), which only PCS27 rests on, before (STATE D2-12 OPEN)).
+    (setv each (lfor r roots (.plan-facts self r))
+          common (set.intersection #* (gfor fs each (set (gfor x fs (get x 0))))))
+    (+ (lfor fs each x fs :if (not-in (get x 0) common) x)
+       (lfor x (get each 0) :if (in (get x 0) common) x)))
+
+  (defn plan-facts [self root]
+    "[(key pattern bindings) ...] of the ground conditions one plan assumes, leaves unplanned or takes shortcuts on, in execution order."
+    (setv out [])
     (defn visit [root]
       (for [#(pcs _ e) (walk-entries root (when self.replaced self.running-ex))]
         (when (in e.kind #(ASSUMPTION PENDING SHORTCUT))
-          ;; Keyed by item-key (a tuple hashes and compares in C), made without building
-          ;; the condition: most are met again in another plan or entry.
+          ;; Keyed by item-key (a tuple hashes and compares in C), the condition built
+          ;; only when first met (relevant-facts): most are met again in another plan.
           (setv k (ground-key e.cond pcs.bindings))
-          (when (and (is-not k None) (not-in k seen))
-            (.add seen k) (.append out (instantiate e.cond pcs.bindings))))
+          (when (is-not k None)
+            (.append out #(k e.cond pcs.bindings))))
         ;; A shortcut's own plan matters as much as the shortcut (9.2, R11).
         (when (= e.kind SHORTCUT)
           (visit (CondNode "SC" e.name e.cond e.sub)))))
-    (for [root plans] (visit root))
+    (visit root)
     out)
 
   (defn running-ex [self node]
