@@ -277,8 +277,9 @@ class Database:
         result = None
         saved = interp.bind(frame.items())  # bind/unbind directly: no context-manager generator
         try:
-            for form in method.body_forms:
-                result = interp.eval(form)
+            code = method.code if method.code_epoch == interp.code_epoch else interp.body_code(method, method.body_forms)
+            for c in code:
+                result = c()
         finally:
             interp.unbind(saved)
         return result
@@ -309,9 +310,10 @@ class Database:
         entry = poss.cdr
         if entry is None:
             return None
-        poss.cdr = entry.cdr
         if self.interp is not None:
+            self.interp.note_write(poss)
             self.interp.mutations += 1
+        poss.cdr = entry.cdr
         entry = entry.car
         if setq is None:
             setq = self.interp.setq if self.interp is not None else (lambda s, v: None)

@@ -27,7 +27,8 @@ def is_method_form(x: Any) -> bool:
 class Method:
     """One filed method: kind, name, pattern, body forms, class, and every ?var it mentions."""
 
-    __slots__ = ("kind", "name", "pattern", "body_forms", "cls", "form", "vars", "fresh", "pred_key", "one_way")
+    __slots__ = ("kind", "name", "pattern", "body_forms", "cls", "form", "vars", "fresh", "pred_key", "one_way",
+                 "code", "code_epoch")
 
     lisp_kind = "METHOD"
 
@@ -54,6 +55,8 @@ class Method:
         # Without =?X (read from the environment on the goal side only), matching the
         # pattern one way against a ground goal gives what two-way matching gives.
         self.one_way = not env_var_names(self.pattern)
+        self.code: tuple = ()  # the body compiled (lisp/compiler.py), made at the interpreter's code_epoch
+        self.code_epoch = -1
 
     @property
     def body(self) -> Any:

@@ -19,19 +19,20 @@ from interpreter.lisp.errors import HairryError, LispRuntimeError, LispThrow, So
 from interpreter.lisp.printer import show
 from interpreter.lisp.runtime import (
     LAMBDA,
+    UNBOUND,
     Builtin,
     ControlSignal,
     GoSignal,
     Lambda,
     LimitError,
     Special,
+    _locate,
     _runtime_error,
+    _var_name,
     arity_message,
 )
 
 # ============================================================ values and signals
-
-UNBOUND = object()  # marks "no value" in `values` save slots
 
 DEFAULT_MAX_DEPTH = 10000
 # Evaluation steps (forms evaluated, plus list cells built by primitives) one
@@ -85,6 +86,11 @@ class Interpreter:
         self.sources = SourceTable()
         self.gensym_counter = 0
         self.mutations = 0  # in-place changes of list cells and function definitions (conniver/restrictions.py)
+        # Moves when compiled code may no longer be what its forms say (compiler.py): a
+        # definition, or an in-place change of a cell in `code_cells` (ids of the cells
+        # compiled code read; an id reused by a new cell only costs a needless recompile).
+        self.code_epoch = 0
+        self.code_cells: set = set()
         self.gensym_prefix = "G"
         self.out = out  # None means "sys.stdout at the time of writing", so capture works
         self.depth = 0
@@ -141,6 +147,11 @@ class Interpreter:
         if self.steps > self._max_steps:
             raise self._step_limit_error()
 
+    def note_write(self, cell: Any) -> None:
+        """Note that `cell` is about to be changed in place: compiled code that read it is stale."""
+        if id(cell) in self.code_cells:
+            self.code_epoch += 1
+
     def _step_limit_error(self, form: Any = None) -> "LimitError":
         """The error for reaching the step limit."""
         return self._limit_error(LimitError, f"evaluation step limit of {self._max_steps} reached: "
@@ -173,6 +184,7 @@ class Interpreter:
         b = Builtin(name, fn, nargs)
         self.functions[name] = b
         self.mutations += 1
+        self.code_epoch += 1
         self.specials.pop(name, None)
         return b
 
@@ -182,6 +194,7 @@ class Interpreter:
         s = Special(name, fn, nargs, shape)
         self.specials[name] = s
         self.mutations += 1
+        self.code_epoch += 1
         return s
 
     def add_plist_provider(self, provider: Callable[[Any], Optional[dict]]) -> None:
@@ -378,26 +391,35 @@ class Interpreter:
         except RecursionError:
             raise self._depth_limit_error(x, python_stack=True) from None
         except MemoryError:
-            e = LimitError("out of memory", getattr(x, "pos", None))
-            e.named = False
-            _locate(e, x)
-            raise e from None
+            raise self._out_of_memory(x) from None
         except BrokenPipeError:  # the reader of the output has gone: the command ends, no Lisp error
             raise
         except Exception as exc:
-            sp = self.specials.get(x.car) if type(x.car) is Symbol else None
-            if sp is not None:
-                # A special form's handler reads only the form: what it could not read is the
-                # form's own shape (a dotted body, a number for a parameter list, ...).
-                e = _runtime_error(_malformed_message(sp), x)
-            else:
-                e = _runtime_error(_python_error_message(show(x.car), exc), x)
-            _locate(e, x)
-            raise e from exc
+            raise self._form_error(x, exc) from exc
         finally:
             self.depth -= 1
             if not self.depth:
                 self.steps = 0  # the next outermost evaluation has the whole budget
+
+    @staticmethod
+    def _out_of_memory(x: Cons) -> LimitError:
+        """The error for running out of memory in list form x, positioned there."""
+        e = LimitError("out of memory", getattr(x, "pos", None))
+        e.named = False
+        _locate(e, x)
+        return e
+
+    def _form_error(self, x: Cons, exc: Exception) -> LispRuntimeError:
+        """The error for a Python exception out of list form x, positioned there."""
+        sp = self.specials.get(x.car) if type(x.car) is Symbol else None
+        if sp is not None:
+            # A special form's handler reads only the form: what it could not read is the
+            # form's own shape (a dotted body, a number for a parameter list, ...).
+            e = _runtime_error(_malformed_message(sp), x)
+        else:
+            e = _runtime_error(_python_error_message(show(x.car), exc), x)
+        _locate(e, x)
+        return e
 
     def _eval_odd_symbol(self, x: Symbol) -> Any:
         """A symbol with no value: a pattern variable `?X` / `=?X` reads X, else an error."""
@@ -533,9 +555,10 @@ class Interpreter:
 
                     saved.append((fn.rest, values.get(fn.rest, UNBOUND)))
                     values[fn.rest] = from_iter(args[i:])
+            code = fn.code if fn.code_epoch == self.code_epoch else self.body_code(fn, fn.body)
             result = None
-            for form in fn.body:
-                result = self.eval(form)
+            for c in code:
+                result = c()
             return result
         finally:
             for p, old in reversed(saved):
@@ -543,6 +566,15 @@ class Interpreter:
                     values.pop(p, None)
                 else:
                     values[p] = old
+
+    def body_code(self, owner: Any, forms: Any) -> tuple:
+        """The compiled `forms` of a function or method body, kept on `owner` (its code and code_epoch)."""
+        from interpreter.lisp.compiler import compile_body
+
+        epoch = self.code_epoch
+        owner.code = compile_body(self, forms)
+        owner.code_epoch = epoch
+        return owner.code
 
     # ---------------------------------------------------------- text and files
 
@@ -664,18 +696,6 @@ def _stray_signal(sig: "ControlSignal", form: Any) -> LispRuntimeError:
     return err
 
 
-def _var_name(x: Any) -> Any:
-    """The variable a symbol reads: `?X` and `=?X` read X (a lone `?` reads itself)."""
-    if x is None:
-        return "NIL"
-    c = x[:1]
-    if c == "?" and len(x) > 1:
-        return Symbol(x[1:])
-    if c == "=" and x[1:2] == "?" and len(x) > 2:
-        return Symbol(x[2:])
-    return x
-
-
 def _plist_key(obj: Any) -> Optional[str]:
     """The key of a symbol's property list (NIL included); None for a non-symbol."""
     if obj is None:
@@ -699,14 +719,3 @@ def _check_special(sp: Special, form: Cons) -> None:
         if sp.shape:
             msg += f"; its shape is {sp.shape}"
         raise _runtime_error(msg, form)
-
-
-def _locate(e: HairryError, form: Any) -> None:
-    """On the way out of `form`: give the error a position and name the form once."""
-    pos = getattr(form, "pos", None)
-    if e.pos is None and pos is not None:
-        e.pos = pos
-    if not getattr(e, "named", False) and not isinstance(e, LispThrow) and isinstance(e, LispRuntimeError):
-        e.message = f"{e.message} in {show(form)}"
-        e.args = (e.message,)
-        e.named = True

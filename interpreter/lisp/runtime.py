@@ -7,8 +7,10 @@ installs the special forms and primitives, so none of them imports the evaluator
 from typing import Any, Callable, List, Optional, Tuple
 
 from interpreter.lisp.data import Cons, Symbol
-from interpreter.lisp.errors import LispRuntimeError
+from interpreter.lisp.errors import HairryError, LispRuntimeError, LispThrow
 from interpreter.lisp.printer import show
+
+UNBOUND = object()  # marks "no value" in the evaluator's `values` and its save slots
 
 LAMBDA = Symbol("LAMBDA")
 OPTIONAL = Symbol("&OPTIONAL")
@@ -59,7 +61,8 @@ class Builtin:
 class Lambda:
     """A function written in Lisp: an EXPR (evaluated arguments) or a FEXPR (the unevaluated list)."""
 
-    __slots__ = ("name", "required", "optional", "rest", "body", "kind", "min", "max", "simple", "source")
+    __slots__ = ("name", "required", "optional", "rest", "body", "kind", "min", "max", "simple", "source",
+                 "code", "code_epoch")
 
     def __init__(self, name: str, params: Any, body: Any, kind: str = "EXPR", source: Any = None) -> None:
         self.name = name
@@ -73,6 +76,8 @@ class Lambda:
         self.min = len(self.required)
         self.max = None if self.rest is not None else self.min + len(self.optional)
         self.simple = not self.optional and self.rest is None
+        self.code: tuple = ()  # the body compiled (compiler.py), made at the interpreter's code_epoch
+        self.code_epoch = -1
 
     def __repr__(self) -> str:
         return f"#<{self.kind} {self.name}>"
@@ -175,3 +180,26 @@ def arity_message(name: str, lo: int, hi: Optional[int], given: int) -> str:
     else:
         wants = f"{lo} to {plural(hi)}"
     return f"{name} takes {wants}, given {given}"
+
+
+def _var_name(x: Any) -> Any:
+    """The variable a symbol reads: `?X` and `=?X` read X (a lone `?` reads itself)."""
+    if x is None:
+        return "NIL"
+    c = x[:1]
+    if c == "?" and len(x) > 1:
+        return Symbol(x[1:])
+    if c == "=" and x[1:2] == "?" and len(x) > 2:
+        return Symbol(x[2:])
+    return x
+
+
+def _locate(e: HairryError, form: Any) -> None:
+    """On the way out of `form`: give the error a position and name the form once."""
+    pos = getattr(form, "pos", None)
+    if e.pos is None and pos is not None:
+        e.pos = pos
+    if not getattr(e, "named", False) and not isinstance(e, LispThrow) and isinstance(e, LispRuntimeError):
+        e.message = f"{e.message} in {show(form)}"
+        e.args = (e.message,)
+        e.named = True

@@ -9,6 +9,7 @@ from typing import Any, Dict, List, Optional, Tuple
 
 from interpreter.lisp.data import Cons, Symbol, T
 from interpreter.lisp.errors import LispRuntimeError
+from interpreter.lisp.compiler import _prog_body, _run_statements
 from interpreter.lisp.printer import show
 from interpreter.lisp.runtime import LAMBDA, GoSignal, Lambda, LimitError, ReturnSignal, _runtime_error
 
@@ -223,56 +224,6 @@ def progn_form(interp, form):
     return interp.eval_body(form.cdr)
 
 
-def _prog_body(interp, body: Any, form: Any):
-    """The statements of a PROG-like body and its tag -> index table (cached per form)."""
-    key = id(form)
-    hit = interp.form_cache.get(key)
-    if hit is not None and hit[0] is form:
-        return hit[1], hit[2]
-    stmts: list = []
-    tags: Dict[Any, int] = {}
-    cell = body
-    while type(cell) is Cons:
-        s = cell.car
-        if type(s) is Cons:
-            stmts.append(s)
-        elif isinstance(s, Symbol) or type(s) is int:
-            tags[s] = len(stmts)  # a tag: GO continues with the statement after it
-        cell = cell.cdr
-    stmts_t = tuple(stmts)
-    interp.form_cache[key] = (form, stmts_t, tags)
-    return stmts_t, tags
-
-
-def _run_statements(interp, stmts: tuple, tags: dict) -> None:
-    """Run the statements once from the top, following GOs to this body's tags.
-
-    The tags are GO's targets only while the statements run (`interp.go_tags`):
-    a GO from a PROG's variable values or a DO's step forms is an error, not a
-    jump out of the loop that would leave the signal uncaught.
-    """
-    i = 0
-    n = len(stmts)
-    ev = interp.eval
-    active = interp.go_tags
-    active.append(tags)
-    try:
-        while True:
-            try:
-                while i < n:
-                    s = stmts[i]
-                    i += 1
-                    ev(s)
-                return
-            except GoSignal as go:
-                j = tags.get(go.tag)
-                if j is None:
-                    raise
-                i = j
-    finally:
-        active.pop()
-
-
 # (PROG (var ...) statement-or-tag ...)
 @special("PROG", "(PROG (var ...) statement-or-tag ...)", (1, None))
 def prog_form(interp, form):
@@ -423,6 +374,7 @@ def defun_form(interp, form):
         raise _runtime_error(f"a {kind} takes exactly one parameter", form)
     interp.functions[name] = fn
     interp.mutations += 1
+    interp.code_epoch += 1
     interp.specials.pop(name, None)  # the user's definition wins over a built-in form
     return name
 

@@ -202,6 +202,7 @@ def nconc(interp, *lists):
         if type(lst) is not Cons:
             if last is None:
                 return lst if i == final else None
+            interp.note_write(last)
             last.cdr = lst
             continue
         end = None
@@ -213,6 +214,7 @@ def nconc(interp, *lists):
         if last is None:
             result = lst
         else:
+            interp.note_write(last)
             last.cdr = lst
         last = end
     return result
@@ -362,6 +364,7 @@ def _delete(interp: Any, name: str, x: Any, lst: Any, count: Any, same) -> Any:
     # Relink the kept cells (the same cells, as a destructive delete keeps them).
     result = rest
     for cell in reversed(kept):
+        interp.note_write(cell)
         cell.cdr = result
         result = cell
     return result
@@ -418,6 +421,7 @@ def rplaca(interp, c, value):
     """Replace the CAR of a cons; return the cons."""
     if type(c) is not Cons:
         raise _fail(f"RPLACA of a non-cons {_show(c)}")
+    interp.note_write(c)
     c.car = value
     interp.mutations += 1
     return c
@@ -429,6 +433,7 @@ def rplacd(interp, c, value):
     """Replace the CDR of a cons; return the cons."""
     if type(c) is not Cons:
         raise _fail(f"RPLACD of a non-cons {_show(c)}")
+    interp.note_write(c)
     c.cdr = value
     interp.mutations += 1
     return c

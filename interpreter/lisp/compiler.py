@@ -1,0 +1,480 @@
+"""Forms turned once into Python closures that evaluate them as `Interpreter.eval` does.
+
+A function's body, a method's body and a PROG's statements are evaluated many times;
+walking each form again to find what it is (a special form, a call, its arguments'
+kinds) costs more than the work the form asks for.  A compiled form does that walk
+once.  What it does when called is what `eval` does with the form: the same steps
+counted in the same order, the same depth and step limits, the same errors, positioned
+and named alike, the same dynamic bindings and GO / RETURN signals.
+
+What a closure knows is taken from the form when it is made, so it is kept only while
+that still holds: every closure compares the interpreter's `code_epoch` with the one
+it was made at, and evaluates its form with `eval` when they differ.  The epoch moves
+whenever a function or special form is defined and whenever a list cell that some
+compiled code read is changed in place (`Interpreter.note_write`).  The functions a
+call names are looked up at each call, as `eval` does.  Forms of unusual shape (a
+macro, a malformed special form, a dotted call) are left to `eval` whole.
+"""
+
+from functools import partial
+from typing import Any, Callable, Dict, List, Tuple
+
+from interpreter.lisp.data import Cons, Symbol, T
+from interpreter.lisp.errors import HairryError
+from interpreter.lisp.runtime import (
+    UNBOUND,
+    Builtin,
+    GoSignal,
+    Lambda,
+    ReturnSignal,
+    _locate,
+    _runtime_error,
+    _var_name,
+    arity_message,
+)
+
+# Deepest nesting of subforms compiled; deeper ones are left to `eval` (a CAR may point
+# back up its form: such a form must still compile in bounded time).
+MAX_NESTING = 64
+# Longest list walked as one form's parts; a longer one is left to `eval`.
+MAX_PARTS = 1000
+# Most arguments of a call compiled; calls with more are left to `eval`.
+MAX_ARGS = 8
+
+_VAR, _QUOTED, _CONST, _FORM = "v", "q", "k", "c"
+
+
+def compile_form(interp: Any, x: Any, nesting: int = 0) -> Callable[[], Any]:
+    """A closure evaluating `x` as interp.eval(x) would."""
+    t = type(x)
+    if t is Symbol:
+        return _variable(interp, x)
+    if t is not Cons:
+        return partial(_constant, x)
+    if nesting < MAX_NESTING:
+        head = x.car
+        if type(head) is Symbol:
+            parts = _parts(interp, x)
+            if parts is not None:
+                maker = _SPECIALS.get(head) if head in interp.specials else None
+                if maker is not None:
+                    made = maker(interp, x, parts, nesting + 1)
+                    if made is not None:
+                        return made
+                elif head not in interp.specials:
+                    made = _call(interp, x, head, parts, nesting + 1)
+                    if made is not None:
+                        return made
+    return partial(interp.eval, x)
+
+
+def compile_body(interp: Any, forms: Any, nesting: int = 0, charged: bool = False) -> tuple:
+    """Closures for a sequence of forms; with `charged`, an atom costs a step as in eval_body."""
+    code = []
+    for form in forms:
+        c = compile_form(interp, form, nesting)
+        if charged and type(form) is not Cons:
+            c = partial(_charged, interp, c)
+        code.append(c)
+    return tuple(code)
+
+
+def run_body(code: tuple) -> Any:
+    """Call each closure in turn; the last value (NIL if none)."""
+    result = None
+    for c in code:
+        result = c()
+    return result
+
+
+def _constant(x: Any) -> Any:
+    """A self-evaluating atom."""
+    return x
+
+
+def _charged(interp: Any, c: Callable[[], Any]) -> Any:
+    """An atom in a body: one step (a circular body of atoms must still end), then its value."""
+    interp.charge(1)
+    return c()
+
+
+def _variable(interp: Any, name: Symbol) -> Callable[[], Any]:
+    """A closure reading variable `name` as eval does."""
+    values = interp.values
+    odd = interp._eval_odd_symbol
+    unbound = UNBOUND
+
+    def variable() -> Any:
+        v = values.get(name, unbound)
+        if v is unbound:
+            return odd(name)
+        return v
+
+    return variable
+
+
+def _parts(interp: Any, x: Cons):
+    """The elements of form x after its head, its cells noted as read by compiled code; None if dotted or too long."""
+    cells = interp.code_cells
+    out = []
+    cell = x
+    while True:
+        cells.add(id(cell))
+        nxt = cell.cdr
+        if nxt is None:
+            return out
+        if type(nxt) is not Cons or len(out) == MAX_PARTS:
+            return None
+        out.append(nxt.car)
+        cell = nxt
+
+
+def _quoted(interp: Any, a: Any):
+    """(QUOTE datum) -> (datum,) when `a` is such a form eval would read inline, else None."""
+    if type(a) is Cons and type(a.car) is Symbol and a.car == "QUOTE":
+        q = a.cdr
+        if type(q) is Cons and q.cdr is None:
+            interp.code_cells.add(id(a))
+            interp.code_cells.add(id(q))
+            return (q.car,)
+    return None
+
+
+# ---------------------------------------------------------------- the wrapper
+
+# Every compiled compound form runs inside what `eval` wraps around a list form: the
+# epoch test, the step and depth counts and limits, and the same handlers.  The node's
+# own work (BODY) is put in by `_make`.
+_WRAPPER = '''
+def make(interp, x, stamp, ev, {params}):
+{setup}
+    def node():
+        if interp.code_epoch != stamp:
+            return ev(x)
+{prelude}
+        interp.depth += 1
+        interp.steps += 1
+        try:
+            if interp.steps > interp._max_steps:
+                raise interp._step_limit_error(x)
+            if interp.depth > interp._max_depth:
+                raise interp._depth_limit_error(x)
+{body}
+        except HairryError as e:
+            _locate(e, x)
+            raise
+        except RecursionError:
+            raise interp._depth_limit_error(x, python_stack=True) from None
+        except MemoryError:
+            raise interp._out_of_memory(x) from None
+        except BrokenPipeError:
+            raise
+        except Exception as exc:
+            raise interp._form_error(x, exc) from exc
+        finally:
+            interp.depth -= 1
+            if not interp.depth:
+                interp.steps = 0
+    return node
+'''
+
+
+def _indent(text: str, n: int) -> str:
+    """Text with each line indented by n spaces."""
+    return "\n".join(" " * n + line if line else line for line in text.strip("\n").split("\n"))
+
+
+# The `make` function of each node kind and shape, generated once: a memo of a pure
+# function of the key (the same code for every interpreter).
+_MAKERS: Dict[Tuple, Callable] = {}
+
+
+def _make(key: Tuple, params: List[str], body: str, setup: str = "", prelude: str = "") -> Callable:
+    """The `make(interp, x, stamp, ev, *params)` of a node kind and shape, generated once."""
+    made = _MAKERS.get(key)
+    if made is None:
+        src = _WRAPPER.format(params=", ".join(params), setup=_indent(setup or "pass", 4),
+                              prelude=_indent(prelude, 8) if prelude else "", body=_indent(body, 12))
+        scope = {"HairryError": HairryError, "_locate": _locate, "Builtin": Builtin, "Lambda": Lambda,
+                 "UNBOUND": UNBOUND, "T": T, "_runtime_error": _runtime_error, "arity_message": arity_message,
+                 "ReturnSignal": ReturnSignal, "GoSignal": GoSignal}
+        exec(compile(src, f"<compiled {' '.join(key)}>", "exec"), scope)
+        made = _MAKERS[key] = scope["make"]
+    return made
+
+
+# ---------------------------------------------------------------- calls
+
+def _call(interp: Any, x: Cons, head: Symbol, parts: list, nesting: int):
+    """A call of the function `head` (looked up at each call), or None if it is not of a compiled shape."""
+    if len(parts) > MAX_ARGS:
+        return None
+    kinds = []
+    values = []
+    for a in parts:
+        if type(a) is Symbol:
+            kinds.append(_VAR)
+            values.append(a)
+            continue
+        q = _quoted(interp, a)
+        if q is not None:
+            kinds.append(_QUOTED)
+            values.append(q[0])
+        elif type(a) is Cons:
+            kinds.append(_FORM)
+            values.append(compile_form(interp, a, nesting))
+        else:
+            kinds.append(_CONST)
+            values.append(a)
+    make = _make(("call",) + tuple(kinds), ["head"] + [f"a{i}" for i in range(len(kinds))], *_call_code(kinds))
+    return make(interp, x, interp.code_epoch, interp.eval, head, *values)
+
+
+def _call_code(kinds: list) -> Tuple[str, str, str]:
+    """The body, setup and prelude of a call node whose arguments are of these kinds."""
+    lines = []
+    for i, k in enumerate(kinds):
+        if k == _VAR:
+            # Atoms inline, as eval reads them: a variable's value, or eval's unbound error.
+            lines.append(f"v{i} = values.get(a{i}, UNBOUND)\nif v{i} is UNBOUND:\n    v{i} = odd(a{i})")
+        elif k == _QUOTED:
+            lines.append(f"interp.steps += 1\nv{i} = a{i}")   # 'X inline: still a step
+        elif k == _FORM:
+            lines.append(f"v{i} = a{i}()")
+        else:
+            lines.append(f"v{i} = a{i}")
+    n = len(kinds)
+    args = ", ".join(f"v{i}" for i in range(n))
+    body = "\n".join(lines) + f"""
+if tf is Builtin:
+    if {n} < fn.min or (fn.max is not None and {n} > fn.max):
+        raise _runtime_error(arity_message(fn.name, fn.min, fn.max, {n}), x)
+    return fn.fn(interp, {args})
+return call_lambda(fn, [{args}])"""
+    setup = "functions = interp.functions\nvalues = interp.values\nodd = interp._eval_odd_symbol\n" \
+            "call_lambda = interp.call_lambda"
+    # A macro, a FEXPR, a function given by a value or no function at all: eval's own path.
+    prelude = "fn = functions.get(head)\ntf = type(fn)\n" \
+              "if tf is not Builtin and (tf is not Lambda or fn.kind != \"EXPR\"):\n    return ev(x)"
+    return body, setup, prelude
+
+
+# ---------------------------------------------------------------- special forms
+
+def _special(kind: str, interp: Any, x: Cons, body: str, **values: Any):
+    """A node of special form `kind` whose work is `body`, with `values` bound in its closure."""
+    names = sorted(values)
+    make = _make((kind,), names, body)
+    return make(interp, x, interp.code_epoch, interp.eval, *(values[n] for n in names))
+
+
+def _quote(interp, x, parts, nesting):
+    """(QUOTE datum): the datum."""
+    if len(parts) != 1:
+        return None
+    return _special("QUOTE", interp, x, "return datum", datum=parts[0])
+
+
+def _progn(interp, x, parts, nesting):
+    """(PROGN form ...): the forms as a body."""
+    return _special("PROGN", interp, x, "return run_body(code)", run_body=run_body,
+                    code=compile_body(interp, parts, nesting, charged=True))
+
+
+def _setq(interp, x, parts, nesting):
+    """(SETQ var value ...) with every variable a settable symbol."""
+    if len(parts) % 2:
+        return None
+    pairs = []
+    for i in range(0, len(parts), 2):
+        var = parts[i]
+        if type(var) is not Symbol or var == "T":
+            return None
+        name = _var_name(var)
+        if name == "NIL" or name == "T":
+            return None
+        pairs.append((name, compile_form(interp, parts[i + 1], nesting)))
+    body = "result = None\nfor name, c in pairs:\n    result = c()\n    values[name] = result\nreturn result"
+    return _special("SETQ", interp, x, body, pairs=tuple(pairs), values=interp.values)
+
+
+def _cond(interp, x, parts, nesting):
+    """(COND (test form ...) ...) with every clause a list."""
+    clauses = []
+    for clause in parts:
+        if type(clause) is not Cons:
+            return None
+        body = _body_parts(interp, clause)
+        clauses.append((compile_form(interp, clause.car, nesting), clause.cdr is None,
+                        compile_body(interp, body, nesting, charged=True)))
+    body = """for test, bare, code in clauses:
+    v = test()
+    if v is not None:
+        if bare:
+            return v
+        return run_body(code)
+return None"""
+    return _special("COND", interp, x, body, clauses=tuple(clauses), run_body=run_body)
+
+
+def _body_parts(interp: Any, clause: Cons) -> list:
+    """The forms after a clause's first element, as eval_body walks them (a dotted end ignored)."""
+    cells = interp.code_cells
+    cells.add(id(clause))
+    out = []
+    cell = clause.cdr
+    while type(cell) is Cons and len(out) < MAX_PARTS:
+        cells.add(id(cell))
+        out.append(cell.car)
+        cell = cell.cdr
+    return out
+
+
+def _and(interp, x, parts, nesting):
+    """(AND form ...)."""
+    body = "result = T\nfor c in code:\n    result = c()\n    if result is None:\n        return None\nreturn result"
+    return _special("AND", interp, x, body, code=compile_body(interp, parts, nesting))
+
+
+def _or(interp, x, parts, nesting):
+    """(OR form ...)."""
+    body = "for c in code:\n    result = c()\n    if result is not None:\n        return result\nreturn None"
+    return _special("OR", interp, x, body, code=compile_body(interp, parts, nesting))
+
+
+def _if(interp, x, parts, nesting):
+    """(IF test then else ...)."""
+    if len(parts) < 2:
+        return None
+    body = "if test() is not None:\n    return then()\nreturn run_body(code)"
+    return _special("IF", interp, x, body, test=compile_form(interp, parts[0], nesting),
+                    then=compile_form(interp, parts[1], nesting), run_body=run_body,
+                    code=compile_body(interp, parts[2:], nesting, charged=True))
+
+
+def _when(interp, x, parts, nesting, unless=False):
+    """(WHEN test form ...), and UNLESS with `unless`."""
+    if not parts:
+        return None
+    test = "is None" if unless else "is not None"
+    body = f"if test() {test}:\n    return run_body(code)\nreturn None"
+    return _special("UNLESS" if unless else "WHEN", interp, x, body,
+                    test=compile_form(interp, parts[0], nesting), run_body=run_body,
+                    code=compile_body(interp, parts[1:], nesting, charged=True))
+
+
+def _unless(interp, x, parts, nesting):
+    """(UNLESS test form ...)."""
+    return _when(interp, x, parts, nesting, unless=True)
+
+
+def _prog(interp, x, parts, nesting):
+    """(PROG (var ...) statement-or-tag ...) with every variable a symbol or (symbol init)."""
+    if not parts:
+        return None
+    specs = []
+    cell = parts[0]
+    cells = interp.code_cells
+    while type(cell) is Cons:
+        cells.add(id(cell))
+        v = cell.car
+        if type(v) is Cons:
+            rest = _body_parts(interp, v)
+            if len(rest) != 1 or v.cdr.cdr is not None or not _settable(v.car):
+                return None
+            specs.append((v.car, compile_form(interp, rest[0], nesting)))
+        elif _settable(v):
+            specs.append((v, None))
+        else:
+            return None
+        cell = cell.cdr
+    if cell is not None:
+        return None
+    stmts, tags = _prog_body(interp, x.cdr.cdr, x, nesting)
+    body = """interp.prog_tags.append(tags)
+saved = []
+try:
+    saved = interp.bind([(v, None if c is None else c()) for v, c in specs])
+    run_statements(interp, stmts, tags)
+    return None
+except ReturnSignal as r:
+    return r.value
+finally:
+    interp.prog_tags.pop()
+    interp.unbind(saved)"""
+    return _special("PROG", interp, x, body, specs=tuple(specs), stmts=stmts, tags=tags,
+                    run_statements=_run_statements)
+
+
+def _prog_body(interp, body: Any, form: Any, nesting: int = 0):
+    """The statements of a PROG-like body, compiled, and its tag -> index table (kept per form).
+
+    They are made again when the interpreter's code epoch has moved (compiler.py).
+    """
+    key = id(form)
+    hit = interp.form_cache.get(key)
+    if hit is not None and hit[0] is form and hit[1] == interp.code_epoch:
+        return hit[2], hit[3]
+    epoch = interp.code_epoch
+    cells = interp.code_cells
+    stmts: list = []
+    tags: Dict[Any, int] = {}
+    cell = body
+    while type(cell) is Cons:
+        cells.add(id(cell))
+        s = cell.car
+        if type(s) is Cons:
+            stmts.append(s)
+        elif isinstance(s, Symbol) or type(s) is int:
+            tags[s] = len(stmts)  # a tag: GO continues with the statement after it
+        cell = cell.cdr
+    code = tuple(compile_form(interp, s, nesting) for s in stmts)
+    interp.form_cache[key] = (form, epoch, code, tags)
+    return code, tags
+
+
+def _run_statements(interp, stmts: tuple, tags: dict) -> None:
+    """Run the (compiled) statements once from the top, following GOs to this body's tags.
+
+    The tags are GO's targets only while the statements run (`interp.go_tags`):
+    a GO from a PROG's variable values or a DO's step forms is an error, not a
+    jump out of the loop that would leave the signal uncaught.
+    """
+    i = 0
+    n = len(stmts)
+    active = interp.go_tags
+    active.append(tags)
+    try:
+        while True:
+            try:
+                while i < n:
+                    s = stmts[i]
+                    i += 1
+                    s()
+                return
+            except GoSignal as go:
+                j = tags.get(go.tag)
+                if j is None:
+                    raise
+                i = j
+    finally:
+        active.pop()
+
+
+def _settable(v: Any) -> bool:
+    """True for what PROG accepts as a variable: a symbol other than T."""
+    return isinstance(v, Symbol) and v != "T"
+
+
+_SPECIALS = {
+    "QUOTE": _quote,
+    "PROGN": _progn,
+    "SETQ": _setq,
+    "COND": _cond,
+    "AND": _and,
+    "OR": _or,
+    "IF": _if,
+    "WHEN": _when,
+    "UNLESS": _unless,
+    "PROG": _prog,
+}
