@@ -46,6 +46,8 @@ _VAR, _QUOTED, _CONST, _FORM = "v", "q", "k", "c"
 
 def compile_form(interp: Any, x: Any, nesting: int = 0) -> Callable[[], Any]:
     """A closure evaluating `x` as interp.eval(x) would."""
+    if not interp.compiling:
+        return partial(interp.eval, x)
     t = type(x)
     if t is Symbol:
         return _variable(interp, x)

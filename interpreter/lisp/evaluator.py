@@ -91,6 +91,7 @@ class Interpreter:
         # compiled code read; an id reused by a new cell only costs a needless recompile).
         self.code_epoch = 0
         self.code_cells: set = set()
+        self.compiling = True  # False: every form is walked by eval each time (what compiled code must equal)
         self.gensym_prefix = "G"
         self.out = out  # None means "sys.stdout at the time of writing", so capture works
         self.depth = 0
