@@ -110,6 +110,7 @@ class Frames:
         self.counter = 0
         self.table: Dict[str, Frame] = {}
         self.trial: Optional[Trial] = None   # the innermost open fork, if any
+        self.types: Dict[str, Symbol] = {}   # CGEN's prefix -> the frames' TYPE symbol, made once
 
     def cgen(self, prefix: Any, parent: Optional[Frame] = None, **props: Any) -> Frame:
         """Make a frame named prefix+N from the shared counter (MG1, EX2, PCS3, ...), or from a trial's copy."""
@@ -122,8 +123,11 @@ class Frames:
         else:
             trial.counter += 1
             n = trial.counter
-        name = Symbol(f"{str(prefix).upper()}{n}")
-        frame = Frame(name, Symbol(str(prefix).upper()))
+        ftype = self.types.get(prefix)
+        if ftype is None:
+            ftype = self.types[prefix] = Symbol(str(prefix).upper())
+        name = Symbol(f"{ftype}{n}")
+        frame = Frame(name, ftype)
         for k, v in props.items():
             frame.props[Symbol(k.upper())] = v
         if parent is not None:

@@ -44,7 +44,6 @@ class MatchEnv:
         self.preds = preds if preds is not None else {}
         self._apply = apply
         self.memo = memo                     # a RestrictionMemo: Lisp predicates' kept answers
-        self.names: Dict[str, Symbol] = {}   # ?X / =?X -> X, so matching makes no new Symbols
         # Descents into sublists, paid to the interpreter's step limit DESCENTS at a time: a
         # pattern that shares its parts is walked as a tree, and would otherwise be unbounded.
         self.charge = charge
@@ -72,7 +71,7 @@ class MatchEnv:
         return self._apply(pred, [value]) is not None
 
 
-NO_ENV = MatchEnv()   # read-only uses only (instantiate, two-way): it never caches names
+NO_ENV = MatchEnv()   # no dynamic values, no predicates of its own
 
 
 def var_name(x: Any) -> Optional[Symbol]:
@@ -236,20 +235,44 @@ def _m(p: Any, d: Any, b: dict, env: MatchEnv) -> bool:
         return p is d or (type(p) is type(d) and p == d)
 
 
+# ?X -> (X, False), =?X -> (X, True), a lone ? -> False: a memo of a pure function, so
+# that matching makes no new Symbols and slices no names.
+_VARS: Dict[str, Any] = {}
+
+
+def _var_key(v: Symbol) -> Any:
+    """What _var needs of variable symbol v: (its bare name, whether it reads the environment), False for ?."""
+    key = _VARS.get(v)
+    if key is None:
+        if v == "?":
+            key = False
+        elif v[:1] == "?":
+            key = (Symbol(v[1:]), False)
+        else:
+            key = (Symbol(v[2:]), True)
+        _VARS[v] = key
+    return key
+
+
 def _var(v: Symbol, d: Any, b: dict, env: MatchEnv) -> bool:
     """Match variable symbol v (?X, =?X or a lone ?) against datum d."""
-    name = env.names.get(v)
-    if name is None:
-        if v == "?":
-            return True
-        name = env.names[v] = Symbol(v[1:] if v[:1] == "?" else v[2:])
+    key = _VARS.get(v) or _var_key(v)   # the memo's probe inline: most names are in it
+    if key is False:
+        return True
+    name = key[0]
     old = b.get(name, UNBOUND)
-    if old is UNBOUND or type(old) is Link:      # a Link (from two-way matching) is unbound
-        if v[:1] == "=" and old is UNBOUND:
+    if old is UNBOUND:
+        if key[1]:
             old = env.lookup(name)
-        if old is UNBOUND or type(old) is Link:
-            b[name] = d
-            return True
+            if old is UNBOUND or type(old) is Link:
+                b[name] = d
+                return True
+            return old is d or equal(old, d)
+        b[name] = d
+        return True
+    if type(old) is Link:                     # a Link (from two-way matching) is unbound
+        b[name] = d
+        return True
     return old is d or equal(old, d)
 
 
@@ -418,21 +441,23 @@ PATTERN_CELLS = 10_000  # check_pattern looks for a loop only in patterns larger
 
 def check_pattern(x: Any) -> None:
     """Raise LispRuntimeError (with pos) for a malformed !R anywhere inside `x`, or a circular `x`."""
-    stack = [x]
+    if type(x) is not Cons:
+        return
+    stack = [x]   # lists only: an atom needs no check
     cells = 0
     while stack:
         y = stack.pop()
-        if type(y) is Cons:
-            if type(y.car) is Symbol and y.car == BANG_R:
-                restriction(y)
-                continue
-            while type(y) is Cons:
+        if type(y.car) is Symbol and y.car == BANG_R:
+            restriction(y)
+            continue
+        while type(y) is Cons:
+            if type(y.car) is Cons:
                 stack.append(y.car)
-                y = y.cdr
-                cells += 1
-                # Counting, not a set of cells seen: this runs after every failed search.
-                if cells == PATTERN_CELLS:
-                    return _check_large_pattern(x)
+            y = y.cdr
+            cells += 1
+            # Counting, not a set of cells seen: this runs after every failed search.
+            if cells == PATTERN_CELLS:
+                return _check_large_pattern(x)
 
 
 def _check_large_pattern(x: Any) -> None:

@@ -213,7 +213,8 @@ class Interpreter:
 
     def setq(self, name: Any, value: Any) -> Any:
         """Set the current binding of `name` (the global value if it is not bound)."""
-        name = _var_name(name)
+        if name is None or name[:1] in "?=":  # _var_name's cases; a plain name reads itself
+            name = _var_name(name)
         if name == "NIL" or name == "T":
             raise _runtime_error(f"cannot set {name}")
         self.values[name] = value
@@ -237,7 +238,8 @@ class Interpreter:
         values = self.values
         saved = []
         for name, value in pairs:
-            name = _var_name(name)
+            if name is None or name[:1] in "?=":  # _var_name's cases; a plain name reads itself
+                name = _var_name(name)
             saved.append((name, values.get(name, UNBOUND)))
             values[name] = value
         return saved
