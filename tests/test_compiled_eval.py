@@ -86,6 +86,16 @@ def test_random_bodies_compiled_and_walked_agree(bodies):
     "(DEFUN F () (SETQ T 1)) (F)",
     "(DEFUN F () (COND (X . 1) 2)) (F)",
     "(DEFUN F () (IF X)) (F)",
+    # RETURN in tail position (handed up without an exception) and elsewhere (raised)
+    "(DEFUN F (A) (PROG () (COND ((NULL A) (RETURN 'EMPTY)) (T (AND A (RETURN (CAR A))))) 'NOT-HERE)) (LIST (F NIL) (F X))",
+    "(DEFUN F () (PROG (Y) (SETQ Y (RETURN 1)) (RETURN 2))) (F)",
+    "(DEFUN F () (PROG () (OR NIL (IF NIL 1 (WHEN T (PROGN (RETURN 'W))))))) (F)",
+    "(DEFUN F () (PROG () (PROG () (RETURN 'INNER)) (RETURN 'OUTER))) (F)",
+    "(DEFUN F () (PROG () (ERRSET (RETURN 'IN-ERRSET)) (RETURN 'AFTER))) (F)",
+    "(DEFUN F () (DO ((I 0 (ADD1 I))) ((> I 5) 'END) (COND ((= I 3) (RETURN I))))) (F)",
+    "(DEFUN F () (PROG () (RETURN 1 2))) (F)",
+    "(DEFUN F () (RETURN 1)) (F)",
+    "(DEFUN F () (PROG () (RETURN))) (F)",
     # the limits
     "(DEFUN F (N) (F (ADD1 N))) (F 0)",
     "(DEFUN F () (PROG () A 1 B (GO A))) (F)",
@@ -99,6 +109,8 @@ def test_compiled_and_walked_agree(text):
 @pytest.mark.parametrize("text", [
     # a function redefined while code that calls it is compiled
     "(DEFUN G () 1) (DEFUN F () (G)) (F) (DEFUN G () 2) (F)",
+    # RETURN redefined while a PROG that returns by it is compiled
+    "(DEFUN F () (PROG () (RETURN 1) 2)) (SETQ A (F)) (DEFUN RETURN (V) (LIST 'MINE V)) (LIST A (F))",
     # a function defined under the name of a special form that compiled code uses
     "(DEFUN F () (WHEN T 1)) (F) (DEFUN WHEN (A B) (LIST 'MINE A B)) (F)",
     # a macro replacing a function that compiled code calls

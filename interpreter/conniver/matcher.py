@@ -48,12 +48,9 @@ class MatchEnv:
         # pattern that shares its parts is walked as a tree, and would otherwise be unbounded.
         self.charge = charge
         self.descents = 0
-
-    def lookup(self, name: Symbol) -> Any:
-        """The dynamic value of `name`, or UNBOUND."""
-        if self._lookup is None:
-            return UNBOUND
-        return self._lookup(name)
+        # lookup(name): the dynamic value of `name`, or UNBOUND (the caller's function itself:
+        # one call less on the matcher's path).
+        self.lookup: Callable[[Symbol], Any] = lookup if lookup is not None else _no_value
 
     def test(self, pred: Any, value: Any) -> bool:
         """True when predicate `pred` (a name or callable) holds of `value` (non-NIL result)."""
@@ -69,6 +66,11 @@ class MatchEnv:
         if self.memo is not None and type(pred) is Symbol:
             return self.memo.test(pred, value)
         return self._apply(pred, [value]) is not None
+
+
+def _no_value(name: Symbol) -> Any:
+    """The dynamic value of a name where there are none: UNBOUND."""
+    return UNBOUND
 
 
 NO_ENV = MatchEnv()   # no dynamic values, no predicates of its own

@@ -17,7 +17,7 @@ macro, a malformed special form, a dotted call) are left to `eval` whole.
 """
 
 from functools import partial
-from typing import Any, Callable, Dict, List, Tuple
+from typing import Any, Callable, Dict, List, Optional, Tuple
 
 from interpreter.lisp.data import Cons, Symbol, T
 from interpreter.lisp.errors import HairryError
@@ -44,8 +44,21 @@ MAX_ARGS = 8
 _VAR, _QUOTED, _CONST, _FORM = "v", "q", "k", "c"
 
 
-def compile_form(interp: Any, x: Any, nesting: int = 0) -> Callable[[], Any]:
-    """A closure evaluating `x` as interp.eval(x) would."""
+class Returned:
+    """What a RETURN in tail position of a PROG's statement gives the PROG instead of raising ReturnSignal."""
+
+    __slots__ = ("value",)
+
+    def __init__(self, value: Any) -> None:
+        self.value = value
+
+
+def compile_form(interp: Any, x: Any, nesting: int = 0, tail: bool = False) -> Callable[[], Any]:
+    """A closure evaluating `x` as interp.eval(x) would.
+
+    With `tail`, x is a statement of a PROG or DO, or the last form of one that gives its
+    value: a RETURN there may give a Returned for the PROG to take (see _run_statements).
+    """
     if not interp.compiling:
         return partial(interp.eval, x)
     t = type(x)
@@ -60,21 +73,22 @@ def compile_form(interp: Any, x: Any, nesting: int = 0) -> Callable[[], Any]:
             if parts is not None:
                 maker = _SPECIALS.get(head) if head in interp.specials else None
                 if maker is not None:
-                    made = maker(interp, x, parts, nesting + 1)
+                    made = maker(interp, x, parts, nesting + 1, tail)
                     if made is not None:
                         return made
                 elif head not in interp.specials:
-                    made = _call(interp, x, head, parts, nesting + 1)
+                    made = _call(interp, x, head, parts, nesting + 1, tail)
                     if made is not None:
                         return made
     return partial(interp.eval, x)
 
 
-def compile_body(interp: Any, forms: Any, nesting: int = 0, charged: bool = False) -> tuple:
-    """Closures for a sequence of forms; with `charged`, an atom costs a step as in eval_body."""
+def compile_body(interp: Any, forms: Any, nesting: int = 0, charged: bool = False, tail: bool = False) -> tuple:
+    """Closures for a sequence of forms; with `charged`, an atom costs a step as in eval_body; `tail`: the last is in tail position."""
     code = []
-    for form in forms:
-        c = compile_form(interp, form, nesting)
+    forms = list(forms)
+    for i, form in enumerate(forms):
+        c = compile_form(interp, form, nesting, tail and i == len(forms) - 1)
         if charged and type(form) is not Cons:
             c = partial(_charged, interp, c)
         code.append(c)
@@ -199,7 +213,7 @@ def _make(key: Tuple, params: List[str], body: str, setup: str = "", prelude: st
                               prelude=_indent(prelude, 8) if prelude else "", body=_indent(body, 12))
         scope = {"HairryError": HairryError, "_locate": _locate, "Builtin": Builtin, "Lambda": Lambda,
                  "UNBOUND": UNBOUND, "T": T, "_runtime_error": _runtime_error, "arity_message": arity_message,
-                 "ReturnSignal": ReturnSignal, "GoSignal": GoSignal}
+                 "ReturnSignal": ReturnSignal, "GoSignal": GoSignal, "Returned": Returned}
         exec(compile(src, f"<compiled {' '.join(key)}>", "exec"), scope)
         made = _MAKERS[key] = scope["make"]
     return made
@@ -207,7 +221,7 @@ def _make(key: Tuple, params: List[str], body: str, setup: str = "", prelude: st
 
 # ---------------------------------------------------------------- calls
 
-def _call(interp: Any, x: Cons, head: Symbol, parts: list, nesting: int):
+def _call(interp: Any, x: Cons, head: Symbol, parts: list, nesting: int, tail: bool = False):
     """A call of the function `head` (looked up at each call), or None if it is not of a compiled shape."""
     if len(parts) > MAX_ARGS:
         return None
@@ -228,13 +242,20 @@ def _call(interp: Any, x: Cons, head: Symbol, parts: list, nesting: int):
         else:
             kinds.append(_CONST)
             values.append(a)
-    make = _make(("call",) + tuple(kinds), ["head"] + [f"a{i}" for i in range(len(kinds))], *_call_code(kinds))
-    return make(interp, x, interp.code_epoch, interp.eval, head, *values)
+    # RETURN in tail position, while it is the builtin RETURN inside a PROG, hands its value up
+    # as a Returned: what raising ReturnSignal would do, without the exception.
+    ret = interp.functions.get(head) if tail and head == "RETURN" and len(parts) <= 1 else None
+    if type(ret) is not Builtin:
+        ret = None
+    key = ("call",) + tuple(kinds) + (("return",) if ret is not None else ())
+    make = _make(key, ["head", "ret"] + [f"a{i}" for i in range(len(kinds))], *_call_code(kinds, ret is not None))
+    return make(interp, x, interp.code_epoch, interp.eval, head, ret, *values)
 
 
-def _call_code(kinds: list) -> Tuple[str, str, str]:
-    """The body, setup and prelude of a call node whose arguments are of these kinds."""
+def _call_code(kinds: list, returns: bool = False) -> Tuple[str, str, str]:
+    """The body, setup and prelude of a call node whose arguments are of these kinds (a tail RETURN's with `returns`)."""
     lines = []
+    n = len(kinds)
     for i, k in enumerate(kinds):
         if k == _VAR:
             # Atoms inline, as eval reads them: a variable's value, or eval's unbound error.
@@ -245,8 +266,9 @@ def _call_code(kinds: list) -> Tuple[str, str, str]:
             lines.append(f"v{i} = a{i}()")
         else:
             lines.append(f"v{i} = a{i}")
-    n = len(kinds)
     args = ", ".join(f"v{i}" for i in range(n))
+    if returns:
+        lines.append(f"if fn is ret and interp.prog_tags:\n    return Returned({'v0' if n else 'None'})")
     body = "\n".join(lines) + f"""
 if tf is Builtin:
     if {n} < fn.min or (fn.max is not None and {n} > fn.max):
@@ -270,20 +292,20 @@ def _special(kind: str, interp: Any, x: Cons, body: str, **values: Any):
     return make(interp, x, interp.code_epoch, interp.eval, *(values[n] for n in names))
 
 
-def _quote(interp, x, parts, nesting):
+def _quote(interp, x, parts, nesting, tail):
     """(QUOTE datum): the datum."""
     if len(parts) != 1:
         return None
     return _special("QUOTE", interp, x, "return datum", datum=parts[0])
 
 
-def _progn(interp, x, parts, nesting):
+def _progn(interp, x, parts, nesting, tail):
     """(PROGN form ...): the forms as a body."""
     return _special("PROGN", interp, x, "return run_body(code)", run_body=run_body,
-                    code=compile_body(interp, parts, nesting, charged=True))
+                    code=compile_body(interp, parts, nesting, charged=True, tail=tail))
 
 
-def _setq(interp, x, parts, nesting):
+def _setq(interp, x, parts, nesting, tail):
     """(SETQ var value ...) with every variable a settable symbol."""
     if len(parts) % 2:
         return None
@@ -300,7 +322,7 @@ def _setq(interp, x, parts, nesting):
     return _special("SETQ", interp, x, body, pairs=tuple(pairs), values=interp.values)
 
 
-def _cond(interp, x, parts, nesting):
+def _cond(interp, x, parts, nesting, tail):
     """(COND (test form ...) ...) with every clause a list."""
     clauses = []
     for clause in parts:
@@ -308,7 +330,7 @@ def _cond(interp, x, parts, nesting):
             return None
         body = _body_parts(interp, clause)
         clauses.append((compile_form(interp, clause.car, nesting), clause.cdr is None,
-                        compile_body(interp, body, nesting, charged=True)))
+                        compile_body(interp, body, nesting, charged=True, tail=tail)))
     body = """for test, bare, code in clauses:
     v = test()
     if v is not None:
@@ -332,29 +354,29 @@ def _body_parts(interp: Any, clause: Cons) -> list:
     return out
 
 
-def _and(interp, x, parts, nesting):
+def _and(interp, x, parts, nesting, tail):
     """(AND form ...)."""
     body = "result = T\nfor c in code:\n    result = c()\n    if result is None:\n        return None\nreturn result"
-    return _special("AND", interp, x, body, code=compile_body(interp, parts, nesting))
+    return _special("AND", interp, x, body, code=compile_body(interp, parts, nesting, tail=tail))
 
 
-def _or(interp, x, parts, nesting):
+def _or(interp, x, parts, nesting, tail):
     """(OR form ...)."""
     body = "for c in code:\n    result = c()\n    if result is not None:\n        return result\nreturn None"
-    return _special("OR", interp, x, body, code=compile_body(interp, parts, nesting))
+    return _special("OR", interp, x, body, code=compile_body(interp, parts, nesting, tail=tail))
 
 
-def _if(interp, x, parts, nesting):
+def _if(interp, x, parts, nesting, tail):
     """(IF test then else ...)."""
     if len(parts) < 2:
         return None
     body = "if test() is not None:\n    return then()\nreturn run_body(code)"
     return _special("IF", interp, x, body, test=compile_form(interp, parts[0], nesting),
-                    then=compile_form(interp, parts[1], nesting), run_body=run_body,
-                    code=compile_body(interp, parts[2:], nesting, charged=True))
+                    then=compile_form(interp, parts[1], nesting, tail), run_body=run_body,
+                    code=compile_body(interp, parts[2:], nesting, charged=True, tail=tail))
 
 
-def _when(interp, x, parts, nesting, unless=False):
+def _when(interp, x, parts, nesting, tail, unless=False):
     """(WHEN test form ...), and UNLESS with `unless`."""
     if not parts:
         return None
@@ -362,15 +384,15 @@ def _when(interp, x, parts, nesting, unless=False):
     body = f"if test() {test}:\n    return run_body(code)\nreturn None"
     return _special("UNLESS" if unless else "WHEN", interp, x, body,
                     test=compile_form(interp, parts[0], nesting), run_body=run_body,
-                    code=compile_body(interp, parts[1:], nesting, charged=True))
+                    code=compile_body(interp, parts[1:], nesting, charged=True, tail=tail))
 
 
-def _unless(interp, x, parts, nesting):
+def _unless(interp, x, parts, nesting, tail):
     """(UNLESS test form ...)."""
-    return _when(interp, x, parts, nesting, unless=True)
+    return _when(interp, x, parts, nesting, tail, unless=True)
 
 
-def _prog(interp, x, parts, nesting):
+def _prog(interp, x, parts, nesting, tail):
     """(PROG (var ...) statement-or-tag ...) with every variable a symbol or (symbol init)."""
     if not parts:
         return None
@@ -397,8 +419,8 @@ def _prog(interp, x, parts, nesting):
 saved = []
 try:
     saved = interp.bind([(v, None if c is None else c()) for v, c in specs])
-    run_statements(interp, stmts, tags)
-    return None
+    r = run_statements(interp, stmts, tags)
+    return None if r is None else r.value
 except ReturnSignal as r:
     return r.value
 finally:
@@ -430,13 +452,16 @@ def _prog_body(interp, body: Any, form: Any, nesting: int = 0):
         elif isinstance(s, Symbol) or type(s) is int:
             tags[s] = len(stmts)  # a tag: GO continues with the statement after it
         cell = cell.cdr
-    code = tuple(compile_form(interp, s, nesting) for s in stmts)
+    code = tuple(compile_form(interp, s, nesting, True) for s in stmts)
     interp.form_cache[key] = (form, epoch, code, tags)
     return code, tags
 
 
-def _run_statements(interp, stmts: tuple, tags: dict) -> None:
+def _run_statements(interp, stmts: tuple, tags: dict) -> Optional[Returned]:
     """Run the (compiled) statements once from the top, following GOs to this body's tags.
+
+    A statement's value is dropped, but a Returned (a RETURN in tail position) ends the
+    run and is given back: the caller leaves its PROG or DO with its value.
 
     The tags are GO's targets only while the statements run (`interp.go_tags`):
     a GO from a PROG's variable values or a DO's step forms is an error, not a
@@ -452,8 +477,10 @@ def _run_statements(interp, stmts: tuple, tags: dict) -> None:
                 while i < n:
                     s = stmts[i]
                     i += 1
-                    s()
-                return
+                    r = s()
+                    if type(r) is Returned:
+                        return r
+                return None
             except GoSignal as go:
                 j = tags.get(go.tag)
                 if j is None:

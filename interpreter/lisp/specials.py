@@ -245,8 +245,8 @@ def prog_form(interp, form):
                 pairs.append((_require_symbol(v, "a PROG variable", form), None))
             cell = cell.cdr
         saved = interp.bind(pairs)
-        _run_statements(interp, stmts, tags)
-        return None
+        r = _run_statements(interp, stmts, tags)
+        return None if r is None else r.value
     except ReturnSignal as r:
         return r.value
     finally:
@@ -307,14 +307,16 @@ def do_form(interp, form):
         saved = interp.bind(zip(vars_, values))
         if end_clause is None:
             # MACLISP: with NIL for the end clause the body runs once.
-            _run_statements(interp, stmts, tags)
-            return None
+            r = _run_statements(interp, stmts, tags)
+            return None if r is None else r.value
         if type(end_clause) is not Cons:
             raise _runtime_error(f"bad DO end clause {show(end_clause)}", form)
         test, results = end_clause.car, end_clause.cdr
         while interp.eval(test) is None:
             interp.charge(1)  # a round is a step even when nothing in it is a list: (DO () (NIL))
-            _run_statements(interp, stmts, tags)
+            r = _run_statements(interp, stmts, tags)
+            if r is not None:
+                return r.value
             new = [interp.eval(step) for _, step in steps]
             for (var, _), value in zip(steps, new):
                 interp.values[var] = value
@@ -341,7 +343,9 @@ def _old_do(interp, form):
         saved = interp.bind([(var, interp.eval(init))])
         while interp.eval(test) is None:
             interp.charge(1)
-            _run_statements(interp, stmts, tags)
+            r = _run_statements(interp, stmts, tags)
+            if r is not None:
+                return r.value
             interp.values[var] = interp.eval(step)
         return None
     except ReturnSignal as r:
