@@ -65,7 +65,16 @@ class Cons:
         return equal(self, other)
 
     def __hash__(self) -> int:
-        return _cons_hash(self, [HASH_CELLS], 0)
+        # A list of atoms (most hashed lists: facts, conditions) directly; _cons_hash's value.
+        items = []
+        cell = self
+        while type(cell) is Cons:
+            x = cell.car
+            if type(x) is Cons or len(items) == HASH_CELLS:
+                return _cons_hash(self, [HASH_CELLS], 0)
+            items.append(x)
+            cell = cell.cdr
+        return hash(tuple(items))
 
 
 # A cons's hash reads at most this many cells, this many levels deep: a circular or huge
