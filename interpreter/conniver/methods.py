@@ -98,6 +98,7 @@ class MethodTable:
         self.by_name: Dict[str, Method] = {}
         # kind -> class -> pred key (or NOKEY for a variable predicate) -> [Method]
         self.index: Dict[str, Dict[Any, Dict[Any, List[Method]]]] = {k: {} for k in KINDS}
+        self.found: Dict[tuple, tuple] = {}  # candidates' answers, until a method is filed or unfiled
 
     def file(self, form: Cons, cls: Any) -> Method:
         """File the method `form` under class `cls`; a method of the same name is replaced."""
@@ -111,6 +112,7 @@ class MethodTable:
         if old is not None:
             self.unfile(old)
         self.by_name[m.name] = m
+        self.found.clear()
         self.index[m.kind].setdefault(cls, {}).setdefault(m.pred_key, []).append(m)
         return m
 
@@ -121,6 +123,7 @@ class MethodTable:
     def unfile(self, m: Method) -> None:
         """Remove method `m`."""
         self.by_name.pop(m.name, None)
+        self.found.clear()
         bucket = self.index[m.kind].get(m.cls, {}).get(m.pred_key, [])
         if m in bucket:
             bucket.remove(m)
@@ -135,8 +138,16 @@ class MethodTable:
                 out.extend(bucket)
         return out
 
-    def candidates(self, kind: str, cls: Any, pred_key: Any) -> List[Method]:
+    def candidates(self, kind: str, cls: Any, pred_key: Any) -> tuple:
         """Methods of `kind` (in class `cls`, or every class if None) that could match `pred_key`."""
+        key = (kind, cls, pred_key)
+        hit = self.found.get(key)
+        if hit is None:
+            hit = self.found[key] = tuple(self._candidates(kind, cls, pred_key))
+        return hit
+
+    def _candidates(self, kind: str, cls: Any, pred_key: Any) -> List[Method]:
+        """candidates, found in the index."""
         classes = self.index[kind].values() if cls is None else [self.index[kind].get(cls, {})]
         out: List[Method] = []
         for table in classes:
