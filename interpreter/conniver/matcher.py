@@ -39,11 +39,8 @@ class MatchEnv:
     def __init__(self, lookup: Optional[Callable[[Symbol], Any]] = None,
                  preds: Optional[Dict[str, Callable[[Any], Any]]] = None,
                  apply: Optional[Callable[[Any, list], Any]] = None, memo: Any = None,
-                 charge: Optional[Callable[[int], None]] = None, values: Optional[dict] = None) -> None:
+                 charge: Optional[Callable[[int], None]] = None) -> None:
         self._lookup = lookup
-        # The evaluator's table of values when lookup only reads it: the matcher's hot paths
-        # probe it themselves (a call less per variable).
-        self.values = values
         self.preds = preds if preds is not None else {}
         self._apply = apply
         self.memo = memo                     # a RestrictionMemo: Lisp predicates' kept answers
@@ -193,9 +190,7 @@ def interp_env(interp: Any, memo: Any = None) -> MatchEnv:
                 return interp.lookup(name)
             except HairryError:
                 return UNBOUND
-    values = interp.values if type(getattr(interp, "values", None)) is dict else None
-    return MatchEnv(lookup=lookup, apply=interp.apply, memo=memo, charge=getattr(interp, "charge", None),
-                    values=values)
+    return MatchEnv(lookup=lookup, apply=interp.apply, memo=memo, charge=getattr(interp, "charge", None))
 
 
 def _m(p: Any, d: Any, b: dict, env: MatchEnv) -> bool:
@@ -270,8 +265,7 @@ def _var(v: Symbol, d: Any, b: dict, env: MatchEnv) -> bool:
     old = b.get(name, UNBOUND)
     if old is UNBOUND:
         if key[1]:
-            vals = env.values
-            old = env.lookup(name) if vals is None else vals.get(name, UNBOUND)
+            old = env.lookup(name)
             if old is UNBOUND or type(old) is Link:
                 b[name] = d
                 return True
@@ -330,13 +324,9 @@ def _inst_var(p: Symbol, b: dict, env: MatchEnv) -> Any:
     # var_value inline: instantiate is the planner's hot path (a call here costs ~1% of a run).
     v = b.get(name, UNBOUND)
     if v is UNBOUND:
-        vals = env.values
-        if vals is not None:
-            v = vals.get(name, UNBOUND)
-        elif env._lookup is None:
+        if env._lookup is None:
             return p
-        else:
-            v = env._lookup(name)
+        v = env._lookup(name)
     return p if v is UNBOUND or type(v) is Link else v
 
 
