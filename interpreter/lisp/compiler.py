@@ -17,6 +17,7 @@ macro, a malformed special form, a dotted call) are left to `eval` whole.
 """
 
 from functools import partial
+from itertools import product
 from typing import Any, Callable, Dict, List, Optional, Tuple
 
 from interpreter.lisp.data import Cons, Symbol, T
@@ -40,6 +41,9 @@ MAX_NESTING = 64
 MAX_PARTS = 1000
 # Most arguments of a call compiled; calls with more are left to `eval`.
 MAX_ARGS = 8
+# Calls of up to this many arguments have code of their own for each kind of argument;
+# longer ones read their arguments by a loop.
+SHAPED_ARGS = 2
 
 _VAR, _QUOTED, _CONST, _FORM = "v", "q", "k", "c"
 
@@ -200,23 +204,20 @@ def _indent(text: str, n: int) -> str:
     return "\n".join(" " * n + line if line else line for line in text.strip("\n").split("\n"))
 
 
-# The `make` function of each node kind and shape, generated once: a memo of a pure
-# function of the key (the same code for every interpreter).
-_MAKERS: Dict[Tuple, Callable] = {}
-
-
-def _make(key: Tuple, params: List[str], body: str, setup: str = "", prelude: str = "") -> Callable:
-    """The `make(interp, x, stamp, ev, *params)` of a node kind and shape, generated once."""
-    made = _MAKERS.get(key)
-    if made is None:
+def _generate(shapes: Dict[Tuple, Tuple]) -> Dict[Tuple, Callable]:
+    """The `make(interp, x, stamp, ev, *params)` of each node shape: key -> (params, body, setup, prelude)."""
+    sources = []
+    for i, (params, body, setup, prelude) in enumerate(shapes.values()):
         src = _WRAPPER.format(params=", ".join(params), setup=_indent(setup or "pass", 4),
                               prelude=_indent(prelude, 8) if prelude else "", body=_indent(body, 12))
-        scope = {"HairryError": HairryError, "_locate": _locate, "Builtin": Builtin, "Lambda": Lambda,
-                 "UNBOUND": UNBOUND, "T": T, "_runtime_error": _runtime_error, "arity_message": arity_message,
-                 "ReturnSignal": ReturnSignal, "GoSignal": GoSignal, "Returned": Returned}
-        exec(compile(src, f"<compiled {' '.join(key)}>", "exec"), scope)
-        made = _MAKERS[key] = scope["make"]
-    return made
+        sources.append(src.replace("def make(", f"def make_{i}(", 1))
+    scope = {"HairryError": HairryError, "_locate": _locate, "Builtin": Builtin, "Lambda": Lambda,
+             "UNBOUND": UNBOUND, "T": T, "_runtime_error": _runtime_error, "arity_message": arity_message,
+             "ReturnSignal": ReturnSignal, "GoSignal": GoSignal, "Returned": Returned}
+    # One compile for all: compiling is most of the cost, and it is paid at import, not
+    # in the first evaluation that needs a shape.
+    exec(compile("".join(sources), "<compiled forms>", "exec"), scope)
+    return {key: scope[f"make_{i}"] for i, key in enumerate(shapes)}
 
 
 # ---------------------------------------------------------------- calls
@@ -247,13 +248,44 @@ def _call(interp: Any, x: Cons, head: Symbol, parts: list, nesting: int, tail: b
     ret = interp.functions.get(head) if tail and head == "RETURN" and len(parts) <= 1 else None
     if type(ret) is not Builtin:
         ret = None
-    key = ("call",) + tuple(kinds) + (("return",) if ret is not None else ())
-    make = _make(key, ["head", "ret"] + [f"a{i}" for i in range(len(kinds))], *_call_code(kinds, ret is not None))
-    return make(interp, x, interp.code_epoch, interp.eval, head, ret, *values)
+    make = _MAKERS.get(("call",) + tuple(kinds) + (("return",) if ret is not None else ()))
+    if make is not None:
+        return make(interp, x, interp.code_epoch, interp.eval, head, ret, *values)
+    # A longer call: its arguments read by a loop over their kinds.
+    return _MAKERS[("call", "any")](interp, x, interp.code_epoch, interp.eval, head, ret,
+                                    tuple(zip(kinds, values)))
 
 
-def _call_code(kinds: list, returns: bool = False) -> Tuple[str, str, str]:
-    """The body, setup and prelude of a call node whose arguments are of these kinds (a tail RETURN's with `returns`)."""
+def _call_code(kinds: Optional[list], returns: bool = False) -> Tuple[str, str, str]:
+    """The body, setup and prelude of a call node whose arguments are of these kinds (a tail RETURN's with `returns`).
+
+    kinds None: the node that reads its arguments' (kind, value) pairs, `spec`, by a loop.
+    """
+    setup = "functions = interp.functions\nvalues = interp.values\nodd = interp._eval_odd_symbol\n" \
+            "call_lambda = interp.call_lambda"
+    # A macro, a FEXPR, a function given by a value or no function at all: eval's own path.
+    prelude = "fn = functions.get(head)\ntf = type(fn)\n" \
+              "if tf is not Builtin and (tf is not Lambda or fn.kind != \"EXPR\"):\n    return ev(x)"
+    if kinds is None:
+        return f"""
+args = []
+for k, a in spec:
+    if k == "{_VAR}":
+        v = values.get(a, UNBOUND)
+        args.append(odd(a) if v is UNBOUND else v)
+    elif k == "{_FORM}":
+        args.append(a())
+    elif k == "{_QUOTED}":
+        interp.steps += 1
+        args.append(a)
+    else:
+        args.append(a)
+n = len(args)
+if tf is Builtin:
+    if n < fn.min or (fn.max is not None and n > fn.max):
+        raise _runtime_error(arity_message(fn.name, fn.min, fn.max, n), x)
+    return fn.fn(interp, *args)
+return call_lambda(fn, args)""", setup, prelude
     lines = []
     n = len(kinds)
     for i, k in enumerate(kinds):
@@ -275,33 +307,26 @@ if tf is Builtin:
         raise _runtime_error(arity_message(fn.name, fn.min, fn.max, {n}), x)
     return fn.fn(interp, {args})
 return call_lambda(fn, [{args}])"""
-    setup = "functions = interp.functions\nvalues = interp.values\nodd = interp._eval_odd_symbol\n" \
-            "call_lambda = interp.call_lambda"
-    # A macro, a FEXPR, a function given by a value or no function at all: eval's own path.
-    prelude = "fn = functions.get(head)\ntf = type(fn)\n" \
-              "if tf is not Builtin and (tf is not Lambda or fn.kind != \"EXPR\"):\n    return ev(x)"
     return body, setup, prelude
 
 
 # ---------------------------------------------------------------- special forms
 
-def _special(kind: str, interp: Any, x: Cons, body: str, **values: Any):
-    """A node of special form `kind` whose work is `body`, with `values` bound in its closure."""
-    names = sorted(values)
-    make = _make((kind,), names, body)
-    return make(interp, x, interp.code_epoch, interp.eval, *(values[n] for n in names))
+def _special(kind: str, interp: Any, x: Cons, **values: Any):
+    """A node of special form `kind` (its body in _SPECIAL_BODIES), with `values` bound in its closure."""
+    return _MAKERS[(kind,)](interp, x, interp.code_epoch, interp.eval, *(values[n] for n in sorted(values)))
 
 
 def _quote(interp, x, parts, nesting, tail):
     """(QUOTE datum): the datum."""
     if len(parts) != 1:
         return None
-    return _special("QUOTE", interp, x, "return datum", datum=parts[0])
+    return _special("QUOTE", interp, x, datum=parts[0])
 
 
 def _progn(interp, x, parts, nesting, tail):
     """(PROGN form ...): the forms as a body."""
-    return _special("PROGN", interp, x, "return run_body(code)", run_body=run_body,
+    return _special("PROGN", interp, x, run_body=run_body,
                     code=compile_body(interp, parts, nesting, charged=True, tail=tail))
 
 
@@ -318,8 +343,7 @@ def _setq(interp, x, parts, nesting, tail):
         if name == "NIL" or name == "T":
             return None
         pairs.append((name, compile_form(interp, parts[i + 1], nesting)))
-    body = "result = None\nfor name, c in pairs:\n    result = c()\n    values[name] = result\nreturn result"
-    return _special("SETQ", interp, x, body, pairs=tuple(pairs), values=interp.values)
+    return _special("SETQ", interp, x, pairs=tuple(pairs), values=interp.values)
 
 
 def _cond(interp, x, parts, nesting, tail):
@@ -331,14 +355,7 @@ def _cond(interp, x, parts, nesting, tail):
         body = _body_parts(interp, clause)
         clauses.append((compile_form(interp, clause.car, nesting), clause.cdr is None,
                         compile_body(interp, body, nesting, charged=True, tail=tail)))
-    body = """for test, bare, code in clauses:
-    v = test()
-    if v is not None:
-        if bare:
-            return v
-        return run_body(code)
-return None"""
-    return _special("COND", interp, x, body, clauses=tuple(clauses), run_body=run_body)
+    return _special("COND", interp, x, clauses=tuple(clauses), run_body=run_body)
 
 
 def _body_parts(interp: Any, clause: Cons) -> list:
@@ -356,22 +373,19 @@ def _body_parts(interp: Any, clause: Cons) -> list:
 
 def _and(interp, x, parts, nesting, tail):
     """(AND form ...)."""
-    body = "result = T\nfor c in code:\n    result = c()\n    if result is None:\n        return None\nreturn result"
-    return _special("AND", interp, x, body, code=compile_body(interp, parts, nesting, tail=tail))
+    return _special("AND", interp, x, code=compile_body(interp, parts, nesting, tail=tail))
 
 
 def _or(interp, x, parts, nesting, tail):
     """(OR form ...)."""
-    body = "for c in code:\n    result = c()\n    if result is not None:\n        return result\nreturn None"
-    return _special("OR", interp, x, body, code=compile_body(interp, parts, nesting, tail=tail))
+    return _special("OR", interp, x, code=compile_body(interp, parts, nesting, tail=tail))
 
 
 def _if(interp, x, parts, nesting, tail):
     """(IF test then else ...)."""
     if len(parts) < 2:
         return None
-    body = "if test() is not None:\n    return then()\nreturn run_body(code)"
-    return _special("IF", interp, x, body, test=compile_form(interp, parts[0], nesting),
+    return _special("IF", interp, x, test=compile_form(interp, parts[0], nesting),
                     then=compile_form(interp, parts[1], nesting, tail), run_body=run_body,
                     code=compile_body(interp, parts[2:], nesting, charged=True, tail=tail))
 
@@ -380,9 +394,7 @@ def _when(interp, x, parts, nesting, tail, unless=False):
     """(WHEN test form ...), and UNLESS with `unless`."""
     if not parts:
         return None
-    test = "is None" if unless else "is not None"
-    body = f"if test() {test}:\n    return run_body(code)\nreturn None"
-    return _special("UNLESS" if unless else "WHEN", interp, x, body,
+    return _special("UNLESS" if unless else "WHEN", interp, x,
                     test=compile_form(interp, parts[0], nesting), run_body=run_body,
                     code=compile_body(interp, parts[1:], nesting, charged=True, tail=tail))
 
@@ -415,18 +427,7 @@ def _prog(interp, x, parts, nesting, tail):
     if cell is not None:
         return None
     stmts, tags = _prog_body(interp, x.cdr.cdr, x, nesting)
-    body = """interp.prog_tags.append(tags)
-saved = []
-try:
-    saved = interp.bind([(v, None if c is None else c()) for v, c in specs])
-    r = run_statements(interp, stmts, tags)
-    return None if r is None else r.value
-except ReturnSignal as r:
-    return r.value
-finally:
-    interp.prog_tags.pop()
-    interp.unbind(saved)"""
-    return _special("PROG", interp, x, body, specs=tuple(specs), stmts=stmts, tags=tags,
+    return _special("PROG", interp, x, specs=tuple(specs), stmts=stmts, tags=tags,
                     run_statements=_run_statements)
 
 
@@ -507,3 +508,79 @@ _SPECIALS = {
     "UNLESS": _unless,
     "PROG": _prog,
 }
+
+
+# What each compiled special form does inside the wrapper, and the names it is given
+# (sorted, as _special passes them).
+_SPECIAL_BODIES = {
+    "QUOTE": (("datum",), "return datum"),
+    "PROGN": (("code", "run_body"), "return run_body(code)"),
+    "SETQ": (("pairs", "values"), """
+result = None
+for name, c in pairs:
+    result = c()
+    values[name] = result
+return result"""),
+    "COND": (("clauses", "run_body"), """
+for test, bare, code in clauses:
+    v = test()
+    if v is not None:
+        if bare:
+            return v
+        return run_body(code)
+return None"""),
+    "AND": (("code",), """
+result = T
+for c in code:
+    result = c()
+    if result is None:
+        return None
+return result"""),
+    "OR": (("code",), """
+for c in code:
+    result = c()
+    if result is not None:
+        return result
+return None"""),
+    "IF": (("code", "run_body", "test", "then"), """
+if test() is not None:
+    return then()
+return run_body(code)"""),
+    "WHEN": (("code", "run_body", "test"), """
+if test() is not None:
+    return run_body(code)
+return None"""),
+    "UNLESS": (("code", "run_body", "test"), """
+if test() is None:
+    return run_body(code)
+return None"""),
+    "PROG": (("run_statements", "specs", "stmts", "tags"), """
+interp.prog_tags.append(tags)
+saved = []
+try:
+    saved = interp.bind([(v, None if c is None else c()) for v, c in specs])
+    r = run_statements(interp, stmts, tags)
+    return None if r is None else r.value
+except ReturnSignal as r:
+    return r.value
+finally:
+    interp.prog_tags.pop()
+    interp.unbind(saved)"""),
+}
+
+
+def _shapes() -> Dict[Tuple, Tuple]:
+    """Every node shape made at import: the special forms, calls of up to SHAPED_ARGS arguments of each kind, the loop."""
+    shapes: Dict[Tuple, Tuple] = {(kind,): (names, body, "", "") for kind, (names, body) in _SPECIAL_BODIES.items()}
+    for n in range(SHAPED_ARGS + 1):
+        for kinds in product((_VAR, _QUOTED, _CONST, _FORM), repeat=n):
+            params = ["head", "ret"] + [f"a{i}" for i in range(n)]
+            shapes[("call",) + kinds] = (params, *_call_code(list(kinds)))
+            if n <= 1:
+                shapes[("call",) + kinds + ("return",)] = (params, *_call_code(list(kinds), True))
+    shapes[("call", "any")] = (["head", "ret", "spec"], *_call_code(None))
+    return shapes
+
+
+# The makers of every node shape: generated once, the same for every interpreter.
+_MAKERS: Dict[Tuple, Callable] = _generate(_shapes())
