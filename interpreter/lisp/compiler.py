@@ -18,7 +18,7 @@ macro, a malformed special form, a dotted call) are left to `eval` whole.
 
 from functools import partial
 from itertools import product
-from typing import Any, Callable, Dict, List, Optional, Tuple
+from typing import Any, Callable, Dict, Optional, Tuple
 
 from interpreter.lisp.data import Cons, Symbol, T
 from interpreter.lisp.errors import HairryError
@@ -427,8 +427,7 @@ def _prog(interp, x, parts, nesting, tail):
     if cell is not None:
         return None
     stmts, tags = _prog_body(interp, x.cdr.cdr, x, nesting)
-    return _special("PROG", interp, x, specs=tuple(specs), stmts=stmts, tags=tags,
-                    run_statements=_run_statements)
+    return _special("PROG", interp, x, specs=tuple(specs), stmts=stmts, tags=tags, run_prog=run_prog)
 
 
 def _prog_body(interp, body: Any, form: Any, nesting: int = 0):
@@ -489,6 +488,21 @@ def _run_statements(interp, stmts: tuple, tags: dict) -> Optional[Returned]:
                 i = j
     finally:
         active.pop()
+
+
+def run_prog(interp: Any, tags: dict, stmts: tuple, pairs: Callable[[], list]) -> Any:
+    """A PROG's run: its tags open to GO, its variables bound to pairs(), the statements run; its value."""
+    interp.prog_tags.append(tags)
+    saved: list = []
+    try:
+        saved = interp.bind(pairs())
+        r = _run_statements(interp, stmts, tags)
+        return None if r is None else r.value
+    except ReturnSignal as r:
+        return r.value
+    finally:
+        interp.prog_tags.pop()
+        interp.unbind(saved)
 
 
 def _settable(v: Any) -> bool:
@@ -554,18 +568,8 @@ return None"""),
 if test() is None:
     return run_body(code)
 return None"""),
-    "PROG": (("run_statements", "specs", "stmts", "tags"), """
-interp.prog_tags.append(tags)
-saved = []
-try:
-    saved = interp.bind([(v, None if c is None else c()) for v, c in specs])
-    r = run_statements(interp, stmts, tags)
-    return None if r is None else r.value
-except ReturnSignal as r:
-    return r.value
-finally:
-    interp.prog_tags.pop()
-    interp.unbind(saved)"""),
+    "PROG": (("run_prog", "specs", "stmts", "tags"), """
+return run_prog(interp, tags, stmts, lambda: [(v, None if c is None else c()) for v, c in specs])"""),
 }
 
 

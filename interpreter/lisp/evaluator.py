@@ -15,7 +15,7 @@ from typing import Any, Callable, Dict, Iterator, List, Optional, Tuple
 
 from interpreter.lisp import builtins, specials
 from interpreter.lisp.data import Cons, Symbol, T
-from interpreter.lisp.errors import HairryError, LispRuntimeError, LispThrow, SourceTable
+from interpreter.lisp.errors import HairryError, LispRuntimeError, SourceTable
 from interpreter.lisp.printer import show
 from interpreter.lisp.runtime import (
     LAMBDA,
@@ -328,6 +328,8 @@ class Interpreter:
             return v
         if t is not Cons:
             return x  # NIL, numbers, strings and foreign objects evaluate to themselves
+        # What follows up to the dispatch, and the handlers, compiled code does too
+        # (compiler.py's _WRAPPER): a change here is a change there.
         self.depth += 1
         self.steps += 1
         try:

@@ -5,11 +5,11 @@ the form's shape (its printed shape and how many arguments it takes) so that the
 evaluator checks the count before calling the handler.
 """
 
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, List, Optional, Tuple
 
 from interpreter.lisp.data import Cons, Symbol, T
 from interpreter.lisp.errors import LispRuntimeError
-from interpreter.lisp.compiler import _prog_body, _run_statements
+from interpreter.lisp.compiler import _prog_body, _run_statements, run_prog
 from interpreter.lisp.printer import show
 from interpreter.lisp.runtime import LAMBDA, GoSignal, Lambda, LimitError, ReturnSignal, _runtime_error
 
@@ -228,30 +228,24 @@ def progn_form(interp, form):
 @special("PROG", "(PROG (var ...) statement-or-tag ...)", (1, None))
 def prog_form(interp, form):
     """Bind the variables to NIL, run the statements (GO to tags); NIL unless RETURN."""
-    specs = form.cdr.car
     stmts, tags = _prog_body(interp, form.cdr.cdr, form)
-    saved: list = []
-    interp.prog_tags.append(tags)
-    try:
-        pairs = []
-        cell = specs
-        while type(cell) is Cons:
-            v = cell.car
-            if type(v) is Cons:  # (var init), a later MACLISP extension
-                if v.cdr is not None and type(v.cdr) is not Cons:
-                    raise _runtime_error(f"bad PROG variable {show(v)}: want var or (var init)", form)
-                pairs.append((_require_symbol(v.car, "a PROG variable", form), interp.eval(v.cdr.car) if v.cdr else None))
-            else:
-                pairs.append((_require_symbol(v, "a PROG variable", form), None))
-            cell = cell.cdr
-        saved = interp.bind(pairs)
-        r = _run_statements(interp, stmts, tags)
-        return None if r is None else r.value
-    except ReturnSignal as r:
-        return r.value
-    finally:
-        interp.prog_tags.pop()
-        interp.unbind(saved)
+    return run_prog(interp, tags, stmts, lambda: _prog_pairs(interp, form))
+
+
+def _prog_pairs(interp, form) -> list:
+    """The (variable, value) pairs of a PROG's variable list, each value computed in turn."""
+    pairs = []
+    cell = form.cdr.car
+    while type(cell) is Cons:
+        v = cell.car
+        if type(v) is Cons:  # (var init), a later MACLISP extension
+            if v.cdr is not None and type(v.cdr) is not Cons:
+                raise _runtime_error(f"bad PROG variable {show(v)}: want var or (var init)", form)
+            pairs.append((_require_symbol(v.car, "a PROG variable", form), interp.eval(v.cdr.car) if v.cdr else None))
+        else:
+            pairs.append((_require_symbol(v, "a PROG variable", form), None))
+        cell = cell.cdr
+    return pairs
 
 
 # (GO tag)
