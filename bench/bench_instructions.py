@@ -4,7 +4,9 @@
     valgrind --tool=callgrind --callgrind-out-file=/dev/null .venv/bin/python bench/bench_instructions.py 0
     valgrind --tool=callgrind --callgrind-out-file=/dev/null .venv/bin/python bench/bench_instructions.py 1
 
-(the "Collected" line of each; optional second argument: the Example, 1 or 2).  Run it once
+(the "Collected" line of each; optional second argument: the Example, 1 or 2).  In place of N,
+`loaded` makes the run after the warm-up one whose Run.solve does nothing (the session
+made, the domain loaded): 1 minus `loaded` is Run.solve alone, what TOTAL RUNTIME times.  Run it once
 without valgrind first, with bytecode caching on, so that Hy's compiling is not counted.
 A fixed hash seed keeps the counts from moving with the order of sets and dicts of strings.
 To see where the instructions go, give --callgrind-out-file a real file for each N and
@@ -21,10 +23,15 @@ from interpreter.cli import solve as run_command  # noqa: E402
 
 
 def main() -> None:
-    """Warm up with one run, then run the Example N more times (output discarded)."""
-    n = int(sys.argv[1]) if len(sys.argv) > 1 else 1
+    """Warm up with one run, then run the Example N more times (output discarded), or once loaded only."""
+    loaded = len(sys.argv) > 1 and sys.argv[1] == "loaded"
+    n = 1 if loaded else int(sys.argv[1]) if len(sys.argv) > 1 else 1
     goals, world = run_command.example_spec(sys.argv[2] if len(sys.argv) > 2 else "1")
-    for _ in range(1 + n):
+    for i in range(1 + n):
+        if loaded and i == 1:
+            from interpreter.planner.controller import Run
+
+            Run.solve = lambda self, goals: True
         run_command.solve(goals, world_file=world, out=io.StringIO())
 
 
