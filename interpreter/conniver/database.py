@@ -35,27 +35,6 @@ def _show(x: Any) -> str:
     return repr(x) if isinstance(x, (Context, Layer)) else to_str(x)
 
 
-_CONSTANT_CELLS = 64  # longest list _constant_key reads
-
-
-def _constant_key(pattern: Any) -> Any:
-    """item_key of `pattern` when it is a proper list of symbols that are not variables (and NILs), else None."""
-    out = []
-    while type(pattern) is Cons:
-        if len(out) == _CONSTANT_CELLS:
-            return None   # a long (or circular) pattern takes the general way
-        a = pattern.car
-        if type(a) is Symbol:
-            c = a[:1]
-            if c == "?" or c == "=" or c == "!":
-                return None
-        elif a is not None:
-            return None
-        out.append(a)
-        pattern = pattern.cdr
-    return tuple(out) if pattern is None else None
-
-
 class Database:
     """Contexts (INITIAL and PRESENT made at start), methods and frames of one Lisp world."""
 
@@ -201,19 +180,6 @@ class Database:
         seen = set() if len(layers) > 1 else None
         if self.reads is not None:
             self.reads.note(ctx, _INDEX_OF_MODE[mode], key, pattern)
-        whole = _constant_key(pattern)
-        if whole is not None:
-            # A list of constant symbols matches only the item equal to it: found by its key,
-            # in the first layer that marks that key (an absent mark hides those behind it).
-            for layer in layers:
-                item = layer.entries.get(whole)
-                if item is not None:
-                    if item is not ABSENT:
-                        out.append((item, dict(b0) if b0 else {}))
-                    break
-            if self.on_lookup is not None:
-                self.on_lookup(pattern, ctx, out)
-            return out
         for layer in layers:
             bucket = (layer.by_arg.get(key) if mode == 2 else layer.by_pred.get(key) if mode == 1
                       else layer.by_arg2.get(key) if mode == 3 else layer.by_arg3.get(key) if mode == 4
