@@ -27,7 +27,8 @@ def is_method_form(x: Any) -> bool:
 class Method:
     """One filed method: kind, name, pattern, body forms, class, and every ?var it mentions."""
 
-    __slots__ = ("kind", "name", "pattern", "body_forms", "cls", "form", "vars", "fresh", "pred_key", "one_way")
+    __slots__ = ("kind", "name", "pattern", "body_forms", "cls", "form", "vars", "fresh", "pred_key", "one_way",
+                 "code", "code_epoch")
 
     lisp_kind = "METHOD"
 
@@ -54,6 +55,8 @@ class Method:
         # Without =?X (read from the environment on the goal side only), matching the
         # pattern one way against a ground goal gives what two-way matching gives.
         self.one_way = not env_var_names(self.pattern)
+        self.code: tuple = ()  # the body compiled (lisp/compiler.py), made at the interpreter's code_epoch
+        self.code_epoch = -1
 
     @property
     def body(self) -> Any:
@@ -95,6 +98,7 @@ class MethodTable:
         self.by_name: Dict[str, Method] = {}
         # kind -> class -> pred key (or NOKEY for a variable predicate) -> [Method]
         self.index: Dict[str, Dict[Any, Dict[Any, List[Method]]]] = {k: {} for k in KINDS}
+        self.found: Dict[tuple, tuple] = {}  # candidates' answers, until a method is filed or unfiled
 
     def file(self, form: Cons, cls: Any) -> Method:
         """File the method `form` under class `cls`; a method of the same name is replaced."""
@@ -108,6 +112,7 @@ class MethodTable:
         if old is not None:
             self.unfile(old)
         self.by_name[m.name] = m
+        self.found.clear()
         self.index[m.kind].setdefault(cls, {}).setdefault(m.pred_key, []).append(m)
         return m
 
@@ -118,6 +123,7 @@ class MethodTable:
     def unfile(self, m: Method) -> None:
         """Remove method `m`."""
         self.by_name.pop(m.name, None)
+        self.found.clear()
         bucket = self.index[m.kind].get(m.cls, {}).get(m.pred_key, [])
         if m in bucket:
             bucket.remove(m)
@@ -132,8 +138,16 @@ class MethodTable:
                 out.extend(bucket)
         return out
 
-    def candidates(self, kind: str, cls: Any, pred_key: Any) -> List[Method]:
+    def candidates(self, kind: str, cls: Any, pred_key: Any) -> tuple:
         """Methods of `kind` (in class `cls`, or every class if None) that could match `pred_key`."""
+        key = (kind, cls, pred_key)
+        hit = self.found.get(key)
+        if hit is None:
+            hit = self.found[key] = tuple(self._candidates(kind, cls, pred_key))
+        return hit
+
+    def _candidates(self, kind: str, cls: Any, pred_key: Any) -> List[Method]:
+        """candidates, found in the index."""
         classes = self.index[kind].values() if cls is None else [self.index[kind].get(cls, {})]
         out: List[Method] = []
         for table in classes:

@@ -5,10 +5,11 @@ the form's shape (its printed shape and how many arguments it takes) so that the
 evaluator checks the count before calling the handler.
 """
 
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, List, Optional, Tuple
 
 from interpreter.lisp.data import Cons, Symbol, T
 from interpreter.lisp.errors import LispRuntimeError
+from interpreter.lisp.compiler import _prog_body, _run_statements, run_prog
 from interpreter.lisp.printer import show
 from interpreter.lisp.runtime import LAMBDA, GoSignal, Lambda, LimitError, ReturnSignal, _runtime_error
 
@@ -223,84 +224,28 @@ def progn_form(interp, form):
     return interp.eval_body(form.cdr)
 
 
-def _prog_body(interp, body: Any, form: Any):
-    """The statements of a PROG-like body and its tag -> index table (cached per form)."""
-    key = id(form)
-    hit = interp.form_cache.get(key)
-    if hit is not None and hit[0] is form:
-        return hit[1], hit[2]
-    stmts: list = []
-    tags: Dict[Any, int] = {}
-    cell = body
-    while type(cell) is Cons:
-        s = cell.car
-        if type(s) is Cons:
-            stmts.append(s)
-        elif isinstance(s, Symbol) or type(s) is int:
-            tags[s] = len(stmts)  # a tag: GO continues with the statement after it
-        cell = cell.cdr
-    stmts_t = tuple(stmts)
-    interp.form_cache[key] = (form, stmts_t, tags)
-    return stmts_t, tags
-
-
-def _run_statements(interp, stmts: tuple, tags: dict) -> None:
-    """Run the statements once from the top, following GOs to this body's tags.
-
-    The tags are GO's targets only while the statements run (`interp.go_tags`):
-    a GO from a PROG's variable values or a DO's step forms is an error, not a
-    jump out of the loop that would leave the signal uncaught.
-    """
-    i = 0
-    n = len(stmts)
-    ev = interp.eval
-    active = interp.go_tags
-    active.append(tags)
-    try:
-        while True:
-            try:
-                while i < n:
-                    s = stmts[i]
-                    i += 1
-                    ev(s)
-                return
-            except GoSignal as go:
-                j = tags.get(go.tag)
-                if j is None:
-                    raise
-                i = j
-    finally:
-        active.pop()
-
-
 # (PROG (var ...) statement-or-tag ...)
 @special("PROG", "(PROG (var ...) statement-or-tag ...)", (1, None))
 def prog_form(interp, form):
     """Bind the variables to NIL, run the statements (GO to tags); NIL unless RETURN."""
-    specs = form.cdr.car
     stmts, tags = _prog_body(interp, form.cdr.cdr, form)
-    saved: list = []
-    interp.prog_tags.append(tags)
-    try:
-        pairs = []
-        cell = specs
-        while type(cell) is Cons:
-            v = cell.car
-            if type(v) is Cons:  # (var init), a later MACLISP extension
-                if v.cdr is not None and type(v.cdr) is not Cons:
-                    raise _runtime_error(f"bad PROG variable {show(v)}: want var or (var init)", form)
-                pairs.append((_require_symbol(v.car, "a PROG variable", form), interp.eval(v.cdr.car) if v.cdr else None))
-            else:
-                pairs.append((_require_symbol(v, "a PROG variable", form), None))
-            cell = cell.cdr
-        saved = interp.bind(pairs)
-        _run_statements(interp, stmts, tags)
-        return None
-    except ReturnSignal as r:
-        return r.value
-    finally:
-        interp.prog_tags.pop()
-        interp.unbind(saved)
+    return run_prog(interp, tags, stmts, lambda: _prog_pairs(interp, form))
+
+
+def _prog_pairs(interp, form) -> list:
+    """The (variable, value) pairs of a PROG's variable list, each value computed in turn."""
+    pairs = []
+    cell = form.cdr.car
+    while type(cell) is Cons:
+        v = cell.car
+        if type(v) is Cons:  # (var init), a later MACLISP extension
+            if v.cdr is not None and type(v.cdr) is not Cons:
+                raise _runtime_error(f"bad PROG variable {show(v)}: want var or (var init)", form)
+            pairs.append((_require_symbol(v.car, "a PROG variable", form), interp.eval(v.cdr.car) if v.cdr else None))
+        else:
+            pairs.append((_require_symbol(v, "a PROG variable", form), None))
+        cell = cell.cdr
+    return pairs
 
 
 # (GO tag)
@@ -356,14 +301,16 @@ def do_form(interp, form):
         saved = interp.bind(zip(vars_, values))
         if end_clause is None:
             # MACLISP: with NIL for the end clause the body runs once.
-            _run_statements(interp, stmts, tags)
-            return None
+            r = _run_statements(interp, stmts, tags)
+            return None if r is None else r.value
         if type(end_clause) is not Cons:
             raise _runtime_error(f"bad DO end clause {show(end_clause)}", form)
         test, results = end_clause.car, end_clause.cdr
         while interp.eval(test) is None:
             interp.charge(1)  # a round is a step even when nothing in it is a list: (DO () (NIL))
-            _run_statements(interp, stmts, tags)
+            r = _run_statements(interp, stmts, tags)
+            if r is not None:
+                return r.value
             new = [interp.eval(step) for _, step in steps]
             for (var, _), value in zip(steps, new):
                 interp.values[var] = value
@@ -390,7 +337,9 @@ def _old_do(interp, form):
         saved = interp.bind([(var, interp.eval(init))])
         while interp.eval(test) is None:
             interp.charge(1)
-            _run_statements(interp, stmts, tags)
+            r = _run_statements(interp, stmts, tags)
+            if r is not None:
+                return r.value
             interp.values[var] = interp.eval(step)
         return None
     except ReturnSignal as r:
@@ -423,6 +372,7 @@ def defun_form(interp, form):
         raise _runtime_error(f"a {kind} takes exactly one parameter", form)
     interp.functions[name] = fn
     interp.mutations += 1
+    interp.code_epoch += 1
     interp.specials.pop(name, None)  # the user's definition wins over a built-in form
     return name
 
