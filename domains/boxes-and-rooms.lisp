@@ -384,6 +384,36 @@
 (ADD '(IF-NEEDED ORDER-NBD (NEXTTO (!R ?OB BOX?) (!R ?OD DOOR?)) 0) 'GOAL-ORDER)
 
 ;;; ==================================================================
+;;; Eliminating possibilities (6.8.3)
+;;; ==================================================================
+;;; When a precondition holds in a database in several ways, a method filed under
+;;; POSSIBILITIES may "inspect the planning environment and world models to eliminate
+;;; entries from the POSSIBILITIES-LIST" (6.8.3).  It runs with FRAME, PRESENT,
+;;; CONDITION and POSSIBILITIES (the facts found) bound, and gives the facts to go on
+;;; with.  The thesis gives none of its own.
+
+;; NOT-BACK-INTO-GOAL: of the doors through which a box may be pushed into a room, those
+;; from a room a goal above this frame wants the box in are dropped: the box would be
+;; pushed out of that room only to be pushed back into it, and the plan would need the
+;; goal above inside itself (the planner applies no operator to a goal above it).  A
+;; box whose room is not known keeps them all: that it is not in the room above is
+;; then missing information, which the failure of such a door records (6.7).
+(DEFUN NOT-BACK-INTO-GOAL (POSS FRAME)
+  ((LAMBDA (BOX GOALS)
+     (COND ((NULL (WHERE-IS BOX FRAME)) POSS)
+           (T (MAPCAN (FUNCTION (LAMBDA (F)
+                                  (COND ((MEMBER (LIST 'INROOM BOX (CADDDR F)) GOALS) NIL)
+                                        (T (LIST F)))))
+                      POSS))))
+   (FVAL '?BX FRAME) (GET FRAME 'GOAL-LIST)))
+
+;; P-IBR: the doors of the room a box is pushed into (TO-IBR).
+(ADD '(IF-NEEDED P-IBR (CONNECTS ? ? ?)
+        (COND ((EQ (GET FRAME 'OPERATOR) 'TO-IBR) (NOT-BACK-INTO-GOAL POSSIBILITIES FRAME))
+              (T POSSIBILITIES)))
+     'POSSIBILITIES)
+
+;;; ==================================================================
 ;;; The planning environment as Appendix III's programs read it
 ;;; ==================================================================
 ;;; WHERE-IS (the places the place predicate gives a thing), PASSABLE-CONNECTION? and

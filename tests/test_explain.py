@@ -220,9 +220,11 @@ def test_unknowns_of_figure_6_6(planned, frames):
     from interpreter.planner.explain import explain_unknowns
     planner, alts = planned
     lines = explain_unknowns(planner, alts)
-    assert lines[0] == f"12 unknown-failures met planning (INROOM BOX6 R16) [{frames['MG']}]; 1 became shortcut:"
+    # Seven: the doors from a room the box is to be pushed into above are eliminated
+    # before they are tried (the domain's POSSIBILITIES method, 6.8.3).
+    assert lines[0] == f"7 unknown-failures met planning (INROOM BOX6 R16) [{frames['MG']}]; 1 became shortcut:"
     v = verdicts(lines)
-    assert len(lines) == 13
+    assert len(lines) == 8
     # Made a shortcut where the robot is in R12 (the thesis's G72), in the PCS of the D12-13 push.
     assert re.fullmatch(
         r"  \(STATE D12-16 OPEN\), unknown for \(PUSHTHRUDR BOX6 D12-16 R16\) toward \(INROOM BOX6 R16\): "
@@ -233,8 +235,10 @@ def test_unknowns_of_figure_6_6(planned, frames):
     assert "no shortcut: not observable before the goal is reached" in d15
     assert "none of R16 R15" in d15 and "(condition 2, observability)" in d15
     # A failed operator whose goal the plan never has: condition 1.
-    assert v["(STATE D16-17 OPEN)"].endswith(
-        "no shortcut: no node with the failed operator's goal (INROOM BOX6 R17) (condition 1, relevance)")
+    assert v["(STATE D1-14 OPEN)"].endswith(
+        "no shortcut: no node with the failed operator's goal (INROOM BOX6 R14) (condition 1, relevance)")
+    # No route pushes the box back out of R16 to push it in again.
+    assert "(STATE D16-17 OPEN)" not in v
     made = [line for line in lines[1:] if "became SC" in line]
     assert len(made) == 1
 
@@ -283,7 +287,7 @@ def test_cli_why_rests_on_unknowns(capsys):
     assert "LINKAGE (INROOM HAIRRY-REASONER R11)" in lines[j + 2] and "(D11-12)" in lines[j + 2]
     assert "LOGIC (STATE D11-12 OPEN)" in lines[j + 3]
     k = lines.index(";; unknowns")
-    assert lines[k + 1].startswith("12 unknown-failures met planning (INROOM BOX6 R16)")
+    assert lines[k + 1].startswith("7 unknown-failures met planning (INROOM BOX6 R16)")
     assert any("(STATE D12-16 OPEN)" in line and "became SC" in line for line in lines[k:])
     assert any("(STATE D15-16 OPEN)" in line and "not observable before the goal is reached" in line
                for line in lines[k:])
@@ -313,7 +317,7 @@ def test_cli_json(capsys):
     (why,) = plan["why"][SECOND_PUSH]
     assert "achieves the main goal (INROOM BOX6 R16)" in why
     assert plan["rests_on"][FIRST_PUSH][0].endswith("rests on 4 assumptions:")
-    assert plan["unknowns"][0].startswith("12 unknown-failures")
+    assert plan["unknowns"][0].startswith("7 unknown-failures")
 
 
 # ============================================================ the planning REPL
@@ -357,7 +361,7 @@ def test_repl_why_rests_on(box6_session):
 def test_repl_unknowns_and_tree(box6_session):
     status, out, err = box6_session
     lines = after(out, "unknowns")
-    assert lines[0].startswith("12 unknown-failures met planning (INROOM BOX6 R16)")
+    assert lines[0].startswith("7 unknown-failures met planning (INROOM BOX6 R16)")
     v = verdicts(lines)
     assert "became SC" in v["(STATE D12-16 OPEN)"]
     assert "not observable before the goal is reached" in v["(STATE D15-16 OPEN)"]

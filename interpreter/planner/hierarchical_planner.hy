@@ -20,9 +20,13 @@
         interpreter.planner.assumption_maker [AssumptionMaker]
         interpreter.planner.shortcut_generator [add-shortcuts]
         interpreter.conniver.matcher [match :as pmatch instantiate has-vars is-ground UNBOUND]
+        interpreter.planner.domain [method-error]
         interpreter.lisp.data [Symbol Cons from-iter equal]
         interpreter.lisp.errors [PlanningError]
         interpreter.lisp.printer [to-string])
+
+(setv -POSSIBILITIES (S "POSSIBILITIES") -FRAME (S "FRAME") -PRESENT (S "PRESENT")
+      -CONDITION (S "CONDITION"))
 
 (defclass LocalWorld [(namedtuple "LocalWorld" #("ctx" "added"))]
   "The world at a point of a plan (6.9.2): its context, and the facts the plan added to it."
@@ -438,7 +442,7 @@
   (defn by-fact [self alt pcs i e cond world]
     "FACT: the databases, then the UNKNOWN-TESTER (and a look, when the phase observes); (results or None, verdict)."
     (setv hits (.model-facts self alt pcs i cond world))
-    (when hits (return #((.use-facts self alt pcs i e hits) None)))
+    (when hits (return #((.use-facts self alt pcs i e (.possibilities self pcs cond hits world)) None)))
     (setv missing (.unknown self cond pcs))
     (when (and (is missing.verdict MISSING) self.options.observe (self.options.observe cond missing.result))
       ;; Just observed: the answer is in the real-world model now.
@@ -507,6 +511,29 @@
     (+ (lfor #(f b l) (get per 0) :if (in (key #(f b l)) common) #(f b l None))
        (lfor #(m hits) (zip self.models per) #(f b l) hits :if (not-in (key #(f b l)) common)
              #(f b l m))))
+
+  (defn possibilities [self pcs cond hits world]
+    "The hits less those the domain's POSSIBILITIES methods eliminate (6.8.3)."
+    ;; 6.8.3: "For each precondition, multiple approaches would first be manifest on a
+    ;; POSSIBILITIES-LIST.  When these lists indicate that more than one possibility
+    ;; has been determined, procedures are invoked which can inspect the planning
+    ;; environment and world models to eliminate entries from the POSSIBILITIES-LIST.
+    ;; These procedures are, of course, dependent upon the domain."  A method filed
+    ;; under POSSIBILITIES, pattern-invoked by the precondition, runs with FRAME,
+    ;; PRESENT (the local world), CONDITION and POSSIBILITIES (the facts found) bound,
+    ;; and gives the facts to go on with.
+    (when (< (len hits) 2) (return hits))
+    (for [#(m mb) (.db.matching-methods self -POSSIBILITIES cond {})]
+      (.sync-frame self pcs)
+      (setv facts (from-iter (lfor h hits (get h 0)))
+            kept (.db.run-method self m mb {-FRAME (S pcs.name) -PRESENT world.ctx
+                                               -CONDITION cond -POSSIBILITIES facts}))
+      (when (and (is-not kept None) (not (isinstance kept Cons)))
+        (raise (method-error m kept "it must give a list of the facts to go on with")))
+      (setv kept (lisp-items kept)
+            hits (lfor h hits :if (any (gfor f kept (equal f (get h 0)))) h))
+      (when (< (len hits) 2) (break)))
+    hits)
 
   (defn use-facts [self alt pcs i e hits]
     "Satisfy entry i by the first hit; each further hit becomes an EXTENSION (6.6.3)."
