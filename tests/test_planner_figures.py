@@ -72,6 +72,33 @@ def test_no_shortcut_through_d15_16(session):
     assert "IF (STATE D15-16 OPEN)" not in text
 
 
+def test_the_shortcut_goes_on_in_the_frame_that_failed(session):
+    """Figure 6-6's SC79 EX80 holds PCS10, G12 and G17, named by the search before the
+    shortcut (6.7: the planning environment of an unknown-failure "is maintained"): the
+    shortcut's PCS frame and its two database entries are older than its SC frame, the
+    rest of it newer."""
+    outline = plan(session, "(INROOM BOX6 R16)")
+    num = lambda x: int(re.sub(r"^[A-Z]+", "", str(x)))
+    def find_sc(x):
+        if type(x) is Cons:
+            if type(x.car) is Symbol and x.car.startswith("SC") and type(x.cdr) is Cons and x.cdr.car == "IF":
+                return x
+            for e in x:
+                found = find_sc(e)
+                if found is not None:
+                    return found
+        return None
+    sc = find_sc(outline)
+    replace = sc.cdr.cdr.cdr.car                   # (REPLACE MG1 (EXn PROG (PCSm PROG entries...)))
+    ex = replace.cdr.cdr.car
+    pcs = ex.cdr.cdr.car
+    entries = list(pcs.cdr.cdr)
+    assert num(ex.car) == num(sc.car) + 1 and num(pcs.car) < num(sc.car)
+    assert [str(e.cdr.car) for e in entries[:3]] == ["FACT", "FACT", "ASSUMPTION"]
+    assert all(num(e.car) < num(sc.car) for e in entries[:2])
+    assert all(num(e.car) > num(sc.car) for e in entries[2:] if str(e.car)[0] in "AG")
+
+
 def test_figure_6_4_linkcondition_and_linkaid(session):
     """(INROOM HAIRRY-REASONER R11) is the LINKCONDITION, to be entered through D11-12 (7-2)."""
     from interpreter.planner.plan import plan_assumptions

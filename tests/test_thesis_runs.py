@@ -155,13 +155,13 @@ def test_the_thesiss_first_class_frames():
 
 @pytest.mark.parametrize("n", [1, 2])
 def test_first_class_frames(n):
-    """The frames our search spends on the first class, goal by goal: 458 where the thesis
+    """The frames our search spends on the first class, goal by goal: 455 where the thesis
     spends 356; (NEXTTO BOX5 BOX2), planned in both of MG132's output models, is the most over
     (docs/fidelity.md)."""
-    assert first_class_frames(our_lines(n)) == [17, 125, 106, 210]
+    assert first_class_frames(our_lines(n)) == [17, 125, 106, 207]
 
 
-@pytest.mark.xfail(strict=True, reason="(NEXTTO BOX5 BOX2) takes 210 frames where the thesis takes 124 "
+@pytest.mark.xfail(strict=True, reason="(NEXTTO BOX5 BOX2) takes 207 frames where the thesis takes 124 "
                                        "(docs/fidelity.md)")
 @pytest.mark.parametrize("n", [1, 2])
 def test_first_class_frames_near_the_thesiss(n):

@@ -65,9 +65,12 @@
 
 (defclass UnknownFailure []
   "A path that failed only for missing information (6.7): kept for shortcuts."
-  (defn __init__ [self cond env pcs-name goal op bindings]
+  (defn __init__ [self cond env pcs-name goal op bindings [pcs None]]
+    ;; pcs: the PCS frame as it was when the precondition failed, its planning
+    ;; environment "still useful and ... maintained" (6.7) for a shortcut to go on
+    ;; with; None when there is none to go on with
     (setv self.cond cond self.env env self.pcs-name pcs-name self.goal goal self.op op
-          self.bindings bindings)))
+          self.bindings bindings self.pcs pcs)))
 
 (defclass SearchGroup []
   "The search for one goal: its live alternatives, its backpoints, its completions."
@@ -460,7 +463,7 @@
         (.take self.assumption-maker e cond "HYPOTHESIS" missing.result)
         (return [#("db" alt)]))
       (setv failure (UnknownFailure cond missing.result pcs.name
-                                    (.pcs-goal self alt pcs) pcs.op (dict pcs.bindings)))
+                                    (.pcs-goal self alt pcs) pcs.op (dict pcs.bindings) pcs))
       (.append alt.failures failure)
       (.append self.failures failure))
     [])

@@ -14,7 +14,8 @@
 ;;; one makes (its sub-planner), so that this module does not import the search.
 
 (import interpreter.planner.lisp [car cdr cadr S lisp-items]
-        interpreter.planner.plan [Entry CondNode walk-entries executes conclusive-rooms SUB FACT ASSUMPTION SHORTCUT]
+        interpreter.planner.plan [Entry CondNode ExNode walk-entries executes conclusive-rooms
+                                  SUB FACT ASSUMPTION SHORTCUT PENDING]
         interpreter.conniver.matcher [instantiate]
         interpreter.lisp.data [equal]
         interpreter.lisp.errors [PlanningError]
@@ -81,7 +82,8 @@
                           :labels (dfor a world.added a "PRESENT") :protect planner.options.protect
                           :max_steps planner.options.max-steps))
   (setv sub.world world.ctx)
-  (setv root (CondNode "SC" (.cgen planner "SC") f.goal (.make-ex sub f.op f.bindings)))
+  (setv name (.cgen planner "SC")
+        root (CondNode "SC" name f.goal (or (resumed-ex planner f) (.make-ex sub f.op f.bindings))))
   (try (with [(.nested planner.trace)] (setv done (.search-roots sub [root])))
        (except [PlanningError] (return (say-rejected planner f "no plan from there"))))
   (when (not done) (return (say-rejected planner f "no plan from there")))
@@ -94,6 +96,21 @@
   (when (.on? planner.trace 1)
     (.say planner.trace 1 "SHORTCUT"
           f"{best.root.name} IF {(to-string f.cond)} REPLACE {node.name}, after entry {(+ i 1)} of {pcs.name}, actions saved {(- left n)}")))
+
+(defn resumed-ex [planner f]
+  "A new EXECUTE frame over the PCS frame in which f failed, its entries as they were; None if the frame cannot be taken up again."
+  ;; 6.7: after an unknown-failure "the planning environment is still useful and is
+  ;; maintained"; the shortcut goes on in it (Figure 6-6's SC79 EX80 holds PCS10 with
+  ;; its G12 and G17 from the first search, Figure 9-3's SC345 EX346 holds PCS263).
+  ;; Only entries no operator can alter are taken over: they hold at the point the
+  ;; shortcut is planned from as well.
+  (when (is f.pcs None) (return None))
+  (for [e f.pcs.entries]
+    (when (and (!= e.kind PENDING)
+               (or (!= e.kind FACT) (.domain.alterable? planner (instantiate e.cond f.pcs.bindings))
+                   e.linkaids))
+      (return None)))
+  (ExNode (.cgen planner "EX") None f.op (.clone f.pcs)))
 
 (defn say-rejected [planner f why]
   "The trace line of an unknown-failure that gives no shortcut, and why (level 2)."
