@@ -392,24 +392,47 @@
 ;;; CONDITION and POSSIBILITIES (the facts found) bound, and gives the facts to go on
 ;;; with.  The thesis gives none of its own.
 
-;; NOT-BACK-INTO-GOAL: of the doors through which a box may be pushed into a room, those
-;; from a room a goal above this frame wants the box in are dropped: the box would be
-;; pushed out of that room only to be pushed back into it, and the plan would need the
-;; goal above inside itself (the planner applies no operator to a goal above it).  A
-;; box whose room is not known keeps them all: that it is not in the room above is
-;; then missing information, which the failure of such a door records (6.7).
-(DEFUN NOT-BACK-INTO-GOAL (POSS FRAME)
-  ((LAMBDA (BOX GOALS)
-     (COND ((NULL (WHERE-IS BOX FRAME)) POSS)
-           (T (MAPCAN (FUNCTION (LAMBDA (F)
-                                  (COND ((MEMBER (LIST 'INROOM BOX (CADDDR F)) GOALS) NIL)
-                                        (T (LIST F)))))
-                      POSS))))
-   (FVAL '?BX FRAME) (GET FRAME 'GOAL-LIST)))
+;; DOORS-BETWEEN: how many doors a thing passes at least from room FROM to room TO
+;; (breadth first over the floor plan's CONNECTS), NIL if no way joins them.
+(DEFUN DOORS-BETWEEN (FROM TO)
+  (PROG (SEEN FRONTIER NEXT N)
+    (SETQ SEEN (LIST FROM) FRONTIER (LIST FROM) N 0)
+    LOOP
+    (COND ((MEMQ TO FRONTIER) (RETURN N))
+          ((NULL FRONTIER) (RETURN NIL)))
+    (SETQ NEXT NIL N (ADD1 N))
+    (MAPC (FUNCTION (LAMBDA (R)
+            (MAPC (FUNCTION (LAMBDA (E)
+                    ((LAMBDA (Y) (COND ((NOT (MEMQ Y SEEN)) (SETQ SEEN (CONS Y SEEN) NEXT (CONS Y NEXT)))))
+                     (CDR (ASSQ '?Y (CADDR E))))))
+                  (CDR (GETALL (LIST 'CONNECTS '? R '?Y) INITIAL)))))
+          FRONTIER)
+    (SETQ FRONTIER NEXT)
+    (GO LOOP)))
 
-;; P-IBR: the doors of the room a box is pushed into (TO-IBR).
-(ADD '(IF-NEEDED P-IBR (CONNECTS ? ? ?)
-        (COND ((EQ (GET FRAME 'OPERATOR) 'TO-IBR) (NOT-BACK-INTO-GOAL POSSIBILITIES FRAME))
+;; NEAREST-ROOMS: of the facts POSS, each (INROOM thing room), those whose room is
+;; fewest doors from FROM; all of them when FROM is NIL or no room is reached.
+(DEFUN NEAREST-ROOMS (POSS FROM)
+  (PROG (BEST KEPT D)
+    (AND (NULL FROM) (RETURN POSS))
+    (MAPC (FUNCTION (LAMBDA (F)
+            (SETQ D (DOORS-BETWEEN FROM (CADDR F)))
+            (COND ((NULL D))
+                  ((OR (NULL BEST) (LESSP D BEST)) (SETQ BEST D KEPT (LIST F)))
+                  ((EQUAL D BEST) (SETQ KEPT (CONS F KEPT))))))
+          POSS)
+    (RETURN (COND (KEPT (REVERSE KEPT)) (T POSS)))))
+
+;; NEAREST-OTHER-BOX: where the box to be pushed next to another is to find it, when
+;; the other box is in different rooms in the models of an earlier plan's subplans
+;; (6.8.1: "two parallel approaches will be developed"): the rooms nearest the pushed
+;; box's room in the local world are kept, since the others ask the longer push.
+(DEFUN NEAREST-OTHER-BOX (POSS FRAME)
+  (NEAREST-ROOMS POSS (CDR (ASSQ '?R (CADDR (CADR (GETALL (LIST 'INROOM (FVAL '?BX FRAME) '?R) PRESENT)))))))
+
+;; P-NBB: where the other box is, for PUSHB (TO-NBB-1, TO-NBB-2).
+(ADD '(IF-NEEDED P-NBB (INROOM ? ?)
+        (COND ((MEMQ (GET FRAME 'OPERATOR) '(TO-NBB-1 TO-NBB-2)) (NEAREST-OTHER-BOX POSSIBILITIES FRAME))
               (T POSSIBILITIES)))
      'POSSIBILITIES)
 

@@ -152,11 +152,11 @@ def test_link_rounds_bounds_the_linking_of_a_class(tmp_path):
 @pytest.mark.parametrize("field", ["go_to_look", "max_main_looks", "main_retry_budget"])
 def test_a_main_goal_that_cannot_be_planned_for_want_of_facts_looks_only_with_the_policy(tmp_path, field):
     """Seed 28, (INROOM BOX1 R5): the first planning fails for want of door states; the
-    MAINGOAL planner goes to look and plans again (MG78).  With going to look off, or no looks
+    MAINGOAL planner goes to look and plans again (MG76).  With going to look off, or no looks
     or no retry budget for main goals, the failure stands and execution planning takes over."""
     r = seeded(28, Policy(), tmp_path)
     assert "NO PLAN FOUND FOR MG1 (INROOM BOX1 R5)" not in r.run.transcript.lines
-    assert "INITIATING PLANNING MG78 (INROOM BOX1 R5)" in r.run.transcript.lines
+    assert "INITIATING PLANNING MG76 (INROOM BOX1 R5)" in r.run.transcript.lines
     r = seeded(28, thesis(field), tmp_path)
     assert lines_after(r, "INITIATING PLANNING MG1 (INROOM BOX1 R5)")[0] == "NO PLAN FOUND FOR MG1 (INROOM BOX1 R5)"
 

@@ -155,14 +155,11 @@ def test_the_thesiss_first_class_frames():
 
 @pytest.mark.parametrize("n", [1, 2])
 def test_first_class_frames(n):
-    """The frames our search spends on the first class, goal by goal: 455 where the thesis
-    spends 356; (NEXTTO BOX5 BOX2), planned in both of MG132's output models, is the most over
-    (docs/fidelity.md)."""
-    assert first_class_frames(our_lines(n)) == [17, 125, 106, 207]
+    """The frames our search spends on the first class, goal by goal: 373 where the thesis
+    spends 356 (22, 109, 101, 124); (NEXTTO BOX6 BOX1) is the most over (docs/fidelity.md)."""
+    assert first_class_frames(our_lines(n)) == [17, 125, 106, 125]
 
 
-@pytest.mark.xfail(strict=True, reason="(NEXTTO BOX5 BOX2) takes 207 frames where the thesis takes 124 "
-                                       "(docs/fidelity.md)")
 @pytest.mark.parametrize("n", [1, 2])
 def test_first_class_frames_near_the_thesiss(n):
     """Within 15% of the thesis's 356 frames in all, each goal within 25% of its count."""

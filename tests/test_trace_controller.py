@@ -124,4 +124,4 @@ def test_example_1_replan_at_trace_2():
     assert control[i + 3] == (depth + 1, "1 new way(s) for PC60")
     assert control[i + 4] == (depth, "MG18's new subplan PCS20 accepts the link")
     rounds = [t for _, t in control if t.startswith("linking round")]
-    assert rounds[0] == "linking round 1: may run now MG1 MG18 MG155; waiting MG273"
+    assert rounds[0] == "linking round 1: may run now MG1 MG18 MG143; waiting MG249"

@@ -51,13 +51,15 @@
     ;; when the search takes it up (Planner.expand); None when it has none
     ;; model: #(context labels) of the intermediate model it is planned in, when a
     ;; search plans in several (6.8.1); None: the planner's world and labels
+    ;; possible: #(PCS-name index hits) of the database possibilities a backpoint set
+    ;; aside at that entry, to be taken up when the search resumes it; None if none
     (setv self.root root self.threshold threshold self.failures [] self.expanded #{}
-          self.world-at None self.deferred None self.model None))
+          self.world-at None self.deferred None self.model None self.possible None))
   (defn clone [self]
     "A copy that can go its own way."
     (setv a (Alternative (.clone self.root) self.threshold))
     (setv a.failures (list self.failures) a.expanded (set self.expanded) a.deferred self.deferred
-          a.model self.model)
+          a.model self.model a.possible self.possible)
     a)
   (defn operators [self]
     "How many operators the plan has, a deferred one counted."
@@ -278,8 +280,9 @@
                (+= self.session.planning-seconds (- (time.process-time) start))
                (when (.on? trace 1) (.say-ended self (- self.steps steps) found))))
     ;; The paths set aside are kept: a replan may resume them, and what they rest on
-    ;; may still be worth seeing.
-    (setv self.set-aside (lfor g groups bp g.backpoints a bp a))
+    ;; may still be worth seeing.  Possibilities set aside because they need a goal
+    ;; above them (set-aside-loops) are not: they lead nowhere once the search is over.
+    (setv self.set-aside (lfor g groups bp g.backpoints a bp :if (is a.possible None) a))
     (for [g groups] (.name-actions self g.done))
     (lfor g groups g.done))
 
@@ -444,8 +447,15 @@
 
   (defn by-fact [self alt pcs i e cond world]
     "FACT: the databases, then the UNKNOWN-TESTER (and a look, when the phase observes); (results or None, verdict)."
+    (setv kept alt.possible)
+    (when (and kept (= (get kept 0) pcs.name) (= (get kept 1) i))
+      ;; Taken up from a backpoint: the possibilities it set aside, each a new EXTENSION.
+      (setv alt.possible None)
+      (return #((.use-facts self alt pcs i e (get kept 2) True) None)))
     (setv hits (.model-facts self alt pcs i cond world))
-    (when hits (return #((.use-facts self alt pcs i e (.possibilities self pcs cond hits world)) None)))
+    (when hits
+      (return #((.use-facts self alt pcs i e (.set-aside-loops self alt pcs i (.possibilities self pcs cond hits world) world))
+                None)))
     (setv missing (.unknown self cond pcs))
     (when (and (is missing.verdict MISSING) self.options.observe (self.options.observe cond missing.result))
       ;; Just observed: the answer is in the real-world model now.
@@ -538,15 +548,51 @@
       (when (< (len hits) 2) (break)))
     hits)
 
-  (defn use-facts [self alt pcs i e hits]
-    "Satisfy entry i by the first hit; each further hit becomes an EXTENSION (6.6.3)."
+  (defn set-aside-loops [self alt pcs i hits world]
+    "The hits to go on with: those that loop (looping?) are set aside as a backpoint while others remain."
+    ;; 6.8.2: "certain possibilities are eliminated, not because of any failure, but
+    ;; because there are more promising approaches available.  In order to maintain
+    ;; the information about eliminated paths, a backpoint is formed associated with
+    ;; the choice point."  Their frames are made if the search takes them up again.
+    (when (< (len hits) 2) (return hits))
+    (setv loops (lfor h hits :if (.looping? self pcs i h world) h))
+    (when (or (not loops) (= (len loops) (len hits))) (return hits))
+    (setv c (.clone alt))
+    (setv c.possible #(pcs.name i loops))
+    (.append self.group.backpoints [c])
+    (when self.trace-steps
+      (.say self.trace 2 "PLANNER"
+            f"backpoint: set aside {(len loops)} possibilities of {pcs.name} that need a goal above it"))
+    (lfor h hits :if (not-in h loops) h))
+
+  (defn looping? [self pcs i hit world]
+    "True when, hit taken, a later precondition of pcs is a goal above it that neither holds in world nor is missing."
+    ;; The plan would need that goal inside itself, as a box pushed out of the room a
+    ;; goal above wants it in only to be pushed back: no operator is applied to a goal
+    ;; above it (ancestor-goal?).  A goal about which information is missing (a box
+    ;; whose room is unknown) would end in an unknown-failure worth having (6.7).
+    (setv binds (| pcs.bindings (.bare-bindings self (get hit 1)))
+          goals (.goal-chain self self.current.alt pcs))
+    (for [x (cut pcs.entries (+ i 1) None)]
+      (when (!= x.kind PENDING) (continue))
+      (setv c (instantiate x.cond binds))
+      (when (and (.ground? self c) (any (gfor g goals (equal g c)))
+                 (not (.db.getall self c world.ctx))
+                 (is-not (. (.unknown self c pcs) verdict) MISSING))
+        (return True)))
+    False)
+
+  (defn use-facts [self alt pcs i e hits [fresh False]]
+    "Satisfy entry i by the first hit; each further hit becomes an EXTENSION (6.6.3); with fresh, the first as well."
+    ;; fresh: hits a backpoint set aside, whose PCS frame's name the alternative that
+    ;; went on has kept
     (setv results [])
     (for [#(k #(fact b label model)) (enumerate hits)]
       (if (= k 0)
           (setv target alt tpcs pcs)
           (setv target (.clone alt)
-                tpcs (.find-pcs self target pcs.name)
-                tpcs.name (.cgen self "PCS")))
+                tpcs (.find-pcs self target pcs.name)))
+      (when (or fresh (> k 0)) (setv tpcs.name (.cgen self "PCS")))
       (when (is-not model None) (setv target.model model target.world-at None))
       (.update tpcs.bindings (.bare-bindings self b))
       (setv te (get tpcs.entries i))
