@@ -454,7 +454,7 @@
       (return #((.use-facts self alt pcs i e (get kept 2) True) None)))
     (setv hits (.model-facts self alt pcs i cond world))
     (when hits
-      (return #((.use-facts self alt pcs i e (.set-aside-loops self alt pcs i (.possibilities self pcs cond hits world) world))
+      (return #((.use-facts self alt pcs i e (.possibilities self pcs cond (.set-aside-loops self alt pcs i hits world) world))
                 None)))
     (setv missing (.unknown self cond pcs))
     (when (and (is missing.verdict MISSING) self.options.observe (self.options.observe cond missing.result))
@@ -555,24 +555,25 @@
     ;; the information about eliminated paths, a backpoint is formed associated with
     ;; the choice point."  Their frames are made if the search takes them up again.
     (when (< (len hits) 2) (return hits))
-    (setv loops (lfor h hits :if (.looping? self pcs i h world) h))
-    (when (or (not loops) (= (len loops) (len hits))) (return hits))
+    (setv loops (lfor h hits (.looping? self alt pcs i h world))
+          rest (lfor #(h l) (zip hits loops) :if (not l) h))
+    (when (or (= (len rest) (len hits)) (not rest)) (return hits))
     (setv c (.clone alt))
-    (setv c.possible #(pcs.name i loops))
+    (setv c.possible #(pcs.name i (lfor #(h l) (zip hits loops) :if l h)))
     (.append self.group.backpoints [c])
     (when self.trace-steps
       (.say self.trace 2 "PLANNER"
-            f"backpoint: set aside {(len loops)} possibilities of {pcs.name} that need a goal above it"))
-    (lfor h hits :if (not-in h loops) h))
+            f"backpoint: set aside {(- (len hits) (len rest))} possibilities of {pcs.name} that need a goal above it"))
+    rest)
 
-  (defn looping? [self pcs i hit world]
+  (defn looping? [self alt pcs i hit world]
     "True when, hit taken, a later precondition of pcs is a goal above it that neither holds in world nor is missing."
     ;; The plan would need that goal inside itself, as a box pushed out of the room a
     ;; goal above wants it in only to be pushed back: no operator is applied to a goal
     ;; above it (ancestor-goal?).  A goal about which information is missing (a box
     ;; whose room is unknown) would end in an unknown-failure worth having (6.7).
     (setv binds (| pcs.bindings (.bare-bindings self (get hit 1)))
-          goals (.goal-chain self self.current.alt pcs))
+          goals (.goal-chain self alt pcs))
     (for [x (cut pcs.entries (+ i 1) None)]
       (when (!= x.kind PENDING) (continue))
       (setv c (instantiate x.cond binds))

@@ -82,8 +82,7 @@
                           :labels (dfor a world.added a "PRESENT") :protect planner.options.protect
                           :max_steps planner.options.max-steps))
   (setv sub.world world.ctx)
-  (setv name (.cgen planner "SC")
-        root (CondNode "SC" name f.goal (or (resumed-ex planner f) (.make-ex sub f.op f.bindings))))
+  (setv root (CondNode "SC" (.cgen planner "SC") f.goal (or (resumed-ex planner f) (.make-ex sub f.op f.bindings))))
   (try (with [(.nested planner.trace)] (setv done (.search-roots sub [root])))
        (except [PlanningError] (return (say-rejected planner f "no plan from there"))))
   (when (not done) (return (say-rejected planner f "no plan from there")))
