@@ -94,12 +94,14 @@ def test_skip_unreachable_viewpoints_saves_a_route_planning(tmp_path):
 
 @pytest.mark.slow
 def test_end_trip_when_seen_stops_the_robot_where_it_learned(tmp_path):
-    """Seed 17: the robot is sent to look and learns (NEXTTO BOX2 D1-2) on entering R1; by
-    default the trip ends there, with the rule off it walks on to the room it was sent to."""
-    r = run_seed(17, tmp_path)
-    off = run_seed(17, tmp_path, end_trip_when_seen=False)
-    assert actions(off)[:len(actions(r))] == actions(r)
-    assert actions(off)[len(actions(r)):] == ["(GOTOD D1-2)", "(GOTHRUDR D1-2 R2)"]
+    """Seed 74: the robot is sent to look and learns what it went for on entering R2; by
+    default the trip ends there, with the rule off it walks on to R5, the room it was sent
+    to, and comes back the same way, the rest of the run alike."""
+    r = run_seed(74, tmp_path)
+    off = run_seed(74, tmp_path, end_trip_when_seen=False)
+    assert actions(off)[:5] == actions(r)[:5] and actions(r)[4] == "(GOTHRUDR D2-5 R2)"
+    assert actions(off)[5:9] == ["(GOTOD D2-5)", "(GOTHRUDR D2-5 R5)", "(GOTOD D2-5)", "(GOTHRUDR D2-5 R2)"]
+    assert actions(off)[9:] == actions(r)[5:]
 
 
 @pytest.mark.slow

@@ -53,7 +53,7 @@ def test_example_1_traced_at_level_2():
     assert actions[0] == "EXECUTOR     ACTION (GOTOD D4-7) IN R4"   # planned during execution: nested
     first = lines.index(actions[0])
     assert lines[first - 6:first - 4] == ["EXECUTOR   EXECUTION PLANNING (NEXTTO HAIRRY-REASONER D4-7)",
-                                          "EXECUTOR     PLANNED MG866 (NEXTTO HAIRRY-REASONER D4-7)"]
+                                          "EXECUTOR     PLANNED MG637 (NEXTTO HAIRRY-REASONER D4-7)"]
     assert lines[0].startswith("EXECUTOR   EXECUTING LINK") or lines[0].startswith("OBSERVER")
     assert "EXECUTOR   CONDITION (NEXTTO HAIRRY-REASONER D4-7): FALSE" in lines
     assert sum(l.startswith("EXECUTOR") and "EXECUTION PLANNING (" in l for l in lines) == 17
