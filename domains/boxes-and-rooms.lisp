@@ -384,6 +384,59 @@
 (ADD '(IF-NEEDED ORDER-NBD (NEXTTO (!R ?OB BOX?) (!R ?OD DOOR?)) 0) 'GOAL-ORDER)
 
 ;;; ==================================================================
+;;; Eliminating possibilities (6.8.3)
+;;; ==================================================================
+;;; When a precondition holds in a database in several ways, a method filed under
+;;; POSSIBILITIES may "inspect the planning environment and world models to eliminate
+;;; entries from the POSSIBILITIES-LIST" (6.8.3).  It runs with FRAME, PRESENT,
+;;; CONDITION and POSSIBILITIES (the facts found) bound, and gives the facts to go on
+;;; with.  The thesis gives none of its own.
+
+;; DOORS-BETWEEN: how many doors a thing passes at least from room FROM to room TO
+;; (breadth first over the floor plan's CONNECTS), NIL if no way joins them.
+(DEFUN DOORS-BETWEEN (FROM TO)
+  (PROG (SEEN FRONTIER NEXT N)
+    (SETQ SEEN (LIST FROM) FRONTIER (LIST FROM) N 0)
+    LOOP
+    (COND ((MEMQ TO FRONTIER) (RETURN N))
+          ((NULL FRONTIER) (RETURN NIL)))
+    (SETQ NEXT NIL N (ADD1 N))
+    (MAPC (FUNCTION (LAMBDA (R)
+            (MAPC (FUNCTION (LAMBDA (E)
+                    ((LAMBDA (Y) (COND ((NOT (MEMQ Y SEEN)) (SETQ SEEN (CONS Y SEEN) NEXT (CONS Y NEXT)))))
+                     (CDR (ASSQ '?Y (CADDR E))))))
+                  (CDR (GETALL (LIST 'CONNECTS '? R '?Y) INITIAL)))))
+          FRONTIER)
+    (SETQ FRONTIER NEXT)
+    (GO LOOP)))
+
+;; NEAREST-ROOMS: of the facts POSS, each (INROOM thing room), those whose room is
+;; fewest doors from FROM; all of them when FROM is NIL or no room is reached.
+(DEFUN NEAREST-ROOMS (POSS FROM)
+  (PROG (BEST KEPT D)
+    (AND (NULL FROM) (RETURN POSS))
+    (MAPC (FUNCTION (LAMBDA (F)
+            (SETQ D (DOORS-BETWEEN FROM (CADDR F)))
+            (COND ((NULL D))
+                  ((OR (NULL BEST) (LESSP D BEST)) (SETQ BEST D KEPT (LIST F)))
+                  ((EQUAL D BEST) (SETQ KEPT (CONS F KEPT))))))
+          POSS)
+    (RETURN (COND (KEPT (REVERSE KEPT)) (T POSS)))))
+
+;; NEAREST-OTHER-BOX: where the box to be pushed next to another is to find it, when
+;; the other box is in different rooms in the models of an earlier plan's subplans
+;; (6.8.1: "two parallel approaches will be developed"): the rooms nearest the pushed
+;; box's room in the local world are kept, since the others ask the longer push.
+(DEFUN NEAREST-OTHER-BOX (POSS FRAME)
+  (NEAREST-ROOMS POSS (CDR (ASSQ '?R (CADDR (CADR (GETALL (LIST 'INROOM (FVAL '?BX FRAME) '?R) PRESENT)))))))
+
+;; P-NBB: where the other box is, for PUSHB (TO-NBB-1, TO-NBB-2).
+(ADD '(IF-NEEDED P-NBB (INROOM ? ?)
+        (COND ((MEMQ (GET FRAME 'OPERATOR) '(TO-NBB-1 TO-NBB-2)) (NEAREST-OTHER-BOX POSSIBILITIES FRAME))
+              (T POSSIBILITIES)))
+     'POSSIBILITIES)
+
+;;; ==================================================================
 ;;; The planning environment as Appendix III's programs read it
 ;;; ==================================================================
 ;;; WHERE-IS (the places the place predicate gives a thing), PASSABLE-CONNECTION? and

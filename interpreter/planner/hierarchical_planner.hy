@@ -20,9 +20,13 @@
         interpreter.planner.assumption_maker [AssumptionMaker]
         interpreter.planner.shortcut_generator [add-shortcuts]
         interpreter.conniver.matcher [match :as pmatch instantiate has-vars is-ground UNBOUND]
+        interpreter.planner.domain [method-error]
         interpreter.lisp.data [Symbol Cons from-iter equal]
         interpreter.lisp.errors [PlanningError]
         interpreter.lisp.printer [to-string])
+
+(setv -POSSIBILITIES (S "POSSIBILITIES") -FRAME (S "FRAME") -PRESENT (S "PRESENT")
+      -CONDITION (S "CONDITION"))
 
 (defclass LocalWorld [(namedtuple "LocalWorld" #("ctx" "added"))]
   "The world at a point of a plan (6.9.2): its context, and the facts the plan added to it."
@@ -47,13 +51,15 @@
     ;; when the search takes it up (Planner.expand); None when it has none
     ;; model: #(context labels) of the intermediate model it is planned in, when a
     ;; search plans in several (6.8.1); None: the planner's world and labels
+    ;; possible: #(PCS-name index hits) of the database possibilities a backpoint set
+    ;; aside at that entry, to be taken up when the search resumes it; None if none
     (setv self.root root self.threshold threshold self.failures [] self.expanded #{}
-          self.world-at None self.deferred None self.model None))
+          self.world-at None self.deferred None self.model None self.possible None))
   (defn clone [self]
     "A copy that can go its own way."
     (setv a (Alternative (.clone self.root) self.threshold))
     (setv a.failures (list self.failures) a.expanded (set self.expanded) a.deferred self.deferred
-          a.model self.model)
+          a.model self.model a.possible self.possible)
     a)
   (defn operators [self]
     "How many operators the plan has, a deferred one counted."
@@ -61,9 +67,12 @@
 
 (defclass UnknownFailure []
   "A path that failed only for missing information (6.7): kept for shortcuts."
-  (defn __init__ [self cond env pcs-name goal op bindings]
+  (defn __init__ [self cond env pcs-name goal op bindings [pcs None]]
+    ;; pcs: the PCS frame as it was when the precondition failed, its planning
+    ;; environment "still useful and ... maintained" (6.7) for a shortcut to go on
+    ;; with; None when there is none to go on with
     (setv self.cond cond self.env env self.pcs-name pcs-name self.goal goal self.op op
-          self.bindings bindings)))
+          self.bindings bindings self.pcs pcs)))
 
 (defclass SearchGroup []
   "The search for one goal: its live alternatives, its backpoints, its completions."
@@ -271,8 +280,9 @@
                (+= self.session.planning-seconds (- (time.process-time) start))
                (when (.on? trace 1) (.say-ended self (- self.steps steps) found))))
     ;; The paths set aside are kept: a replan may resume them, and what they rest on
-    ;; may still be worth seeing.
-    (setv self.set-aside (lfor g groups bp g.backpoints a bp a))
+    ;; may still be worth seeing.  Possibilities set aside because they need a goal
+    ;; above them (set-aside-loops) are not: they lead nowhere once the search is over.
+    (setv self.set-aside (lfor g groups bp g.backpoints a bp :if (is a.possible None) a))
     (for [g groups] (.name-actions self g.done))
     (lfor g groups g.done))
 
@@ -437,8 +447,15 @@
 
   (defn by-fact [self alt pcs i e cond world]
     "FACT: the databases, then the UNKNOWN-TESTER (and a look, when the phase observes); (results or None, verdict)."
+    (setv kept alt.possible)
+    (when (and kept (= (get kept 0) pcs.name) (= (get kept 1) i))
+      ;; Taken up from a backpoint: the possibilities it set aside, each a new EXTENSION.
+      (setv alt.possible None)
+      (return #((.use-facts self alt pcs i e (get kept 2) True) None)))
     (setv hits (.model-facts self alt pcs i cond world))
-    (when hits (return #((.use-facts self alt pcs i e hits) None)))
+    (when hits
+      (return #((.use-facts self alt pcs i e (.possibilities self pcs cond (.set-aside-loops self alt pcs i hits world) world))
+                None)))
     (setv missing (.unknown self cond pcs))
     (when (and (is missing.verdict MISSING) self.options.observe (self.options.observe cond missing.result))
       ;; Just observed: the answer is in the real-world model now.
@@ -456,7 +473,7 @@
         (.take self.assumption-maker e cond "HYPOTHESIS" missing.result)
         (return [#("db" alt)]))
       (setv failure (UnknownFailure cond missing.result pcs.name
-                                    (.pcs-goal self alt pcs) pcs.op (dict pcs.bindings)))
+                                    (.pcs-goal self alt pcs) pcs.op (dict pcs.bindings) pcs))
       (.append alt.failures failure)
       (.append self.failures failure))
     [])
@@ -508,15 +525,75 @@
        (lfor #(m hits) (zip self.models per) #(f b l) hits :if (not-in (key #(f b l)) common)
              #(f b l m))))
 
-  (defn use-facts [self alt pcs i e hits]
-    "Satisfy entry i by the first hit; each further hit becomes an EXTENSION (6.6.3)."
+  (defn possibilities [self pcs cond hits world]
+    "The hits less those the domain's POSSIBILITIES methods eliminate (6.8.3)."
+    ;; 6.8.3: "For each precondition, multiple approaches would first be manifest on a
+    ;; POSSIBILITIES-LIST.  When these lists indicate that more than one possibility
+    ;; has been determined, procedures are invoked which can inspect the planning
+    ;; environment and world models to eliminate entries from the POSSIBILITIES-LIST.
+    ;; These procedures are, of course, dependent upon the domain."  A method filed
+    ;; under POSSIBILITIES, pattern-invoked by the precondition, runs with FRAME,
+    ;; PRESENT (the local world), CONDITION and POSSIBILITIES (the facts found) bound,
+    ;; and gives the facts to go on with.
+    (when (< (len hits) 2) (return hits))
+    (for [#(m mb) (.db.matching-methods self -POSSIBILITIES cond {})]
+      (.sync-frame self pcs)
+      (setv facts (from-iter (lfor h hits (get h 0)))
+            kept (.db.run-method self m mb {-FRAME (S pcs.name) -PRESENT world.ctx
+                                               -CONDITION cond -POSSIBILITIES facts}))
+      (when (and (is-not kept None) (not (isinstance kept Cons)))
+        (raise (method-error m kept "it must give a list of the facts to go on with")))
+      (setv kept (lisp-items kept)
+            hits (lfor h hits :if (any (gfor f kept (equal f (get h 0)))) h))
+      (when (< (len hits) 2) (break)))
+    hits)
+
+  (defn set-aside-loops [self alt pcs i hits world]
+    "The hits to go on with: those that loop (looping?) are set aside as a backpoint while others remain."
+    ;; 6.8.2: "certain possibilities are eliminated, not because of any failure, but
+    ;; because there are more promising approaches available.  In order to maintain
+    ;; the information about eliminated paths, a backpoint is formed associated with
+    ;; the choice point."  Their frames are made if the search takes them up again.
+    (when (< (len hits) 2) (return hits))
+    (setv loops (lfor h hits (.looping? self alt pcs i h world))
+          rest (lfor #(h l) (zip hits loops) :if (not l) h))
+    (when (or (= (len rest) (len hits)) (not rest)) (return hits))
+    (setv c (.clone alt))
+    (setv c.possible #(pcs.name i (lfor #(h l) (zip hits loops) :if l h)))
+    (.append self.group.backpoints [c])
+    (when self.trace-steps
+      (.say self.trace 2 "PLANNER"
+            f"backpoint: set aside {(- (len hits) (len rest))} possibilities of {pcs.name} that need a goal above it"))
+    rest)
+
+  (defn looping? [self alt pcs i hit world]
+    "True when, hit taken, a later precondition of pcs is a goal above it that neither holds in world nor is missing."
+    ;; The plan would need that goal inside itself, as a box pushed out of the room a
+    ;; goal above wants it in only to be pushed back: no operator is applied to a goal
+    ;; above it (ancestor-goal?).  A goal about which information is missing (a box
+    ;; whose room is unknown) would end in an unknown-failure worth having (6.7).
+    (setv binds (| pcs.bindings (.bare-bindings self (get hit 1)))
+          goals (.goal-chain self alt pcs))
+    (for [x (cut pcs.entries (+ i 1) None)]
+      (when (!= x.kind PENDING) (continue))
+      (setv c (instantiate x.cond binds))
+      (when (and (.ground? self c) (any (gfor g goals (equal g c)))
+                 (not (.db.getall self c world.ctx))
+                 (is-not (. (.unknown self c pcs) verdict) MISSING))
+        (return True)))
+    False)
+
+  (defn use-facts [self alt pcs i e hits [fresh False]]
+    "Satisfy entry i by the first hit; each further hit becomes an EXTENSION (6.6.3); with fresh, the first as well."
+    ;; fresh: hits a backpoint set aside, whose PCS frame's name the alternative that
+    ;; went on has kept
     (setv results [])
     (for [#(k #(fact b label model)) (enumerate hits)]
       (if (= k 0)
           (setv target alt tpcs pcs)
           (setv target (.clone alt)
-                tpcs (.find-pcs self target pcs.name)
-                tpcs.name (.cgen self "PCS")))
+                tpcs (.find-pcs self target pcs.name)))
+      (when (or fresh (> k 0)) (setv tpcs.name (.cgen self "PCS")))
       (when (is-not model None) (setv target.model model target.world-at None))
       (.update tpcs.bindings (.bare-bindings self b))
       (setv te (get tpcs.entries i))
