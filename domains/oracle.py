@@ -82,6 +82,40 @@ class Oracle:
                 return comp[0], frozenset(open_), comp
             open_.update(new)
 
+    def within_reach(self) -> bool:
+        """False when some goal needs a room the robot can never enter; True says only that none does.
+
+        A necessary condition, cheap on any floor plan: the rooms the robot can ever
+        enter are its component with every door it can reach opened (closing only cuts
+        it off, and only the robot moves boxes).  A box to be moved must stand there and
+        go to a room there; a door is opened from the room it does not open into and
+        closed from the one it does, one of which must be there unless the door is
+        already as wanted.
+        """
+        plan = self.plan
+        open0 = frozenset(self.door_index[d] for d in plan.open_doors)
+        saved, self.want_closed = self.want_closed, set()
+        try:
+            _, _, comp = self.saturate(self.rooms[plan.robot_room], open0)
+        finally:
+            self.want_closed = saved
+        reach = set(comp)
+        where = [self.rooms[plan.box_rooms[b]] for b in plan.boxes]
+        for b, r in self.inroom.items():
+            if where[b] != r and (where[b] not in reach or r not in reach):
+                return False
+        if any(where[b] not in reach for p in self.pairs for b in p):
+            return False
+        for d in self.want_open | self.want_closed:
+            door = self.doors[d]
+            into = self.rooms[door.opens_into]
+            other = self.rooms[door.other(door.opens_into)]
+            if d in self.want_open and d not in open0 and other not in reach:
+                return False
+            if d in self.want_closed and d in open0 and into not in reach:
+                return False
+        return True
+
     def satisfied(self, boxes: Tuple[int, ...], pairs: FrozenSet[FrozenSet[int]], open_: FrozenSet[int]) -> bool:
         """True when every goal holds in the state."""
         return (all(boxes[b] == r for b, r in self.inroom.items())

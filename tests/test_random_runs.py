@@ -243,6 +243,24 @@ def test_oracle_agrees_with_plain_search():
     assert decided >= 70
 
 
+def test_within_reach_is_necessary_and_rejects():
+    """within_reach never rejects goals the oracle can meet, and rejects some it cannot (a goal out of reach)."""
+    rejected = 0
+    for seed in range(120):
+        rng = random.Random(f"reach-check:{seed}")
+        plan = generate(seed, rooms=rng.randint(3, 7), boxes=rng.randint(1, 3),
+                        layout=rng.choice(("grid", "graph")), p_open=rng.choice((0.2, 0.5)))
+        goals = plan.goals(rng.randint(1, 2))
+        o = Oracle(plan, goals)
+        reach, verdict = o.within_reach(), o.decide()
+        if verdict:
+            assert reach, (seed, plan.describe(), goals)
+        if not reach:
+            assert verdict is False, (seed, plan.describe(), goals)
+            rejected += 1
+    assert rejected >= 5
+
+
 # ---------------------------------------------------------------------------
 # Running and checking
 # ---------------------------------------------------------------------------

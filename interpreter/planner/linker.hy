@@ -67,6 +67,7 @@
           self.trace run.session.trace  ; --trace: LINKER lines on stderr
           self.saved {}             ; (from, to) -> link alternatives planned before (7.2)
           self.live {}              ; id of a main goal -> a link into it can be planned now
+          self.cut-off {}           ; ids of the main goals a plan was found to cut off, in this choice
           self.wanted [])           ; the unknown facts the last link planning failed on
     None)
 
@@ -86,7 +87,7 @@
   (defn choose [self mgs source [pending None]]
     "Link one of mgs: a Choice (its broken LINKAIDs, if any, call for a replan, 7.3), or None."
     ;; pending: every plan of the class still to run (mgs are those that may run now)
-    (setv pending (or pending mgs) self.wanted [] self.live {})
+    (setv pending (or pending mgs) self.wanted [] self.live {} self.cut-off {})
     (setv #(free pairs) (.sort-subplans self mgs))
     (when (.trace.on? self 2)
       (.trace.say self 2 "LINKER"
@@ -142,11 +143,12 @@
       ;; Not in the thesis: a plan after which the robot could not be linked to
       ;; the other plans of the class (a door it closes shuts it in) waits, if
       ;; another can go first and leave the robot a way on.
-      (setv others (lfor #(m a) free :if (not (.strands? self m a None pending)) #(m a)))
-      (when others
+      ;; The first that does is taken: the rest are not graded.
+      (setv other (next (gfor #(m a) free :if (not (.strands? self m a None pending True)) #(m a)) None))
+      (when other
         (when (.trace.on? self 1)
-          (.trace.say self 1 "LINKER" f"{(.about self #* (get others 0))} goes first: it leaves the robot a way on"))
-        (return #((Choice #* (get others 0) None) 0))))
+          (.trace.say self 1 "LINKER" f"{(.about self #* other)} goes first: it leaves the robot a way on"))
+        (return #((Choice #* other None) 0))))
     #((Choice mg alt None) level))
 
   (defn candidates [self pairs links]
@@ -202,11 +204,19 @@
     ;; a plan whose link is longer may have none yet; its link is planned on its own.
     ;; fallback-level: the verdict of the plan already linked (None: there is none)
     (.extend candidates (.more-links self pairs links candidates))
-    (setv graded (lfor c (sorted candidates :key (fn [c] c.cost))
-                       :if (and (not c.broken) (is-not c pick))
-                       #((.strands? self c.mg c.alt c.la.root pending) c)))
-    (setv others (lfor #(l c) graded :if (= l 0) c)
-          least (min (+ [level] (lfor #(l c) graded l))))
+    ;; Graded cheapest first: the first that leaves a way on is the answer, and the
+    ;; rest (each a look-ahead planning per other plan) are graded only for the trace.
+    ;; Once the least verdict is 1, only one of 0 changes the answer: the rest are
+    ;; asked only whether they strand the robot at all.
+    (setv graded [] all-of-them (.trace.on? self 2) least level)
+    (for [c (sorted candidates :key (fn [c] c.cost)) :if (and (not c.broken) (is-not c pick))]
+      (setv at-all (and (not all-of-them) (<= least 1))
+            l (.strands? self c.mg c.alt c.la.root pending at-all))
+      (when (or (= l 0) (not at-all))
+        (.append graded #(l c))
+        (setv least (min least l)))
+      (when (and (= l 0) (not all-of-them)) (break)))
+    (setv others (lfor #(l c) graded :if (= l 0) c))
     (when (.trace.on? self 2)
       (for [#(l c) graded]
         (.trace.say self 2 "LINKER" f"{c.name} into {(.about self c.mg c.alt)} {(.verdict self l)}")))
@@ -275,9 +285,13 @@
         (for [la alts] (.append out (.candidate self p la entry.name)))))
     out)
 
-  (defn strands? [self mg alt link mgs]
-    "0 if after link and alt every other plan of mgs can be linked; 2 if one linkable now cannot, else 1."
-    (setv others (lfor m mgs :if (is-not m mg) m) policy self.session.policy)
+  (defn strands? [self mg alt link mgs [at-all False]]
+    "0 if after link and alt every other plan of mgs can be linked; 2 if one linkable now cannot, else 1 (at-all: 1 for either)."
+    ;; The plans found cut off before, in this choice, are tried first: the verdict
+    ;; does not depend on the order, and each try is a planning.
+    (setv others (lfor m mgs :if (is-not m mg) m) policy self.session.policy
+          others (+ (lfor m others :if (in (id m) self.cut-off) m)
+                    (lfor m others :if (not-in (id m) self.cut-off) m)))
     (when (or (not others) (not policy.avoid-stranding)) (return 0))
     ;; The world the plan leaves, as the plan expects it (6.9.2's OUT-WORLD), with
     ;; the real world under it; nothing is asked about a world not yet there.
@@ -295,8 +309,9 @@
         (when (and goals (or (= level 0) (.linkable-now? self m goals))
                    (not (any (gfor g goals (.session.interp.db.here-item self g ctx))))
                    (not (any (gfor g goals (.can-link? self g ctx [m.goal])))))
+          (setv (get self.cut-off (id m)) True)
           ;; Without the grades, the first plan cut off is the verdict.
-          (when (not policy.stranding-grades) (return 1))
+          (when (or at-all (not policy.stranding-grades)) (return 1))
           (if (.linkable-now? self m goals) (return 2) (setv level 1)))))
     level)
 
