@@ -62,6 +62,27 @@ def test_add_then_remove_in_same_layer_and_readd():
     assert db.here(R("(X ?V)"), ctx) == {"V": 1}
 
 
+def test_layer_copy_finds_alike_in_the_same_order_and_changes_apart():
+    """A copied layer answers every lookup as the original does, in its order, absent marks too;
+    a mark on either leaves the other as it was."""
+    old = Layer([R("(CONNECTS D1 R1 R2)"), R("(INROOM BOX1 R1)")])
+    layer = Layer([R("(INROOM BOX2 R2)"), R("(CONNECTS D2 R2 R3)"), R("(INROOM BOX3 R2)")])
+    layer.remove(R("(INROOM BOX1 R1)"))
+    layer.remove(R("(INROOM BOX2 R2)"))
+    layer.add(R("(INROOM BOX2 R2)"))
+    copy = layer.copy()
+    db = Database()
+    for pattern in ("(INROOM ?B ?R)", "(INROOM ?B R2)", "(CONNECTS ?D R2 ?R)", "(?P ?X ?Y)"):
+        got = [db.getall(R(pattern), Context([x, old])) for x in (layer, copy)]
+        assert got[0] == got[1] and got[0], pattern
+    assert copy.version == layer.version
+    copy.remove(R("(INROOM BOX3 R2)"))
+    layer.add(R("(INROOM BOX4 R2)"))
+    assert [to_string(f) for f, _ in db.getall(R("(INROOM ?B R2)"), Context([layer]))] == \
+        ["(INROOM BOX2 R2)", "(INROOM BOX3 R2)", "(INROOM BOX4 R2)"]
+    assert [to_string(f) for f, _ in db.getall(R("(INROOM ?B R2)"), Context([copy]))] == ["(INROOM BOX2 R2)"]
+
+
 KEYS = [("(A 1)", "(A 1.0)"), ('(A "B")', "(A B)"), ("(A (B))", "(A B)"), ("(A . B)", "(A B)"),
         ("(A NIL)", "(A)")]
 

@@ -250,6 +250,17 @@ class Layer:
         # The absent marker remembers the item itself so REMOVE's IF-REMOVED has data.
         self._mark(item, ABSENT)
 
+    def copy(self) -> "Layer":
+        """A layer with the same marks as this one, indexed and ordered alike, that changes apart from it."""
+        new = Layer.__new__(Layer)
+        new.version, new.name = self.version, self.name
+        new.entries = dict(self.entries)
+        new.by_pred, new.by_arg, new.by_arg2, new.by_arg3 = (
+            {k: dict(b) for k, b in index.items()}
+            for index in (self.by_pred, self.by_arg, self.by_arg2, self.by_arg3))
+        new.changes = tuple(dict(c) for c in self.changes)
+        return new
+
     def bucket_marks(self, index: int, bucket: Any) -> int:
         """How many marks bucket `bucket` of index `index` (0 predicate, 1-3 first to third argument; 4 all) has had."""
         return self.version if index == 4 else self.changes[index].get(bucket, 0)

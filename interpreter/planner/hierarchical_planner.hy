@@ -20,6 +20,7 @@
         interpreter.planner.assumption_maker [AssumptionMaker]
         interpreter.planner.shortcut_generator [add-shortcuts]
         interpreter.conniver.matcher [match :as pmatch instantiate has-vars is-ground UNBOUND]
+        interpreter.conniver.contexts [Context]
         interpreter.lisp.data [Symbol Cons from-iter equal]
         interpreter.lisp.errors [PlanningError]
         interpreter.lisp.printer [to-string])
@@ -51,9 +52,18 @@
           self.world-at None self.deferred None self.model None))
   (defn clone [self]
     "A copy that can go its own way."
-    (setv a (Alternative (.clone self.root) self.threshold))
+    ;; Its last step's local world goes with it, a copy on the copied frames, so that
+    ;; its next step's world is carried on from there as the original's would be,
+    ;; not replayed from the root of a plan as long as the route.
+    (setv at self.world-at
+          track (when (and at (= (.stamp at.local.ctx) at.stamp)) [at.pcs at.entry None None]))
+    (setv a (Alternative (.clone self.root track) self.threshold))
     (setv a.failures (list self.failures) a.expanded (set self.expanded) a.deferred self.deferred
           a.model self.model)
+    (when (and track (is-not (get track 2) None))
+      (setv ctx (Context (+ [(.copy (get at.local.ctx.layers 0))] (cut at.local.ctx.layers 1 None))))
+      (setv a.world-at (WorldAt (get track 2) (get track 3) at.bindings
+                                (LocalWorld ctx (set at.local.added)) (.stamp ctx) at.world-stamp)))
     a)
   (defn operators [self]
     "How many operators the plan has, a deferred one counted."

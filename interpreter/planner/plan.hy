@@ -31,12 +31,12 @@
           self.saving (.get kw "saving" 0)  ; SHORTCUT: the actions it saves when taken
           self.linkaids (.get kw "linkaids" [])  ; ((assumption-name cond doors) ...)
           self.missing (.get kw "missing")))     ; observation environment if unknown
-  (defn clone [self]
-    "A copy whose sub-plan is copied too."
+  (defn clone [self [track None]]
+    "A copy whose sub-plan is copied too (track: as PcsNode.clone's)."
     ;; Without __init__, its attributes copied in one: the search clones entries at every step.
     (setv e (.__new__ Entry Entry) d (.copy self.__dict__))
     (setv (get d "linkaids") (list self.linkaids))
-    (when self.sub (setv (get d "sub") (.clone self.sub)))
+    (when self.sub (setv (get d "sub") (.clone self.sub track)))
     (setv e.__dict__ d)
     e))
 
@@ -44,18 +44,22 @@
   "A PRECONDITIONS frame: the operator's preconditions, its alist, its entries."
   (defn __init__ [self name op bindings entries]
     (setv self.name name self.op op self.bindings bindings self.entries entries))
-  (defn clone [self]
-    "A copy with its entries copied."
-    (PcsNode self.name self.op (dict self.bindings)
-             (lfor e self.entries (.clone e)))))
+  (defn clone [self [track None]]
+    "A copy with its entries copied; track, [pcs entry None None], gets the copies of pcs and its entry in its last two places."
+    (setv new (PcsNode self.name self.op (dict self.bindings)
+                       (lfor e self.entries (.clone e track))))
+    (when (and track (is self (get track 0)))
+      (setv (get track 2) new
+            (get track 3) (get new.entries (next (gfor #(k x) (enumerate self.entries) :if (is x (get track 1)) k)))))
+    new))
 
 (defclass ExNode []
   "An EXECUTE frame: applies one operator once its PCS is satisfied."
   (defn __init__ [self name exec-name op pcs]
     (setv self.name name self.exec-name exec-name self.op op self.pcs pcs))
-  (defn clone [self]
-    "A copy with its PCS copied."
-    (ExNode self.name self.exec-name self.op (.clone self.pcs)))
+  (defn clone [self [track None]]
+    "A copy with its PCS copied (track: as PcsNode.clone's)."
+    (ExNode self.name self.exec-name self.op (.clone self.pcs track)))
   (defn action [self instantiate]
     "The action form, instantiated with the PCS bindings."
     (instantiate self.op.action self.pcs.bindings)))
@@ -64,9 +68,9 @@
   "A condition frame (MAINGOAL, PRECONDITION, LINKCONDITION, SHORTCUT)."
   (defn __init__ [self kind name goal ex]
     (setv self.kind kind self.name name self.goal goal self.ex ex))
-  (defn clone [self]
-    "A copy of the whole plan below this condition."
-    (CondNode self.kind self.name self.goal (.clone self.ex))))
+  (defn clone [self [track None]]
+    "A copy of the whole plan below this condition (track: as PcsNode.clone's)."
+    (CondNode self.kind self.name self.goal (.clone self.ex track))))
 
 ;;; ====================================================================
 ;;; Walking a plan in execution order
