@@ -122,7 +122,14 @@ FULL: List[Spec] = EXAMPLES + [
 GRID500 = ("(STATE D444-466 OPEN)", "(STATE D320-321 CLOSED)", "(STATE D453-475 OPEN)", "(STATE D297-319 CLOSED)",
            "(STATE D450-472 CLOSED)", "(INROOM BOX3 R446)", "(STATE D249-271 CLOSED)", "(STATE D445-467 OPEN)",
            "(STATE D292-293 OPEN)", "(STATE D476-477 OPEN)")
-XL: List[Spec] = [_chosen(500, 3, "grid", GRID500)]
+# 1000 rooms, 10 goals grown by `bench/run --select 1000:10 --grow --first-seed 2 --tries 1
+# --select-limit 30` (10 kept of the first 21 candidates within the robot's reach, 2 of them out of
+# lama-first's 30 s; 44 of the 65 drawn were out of its reach).  Seed 2 leaves the robot 471 of the
+# 1000 rooms and two boxes (seed 1: 20 rooms and no box).
+GRID1000 = ("(STATE D346-378 CLOSED)", "(STATE D569-601 OPEN)", "(INROOM BOX5 R407)", "(NEXTTO BOX4 BOX5)",
+            "(STATE D232-264 CLOSED)", "(STATE D821-822 OPEN)", "(STATE D376-408 OPEN)", "(STATE D457-458 CLOSED)",
+            "(STATE D439-440 CLOSED)", "(STATE D555-556 CLOSED)")
+XL: List[Spec] = [_chosen(500, 3, "grid", GRID500), _chosen(1000, 2, "grid", GRID1000)]
 
 
 def matching(specs: List[Spec], only: Optional[List[str]]) -> List[Spec]:
