@@ -50,21 +50,23 @@
     ;; search plans in several (6.8.1); None: the planner's world and labels
     (setv self.root root self.threshold threshold self.failures [] self.expanded #{}
           self.world-at None self.deferred None self.model None))
-  (defn clone [self]
-    "A copy that can go its own way."
+  (defn clone [self [pcs None]]
+    "A copy that can go its own way; given pcs, a PCS frame of the plan, #(the copy, pcs's copy in it)."
     ;; Its last step's local world goes with it, a copy on the copied frames, so that
     ;; its next step's world is carried on from there as the original's would be,
     ;; not replayed from the root of a plan as long as the route.
     (setv at self.world-at
-          track (when (and at (= (.stamp at.local.ctx) at.stamp)) [at.pcs at.entry None None]))
+          world (when (and at (= (.stamp at.local.ctx) at.stamp)) [at.pcs at.entry None None])
+          frame [pcs None None None]
+          track (lfor t [world frame] :if (and t (is-not (get t 0) None)) t))
     (setv a (Alternative (.clone self.root track) self.threshold))
     (setv a.failures (list self.failures) a.expanded (set self.expanded) a.deferred self.deferred
           a.model self.model)
-    (when (and track (is-not (get track 2) None))
+    (when (and world (is-not (get world 2) None))
       (setv ctx (Context (+ [(.copy (get at.local.ctx.layers 0))] (cut at.local.ctx.layers 1 None))))
-      (setv a.world-at (WorldAt (get track 2) (get track 3) at.bindings
+      (setv a.world-at (WorldAt (get world 2) (get world 3) at.bindings
                                 (LocalWorld ctx (set at.local.added)) (.stamp ctx) at.world-stamp)))
-    a)
+    (if (is pcs None) a #(a (get frame 2))))
   (defn operators [self]
     "How many operators the plan has, a deferred one counted."
     (+ (len (executes self.root)) (if (is self.deferred None) 0 1))))
@@ -524,8 +526,7 @@
     (for [#(k #(fact b label model)) (enumerate hits)]
       (if (= k 0)
           (setv target alt tpcs pcs)
-          (setv target (.clone alt)
-                tpcs (.find-pcs self target pcs.name)
+          (setv #(target tpcs) (.clone alt pcs)
                 tpcs.name (.cgen self "PCS")))
       (when (is-not model None) (setv target.model model target.world-at None))
       (.update tpcs.bindings (.bare-bindings self b))
@@ -564,10 +565,11 @@
     (for [alt alts]
       (when (is alt.deferred None) (.append out alt) (continue))
       (setv #(name i) alt.deferred alt.deferred None
-            e (get (. (.find-pcs self alt name) entries) i)
-            ops e.ops targets (+ [alt] (lfor _ (cut ops 1 None) (.clone alt))))
-      (for [#(target #(op mb)) (zip targets ops)]
-        (setv te (get (. (.find-pcs self target name) entries) i))
+            pcs (.find-pcs self alt name)
+            ops (. (get pcs.entries i) ops)
+            targets (+ [#(alt pcs)] (lfor _ (cut ops 1 None) (.clone alt pcs))))
+      (for [#(#(target tpcs) #(op mb)) (zip targets ops)]
+        (setv te (get tpcs.entries i))
         (setv te.kind SUB te.ops None
               te.sub (CondNode "PC" (.cgen self "PC") te.cond (.make-ex self op mb)))
         (.append out target)))

@@ -45,12 +45,14 @@
   (defn __init__ [self name op bindings entries]
     (setv self.name name self.op op self.bindings bindings self.entries entries))
   (defn clone [self [track None]]
-    "A copy with its entries copied; track, [pcs entry None None], gets the copies of pcs and its entry in its last two places."
+    "A copy with its entries copied; track, a list of [pcs entry None None], gets the copies of a pcs (and of its entry, if not None) in their last two places."
     (setv new (PcsNode self.name self.op (dict self.bindings)
                        (lfor e self.entries (.clone e track))))
-    (when (and track (is self (get track 0)))
-      (setv (get track 2) new
-            (get track 3) (get new.entries (next (gfor #(k x) (enumerate self.entries) :if (is x (get track 1)) k)))))
+    (when track
+      (for [t track :if (is self (get t 0))]
+        (setv (get t 2) new)
+        (when (is-not (get t 1) None)
+          (setv (get t 3) (get new.entries (next (gfor #(k x) (enumerate self.entries) :if (is x (get t 1)) k)))))))
     new))
 
 (defclass ExNode []
