@@ -358,3 +358,26 @@ def test_restrictions_in_preconditions_and_deletions_with_an_interpreter():
         w.execute(datum("(TAKE T1)"), [op], interp)
     with pytest.raises(LispRuntimeError, match="THING\\? is not defined"):
         World(facts).execute(datum("(TAKE T2)"), [op])
+
+
+def test_patterns_by_first_argument_find_what_a_scan_finds_in_its_order():
+    """A pattern whose first argument is a symbol finds the facts a scan of its predicate finds, in the
+    same order, also after a fact is made false and true again."""
+    from interpreter.conniver.matcher import instantiate, match
+    facts = [datum(t) for t in ("(CONNECTS D1 R1 R2)", "(CONNECTS D2 R2 R3)", "(CONNECTS D1 R2 R1)",
+                                "(CONNECTS (D1) R9 R9)", '(CONNECTS "D1" R5 R6)', "(INROOM BOX1 R1)")]
+    w = World(facts)
+
+    def scan(text):
+        return [to_string(f) for f in w.facts() if match(datum(text), f, {}) is not None]
+
+    def found(text):
+        return [to_string(instantiate(datum(text), b)) for b in w._matches(datum(text), {})]
+
+    for text in ("(CONNECTS D1 ?R ?S)", "(CONNECTS D2 ?R ?S)", "(CONNECTS ?D R2 ?S)", "(CONNECTS D7 ?R ?S)"):
+        assert found(text) == scan(text), text
+    w._delete(facts[0])
+    w._insert(facts[0])
+    assert found("(CONNECTS D1 ?R ?S)") == scan("(CONNECTS D1 ?R ?S)") == \
+        ["(CONNECTS D1 R2 R1)", "(CONNECTS D1 R1 R2)"]
+    assert w.holds(datum("(CONNECTS D1 R1 R2)")) and not w.holds(datum("(CONNECTS D1 R3 ?S)"))

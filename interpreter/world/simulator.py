@@ -51,6 +51,9 @@ class World:
         # predicate -> facts with it, as an insertion-ordered set (a dict), so that
         # the search over facts is in a fixed order.
         self._facts: Dict[Any, Dict[Any, None]] = {}
+        # (predicate, first argument) -> the facts with both, in the same order: a pattern
+        # whose first argument is a symbol looks at those alone (CONNECTS on a large floor plan).
+        self._by_first: Dict[Tuple[Any, Any], Dict[Any, None]] = {}
         self.observations: List[Tuple[Any, bool]] = []
         self.executed: List[Any] = []
         for fact in facts:
@@ -153,7 +156,7 @@ class World:
         for _, pattern in op.deletions:
             for fact in [f for f in self._candidates(pattern, bindings)
                          if _match(pattern, f, bindings, interp) is not None]:
-                del self._facts[_head(fact)][fact]
+                self._delete(fact)
         for fact in additions:
             self._insert(fact)
 
@@ -162,12 +165,26 @@ class World:
     def _insert(self, fact: Any) -> None:
         """Make `fact` true."""
         self._facts.setdefault(_head(fact), {})[fact] = None
+        key = _first_key(fact)
+        if key is not None:
+            self._by_first.setdefault(key, {})[fact] = None
+
+    def _delete(self, fact: Any) -> None:
+        """Make `fact`, now true, false."""
+        del self._facts[_head(fact)][fact]
+        key = _first_key(fact)
+        if key is not None:
+            del self._by_first[key][fact]
 
     def _candidates(self, pattern: Any, bindings: dict) -> List[Any]:
         """The facts that could match `pattern`: those of its predicate (all, if that is a variable)."""
-        head = _head(_instantiate(pattern, bindings))
+        pattern = _instantiate(pattern, bindings)
+        head = _head(pattern)
         if _is_variable(head):
             return self.facts()
+        key = _first_key(pattern)
+        if key is not None:
+            return list(self._by_first.get(key, ()))
         return list(self._facts.get(head, ()))
 
     def _matches(self, pattern: Any, bindings: dict, interp: Any = None) -> Iterator[dict]:
@@ -359,6 +376,13 @@ def _is_variable(x: Any) -> bool:
 def _is_ground(x: Any) -> bool:
     """True if `x` holds no pattern variable and no (!R ...) restriction."""
     return is_ground(x)
+
+
+def _first_key(x: Any) -> Optional[Tuple[Any, Any]]:
+    """(predicate, first argument) of a fact or pattern whose first argument is a symbol, not a variable; else None."""
+    if type(x) is Cons and type(x.cdr) is Cons and type(x.cdr.car) is Symbol and not is_var(x.cdr.car):
+        return x.car, x.cdr.car
+    return None
 
 
 def _head(fact: Any) -> Any:
