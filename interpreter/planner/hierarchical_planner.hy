@@ -161,7 +161,6 @@
           self.failures []           ; every unknown-failure met, for shortcuts and messages
           self.acted-on (set)        ; the conditions (printed) it planned by an action
           self.set-aside []          ; the alternatives left on backpoints by the last search
-          self.dominated {}          ; DOMINATED?'s answers in this planning (session.hy)
           self.started None          ; when this planner began searching (CPU seconds)
           self.models None           ; [#(context labels) ...] a search plans in at once (plan's models)
           self.steps 0)              ; steps taken, against max-steps

@@ -56,6 +56,7 @@
           self.protected []          ; ((cond LEVEL) ...): satisfied main goals
           self.plans []
           self.-negations #(None {})  ; (stamp of INITIAL, negations by predicate)
+          self.-dominated #(None {})  ; (stamp of INITIAL, DOMINATED?'s answers in it)
           self.-robot-pattern None)   ; #(the agent's place fact with ?PLACE), made on first use
     (.install-primitives self)
     None)
@@ -262,12 +263,14 @@
     (setv own (lfor e pcs.entries :if (is-not e here)
                     #((instantiate e.cond pcs.bindings) e)))
     ;; The answer rests on c, the other entries (as written, and which are still
-    ;; pending) and the model's unalterable facts: kept for the planning, whose
-    ;; alternatives reach the same operator's frame for the same door or room often.
+    ;; pending) and the model's unalterable facts: kept while the model is unchanged,
+    ;; for every planning: alternatives reach the same operator's frame for the same
+    ;; door or room often, and the LINKER's look-ahead plannings plan alike again.
     ;; Keyed by item-key: tuples hash and compare in C, Cons cells walk in Python.
-    (setv key #((item-key c) (tuple (gfor #(oc e) own #((item-key oc) (= e.kind PENDING))))
-                (.stamp (.initial self)))
-          memo self.planner.dominated)
+    (setv key #((item-key c) (tuple (gfor #(oc e) own #((item-key oc) (= e.kind PENDING)))))
+          stamp (.stamp (.initial self)))
+    (when (!= (get self.-dominated 0) stamp) (setv self.-dominated #(stamp {})))
+    (setv memo (get self.-dominated 1))
     (when (in key memo) (return (get memo key)))
     (setv (get memo key) (.dominated-by self c own))
     (get memo key))
