@@ -78,9 +78,7 @@
                        :if (not (any (gfor f planner.options.forbid (equal f (instantiate cond {name p})))))
                        p)
           ;; The copies are made before alt itself is changed.
-          targets (+ [#(alt pcs)] (lfor _ (cut places 1 None)
-                                        :setv c (.clone alt)
-                                        #(c (.find-pcs planner c pcs.name))))
+          targets (+ [#(alt pcs)] (lfor _ (cut places 1 None) (.clone alt pcs)))
           results [])
     (for [#(p #(target tpcs)) (zip places targets)]
       (setv c (instantiate cond {name p}))
