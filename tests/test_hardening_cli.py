@@ -160,7 +160,7 @@ def test_shared_options_count_before_and_after_the_subcommand(name, where):
 
 @pytest.mark.parametrize("name", sorted(SHARING))
 def test_shared_options_left_out_keep_their_defaults(name):
-    """Without the options, each command sees the top-level defaults (no domain, 20000 planner steps)."""
+    """Without the options, each command sees the top-level defaults (no domain, the planner's steps left to the floor plan)."""
     from interpreter.cli.main import parse_args
     from interpreter.cli.options import make_interpreter
     from interpreter.lisp.evaluator import DEFAULT_MAX_DEPTH, DEFAULT_MAX_STEPS
@@ -171,7 +171,7 @@ def test_shared_options_left_out_keep_their_defaults(name):
     if "domain" in attrs:
         assert args.domain is None
     if "max_steps" in attrs:
-        assert args.max_steps == 20000
+        assert args.max_steps is None
     lisp = make_interpreter(args)
     assert (lisp.max_depth, lisp.max_steps) == (DEFAULT_MAX_DEPTH, DEFAULT_MAX_STEPS)
 

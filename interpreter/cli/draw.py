@@ -116,7 +116,7 @@ def draw_floor(domain=None, world=None, run=None, example=None, title=None, make
     return render_floor(floor, trace, title or "Floor plan", states, note)
 
 
-def draw_plans(goal_texts, domain=None, max_steps=20000, interp=None):
+def draw_plans(goal_texts, domain=None, max_steps=None, interp=None):
     """Plan each goal (in interp, if given); return (canvas, [text tree per goal])."""
     import hy  # noqa: F401
     from interpreter.draw.plantree import frame_goals, parse_outline, plan_tree_text, render_plans

@@ -107,10 +107,15 @@ def add_number(p, flag: str, kind: type, low, high, help: str, default=argparse.
                    help=f"{help} ({metavar} from {tail})")
 
 
+# How the default search limits grow with the floor plan, for the help texts
+# (Session.scaled, the policy's limit_places).
+SCALED = "times the places the world declares over 14, when more"
+
+
 def add_search_limit(p: argparse.ArgumentParser, each: str = "") -> None:
-    """--max-steps N, the planner's search limit in steps."""
+    """--max-steps N, the planner's search limit in steps (None when not given: the session's, by the floor plan)."""
     add_number(p, "--max-steps", int, 1, 100_000_000, f"the planner's search limit in steps{each}",
-               default=20000)
+               default=None, shown_default=f"20000 {SCALED}")
 
 
 def add_domain_option(p: argparse.ArgumentParser) -> None:

@@ -184,7 +184,8 @@ def _plan_json(session, alts, reasons=False, args=None, found=None, planner=None
 
 def _plan_one(session, goal, max_steps):
     """Plan one goal on its own: its subplans."""
-    return _guarded(lambda: session.plan_goal(goal, max_steps=max_steps), goal)
+    limit = {} if max_steps is None else {"max_steps": max_steps}  # None: the session's, by the floor plan
+    return _guarded(lambda: session.plan_goal(goal, **limit), goal)
 
 
 def _guarded(planning, goal):

@@ -99,7 +99,7 @@ class PlanningRepl(Repl):
 
     def __init__(self, domain: Optional[List[str]] = None, world_file: Optional[str] = None,
                  answers_file: Optional[str] = None, stdin: TextIO = None, stdout: TextIO = None,
-                 stderr: TextIO = None, max_steps: int = 20000, clock: bool = False,
+                 stderr: TextIO = None, max_steps: Optional[int] = None, clock: bool = False,
                  make_interp: Optional[Callable[[], Any]] = None,
                  planning: Optional[Callable[[], dict]] = None) -> None:
         super().__init__(None, stdin, stdout, stderr)
@@ -488,7 +488,7 @@ class PlanningRepl(Repl):
 def repl_command(args: argparse.Namespace) -> int:
     """Start the planning REPL with the options in args (absent ones take their defaults)."""
     return PlanningRepl(getattr(args, "domain", None), getattr(args, "world", None),
-                        getattr(args, "answers", None), max_steps=getattr(args, "max_steps", 20000),
+                        getattr(args, "answers", None), max_steps=getattr(args, "max_steps", None),
                         clock=getattr(args, "clock", False), make_interp=lambda: make_interpreter(args),
                         planning=lambda: planning_options(args)).run()
 

@@ -14,7 +14,7 @@ import time
 from typing import List, Optional
 
 from interpreter.world.answers import ScriptAnswers, TerminalAnswers, WorldAnswers
-from interpreter.cli.options import Command, RunLimitError, add_domain_option, check_readable, add_lisp_limits, add_number, add_planning_options, add_search_limit, make_interpreter, planning_options
+from interpreter.cli.options import SCALED, Command, RunLimitError, add_domain_option, check_readable, add_lisp_limits, add_number, add_planning_options, add_search_limit, make_interpreter, planning_options
 from interpreter.lisp.errors import HairryError, PlanningError
 from interpreter.lisp.interrupts import RunTimeUp, cpu_time_bound, pass_on
 from interpreter.lisp.paths import read_input, repo_root
@@ -41,7 +41,7 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--clock", action="store_true", help="stamp each transcript line with the clock, as the thesis does")
     add_search_limit(p, ", per planning")
     add_number(p, "--max-seconds", float, 0.01, 86400, "the planner's limit in CPU seconds, per planning",
-               default=60.0, metavar="S")
+               default=None, metavar="S", shown_default=f"60 {SCALED}")
     add_number(p, "--run-seconds", float, 0.01, 86400,
                "the bound on the whole run's CPU seconds; reaching it ends the run, its goals unmet (exit 1)",
                default=None, metavar="S",
@@ -89,18 +89,22 @@ class RunResult:
             "stats": {"preconditions_satisfied_in_database": r.stats.database,
                       "preconditions_satisfied_by_planning_during_execution": r.stats.planned,
                       "shortcuts_taken": r.stats.shortcuts,
+                      "search_limits_reached": r.session.limits_reached,
+                      "max_steps": r.max_steps,
+                      "max_seconds": r.session.max_seconds,
                       "planning_seconds": round(r.session.planning_seconds, 3),
                       "total_seconds": round(self.seconds, 3)},
         }
 
 
 def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file: Optional[str] = None,
-          answers=None, out=None, clock: bool = False, max_steps: int = 20000,
-          max_seconds: Optional[float] = 60.0, interp=None, run_seconds: Optional[float] = None,
+          answers=None, out=None, clock: bool = False, max_steps: Optional[int] = None,
+          max_seconds: Optional[float] = None, interp=None, run_seconds: Optional[float] = None,
           policy=None, trace=None) -> RunResult:
     """Run the goals on a fresh session (in interp, if given); answers default to the world file's.
 
-    policy and trace are the Session's (None: the default policy, no trace).
+    policy and trace are the Session's (None: the default policy, no trace).  max_steps and
+    max_seconds limit each planning; None: the session's defaults, which grow with the floor plan.
 
     The run stops with RunLimitError after run_seconds of CPU time (None: default_run_seconds).
     """
@@ -114,7 +118,7 @@ def solve(goal_texts: List[str], domain: Optional[List[str]] = None, world_file:
     goals = parse_goals(goal_texts)
     check_readable(domain, "domain file")
     session = Session(domain or None, interp, policy, trace)
-    session.max_seconds = max_seconds
+    session.max_seconds = session.default_seconds() if max_seconds is None else max_seconds
     session.domain.vocabulary.require_agent("solving (observing and acting)")
     world = None
     if world_file is not None:

@@ -22,12 +22,14 @@
 
 (defclass Run []
   "One run: plan, link and execute a list of main goals against the real world."
-  (defn __init__ [self session answers transcript [world None] [max-steps 20000]]
+  (defn __init__ [self session answers transcript [world None] [max-steps None]]
+    ;; max-steps: each planning's step limit; None: the session's default, which grows
+    ;; with the floor plan (Session.default-steps)
     (setv self.session session
           self.trace session.trace     ; --trace: what the components do, on stderr
           self.transcript transcript
           self.world world           ; a simulated real world to act in, or None
-          self.max-steps max-steps
+          self.max-steps (or max-steps (.default-steps session))
           self.stats (Stats)
           self.review []             ; the actions executed, in order
           self.mgs []                ; every MainGoal planned
@@ -293,6 +295,14 @@
 
   (defn review-lines [self seconds]
     "The REVIEW OF PLAN EXECUTED and the statistics lines."
+    (setv n self.session.limits-reached)
+    (when n
+      ;; Not in the thesis, whose searches have no limits: a goal left unmet may be
+      ;; one a longer search would have planned.
+      (.say self (+ f"SEARCH LIMIT REACHED IN {n} PLANNING{(if (= n 1) "" "S")}: "
+                    f"{self.max-steps} STEPS"
+                    (if self.session.max-seconds f", {self.session.max-seconds :g} CPU SECONDS" "")
+                    " EACH")))
     (.say self "REVIEW OF PLAN EXECUTED")
     (for [#(i a) (enumerate self.review 1)]
       (.say self f"({i}) {(.join " " (map str (lisp-items a)))}"))

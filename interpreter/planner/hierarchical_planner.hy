@@ -94,7 +94,7 @@
 ;; backpoint_shortening).
 (setv OPTIONS
   #((Option "min_rank" 2 "the lowest rank threshold the search lowers to (6.1)")
-    (Option "max_steps" 20000 "the most search steps one planning may take")
+    (Option "max_steps" 20000 "the most search steps one planning may take (the session's default-steps)" (fn [s] (.default-steps s)))
     (Option "max_seconds" None "a limit on one planning's CPU seconds (None: none)" (fn [s] s.max-seconds))
     (Option "phase" "MAINGOAL" "MAINGOAL, LINK, EXECUTION or SHORTCUT: the planning's part in the run")
     (Option "observe" None "called with (cond env) on a missing fact; True when it has just been observed (5.)")
@@ -321,7 +321,9 @@
       (try
         (while (not sub.finished) (.search-round self sub))
         (except [err PlanningError]
-          (when (is (getattr err "limit" None) None) (raise)))
+          (when (is (getattr err "limit" None) None) (raise))
+          ;; The trial's own bound, after a plan was found: no planning was cut short.
+          (-= self.session.limits-reached 1))
         (finally (setv self.options.max-steps max-steps)))
       (when sub.done (.keep trial)))
     (if sub.done
@@ -337,7 +339,9 @@
 
   (defn limit-error [self limit message]
     "The PlanningError of a search cut short; its limit (steps or seconds) says which."
-    ;; Callers tell a search that ended without a plan from one stopped by a limit.
+    ;; Callers tell a search that ended without a plan from one stopped by a limit;
+    ;; the session counts them, for the run to say so at its end.
+    (+= self.session.limits-reached 1)
     (setv err (PlanningError message))
     (setv err.limit limit)
     err)

@@ -12,6 +12,10 @@
         interpreter.lisp.errors [PlanningError]
         interpreter.lisp.printer [to-string])
 
+;; The step limit of a trial link (can the robot still be linked there?), for the
+;; thesis's floor plan: a yes or no needs less search than a link to run.
+(setv TRIAL-STEPS 3000)
+
 (defclass Choice []
   "The main goal linked next: its chosen subplan and the link plan to run first (or None)."
   (defn __init__ [self mg alt link [broken []] [goal None] [look-first False]]
@@ -281,7 +285,7 @@
     (when (or (not others) (not policy.avoid-stranding)) (return 0))
     ;; The world the plan leaves, as the plan expects it (6.9.2's OUT-WORLD), with
     ;; the real world under it; nothing is asked about a world not yet there.
-    (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps 3000))
+    (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps (.scaled self.session TRIAL-STEPS)))
     (setv ctx (.push (.session.initial self)) added (set))
     (when link (.replay planner link ctx added None None))
     (.replay planner alt.root ctx added None None)
@@ -314,7 +318,7 @@
     "True when a link to goal can be planned from world, assuming none of forbid."
     ;; Not in the thesis: a link into a plan may not assume that plan's own goal holds
     ;; (a door to be opened, assumed open to pass through on the way to open it).
-    (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps 3000
+    (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps (.scaled self.session TRIAL-STEPS)
                            :forbid (if self.session.policy.link-not-assuming-own-goal forbid [])))
     (try (.plannable? planner "LINK" goal world)
          (except [PlanningError] False)))

@@ -118,6 +118,9 @@
     (Field "refuse_assuming_goals_above" True False
            "an assumption of a goal above the condition in its plan is refused, and that alternative goes on without it"
            "An assumption of a goal above it in its plan is refused")
+    (Field "limit_places" 14 14
+           "the default search limits (a planning's steps and CPU seconds, a trial link's steps) are for a floor plan of this many places; one with more has them scaled by its places over this (None: not scaled)"
+           "Search limits that grow with the floor plan" "bound")
     (Field "link_rounds" 3 3
            "linking rounds a main goal may take, replanned once for a link"
            "Bounded linking" "bound")

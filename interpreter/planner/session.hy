@@ -22,6 +22,11 @@
 
 (setv DEFAULT-DOMAIN ["domains/boxes-and-rooms.lisp" "domains/thesis-floor-plan.lisp"])
 
+;; The default search limits of one planning, set for the thesis's floor plan; a
+;; floor plan with more places has them scaled (Session.scaled, the policy's
+;; limit_places).
+(setv STEP-LIMIT 20000 SECONDS-LIMIT 60.0)
+
 (defn -lisp-error [message]
   "A run-time error the evaluator positions at the calling form."
   (setv err (LispRuntimeError message))
@@ -56,6 +61,8 @@
           self.protected []          ; ((cond LEVEL) ...): satisfied main goals
           self.plans []
           self.-negations #(None {})  ; (stamp of INITIAL, negations by predicate)
+          self.limits-reached 0      ; plannings stopped by their step or CPU limit
+          self.-places None          ; how many places the initial model declares, counted on first use
           self.-robot-pattern None)   ; #(the agent's place fact with ?PLACE), made on first use
     (.install-primitives self)
     None)
@@ -63,6 +70,31 @@
   (defn initial [self]
     "The INITIAL context: the model of the real world."
     (.named self.interp.db "INITIAL"))
+
+  (defn places [self]
+    "How many places (the domain's PLACE facts) the initial model declares."
+    ;; Counted once: a run learns door states and where things are, not new places.
+    (when (is self.-places None)
+      (setv place-of self.domain.vocabulary.place-of
+            self.-places (len (sfor f (.facts (.initial self)) :setv p (place-of f) :if (is-not p None) p))))
+    self.-places)
+
+  (defn scaled [self limit]
+    "A search limit set for the thesis's floor plan, scaled by the places this one declares (never below limit)."
+    ;; A breadth-first search for a route grows with the rooms it may pass; a limit
+    ;; meant for 14 rooms cuts a 500-room floor plan's searches short.
+    (setv per self.policy.limit-places)
+    (if (and per (> (.places self) per))
+        ((type limit) (* limit (/ (.places self) per)))
+        limit))
+
+  (defn default-steps [self]
+    "The step limit of a planning when none is given: STEP-LIMIT, scaled."
+    (.scaled self STEP-LIMIT))
+
+  (defn default-seconds [self]
+    "The CPU-seconds limit of a planning when none is given: SECONDS-LIMIT, scaled."
+    (.scaled self SECONDS-LIMIT))
 
   (defn plan-goal [self goal #** kw]
     "Plan one main goal from the initial model; return (name, alternatives)."
