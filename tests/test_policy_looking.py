@@ -83,11 +83,12 @@ def test_look_rings_zero_tries_no_viewpoint(tmp_path):
 
 
 def test_skip_unreachable_viewpoints_saves_a_route_planning(tmp_path):
-    """Seed 161: a failed route to one viewpoint passes another, which is then not planned
-    for; with the rule off that second route is planned (and fails) too: one more
-    EXECUTION PLANNING, the same actions."""
-    r = run_seed(161, tmp_path)
-    off = run_seed(161, tmp_path, skip_unreachable_viewpoints=False)
+    """Seed 161, looking before linking ring by ring (hope_before_linking off; with it the
+    robot goes by the hoped link's route and meets no unreachable viewpoint): a failed route
+    to one viewpoint passes another, which is then not planned for; with the rule off that
+    second route is planned (and fails) too: one more EXECUTION PLANNING, the same actions."""
+    r = run_seed(161, tmp_path, hope_before_linking=False)
+    off = run_seed(161, tmp_path, hope_before_linking=False, skip_unreachable_viewpoints=False)
     assert actions(off) == actions(r)
     assert len(begun(off)) == len(begun(r)) + 1
 

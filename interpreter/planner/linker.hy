@@ -5,7 +5,7 @@
 
 (require interpreter.planner.lisp [lq])
 (import interpreter.planner.lisp [car cdr S lisp-items]
-        interpreter.planner.plan [walk-entries plan-actions SUB FACT ASSUMPTION SHORTCUT]
+        interpreter.planner.plan [walk-entries plan-actions hypothesized SUB FACT ASSUMPTION SHORTCUT]
         interpreter.planner.hierarchical_planner [Planner]
         interpreter.conniver.matcher [instantiate]
         interpreter.lisp.data [Cons Symbol from-iter lisp-list equal]
@@ -71,6 +71,7 @@
           self.trace run.session.trace  ; --trace: LINKER lines on stderr
           self.saved {}             ; (from, to) -> link alternatives planned before (7.2)
           self.live {}              ; id of a main goal -> a link into it can be planned now
+          self.hoped {}             ; id of a main goal -> one can, every unknown fact hoped true
           self.wanted [])           ; the unknown facts the last link planning failed on
     None)
 
@@ -90,7 +91,7 @@
   (defn choose [self mgs source [pending None]]
     "Link one of mgs: a Choice (its broken LINKAIDs, if any, call for a replan, 7.3), or None."
     ;; pending: every plan of the class still to run (mgs are those that may run now)
-    (setv pending (or pending mgs) self.wanted [] self.live {})
+    (setv pending (or pending mgs) self.wanted [] self.live {} self.hoped {})
     (setv #(free pairs) (.sort-subplans self mgs))
     (when (.trace.on? self 2)
       (.trace.say self 2 "LINKER"
@@ -99,12 +100,13 @@
     (setv fallback None fallback-level None)
     (when free
       (setv #(fallback fallback-level) (.choose-linked self free pending))
-      (when (or (= fallback-level 0) (not pairs)) (return fallback)))
+      (when (= fallback-level 0) (return fallback))
+      (when (not pairs) (return (.look-first-if-shut-in self fallback fallback-level))))
     (when (not pairs) (return None))
     (setv links (.plan-links self pairs source)
           candidates (.candidates self pairs links))
     (when (.trace.on? self 1) (.trace-links self pairs links candidates))
-    (when (not candidates) (return fallback))
+    (when (not candidates) (return (.look-first-if-shut-in self fallback fallback-level)))
     (setv pick (.pick-shortest self candidates) look-first False)
     (setv level (.strands? self pick.mg pick.alt pick.la.root pending))
     (when level
@@ -112,7 +114,7 @@
         (.trace.say self 1 "LINKER" f"{pick.name} into {(.about self pick.mg pick.alt)} {(.verdict self level)}"))
       (setv #(pick look-first)
             (.pick-not-stranding self pick level pairs links candidates pending fallback-level))
-      (when (is pick None) (return fallback)))
+      (when (is pick None) (return (.look-first-if-shut-in self fallback fallback-level))))
     (when (.trace.on? self 1)
       (.trace.say self 1 "LINKER"
                   (+ f"link chosen: {pick.name} into {(.about self pick.mg pick.alt)}"
@@ -146,12 +148,29 @@
       ;; Not in the thesis: a plan after which the robot could not be linked to
       ;; the other plans of the class (a door it closes shuts it in) waits, if
       ;; another can go first and leave the robot a way on.
-      (setv others (lfor #(m a) free :if (not (.strands? self m a None pending)) #(m a)))
+      (setv graded (lfor #(m a) free :if (is-not a alt) #((.strands? self m a None pending) m a))
+            others (lfor #(l m a) graded :if (= l 0) #(m a)))
       (when others
         (when (.trace.on? self 1)
           (.trace.say self 1 "LINKER" f"{(.about self #* (get others 0))} goes first: it leaves the robot a way on"))
-        (return #((Choice #* (get others 0) None) 0))))
+        (return #((Choice #* (get others 0) None) 0)))
+      ;; With hoped_stranding, one that strands the robot only blindly goes before one
+      ;; that shuts it in for good, as among the links (pick-not-stranding).
+      (setv less (lfor #(l m a) graded :if (< l level) #(l m a)))
+      (when (and less self.session.policy.hoped-stranding)
+        (setv #(level mg alt) (min less :key (fn [x] (get x 0))))
+        (when (.trace.on? self 1)
+          (.trace.say self 1 "LINKER" f"{(.about self mg alt)} goes first: it strands the robot less"))))
     #((Choice mg alt None) level))
+
+  (defn look-first-if-shut-in [self choice level]
+    "choice (a plan already linked), to run after a look when it shuts the robot in for good and some link failed for want of facts."
+    ;; Not in the thesis (hoped_stranding): no link into the plans it would cut off
+    ;; could be planned, for want of facts; the robot looks for them before it goes.
+    (when (and choice (= level 2) self.wanted self.session.policy.hoped-stranding
+               self.session.policy.look-before-stranding)
+      (setv choice.look-first True))
+    choice)
 
   (defn candidates [self pairs links]
     "A Candidate for every link planned into a pair's subplan."
@@ -287,6 +306,7 @@
     ;; the real world under it; nothing is asked about a world not yet there.
     (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps (.scaled self.session TRIAL-STEPS)))
     (setv ctx (.push (.session.initial self)) added (set))
+    (when (and (not link) policy.hoped-stranding) (.start-where-planned self alt ctx))
     (when link (.replay planner link ctx added None None))
     (.replay planner alt.root ctx added None None)
     ;; The trial links are thrown away: their frames are dropped and the names they
@@ -295,14 +315,72 @@
     (with [_ (.fork self.session.interp.db.frames)]
       (for [m others]
         (setv goals (lfor a m.alts :setv lcs (.linkconditions self a) :if lcs (. (get lcs 0) cond)))
+        (when (or (not goals) (any (gfor g goals (.session.interp.db.here-item self g ctx))))
+          (continue))
         ;; A link that cannot be planned now either only makes the verdict 1; one is enough.
-        (when (and goals (or (= level 0) (.linkable-now? self m goals))
-                   (not (any (gfor g goals (.session.interp.db.here-item self g ctx))))
+        (when (and (or (= level 0) (.linkable-now? self m goals))
                    (not (any (gfor g goals (.can-link? self g ctx [m.goal])))))
           ;; Without the grades, the first plan cut off is the verdict.
           (when (not policy.stranding-grades) (return 1))
-          (if (.linkable-now? self m goals) (return 2) (setv level 1)))))
+          (when (.linkable-now? self m goals) (return 2))
+          (setv level 1))
+        (when (and policy.stranding-grades policy.hoped-stranding (not (.linkable-now? self m goals))
+                   (.shut-out? self m goals ctx))
+          (return 2))))
     level)
+
+  (defn start-where-planned [self alt ctx]
+    "Put the robot in ctx where alt, a plan needing no link, was planned to start, if it is elsewhere now."
+    ;; Not in the thesis (hoped_stranding): a plan with no LINKAGE assumption found the
+    ;; robot's place as a FACT; the robot may have gone to look since, and the EXECUTOR
+    ;; takes it back there first, so the world the plan leaves has it there too.
+    (setv vocab self.session.domain.vocabulary here (.session.robot-room self))
+    (for [#(pcs _ e) (walk-entries alt.root)]
+      (when (= e.kind FACT)
+        (setv c (instantiate e.cond pcs.bindings) place (.agent-place vocab c))
+        (when (is-not place None)
+          (when (and (is-not here None) (!= place here) (= (.session.known self c) "FALSE"))
+            (.remove ctx (.session.robot-in self here))
+            (.add ctx c))
+          (return)))))
+
+  (defn shut-out? [self m goals ctx]
+    "True when a link into m could be planned now were every unknown fact true, and not so in ctx."
+    ;; Not in the thesis: a link that cannot be planned now for want of facts may be
+    ;; cut off for good all the same -- the doors the plan closes, and those known
+    ;; closed and protected, leave no way out whatever the unknown doors are.  A
+    ;; planning that hopes every unknown fact true (a HYPOTHESIS) can only plan more
+    ;; than one that does not, so where it finds nothing in the world the plan
+    ;; leaves, no link can be planned there whatever the robot learns.
+    (and (.hoped-now? self m goals)
+         (not (any (gfor g goals (.can-link? self g ctx [m.goal] :hope True))))))
+
+  (defn hoped-now? [self m goals]
+    "True when a link into m could be planned from the present world, every unknown fact hoped true."
+    ;; Kept for one choice, as linkable-now? is.
+    (when (not-in (id m) self.hoped)
+      (setv world (.session.initial self))
+      (setv (get self.hoped (id m)) (any (gfor g goals (.can-link? self g world [m.goal] :hope True)))))
+    (get self.hoped (id m)))
+
+  (defn hoped-link-facts [self mgs]
+    "The unknown facts, in execution order, that the nearest link into one of mgs rests on, were they true."
+    ;; Not in the thesis: where to look before linking when the links into mgs cannot
+    ;; be planned for want of facts, as looking.hy's hypotheses are for a planning:
+    ;; the robot looks first at what the nearest hoped link would need, going by a
+    ;; hoped route when no known one reaches a room it can be seen from.
+    (setv conds (lfor mg mgs a mg.alts :setv lcs (.linkconditions self a) :if lcs (. (get lcs 0) cond)))
+    (when (not conds) (return []))
+    (setv planner (Planner self.session :phase "LINK" :min_rank 2 :hypothesize True
+                           :max_steps (.scaled self.session TRIAL-STEPS)))
+    ;; A trial, as strands? makes: its frames are dropped and their names given out again.
+    (with [_ (.fork self.session.interp.db.frames)]
+      (setv dones (try (.plan-many planner "LINK" (lfor c conds #((.session.cgen self "LINK") c))
+                                   (.session.initial self))
+                       (except [PlanningError] [])))
+      (for [done dones]
+        (when done (return (hypothesized (. (get done 0) root) instantiate)))))
+    [])
 
   (defn linkable-now? [self m goals]
     "True when a link into m (one of its LINKCONDITIONs goals) can be planned from the present world."
@@ -314,12 +392,13 @@
                 (any (gfor g goals (.can-link? self g world [m.goal]))))))
     (get self.live (id m)))
 
-  (defn can-link? [self goal world [forbid []]]
-    "True when a link to goal can be planned from world, assuming none of forbid."
+  (defn can-link? [self goal world [forbid []] [hope False]]
+    "True when a link to goal can be planned from world, assuming none of forbid (hope: every unknown fact hoped true)."
     ;; Not in the thesis: a link into a plan may not assume that plan's own goal holds
     ;; (a door to be opened, assumed open to pass through on the way to open it).
     (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps (.scaled self.session TRIAL-STEPS)
-                           :forbid (if self.session.policy.link-not-assuming-own-goal forbid [])))
+                           :forbid (if self.session.policy.link-not-assuming-own-goal forbid [])
+                           :hypothesize hope))
     (try (.plannable? planner "LINK" goal world)
          (except [PlanningError] False)))
 
