@@ -224,9 +224,9 @@
     ;; a goal of unknown truth still before them.
     (when (not self.session.policy.go-to-look) (return False))
     (setv unknown (.unknown-goals self avail)
-          wanted (+ unknown self.linker.wanted)
+          wanted (+ unknown self.linker.way-out self.linker.wanted)
           unlinked (lfor mg avail :if (not (or (is mg chosen) (.get self.linker.live (id mg) False))) mg)
-          guess (when (and self.session.policy.hope-before-linking unlinked)
+          guess (when (and self.session.policy.hope-before-linking (or unlinked self.linker.way-out))
                   (fn [] (+ unknown (.linker.hoped-link-facts self unlinked)))))
     (when (.trace.on? self 1)
       (.trace.say self 1 "CONTROLLER" f"to look before linking, for {(.join " " (map self.show wanted))}"))
