@@ -32,13 +32,14 @@ def gave_up(r, goal):
 @pytest.mark.slow
 def test_a_hoped_route_to_look_from_spares_the_walk_across_the_floor(tmp_path):
     """By default the robot sets out for the door by a hoped route, the main goal is planned
-    and every goal is met in under 250 actions; without the extension it goes out ring by
-    ring to look at doors the failed routes met, all over the floor plan, the main goal's
-    planning gives up once, and it takes over 400."""
+    and every goal is met in under 250 actions; without the extension (and with the search
+    limits of 14 rooms, limit_places None) it goes out ring by ring to look at doors the failed
+    routes met, all over the floor plan, the main goal's planning gives up once, and it takes
+    over 400."""
     on = run(tmp_path)
     assert on.satisfied() and len(on.run.review) < 250
     assert not gave_up(on, "(INROOM BOX4 R144)")
-    off = run(tmp_path, hope_on_routes_to_look=False)
+    off = run(tmp_path, hope_on_routes_to_look=False, limit_places=None)
     assert off.satisfied() and len(off.run.review) > 400
     assert gave_up(off, "(INROOM BOX4 R144)")
     assert len(on.run.observer.questions) < len(off.run.observer.questions)

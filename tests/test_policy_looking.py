@@ -43,9 +43,9 @@ def begun(r):
 @pytest.mark.slow
 def test_go_to_look_off_leaves_a_planning_short_of_facts_failed(tmp_path):
     """Seed 161: (INROOM BOX1 R8) depends on doors the robot cannot see from R5.  By default
-    it goes to R6 to look and meets every goal; with go_to_look off no trip to look is made
-    and the planning's failure for want of facts stands, as in the thesis."""
-    r = run_seed(161, tmp_path)
+    it goes to look (ring by ring, to R6) and meets every goal; with go_to_look off no trip to
+    look is made and the planning's failure for want of facts stands, as in the thesis."""
+    r = run_seed(161, tmp_path, hope_before_linking=False)
     assert r.satisfied() and "(INROOM HAIRRY-REASONER R6)" in begun(r)
     off = run_seed(161, tmp_path, go_to_look=False)
     assert not off.satisfied()

@@ -63,3 +63,49 @@ def test_the_look_before_it_goes_by_the_hoped_link(tmp_path):
     assert not any("R2)" in l or "R4)" in l for l in routes(hoped)[:4])
     assert routes(rings)[1:3] == ["EXECUTION PLANNING BEGINNING (INROOM HAIRRY-REASONER R4)",
                                   "EXECUTION PLANNING BEGINNING (INROOM HAIRRY-REASONER R2)"]
+
+
+def way_out_world(tmp_path):
+    """(domain files, world file): the robot in R1, whose doors D1-2 and D1-3 open into it;
+    D1-2 is known open, D1-3 unseen (closed in the real world).  D2-3 joins R2 and R3 and is
+    known open; D2-5, to be closed, opens into R2.  Closing D1-2 leaves a way to R2 only
+    through D1-3, which the robot cannot push open from R1."""
+    from domains.floorgen import Door, FloorPlan
+
+    doors = [Door("D1-2", "R1", "R2", "R1"), Door("D1-3", "R1", "R3", "R1"), Door("D2-3", "R2", "R3", "R2"),
+             Door("D2-5", "R2", "R5", "R2")]
+    plan = FloorPlan(0, {}, [f"R{i}" for i in range(1, 6)], doors, [], "R1", {}, ["D1-2", "D2-3", "D2-5"], {})
+    floor, w = plan.write(str(tmp_path))
+    with open(floor, "a", encoding="utf-8") as f:
+        f.write("(ADD-FACTS INITIAL '((STATE D1-2 OPEN) (STATE D2-3 OPEN)))\n")
+    return [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w
+
+
+def _linker_after_planning(tmp_path, policy):
+    """The LINKER of a run that has planned (STATE D1-2 CLOSED) and (STATE D2-5 CLOSED), and the two main goals."""
+    from interpreter.planner.controller import Run
+    from interpreter.planner.session import Session
+    from interpreter.planner.transcript import Transcript
+    from interpreter.lisp.reader import read_all
+
+    domain, _ = way_out_world(tmp_path)
+    run = Run(Session(domain, policy=policy), None, Transcript(None))
+    goals = read_all("(state d1-2 closed) (state d2-5 closed)")
+    run.goals = list(goals)
+    mgs = run.plan_class(list(goals), [])
+    return run.linker, mgs
+
+
+def test_the_new_hopes_of_the_way_on_after_a_plan_are_looked_at_first(tmp_path):
+    """After closing D1-2 the hoped way to R2 rests on (STATE D1-3 OPEN), which the way now
+    (through D1-2) does not: before such a plan the robot looks at it (look_at_way_out)."""
+    from interpreter.planner.linker import Choice
+
+    linker, (close12, close25) = _linker_after_planning(tmp_path, Policy())
+    assert linker.hyx_strandsXquestion_markX(close12, close12.alts[0], None, [close12, close25]) == 2
+    choice = linker.with_look(Choice(close12, close12.alts[0], None), 2, [close12, close25])
+    assert choice.look_first and [to_string(f) for f in linker.way_out] == ["(STATE D1-3 OPEN)"]
+    linker, (close12, close25) = _linker_after_planning(tmp_path, Policy(look_at_way_out=False))
+    linker.hyx_strandsXquestion_markX(close12, close12.alts[0], None, [close12, close25])
+    choice = linker.with_look(Choice(close12, close12.alts[0], None), 2, [close12, close25])
+    assert not choice.look_first and linker.way_out == []
