@@ -80,10 +80,3 @@ def test_a_run_within_its_limits_says_nothing_of_them():
     r = solve(["(INROOM BOX1 R7)"], world_file=EXAMPLE_I)
     assert r.satisfied() and r.as_json()["stats"]["search_limits_reached"] == 0
 
-
-def test_the_looks_of_a_planning_grow_with_the_floor_plan_and_a_class_s_do_not(tmp_path):
-    floor, _, _ = _floor(tmp_path, 42)
-    s = Session([DOMAIN, floor])
-    run = Run(s, None, Transcript(None))
-    assert run.looker.max_looks == 36 and s.policy.max_looks == 12
-    assert Run(Session(), None, Transcript(None)).looker.max_looks == 12

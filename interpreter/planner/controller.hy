@@ -192,9 +192,7 @@
         (break))
       (with [(.nested self.trace)]
         (setv choice (.linker.choose self avail source :pending pending)))
-      ;; The class's looks are not scaled with the floor plan as a planning's are: each
-      ;; round of them plans every trial link again.
-      (when (and (or (is choice None) choice.look-first) (< looks self.session.policy.max-looks)
+      (when (and (or (is choice None) choice.look-first) (< looks self.looker.max-looks)
                  (.look-before-linking self avail (when choice choice.mg)))
         (+= looks 1)
         (-= rounds 1)

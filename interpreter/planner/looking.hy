@@ -45,10 +45,8 @@
     None)
 
   (defn [property] max-looks [self]
-    "The looks one planning during execution may take (the policy's max_looks, scaled by the floor plan)."
-    ;; A search limit as the step limit is: a route across a larger floor plan passes
-    ;; more doors to look at (Session.scaled).
-    (.scaled self.session self.session.policy.max-looks))
+    "The looks one planning during execution may take (the policy's max_looks)."
+    self.session.policy.max-looks)
 
   (defn [property] retry-budget [self]
     "The search steps the run may spend on failed plannings during execution tried again."

@@ -26,7 +26,7 @@
            "when a planning fails for want of facts the robot cannot see, go where they can be seen, look, and plan again (off: no field of going to look has any effect)"
            "Going to look")
     (Field "max_looks" 12 0
-           "looks one planning during execution (scaled by the floor plan, as the search limits are), or one class before linking, may take"
+           "looks one planning during execution, or one class before linking, may take"
            "Going to look")
     (Field "max_look_depth" 2 0
            "levels of looking while going to look"
