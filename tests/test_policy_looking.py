@@ -43,9 +43,9 @@ def begun(r):
 @pytest.mark.slow
 def test_go_to_look_off_leaves_a_planning_short_of_facts_failed(tmp_path):
     """Seed 161: (INROOM BOX1 R8) depends on doors the robot cannot see from R5.  By default
-    it goes to look (ring by ring, to R6) and meets every goal; with go_to_look off no trip to
-    look is made and the planning's failure for want of facts stands, as in the thesis."""
-    r = run_seed(161, tmp_path, hope_before_linking=False)
+    it goes to R6 to look and meets every goal; with go_to_look off no trip to look is made
+    and the planning's failure for want of facts stands, as in the thesis."""
+    r = run_seed(161, tmp_path)
     assert r.satisfied() and "(INROOM HAIRRY-REASONER R6)" in begun(r)
     off = run_seed(161, tmp_path, go_to_look=False)
     assert not off.satisfied()
@@ -83,12 +83,11 @@ def test_look_rings_zero_tries_no_viewpoint(tmp_path):
 
 
 def test_skip_unreachable_viewpoints_saves_a_route_planning(tmp_path):
-    """Seed 161, looking before linking ring by ring (hope_before_linking off; with it the
-    robot goes by the hoped link's route and meets no unreachable viewpoint): a failed route
-    to one viewpoint passes another, which is then not planned for; with the rule off that
-    second route is planned (and fails) too: one more EXECUTION PLANNING, the same actions."""
-    r = run_seed(161, tmp_path, hope_before_linking=False)
-    off = run_seed(161, tmp_path, hope_before_linking=False, skip_unreachable_viewpoints=False)
+    """Seed 161: a failed route to one viewpoint passes another, which is then not planned
+    for; with the rule off that second route is planned (and fails) too: one more
+    EXECUTION PLANNING, the same actions."""
+    r = run_seed(161, tmp_path)
+    off = run_seed(161, tmp_path, skip_unreachable_viewpoints=False)
     assert actions(off) == actions(r)
     assert len(begun(off)) == len(begun(r)) + 1
 

@@ -74,8 +74,8 @@ def test_nothing_is_written_at_level_0(tmp_path, capsys):
 
 
 def test_stranding_verdicts_and_nesting_at_trace_2(tmp_path):
-    """Every plan strands the robot: closing D1-2 (already linked) shuts it in whatever it
-    learns (no way to R2, every unknown door hoped open), opening D2-3 only blindly; the trace says so, says why D2-3's link goes first after a look, and the LINKER's
+    """Every plan strands the robot: closing D1-2 (already linked) for good, opening D2-3 only
+    blindly; the trace says so, says why D2-3's link goes first after a look, and the LINKER's
     lines sit one step inside the CONTROLLER's round that called it."""
     goals, domain, w = cut_off_world(tmp_path)
     out = io.StringIO()
@@ -83,7 +83,7 @@ def test_stranding_verdicts_and_nesting_at_trace_2(tmp_path):
     err = out.getvalue()
     linker = texts(err, "LINKER")
     assert ("MG21 PCS23 is already linked: its LINKCONDITION holds here; "
-            "it shuts the robot in whatever it learns (no link, every unknown fact hoped true)") in linker
+            "it strands the robot for good (a link plannable now is cut off)") in linker
     i = linker.index("LINK32 into MG11 PCS13 strands the robot blindly (links not plannable now either)")
     assert linker[i + 1:i + 3] == ["no other plan strands the robot less",
                                    "link chosen: LINK32 into MG11 PCS13, after a look for the facts the other links lacked"]
@@ -103,7 +103,7 @@ def test_a_plan_that_waits_for_the_other_is_traced(tmp_path):
     solve(["(state d2-3 closed)", "(state d1-2 closed)"], domain, w, trace=Trace(1, out))
     linker = texts(out.getvalue(), "LINKER")
     assert linker[0] == ("MG1 PCS3 is already linked: its LINKCONDITION holds here; "
-                         "it shuts the robot in whatever it learns (no link, every unknown fact hoped true)")
+                         "it strands the robot for good (a link plannable now is cut off)")
     assert "link chosen: LINK21 into MG11 PCS13" in linker
 
 

@@ -193,7 +193,7 @@
       (with [(.nested self.trace)]
         (setv choice (.linker.choose self avail source :pending pending)))
       (when (and (or (is choice None) choice.look-first) (< looks self.looker.max-looks)
-                 (.look-before-linking self avail (when choice choice.mg)))
+                 (.look-before-linking self avail))
         (+= looks 1)
         (-= rounds 1)
         (continue))
@@ -215,23 +215,16 @@
       (.append self.unmet #(mg.goal why))
       (setv mg.failed True)))
 
-  (defn look-before-linking [self avail [chosen None]]
-    "Go where the facts the links into avail (but chosen's) lacked can be seen and look; True when the robot looked."
+  (defn look-before-linking [self avail]
+    "Go where the facts the links into avail lacked can be seen and look; True when the robot looked."
     ;; Not in the thesis: no link could be planned for want of facts the robot
     ;; cannot see from here; it goes where one can be seen, and links again.
-    ;; With hope_before_linking, the facts the nearest hoped link into the plans not
-    ;; linkable now would rest on are looked at first, as a planning's hypotheses are;
-    ;; a goal of unknown truth still before them.
     (when (not self.session.policy.go-to-look) (return False))
-    (setv unknown (.unknown-goals self avail)
-          wanted (+ unknown self.linker.way-out self.linker.wanted)
-          unlinked (lfor mg avail :if (not (or (is mg chosen) (.get self.linker.live (id mg) False))) mg)
-          guess (when (and self.session.policy.hope-before-linking (or unlinked self.linker.way-out))
-                  (fn [] (+ unknown (.linker.hoped-link-facts self unlinked)))))
+    (setv wanted (+ (.unknown-goals self avail) self.linker.wanted))
     (when (.trace.on? self 1)
       (.trace.say self 1 "CONTROLLER" f"to look before linking, for {(.join " " (map self.show wanted))}"))
     (with [(.nested self.trace)]
-      (.looker.look-for self wanted 0 guess)))
+      (.looker.look-for self wanted 0)))
 
   (defn replan-for-link [self choice]
     "Replan choice's goal to accept its link (7.3); True when a new subplan does, which choice then takes."

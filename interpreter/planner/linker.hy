@@ -5,7 +5,7 @@
 
 (require interpreter.planner.lisp [lq])
 (import interpreter.planner.lisp [car cdr S lisp-items]
-        interpreter.planner.plan [walk-entries plan-actions hypothesized SUB FACT ASSUMPTION SHORTCUT]
+        interpreter.planner.plan [walk-entries plan-actions SUB FACT ASSUMPTION SHORTCUT]
         interpreter.planner.hierarchical_planner [Planner]
         interpreter.conniver.matcher [instantiate]
         interpreter.lisp.data [Cons Symbol from-iter lisp-list equal]
@@ -71,9 +71,6 @@
           self.trace run.session.trace  ; --trace: LINKER lines on stderr
           self.saved {}             ; (from, to) -> link alternatives planned before (7.2)
           self.live {}              ; id of a main goal -> a link into it can be planned now
-          self.hoped {}             ; id of a main goal -> one can, every unknown fact hoped true
-          self.way-out []           ; the unknown facts the way on after the chosen plan newly hopes for
-          self.cut {}               ; id of a subplan -> the plans its last strands? verdict found cut off
           self.wanted [])           ; the unknown facts the last link planning failed on
     None)
 
@@ -93,7 +90,7 @@
   (defn choose [self mgs source [pending None]]
     "Link one of mgs: a Choice (its broken LINKAIDs, if any, call for a replan, 7.3), or None."
     ;; pending: every plan of the class still to run (mgs are those that may run now)
-    (setv pending (or pending mgs) self.wanted [] self.live {} self.hoped {} self.way-out [] self.cut {})
+    (setv pending (or pending mgs) self.wanted [] self.live {})
     (setv #(free pairs) (.sort-subplans self mgs))
     (when (.trace.on? self 2)
       (.trace.say self 2 "LINKER"
@@ -102,30 +99,28 @@
     (setv fallback None fallback-level None)
     (when free
       (setv #(fallback fallback-level) (.choose-linked self free pending))
-      (when (= fallback-level 0) (return fallback))
-      (when (not pairs) (return (.with-look self fallback fallback-level pending))))
+      (when (or (= fallback-level 0) (not pairs)) (return fallback)))
     (when (not pairs) (return None))
     (setv links (.plan-links self pairs source)
           candidates (.candidates self pairs links))
     (when (.trace.on? self 1) (.trace-links self pairs links candidates))
-    (when (not candidates) (return (.with-look self fallback fallback-level pending)))
+    (when (not candidates) (return fallback))
     (setv pick (.pick-shortest self candidates) look-first False)
     (setv level (.strands? self pick.mg pick.alt pick.la.root pending))
     (when level
       (when (.trace.on? self 1)
         (.trace.say self 1 "LINKER" f"{pick.name} into {(.about self pick.mg pick.alt)} {(.verdict self level)}"))
-      (setv #(pick look-first level)
+      (setv #(pick look-first)
             (.pick-not-stranding self pick level pairs links candidates pending fallback-level))
-      (when (is pick None) (return (.with-look self fallback fallback-level pending))))
+      (when (is pick None) (return fallback)))
     (when (.trace.on? self 1)
       (.trace.say self 1 "LINKER"
                   (+ f"link chosen: {pick.name} into {(.about self pick.mg pick.alt)}"
                      (if look-first ", after a look for the facts the other links lacked" ""))))
     (.say self.transcript f"LINKS SUCCESSFULLY PLANNED ({pick.name})")
     ;; A goal is replanned once; after that its link is taken as it is.
-    (.with-look self (Choice pick.mg pick.alt pick.la.root (if (not pick.mg.replanned) pick.broken [])
-                              pick.la.root.goal look-first)
-                 level pending))
+    (Choice pick.mg pick.alt pick.la.root (if (not pick.mg.replanned) pick.broken [])
+            pick.la.root.goal look-first))
 
   (defn sort-subplans [self mgs]
     "#(free pairs): the subplans of mgs already linked as #(mg alt), and the Pairs of those that need a link."
@@ -151,69 +146,12 @@
       ;; Not in the thesis: a plan after which the robot could not be linked to
       ;; the other plans of the class (a door it closes shuts it in) waits, if
       ;; another can go first and leave the robot a way on.
-      (setv graded (lfor #(m a) free :if (is-not a alt) #((.strands? self m a None pending) m a))
-            others (lfor #(l m a) graded :if (= l 0) #(m a)))
+      (setv others (lfor #(m a) free :if (not (.strands? self m a None pending)) #(m a)))
       (when others
         (when (.trace.on? self 1)
           (.trace.say self 1 "LINKER" f"{(.about self #* (get others 0))} goes first: it leaves the robot a way on"))
-        (return #((Choice #* (get others 0) None) 0)))
-      ;; With hoped_stranding, one that strands the robot only blindly goes before one
-      ;; that shuts it in for good, as among the links (pick-not-stranding).
-      (setv less (lfor #(l m a) graded :if (< l level) #(l m a)))
-      (when (and less self.session.policy.hoped-stranding)
-        (setv #(level mg alt) (min less :key (fn [x] (get x 0))))
-        (when (.trace.on? self 1)
-          (.trace.say self 1 "LINKER" f"{(.about self mg alt)} goes first: it strands the robot less"))))
+        (return #((Choice #* (get others 0) None) 0))))
     #((Choice mg alt None) level))
-
-  (defn with-look [self choice level pending]
-    "choice, to run after a look when it shuts the robot in for good, or when the way on it leaves rests on new hopes."
-    ;; Not in the thesis (hoped_stranding): no link into the plans it would cut off
-    ;; could be planned, for want of facts; the robot looks for them before it goes.
-    ;; And (look_at_way_out): a plan that strands the robot only blindly may still
-    ;; shut it in, when the only way on it leaves is through facts unknown now that
-    ;; the way on now does not need (a door that opens towards the robot, closed);
-    ;; those facts are looked at first, and with them seen the verdict is sure.
-    (setv policy self.session.policy)
-    (when (or (is choice None) choice.look-first) (return choice))
-    (when (and (in level #(1 2)) policy.look-at-way-out)
-      (setv self.way-out (.new-hopes self choice))
-      (when self.way-out
-        (when (.trace.on? self 1)
-          (.trace.say self 1 "LINKER"
-                      (+ f"the way on after {(.about self choice.mg choice.alt)} hopes for "
-                         (.join ", " (map to-string self.way-out)) ": looked at first")))
-        (setv choice.look-first True)
-        (return choice)))
-    (when (and (>= level 2) self.wanted policy.hoped-stranding policy.look-before-stranding)
-      (setv choice.look-first True))
-    choice)
-
-  (defn new-hopes [self choice]
-    "The facts unknown now that the nearest hoped link after choice into a plan it cuts off rests on, and the one now does not."
-    (setv goals (lfor m (.get self.cut (id choice.alt) []) g (.link-goals self m) g))
-    (when (not goals) (return []))
-    (setv ctx (.after self choice.alt choice.link)
-          now (set (map to-string (.hoped-facts self goals (.session.initial self)))))
-    (lfor f (.hoped-facts self goals ctx)
-          :if (and (not-in (to-string f) now) (= (.session.known self f) "UNKNOWN"))
-          f))
-
-  (defn link-goals [self m]
-    "The LINKCONDITIONs of m's subplans."
-    (lfor a m.alts :setv lcs (.linkconditions self a) :if lcs (. (get lcs 0) cond)))
-
-  (defn hoped-facts [self goals world]
-    "The facts, in execution order, the nearest link from world to one of goals rests on, every unknown fact hoped true."
-    (setv planner (Planner self.session :phase "LINK" :min_rank 2 :hypothesize True
-                           :max_steps (.scaled self.session TRIAL-STEPS)))
-    ;; A trial, as strands? makes: its frames are dropped and their names given out again.
-    (with [_ (.fork self.session.interp.db.frames)]
-      (setv dones (try (.plan-many planner "LINK" (lfor c goals #((.session.cgen self "LINK") c)) world)
-                       (except [PlanningError] [])))
-      (for [done dones]
-        (when done (return (hypothesized (. (get done 0) root) instantiate)))))
-    [])
 
   (defn candidates [self pairs links]
     "A Candidate for every link planned into a pair's subplan."
@@ -261,7 +199,7 @@
     pick)
 
   (defn pick-not-stranding [self pick level pairs links candidates pending fallback-level]
-    "#(candidate look-first level) to run instead of pick, which strands the robot (level); None: the plan already linked."
+    "#(candidate look-first) to run instead of pick, which strands the robot (level); None: the plan already linked."
     ;; As above: another link that keeps its plan's LINKAIDs and leaves the robot
     ;; a way on goes first; if there is none, the plan already linked does.
     ;; Not in the thesis: the links planned together end with the first found, so
@@ -284,17 +222,17 @@
                         (< least level)
                         f"{(. (get (lfor #(l c) graded :if (= l least) c) 0) name)} goes first: it strands the robot less"
                         True "no other plan strands the robot less")))
-    (cond others #((get others 0) False 0)
+    (cond others #((get others 0) False)
           ;; Not in the thesis: when every plan strands the robot, one that cuts off
           ;; only links that cannot be planned now either goes before one that cuts
           ;; off a link the robot could take now (a door closed behind it for good).
-          (and (is-not fallback-level None) (<= fallback-level least)) #(None False fallback-level)
+          (and (is-not fallback-level None) (<= fallback-level least)) #(None False)
           True
           (do (when (< least level)
                 (setv pick (get (lfor #(l c) graded :if (= l least) c) 0)))
               ;; Not in the thesis: every plan strands the robot, and some link failed
               ;; for want of facts; the caller looks for them before running this one.
-              #(pick (bool (and self.wanted self.session.policy.look-before-stranding)) least))))
+              #(pick (bool (and self.wanted self.session.policy.look-before-stranding))))))
 
   (defn about [self mg alt]
     "The names of a main goal and one of its subplans, for the trace."
@@ -303,8 +241,7 @@
   (defn verdict [self level]
     "A strands? verdict in words, for the trace."
     (get #("leaves the robot a way on" "strands the robot blindly (links not plannable now either)"
-           "strands the robot for good (a link plannable now is cut off)"
-           "shuts the robot in whatever it learns (no link, every unknown fact hoped true)")
+           "strands the robot for good (a link plannable now is cut off)")
          level))
 
   (defn trace-links [self pairs links candidates]
@@ -343,87 +280,29 @@
     out)
 
   (defn strands? [self mg alt link mgs]
-    "0 if after link and alt every other plan of mgs can be linked; 2 if one linkable now cannot, 3 if not even hoping (hoped_stranding), else 1."
+    "0 if after link and alt every other plan of mgs can be linked; 2 if one linkable now cannot, else 1."
     (setv others (lfor m mgs :if (is-not m mg) m) policy self.session.policy)
     (when (or (not others) (not policy.avoid-stranding)) (return 0))
-    (setv ctx (.after self alt link) hoping (and policy.stranding-grades policy.hoped-stranding)
-          cut [] (get self.cut (id alt)) cut)
+    ;; The world the plan leaves, as the plan expects it (6.9.2's OUT-WORLD), with
+    ;; the real world under it; nothing is asked about a world not yet there.
+    (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps (.scaled self.session TRIAL-STEPS)))
+    (setv ctx (.push (.session.initial self)) added (set))
+    (when link (.replay planner link ctx added None None))
+    (.replay planner alt.root ctx added None None)
     ;; The trial links are thrown away: their frames are dropped and the names they
     ;; took given out again, so that the run's names are those of the plans it keeps.
     (setv level 0)
     (with [_ (.fork self.session.interp.db.frames)]
       (for [m others]
-        (setv goals (.link-goals self m))
-        (when (or (not goals) (any (gfor g goals (.session.interp.db.here-item self g ctx))))
-          (continue))
-        ;; Hoping, a plan cut off whatever the robot learns is the worst verdict.
-        (when (and hoping (.shut-out? self m goals ctx))
-          (.append cut m)
-          (return 3))
+        (setv goals (lfor a m.alts :setv lcs (.linkconditions self a) :if lcs (. (get lcs 0) cond)))
         ;; A link that cannot be planned now either only makes the verdict 1; one is enough.
-        (when (and (< level 2) (or (= level 0) (.linkable-now? self m goals))
+        (when (and goals (or (= level 0) (.linkable-now? self m goals))
+                   (not (any (gfor g goals (.session.interp.db.here-item self g ctx))))
                    (not (any (gfor g goals (.can-link? self g ctx [m.goal])))))
           ;; Without the grades, the first plan cut off is the verdict.
           (when (not policy.stranding-grades) (return 1))
-          (.append cut m)
-          (setv level (if (.linkable-now? self m goals) 2 1))
-          ;; Hoping, the other plans may still shut the robot in (3).
-          (when (and (= level 2) (not hoping)) (return 2)))))
+          (if (.linkable-now? self m goals) (return 2) (setv level 1)))))
     level)
-
-  (defn after [self alt link]
-    "The world link (or None) and then alt leave, as they expect it (6.9.2's OUT-WORLD), on the real world."
-    ;; Nothing is asked about a world not yet there.
-    (setv planner (Planner self.session :phase "LINK" :min_rank 2)
-          ctx (.push (.session.initial self)) added (set))
-    (when (and (not link) self.session.policy.hoped-stranding) (.start-where-planned self alt ctx))
-    (when link (.replay planner link ctx added None None))
-    (.replay planner alt.root ctx added None None)
-    ctx)
-
-  (defn start-where-planned [self alt ctx]
-    "Put the robot in ctx where alt, a plan needing no link, was planned to start, if it is elsewhere now."
-    ;; Not in the thesis (hoped_stranding): a plan with no LINKAGE assumption found the
-    ;; robot's place as a FACT; the robot may have gone to look since, and the EXECUTOR
-    ;; takes it back there first, so the world the plan leaves has it there too.
-    (setv vocab self.session.domain.vocabulary here (.session.robot-room self))
-    (for [#(pcs _ e) (walk-entries alt.root)]
-      (when (= e.kind FACT)
-        (setv c (instantiate e.cond pcs.bindings) place (.agent-place vocab c))
-        (when (is-not place None)
-          (when (and (is-not here None) (!= place here) (= (.session.known self c) "FALSE"))
-            (.remove ctx (.session.robot-in self here))
-            (.add ctx c))
-          (return)))))
-
-  (defn shut-out? [self m goals ctx]
-    "True when a link into m could be planned now (or were every unknown fact true), and not so in ctx even hoping."
-    ;; Not in the thesis: a link that cannot be planned now for want of facts may be
-    ;; cut off for good all the same -- the doors the plan closes, and those known
-    ;; closed and protected, leave no way out whatever the unknown doors are.  A
-    ;; planning that hopes every unknown fact true (a HYPOTHESIS) can only plan more
-    ;; than one that does not, so where it finds nothing in the world the plan
-    ;; leaves, no link can be planned there whatever the robot learns.
-    (and (not (any (gfor g goals (.can-link? self g ctx [m.goal] :hope True))))
-         (or (.linkable-now? self m goals) (.hoped-now? self m goals))))
-
-  (defn hoped-now? [self m goals]
-    "True when a link into m could be planned from the present world, every unknown fact hoped true."
-    ;; Kept for one choice, as linkable-now? is.
-    (when (not-in (id m) self.hoped)
-      (setv world (.session.initial self))
-      (setv (get self.hoped (id m)) (any (gfor g goals (.can-link? self g world [m.goal] :hope True)))))
-    (get self.hoped (id m)))
-
-  (defn hoped-link-facts [self mgs]
-    "The unknown facts, in execution order, that the nearest link into one of mgs rests on, were they true."
-    ;; Not in the thesis: where to look before linking when the links into mgs cannot
-    ;; be planned for want of facts, as looking.hy's hypotheses are for a planning:
-    ;; the robot looks first at what the nearest hoped link would need, going by a
-    ;; hoped route when no known one reaches a room it can be seen from.  The facts a
-    ;; way on after the plan chosen hopes for, new, come first (with-look).
-    (setv goals (lfor mg mgs g (.link-goals self mg) g))
-    (+ self.way-out (if goals (.hoped-facts self goals (.session.initial self)) [])))
 
   (defn linkable-now? [self m goals]
     "True when a link into m (one of its LINKCONDITIONs goals) can be planned from the present world."
@@ -435,13 +314,12 @@
                 (any (gfor g goals (.can-link? self g world [m.goal]))))))
     (get self.live (id m)))
 
-  (defn can-link? [self goal world [forbid []] [hope False]]
-    "True when a link to goal can be planned from world, assuming none of forbid (hope: every unknown fact hoped true)."
+  (defn can-link? [self goal world [forbid []]]
+    "True when a link to goal can be planned from world, assuming none of forbid."
     ;; Not in the thesis: a link into a plan may not assume that plan's own goal holds
     ;; (a door to be opened, assumed open to pass through on the way to open it).
     (setv planner (Planner self.session :phase "LINK" :min_rank 2 :max_steps (.scaled self.session TRIAL-STEPS)
-                           :forbid (if self.session.policy.link-not-assuming-own-goal forbid [])
-                           :hypothesize hope))
+                           :forbid (if self.session.policy.link-not-assuming-own-goal forbid [])))
     (try (.plannable? planner "LINK" goal world)
          (except [PlanningError] False)))
 

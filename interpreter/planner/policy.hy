@@ -73,15 +73,6 @@
     (Field "stranding_grades" True False
            "a plan that strands the robot for good goes after one that strands it only blindly"
            "A plan that cuts off a link the robot could take goes last")
-    (Field "hoped_stranding" True False
-           "a plan after which no link into another plan could be planned even hoping every unknown fact true, when one could be so now, shuts the robot in whatever it learns: it goes after one that strands it for good"
-           "A plan that shuts the robot in whatever it learns goes last")
-    (Field "look_at_way_out" True False
-           "before a plan that strands the robot only blindly, look at the unknown facts that the nearest hoped link after it into another plan rests on and the one now does not"
-           "A plan that shuts the robot in whatever it learns goes last")
-    (Field "hope_before_linking" True False
-           "a look before linking goes first for the facts the nearest hoped link into a plan not linkable now rests on, by a hoped route if no known one reaches them"
-           "A plan that shuts the robot in whatever it learns goes last")
     (Field "stale_saved_links" True False
            "a saved link is planned again when a fact it found in the real world is false now"
            "A saved link is stale when a fact it found is false now")
