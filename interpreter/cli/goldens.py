@@ -3,15 +3,24 @@
 `python -m interpreter.cli.goldens [NAME...]` rewrites transcripts/NAME.transcript
 from the present code (every scenario without names); tests/test_transcripts.py
 compares the same runs with the files.  Clock figures are masked in both.
+
+The documentation's excerpts are goldens too: in a Markdown file, a line
+`<!-- output: COMMAND -->` right before a fenced block says the block is what the
+shell COMMAND prints, run from the top directory with this Python's `hairry` first
+on PATH (a block's first line `$ ...`, the command as the reader sees it, is kept).
+`python -m interpreter.cli.goldens docs/walkthrough.md` rewrites such blocks;
+tests/test_doc_excerpts.py compares them.
 """
 
 import contextlib
 import io
+import os
 import re
 import shlex
+import subprocess
 import sys
 from pathlib import Path
-from typing import List, Optional, Tuple
+from typing import Dict, List, Optional, Tuple
 
 from interpreter.lisp.paths import repo_root
 
@@ -56,6 +65,54 @@ def golden_path(name: str) -> Path:
     return transcripts_dir() / f"{name}.transcript"
 
 
+_EXCERPT = re.compile(r"^<!-- output: (.+?) -->\n```[^\n]*\n(.*?)^```$", re.M | re.S)
+
+
+def excerpts(text: str) -> List[Tuple[str, int, int]]:
+    """(command, start, end) of each marked block of a Markdown text: text[start:end] is its body."""
+    found = []
+    for m in _EXCERPT.finditer(text):
+        start = m.start(2)
+        if m.group(2).startswith("$ "):  # the command as shown stays above the output
+            start = text.index("\n", start) + 1
+        found.append((m.group(1), start, m.end(2)))
+    return found
+
+
+def _shell(command: str, stdin: str = "") -> str:
+    """What a shell command prints from the top directory, this Python's scripts first on PATH."""
+    env = dict(os.environ, PATH=os.path.dirname(sys.executable) + os.pathsep + os.environ.get("PATH", ""))
+    p = subprocess.run(["sh", "-c", command], input=stdin, capture_output=True, text=True,
+                       cwd=repo_root(), env=env)
+    if p.returncode:
+        raise RuntimeError(f"{command!r} ended with status {p.returncode}: {p.stderr[-2000:]}")
+    return mask_clock(p.stdout)
+
+
+def excerpt_output(command: str, runs: Dict[str, str]) -> str:
+    """What COMMAND prints; the part up to its last `hairry` stage is run once per RUNS."""
+    stages = command.split(" | ")
+    last = max((i for i, s in enumerate(stages) if s.lstrip().startswith("hairry ")), default=len(stages) - 1)
+    producer, filters = " | ".join(stages[:last + 1]), " | ".join(stages[last + 1:])
+    if producer not in runs:
+        runs[producer] = _shell(producer)
+    return _shell(filters, runs[producer]) if filters else runs[producer]
+
+
+def regenerate_doc(path: str) -> int:
+    """Rewrite the marked excerpts of a Markdown file from the present code."""
+    text = Path(path).read_text(encoding="utf-8")
+    runs: Dict[str, str] = {}
+    pieces, at = [], 0
+    for command, start, end in excerpts(text):
+        pieces += [text[at:start], excerpt_output(command, runs)]
+        at = end
+    new = "".join(pieces) + text[at:]
+    Path(path).write_text(new, encoding="utf-8")
+    print(f"{path}: {len(excerpts(text))} excerpts, {'unchanged' if new == text else 'rewritten'}")
+    return 0
+
+
 def regenerate(names: Optional[List[str]] = None) -> int:
     """Rewrite the golden files of the named scenarios (all if none); 0 if all ran cleanly."""
     table = dict(scenarios())
@@ -73,4 +130,9 @@ def regenerate(names: Optional[List[str]] = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(regenerate(sys.argv[1:]))
+    docs = [a for a in sys.argv[1:] if a.endswith(".md")]
+    scenario_names = [a for a in sys.argv[1:] if not a.endswith(".md")]
+    status = max([regenerate_doc(d) for d in docs], default=0)
+    if scenario_names or not docs:
+        status = max(status, regenerate(scenario_names))
+    sys.exit(status)

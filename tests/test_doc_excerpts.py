@@ -1,0 +1,38 @@
+"""The documentation's marked excerpts are what their commands print now."""
+
+import difflib
+from pathlib import Path
+
+import pytest
+
+from interpreter.cli.goldens import excerpt_output, excerpts
+
+DOCS = Path(__file__).resolve().parent.parent / "docs"
+PAGES = ["walkthrough.md", "pictures.md"]
+
+
+def test_the_marker_finds_each_block_and_keeps_its_shown_command():
+    text = "a\n<!-- output: echo hi -->\n```\n$ shown\nold\n```\n<!-- output: true -->\n```sh\nx\n```\n"
+    found = excerpts(text)
+    assert [(c, text[s:e]) for c, s, e in found] == [("echo hi", "old\n"), ("true", "x\n")]
+
+
+def test_filters_run_on_one_run_of_the_hairry_stage():
+    runs = {"printf 'a\\nb\\n' | hairry x": "1\n2\n3\n"}
+    assert excerpt_output("printf 'a\\nb\\n' | hairry x | tail -2", runs) == "2\n3\n"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("page", PAGES)
+def test_every_marked_excerpt_is_the_output_of_its_command(page):
+    """Regenerate after an intended change: python -m interpreter.cli.goldens docs/PAGE."""
+    text = (DOCS / page).read_text(encoding="utf-8")
+    found = excerpts(text)
+    assert found, f"no marked excerpt in docs/{page}"
+    runs = {}
+    for command, start, end in found:
+        now = excerpt_output(command, runs)
+        if text[start:end] != now:
+            diff = "".join(difflib.unified_diff(text[start:end].splitlines(True), now.splitlines(True),
+                                                f"docs/{page}", "now"))
+            pytest.fail(f"the excerpt of `{command}` changed:\n{diff}")
