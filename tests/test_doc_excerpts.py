@@ -1,11 +1,12 @@
 """The documentation's marked excerpts are what their commands print now."""
 
 import difflib
+import shlex
 from pathlib import Path
 
 import pytest
 
-from interpreter.cli.goldens import excerpt_output, excerpts
+from interpreter.cli.goldens import excerpt_output, excerpts, mask_clock, run_shell
 
 DOCS = Path(__file__).resolve().parent.parent / "docs"
 PAGES = ["walkthrough.md", "pictures.md"]
@@ -36,3 +37,14 @@ def test_every_marked_excerpt_is_the_output_of_its_command(page):
             diff = "".join(difflib.unified_diff(text[start:end].splitlines(True), now.splitlines(True),
                                                 f"docs/{page}", "now"))
             pytest.fail(f"the excerpt of `{command}` changed:\n{diff}")
+
+
+@pytest.mark.slow
+def test_the_readme_session_is_what_the_planning_repl_prints():
+    """README.md's "A session", typed into `hairry` (clock masked), prints the session shown."""
+    readme = (DOCS.parent / "README.md").read_text(encoding="utf-8")
+    block = readme.split("    $ hairry\n", 1)[1].split("\n\n", 1)[0]
+    shown = "".join(line[4:] + "\n" for line in block.splitlines())
+    typed = [line.split("> ", 1)[1] for line in shown.splitlines() if line.startswith((">>> ", "hairry> "))]
+    stdin = "".join(shlex.quote(t) + " " for t in typed)
+    assert run_shell(f"printf '%s\\n' {stdin}| hairry") == mask_clock(shown)

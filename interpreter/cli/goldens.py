@@ -79,7 +79,7 @@ def excerpts(text: str) -> List[Tuple[str, int, int]]:
     return found
 
 
-def _shell(command: str, stdin: str = "") -> str:
+def run_shell(command: str, stdin: str = "") -> str:
     """What a shell command prints from the top directory, this Python's scripts first on PATH."""
     env = dict(os.environ, PATH=os.path.dirname(sys.executable) + os.pathsep + os.environ.get("PATH", ""))
     p = subprocess.run(["sh", "-c", command], input=stdin, capture_output=True, text=True,
@@ -90,13 +90,15 @@ def _shell(command: str, stdin: str = "") -> str:
 
 
 def excerpt_output(command: str, runs: Dict[str, str]) -> str:
-    """What COMMAND prints; the part up to its last `hairry` stage is run once per RUNS."""
+    """What a shell COMMAND prints (newline-ended); its stages up to the last `hairry` one run once per RUNS."""
+    # Several excerpts are parts of one session: the run is shared, only the filters differ.
     stages = command.split(" | ")
-    last = max((i for i, s in enumerate(stages) if s.lstrip().startswith("hairry ")), default=len(stages) - 1)
+    last = max((i for i, s in enumerate(stages) if s.split()[:1] == ["hairry"]), default=len(stages) - 1)
     producer, filters = " | ".join(stages[:last + 1]), " | ".join(stages[last + 1:])
     if producer not in runs:
-        runs[producer] = _shell(producer)
-    return _shell(filters, runs[producer]) if filters else runs[producer]
+        runs[producer] = run_shell(producer)
+    out = run_shell(filters, runs[producer]) if filters else runs[producer]
+    return out if out.endswith("\n") else out + "\n"
 
 
 def regenerate_doc(path: str) -> int:
