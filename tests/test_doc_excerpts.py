@@ -1,15 +1,25 @@
 """The documentation's marked excerpts are what their commands print now."""
 
 import difflib
+import re
 import shlex
 from pathlib import Path
 
 import pytest
 
 from interpreter.cli.goldens import excerpt_output, excerpts, mask_clock, run_shell
+from tests.thesis_paths import GOLDEN
 
 DOCS = Path(__file__).resolve().parent.parent / "docs"
 PAGES = ["walkthrough.md", "pictures.md"]
+FRAME = re.compile(r"\b(?:MG|LINK|PCS|PC|EXECUTE|EX|SC|A|G)\d+\b")
+
+
+def prose(text):
+    """A Markdown page without its marked excerpts and its comments."""
+    for _, start, end in reversed(excerpts(text)):
+        text = text[:start] + text[end:]
+    return re.sub(r"<!--.*?-->", "", text, flags=re.S)
 
 
 def test_the_marker_finds_each_block_and_keeps_its_shown_command():
@@ -37,6 +47,11 @@ def test_every_marked_excerpt_is_the_output_of_its_command(page):
             diff = "".join(difflib.unified_diff(text[start:end].splitlines(True), now.splitlines(True),
                                                 f"docs/{page}", "now"))
             pytest.fail(f"the excerpt of `{command}` changed:\n{diff}")
+    # The text between the excerpts names frames of the same runs, or the thesis's.
+    printed = set(FRAME.findall("".join(runs.values())))
+    thesis = set(FRAME.findall("".join(p.read_text(encoding="utf-8") for p in GOLDEN.rglob("*") if p.is_file())))
+    stale = sorted(set(FRAME.findall(prose(text))) - printed - thesis)
+    assert not stale, f"docs/{page} names frames that neither its commands nor the thesis print: {stale}"
 
 
 @pytest.mark.slow
