@@ -125,7 +125,7 @@ def parse_figures(content: str, props) -> None:
                 props[name] = FIGURES[name](value)
             except ValueError:
                 props.add_unexplained_error(f"{name}: not a number: {value!r}")
-        elif name in ("optimum_status", "skipped"):
+        elif name in ("optimum_status", "skipped", "stopped"):
             props[name] = value
         elif name == "error":           # the planner's run stopped with an error: a defect to see
             props.add_unexplained_error(f"the run stopped with an error: {value}")

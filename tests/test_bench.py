@@ -226,6 +226,11 @@ def test_lab_parser_reads_the_figures_of_a_run(tmp_path):
     props = tools.Properties(filename=str(tmp_path / "properties"))
     exp.make_parser().parse(str(tmp_path), props)
     assert props["actions"] == 49 and any("A-S-R" in e for e in props["unexplained_errors"])
+    # Why a baseline stopped short of its goals is kept as it says it, not taken for an error.
+    (tmp_path / "run.log").write_text(CANNED + "stopped: action limit\n")
+    props = tools.Properties(filename=str(tmp_path / "properties"))
+    exp.make_parser().parse(str(tmp_path), props)
+    assert props["stopped"] == "action limit" and not props.get("unexplained_errors")
     (tmp_path / "run.log").write_text("Traceback (most recent call last):\n")
     props = tools.Properties(filename=str(tmp_path / "properties"))
     exp.make_parser().parse(str(tmp_path), props)
