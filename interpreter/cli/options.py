@@ -109,7 +109,7 @@ def add_number(p, flag: str, kind: type, low, high, help: str, default=argparse.
 
 # How the default search limits grow with the floor plan, for the help texts
 # (Session.scaled, the policy's limit_places).
-SCALED = "times the places the world declares over 14, when more"
+SCALED = "on up to 14 places, times places/14 on more"
 
 
 def add_search_limit(p: argparse.ArgumentParser, each: str = "") -> None:
