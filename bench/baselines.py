@@ -737,8 +737,12 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
                 deferred.clear()
                 rest = replan()
                 continue
-            return result(False, "no plan from any belief consistent with what it has seen "
-                                 f"({searches[-1].status})")
+            last = searches[-1].status
+            if last in ("unsolvable", "error"):
+                return result(False, f"no plan from any belief consistent with what it has seen ({last})")
+            # A search stopped by its limit is not a proof that no belief has a plan.
+            limit = "its limit" if cpu_limit is None else f"its limit of {cpu_limit:g} CPU s"
+            return result(False, f"a search reached {limit} ({last}), the beliefs after it untried")
         if not rest:
             if met(task.goals):
                 return result(True)
