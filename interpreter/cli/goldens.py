@@ -105,13 +105,13 @@ def regenerate_doc(path: str) -> int:
     """Rewrite the marked excerpts of a Markdown file from the present code."""
     text = Path(path).read_text(encoding="utf-8")
     runs: Dict[str, str] = {}
-    pieces, at = [], 0
-    for command, start, end in excerpts(text):
+    pieces, at, marked = [], 0, excerpts(text)
+    for command, start, end in marked:
         pieces += [text[at:start], excerpt_output(command, runs)]
         at = end
     new = "".join(pieces) + text[at:]
     Path(path).write_text(new, encoding="utf-8")
-    print(f"{path}: {len(excerpts(text))} excerpts, {'unchanged' if new == text else 'rewritten'}")
+    print(f"{path}: {len(marked)} excerpts, {'unchanged' if new == text else 'rewritten'}")
     return 0
 
 
