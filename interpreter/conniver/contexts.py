@@ -112,10 +112,10 @@ def _ground_key(x: Any, b: dict, state: list) -> Any:
     """ground_key's walk of x; _Other for what it leaves to the plain way."""
     t = type(x)
     if t is Symbol:
-        c = x[:1]
+        c = x[0] if x else ""   # an index, not a slice: no slice object made
         if c == "?" or c == "=":
             return _ground_value_key(x, b, state)
-        if x == "!R":
+        if c == "!" and x == "!R":
             raise _Other()
         return x
     if t is not Cons:
@@ -129,10 +129,10 @@ def _ground_key(x: Any, b: dict, state: list) -> Any:
         ta = type(a)
         # Atoms here, not by a call each: most elements are.
         if ta is Symbol:
-            c = a[:1]
+            c = a[0] if a else ""
             if c == "?" or c == "=":
                 out.append(_ground_value_key(a, b, state))
-            elif a == "!R":
+            elif c == "!" and a == "!R":
                 raise _Other()
             else:
                 out.append(a)

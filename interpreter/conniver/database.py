@@ -152,7 +152,7 @@ class Database:
         """The index key of pattern element `x`: its own, or a bound =?X's value's; NOKEY where it varies."""
         t = type(x)
         if t is Symbol:
-            c = x[:1]
+            c = x[0] if x else ""   # an index, not a slice: no slice object made
             if c == "?":
                 return NOKEY
             if c == "=" and x[1:2] == "?":

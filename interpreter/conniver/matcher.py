@@ -101,8 +101,8 @@ def is_ground(x: Any) -> bool:
             a = y.car
             ta = type(a)
             if ta is Symbol:
-                c = a[:1]
-                if c == "?" or (c == "=" and a[1:2] == "?") or a == "!R":
+                c = a[0] if a else ""
+                if c == "?" or (c == "=" and a[1:2] == "?") or (c == "!" and a == "!R"):
                     return False
             elif ta is Cons:
                 stack.append(a)
@@ -201,7 +201,7 @@ def _m(p: Any, d: Any, b: dict, env: MatchEnv) -> bool:
             car = p.car
             tc = type(car)
             if tc is Symbol:
-                c = car[:1]
+                c = car[0] if car else ""   # an index, not a slice: no slice object made
                 if c == "!" and car == BANG_R:
                     v, pred = restriction(p)
                     return _var(v, d, b, env) and env.test(pred, d)
@@ -230,7 +230,7 @@ def _m(p: Any, d: Any, b: dict, env: MatchEnv) -> bool:
             p, d = p.cdr, d.cdr
             continue
         if tp is Symbol:
-            c = p[:1]
+            c = p[0] if p else ""
             if c == "?" or (c == "=" and p[1:2] == "?"):
                 return _var(p, d, b, env)
             return p is d or (type(d) is Symbol and p == d)
@@ -333,7 +333,7 @@ def _inst_var(p: Symbol, b: dict, env: MatchEnv) -> Any:
 def _inst(p: Any, b: dict, env: MatchEnv) -> Any:
     tp = type(p)
     if tp is Symbol:
-        c = p[:1]
+        c = p[0] if p else ""
         return _inst_var(p, b, env) if c == "?" or c == "=" else p
     if tp is not Cons:
         return p
@@ -341,11 +341,12 @@ def _inst(p: Any, b: dict, env: MatchEnv) -> Any:
     tc = type(car)
     # Atoms in the car are handled here, not by a call each: most elements are.
     if tc is Symbol:
-        if car == BANG_R:
+        # The first character before the whole name: a Symbol's == is not str's fast path.
+        c = car[0] if car else ""
+        if c == "!" and car == BANG_R:
             v, _ = restriction(p)
             val = var_value(bare_name(v), b, env)
             return p if val is UNBOUND else val
-        c = car[:1]
         new_car = _inst_var(car, b, env) if c == "?" or c == "=" else car
     elif tc is Cons:
         if env.charge is not None:   # paid to the step limit, as in _m
@@ -416,7 +417,7 @@ def has_vars(x: Any) -> bool:
             a = y.car
             ta = type(a)
             if ta is Symbol:
-                c = a[:1]
+                c = a[0] if a else ""
                 if (c == "?" and len(a) > 1) or (c == "=" and a[1:2] == "?" and len(a) > 2):
                     return True
             elif ta is Cons:

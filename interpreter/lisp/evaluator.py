@@ -238,7 +238,8 @@ class Interpreter:
         values = self.values
         saved = []
         for name, value in pairs:
-            if name is None or name[:1] in "?=":  # _var_name's cases; a plain name reads itself
+            # _var_name's cases (an index, not a slice: no slice object); a plain name reads itself
+            if name is None or not name or name[0] in "?=":
                 name = _var_name(name)
             saved.append((name, values.get(name, UNBOUND)))
             values[name] = value
