@@ -5,6 +5,7 @@ import re
 
 import pytest
 
+from interpreter.cli import goldens
 from interpreter.cli.goldens import golden_path, run_scenario, scenarios
 from tests.thesis_paths import THESIS_DIR
 
@@ -22,6 +23,16 @@ def test_golden_transcript(name, argv):
         diff = "".join(difflib.unified_diff(golden.splitlines(True), text.splitlines(True),
                                             f"{name}.transcript", "this run"))
         pytest.fail(f"transcript {name} changed:\n{diff}")
+
+
+def test_the_regenerator_helps_and_refuses_what_it_cannot_find(capsys):
+    """`goldens --help` says how to use it; an unknown scenario or page changes nothing."""
+    assert goldens.main(["--help"]) == 0
+    assert "transcripts/NAME.transcript" in capsys.readouterr().out
+    assert goldens.main(["no-such-scenario"]) == 64
+    assert goldens.main(["no-such-page.md"]) == 66
+    err = capsys.readouterr().err
+    assert "no such scenario: no-such-scenario" in err and "no such page: no-such-page.md" in err
 
 
 # ---------------------------------------------------------------- the thesis's runs

@@ -131,10 +131,22 @@ def regenerate(names: Optional[List[str]] = None) -> int:
     return worst
 
 
-if __name__ == "__main__":
-    docs = [a for a in sys.argv[1:] if a.endswith(".md")]
-    scenario_names = [a for a in sys.argv[1:] if not a.endswith(".md")]
+def main(argv: List[str]) -> int:
+    """Regenerate the named scenarios and Markdown pages (every scenario if none is named)."""
+    if any(a in ("-h", "--help") for a in argv):
+        print(__doc__.strip())
+        return 0
+    docs = [a for a in argv if a.endswith(".md")]
+    missing = [d for d in docs if not Path(d).is_file()]
+    if missing:
+        print(f"no such page: {', '.join(missing)}", file=sys.stderr)
+        return 66
+    scenario_names = [a for a in argv if not a.endswith(".md")]
     status = max([regenerate_doc(d) for d in docs], default=0)
     if scenario_names or not docs:
         status = max(status, regenerate(scenario_names))
-    sys.exit(status)
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
