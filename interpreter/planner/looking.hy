@@ -87,11 +87,12 @@
           (break))
         (when tried.alts (return tried.alts))
         (when (is first-err None) (setv first-err tried.err))
+        (setv hoped [])
         (when (or (>= looks self.max-looks) (>= self.looking self.session.policy.max-look-depth)
                   (not (.look-for self (lfor f tried.planner.failures f.cond) depth
-                                  (fn [] (.hypotheses self tried.planner c kept)))))
+                                  (.guesser self tried.planner c kept hoped))))
           (break))
-        (+= looks 1))
+        (when (.counted-look? self hoped) (+= looks 1)))
       (when spent (break)))
     (setv err (ExecutionError (+ f"cannot satisfy {(.show self c)}: " first-err.message
                                  (if spent
@@ -166,6 +167,23 @@
     (when (is-not kept None)
       (.update kept {"mark" mark "world" planner.world "facts" hs}))
     hs)
+
+  (defn guesser [self planner c kept hoped]
+    "A function giving the hypotheses for c (as planner planned it) and keeping in hoped those still unknown."
+    (fn []
+      (setv hs (.hypotheses self planner c kept))
+      (setv (cut hoped) (lfor h hs :if (= (.known self h) "UNKNOWN") h))
+      hs))
+
+  (defn counted-look? [self hoped]
+    "Whether a look counts against its loop's looks: not when it found a fact of hoped true and none false."
+    ;; Not in the thesis (the policy's free_confirming_looks): a look that bears out the
+    ;; hypothetical plan it was made for is a step along that plan's way, as a free-space
+    ;; replanner walks on while what it sees agrees with its plan; only a look that breaks
+    ;; the plan, or was made without one, is counted.  Each look not counted learns one of
+    ;; the plan's facts, and the plan has finitely many, so the loop still ends.
+    (setv ks (lfor h hoped (.known self h)))
+    (not (and self.session.policy.free-confirming-looks (in "TRUE" ks) (not-in "FALSE" ks))))
 
   ;; ------------------------------------------------------------------
   ;; Going to look

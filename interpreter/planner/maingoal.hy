@@ -64,8 +64,9 @@
 
   (defn plan-or-look [self goal earlier]
     "Plan goal; if that fails for want of facts (its own truth among them), go and look, then again."
-    (setv #(mg failure) (.plan-main-goal self goal earlier) kept {} looker self.run.looker)
-    (for [_ (range self.max-looks)]
+    (setv #(mg failure) (.plan-main-goal self goal earlier) kept {} looker self.run.looker
+          counted 0 n 0)
+    (while (< counted self.max-looks)
       (when mg (return #(mg None)))
       (when (>= self.retry-spent self.retry-budget) (break))
       ;; Not in the thesis: what the planning lacked is looked for -- the goal itself
@@ -76,10 +77,12 @@
       (setv planner self.planner)
       (when (.trace.on? self 2)
         (.trace.say self 2 "MAINGOAL"
-                    f"look {(+ _ 1)} for {(.show self goal)}, for {(.join " " (map self.show wanted))}"))
-      (when (not (.look-for looker wanted 0
-                            (when planner (fn [] (.hypotheses looker planner goal kept)))))
+                    f"look {(+ n 1)} for {(.show self goal)}, for {(.join " " (map self.show wanted))}"))
+      (setv hoped [])
+      (when (not (.look-for looker wanted 0 (when planner (.guesser looker planner goal kept hoped))))
         (break))
+      (+= n 1)
+      (when (.counted-look? looker hoped) (+= counted 1))
       (when (= (.session.known self goal) "TRUE")
         (.satisfied-in-present self goal)
         (return #(None None)))

@@ -43,6 +43,9 @@
     (Field "hope_on_routes_to_look" True False
            "look first at the first fact a hypothetical plan rests on; when no known route reaches a room it can be seen from, go by a route that hopes each unknown fact on the way true, until one is seen false"
            "A route to look from hopes for what it cannot see")
+    (Field "free_confirming_looks" True False
+           "a look that finds a fact the hypothetical plan it was made for rests on true, and none false, is not counted against max_looks or max_main_looks"
+           "A look that bears out its hypothesis is not counted")
     (Field "max_main_looks" 64 0
            "looks one main goal's planning may take"
            "Going to look")
