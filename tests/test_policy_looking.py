@@ -116,6 +116,36 @@ def test_retry_budget_zero_tries_no_planning_again(tmp_path):
     assert len(begun(off)) < len(begun(r))
 
 
+def long_corridor(tmp_path, **changes):
+    """Nine rooms in a row, every door open and opening towards the robot in R1, none known:
+    the run of (STATE D8-9 CLOSED) with one look a planning (max_looks 1, unless changes say)."""
+    doors = [f"D{i}-{i + 1}" for i in range(1, 9)]
+    domain, w = corridor(tmp_path, 9, "a" * 8, doors)
+    policy = Policy().changed(**{"max_looks": 1, **changes})
+    return solve(["(state d8-9 closed)"], domain, w, out=io.StringIO(), policy=policy)
+
+
+def test_a_look_that_bears_out_its_hypothesis_is_not_counted(tmp_path):
+    """Each look down the corridor sees the next door open, as the hypothetical plan hoped:
+    not counted, one look a planning takes the robot to R8 and the goal is met; counted
+    (free_confirming_looks off), the planning gives up after its look, in R3."""
+    on = long_corridor(tmp_path)
+    assert on.satisfied() and actions(on)[-2:] == ["(GOTOD D8-9)", "(CLOSE D8-9)"]
+    assert [str(room) for room, _, _ in on.run.observer.questions] == [f"R{i}" for i in range(1, 9)]
+    off = long_corridor(tmp_path, free_confirming_looks=False)
+    assert not off.satisfied()
+    assert [str(room) for room, _, _ in off.run.observer.questions] == ["R1", "R2", "R3"]
+    assert any(l.startswith("CANNOT SATISFY (STATE D8-9 CLOSED)") for l in off.run.transcript.lines)
+
+
+def test_a_look_without_a_hypothetical_plan_is_counted(tmp_path):
+    """Without hypothetical plans there is nothing for a look to bear out: every look counts,
+    and the one look a planning leaves the corridor's goal unmet (with twelve, it is met)."""
+    r = long_corridor(tmp_path, hypothesize_where_to_look=False)
+    assert not r.satisfied() and [str(room) for room, _, _ in r.run.observer.questions] == ["R1", "R2", "R3"]
+    assert long_corridor(tmp_path, hypothesize_where_to_look=False, max_looks=12).satisfied()
+
+
 class CountingPlanners:
     """Records the hypothetical plannings looking.hy makes (their max_steps)."""
 
