@@ -146,6 +146,32 @@ def test_a_look_without_a_hypothetical_plan_is_counted(tmp_path):
     assert long_corridor(tmp_path, hypothesize_where_to_look=False, max_looks=12).satisfied()
 
 
+def box_down_a_corridor(tmp_path, **changes):
+    """Nine rooms in a row, every door open and opening towards the robot in R1, none known,
+    BOX1 with the robot: the run of (INROOM BOX1 R9) under the default policy with changes."""
+    from domains.floorgen import Door, FloorPlan
+    rooms = [f"R{i}" for i in range(1, 10)]
+    doors = [Door(f"D{i}-{i + 1}", f"R{i}", f"R{i + 1}", f"R{i}") for i in range(1, 9)]
+    plan = FloorPlan(0, {}, rooms, doors, ["BOX1"], "R1", {"BOX1": "R1"}, [d.name for d in doors], {})
+    floor, world = plan.write(str(tmp_path))
+    return solve(["(inroom box1 r9)"], [DOMAIN, floor], world, out=io.StringIO(),
+                 policy=Policy().changed(**changes))
+
+
+@pytest.mark.slow
+def test_a_main_goals_look_that_bears_out_its_hypothesis_is_not_counted(tmp_path):
+    """The main goal's planning looks its way down the corridor, door by door, each seen open
+    as hoped: with one main look counted it is planned as with 64 (the same actions); with
+    every look counted its planning gives up after the first, and the robot takes longer."""
+    full = box_down_a_corridor(tmp_path)
+    on = box_down_a_corridor(tmp_path, max_main_looks=1)
+    assert on.satisfied() and actions(on) == actions(full)
+    assert not any(l.startswith("NO PLAN FOUND FOR") for l in on.run.transcript.lines)
+    off = box_down_a_corridor(tmp_path, max_main_looks=1, free_confirming_looks=False)
+    assert any(l.startswith("NO PLAN FOUND FOR") for l in off.run.transcript.lines)
+    assert len(actions(off)) > len(actions(on))
+
+
 class CountingPlanners:
     """Records the hypothetical plannings looking.hy makes (their max_steps)."""
 
