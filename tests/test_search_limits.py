@@ -48,21 +48,6 @@ def test_a_floor_plan_of_42_rooms_has_three_times_the_limits(tmp_path):
     assert Session([DOMAIN, floor], policy=Policy(limit_places=None)).default_steps() == 20000
 
 
-def test_the_looks_grow_with_the_floor_plan_too(tmp_path):
-    """docs/fidelity.md, "Looks that grow with the floor plan": 12 looks a planning during
-    execution (and a class before linking) and 64 a main goal on 14 places, three times as
-    many on 42; look_places None keeps them, and the thesis, which does not look, has none."""
-    run = Run(Session(), None, Transcript(None))
-    assert (run.looker.max_looks, run.maingoal.max_looks) == (12, 64)
-    floor, _, _ = _floor(tmp_path, 42)
-    run = Run(Session([DOMAIN, floor]), None, Transcript(None))
-    assert (run.looker.max_looks, run.maingoal.max_looks) == (36, 192)
-    run = Run(Session([DOMAIN, floor], policy=Policy(look_places=None)), None, Transcript(None))
-    assert (run.looker.max_looks, run.maingoal.max_looks) == (12, 64)
-    run = Run(Session([DOMAIN, floor], policy=Policy.thesis()), None, Transcript(None))
-    assert (run.looker.max_looks, run.maingoal.max_looks) == (0, 0)
-
-
 def test_solve_takes_the_scaled_limits_unless_given(tmp_path, capsys):
     floor, world, goals = _floor(tmp_path, 42)
     args = ["--domain", DOMAIN, "--domain", floor, "--world", world, "solve", "--json", *goals]

@@ -45,8 +45,8 @@
     None)
 
   (defn [property] max-looks [self]
-    "The looks one planning during execution may take (the policy's max_looks, scaled by look_places)."
-    (.session.scaled-looks self self.session.policy.max-looks))
+    "The looks one planning during execution may take (the policy's max_looks)."
+    self.session.policy.max-looks)
 
   (defn [property] retry-budget [self]
     "The search steps the run may spend on failed plannings during execution tried again."

@@ -36,9 +36,7 @@
           ;; take at most; the steps, not the looks, are what runs out on a large floor plan.
           self.retry-budget (* run.session.policy.main-retry-budget run.max-steps)
           self.retry-spent 0
-          self.max-looks (if run.session.policy.go-to-look
-                             (.session.scaled-looks run run.session.policy.max-main-looks)
-                             0))
+          self.max-looks (if run.session.policy.go-to-look run.session.policy.max-main-looks 0))
     None)
 
   (defn say [self text]

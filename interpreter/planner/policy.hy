@@ -124,9 +124,6 @@
     (Field "limit_places" 14 14
            "the default search limits (a planning's steps and CPU seconds, a trial link's steps) are for a floor plan of this many places; one with more has them scaled by its places over this (None: not scaled)"
            "Search limits that grow with the floor plan" "bound")
-    (Field "look_places" 14 14
-           "max_looks and max_main_looks are for a floor plan of this many places; one with more has them scaled by its places over this (None: not scaled)"
-           "Looks that grow with the floor plan" "bound")
     (Field "link_rounds" 3 3
            "linking rounds a main goal may take, replanned once for a link"
            "Bounded linking" "bound")

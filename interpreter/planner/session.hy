@@ -27,12 +27,6 @@
 ;; limit_places).
 (setv STEP-LIMIT 20000 SECONDS-LIMIT 60.0)
 
-(defn -per-places [limit places per]
-  "limit, set for per places, for a floor plan of places: times places/per when more (per None: limit)."
-  (if (and per (> places per))
-      ((type limit) (* limit (/ places per)))
-      limit))
-
 (defn -lisp-error [message]
   "A run-time error the evaluator positions at the calling form."
   (setv err (LispRuntimeError message))
@@ -90,13 +84,10 @@
     "A search limit set for the thesis's floor plan, scaled by the places this one declares (never below limit)."
     ;; A breadth-first search for a route grows with the rooms it may pass; a limit
     ;; meant for 14 rooms cuts a 500-room floor plan's searches short.
-    (-per-places limit (.places self) self.policy.limit-places))
-
-  (defn scaled-looks [self looks]
-    "A number of looks set for the thesis's floor plan, scaled by the places this one declares (the policy's look_places)."
-    ;; The unknown doors a route across the floor plan passes, and the goals of a class
-    ;; that wait for looks before they can be linked, grow with the rooms.
-    (-per-places looks (.places self) self.policy.look-places))
+    (setv per self.policy.limit-places)
+    (if (and per (> (.places self) per))
+        ((type limit) (* limit (/ (.places self) per)))
+        limit))
 
   (defn default-steps [self]
     "The step limit of a planning when none is given: STEP-LIMIT, scaled."
