@@ -437,6 +437,75 @@
      'POSSIBILITIES)
 
 ;;; ==================================================================
+;;; Places the robot is sure to reach (not in the thesis)
+;;; ==================================================================
+;;; A method filed under REACHABLE is invoked by the fact that places the agent and runs
+;;; with PRESENT (a world, as a plan expects to leave it) and KEEP (goals that will be
+;;; kept, beyond the protections) bound; it gives the places the agent is sure to reach
+;;; from there, whatever the facts not yet known turn out to be.  The LINKER lets a plan
+;;; wait when, after it, a place another plan starts from is no longer sure to be reached.
+
+;; SURE-DOOR?: the robot in room R can pass door D in world WORLD whatever it learns:
+;; D is open, or it opens away from R (so that it can be opened from R if closed) and no
+;; goal kept holds it closed.
+(DEFUN SURE-DOOR? (D R WORLD KEEP)
+  (OR (HERE (LIST 'STATE D 'OPEN) WORLD)
+      (AND (NOT (HERE (LIST 'OPEN-INTO D R) INITIAL))
+           (NOT (PROTECTED? (LIST 'STATE D 'CLOSED)))
+           (NOT (MEMBER (LIST 'STATE D 'CLOSED) KEEP)))))
+
+;; SURE-ROOMS: the rooms reached from room FROM by doors SURE-DOOR? passes (breadth first).
+(DEFUN SURE-ROOMS (FROM WORLD KEEP)
+  (PROG (SEEN FRONTIER NEXT)
+    (SETQ SEEN (LIST FROM) FRONTIER (LIST FROM))
+    LOOP
+    (COND ((NULL FRONTIER) (RETURN SEEN)))
+    (SETQ NEXT NIL)
+    (MAPC (FUNCTION (LAMBDA (R)
+            (MAPC (FUNCTION (LAMBDA (E)
+                    ((LAMBDA (D Y)
+                       (COND ((AND (NOT (MEMQ Y SEEN)) (SURE-DOOR? D R WORLD KEEP))
+                              (SETQ SEEN (CONS Y SEEN) NEXT (CONS Y NEXT)))))
+                     (CDR (ASSQ '?D (CADDR E))) (CDR (ASSQ '?Y (CADDR E))))))
+                  (CDR (GETALL (LIST 'CONNECTS '?D R '?Y) INITIAL)))))
+          FRONTIER)
+    (SETQ FRONTIER NEXT)
+    (GO LOOP)))
+
+(ADD '(IF-NEEDED SURE-WAY (INROOM HAIRRY-REASONER ?FROM) (SURE-ROOMS ?FROM PRESENT KEEP)) 'REACHABLE)
+
+;; WAY-BACK-DOORS: the doors that, opened now from their far side, would give the robot
+;; in room FROM of world WORLD a sure way to room TO: each joins a room sure to be reached
+;; from FROM to one that is not, opens into the former (so that it cannot be opened from
+;; there), is not known open, and no goal kept holds it closed; its far room is one of
+;; NOW (the rooms the robot is sure to reach now), and TO is sure to be reached from it.
+;; The doors of the rooms nearest FROM come first.
+(DEFUN WAY-BACK-DOORS (FROM TO WORLD KEEP NOW)
+  (PROG (NEAR OUT)
+    (SETQ NEAR (SURE-ROOMS FROM WORLD KEEP))
+    (MAPC (FUNCTION (LAMBDA (R)
+            (MAPC (FUNCTION (LAMBDA (E)
+                    ((LAMBDA (D Y)
+                       (COND ((AND (NOT (MEMQ Y NEAR))
+                                   (MEMQ Y NOW)
+                                   (HERE (LIST 'OPEN-INTO D R) INITIAL)
+                                   (NOT (HERE (LIST 'STATE D 'OPEN) WORLD))
+                                   (NOT (PROTECTED? (LIST 'STATE D 'CLOSED)))
+                                   (NOT (MEMBER (LIST 'STATE D 'CLOSED) KEEP))
+                                   (MEMQ TO (SURE-ROOMS Y WORLD KEEP)))
+                              (SETQ OUT (CONS (LIST 'STATE D 'OPEN) OUT)))))
+                     (CDR (ASSQ '?D (CADDR E))) (CDR (ASSQ '?Y (CADDR E))))))
+                  (CDR (GETALL (LIST 'CONNECTS '?D R '?Y) INITIAL)))))
+          (REVERSE NEAR))
+    (RETURN (REVERSE OUT))))
+
+;; A method filed under WAY-BACK runs as a REACHABLE one, with TO (a place) and NOW (the
+;; places the REACHABLE methods give for the present world) bound too, and gives the
+;; conditions any one of which, made true now, would keep the agent a sure way to TO.
+(ADD '(IF-NEEDED WAY-BACK-DOOR (INROOM HAIRRY-REASONER ?FROM) (WAY-BACK-DOORS ?FROM TO PRESENT KEEP NOW))
+     'WAY-BACK)
+
+;;; ==================================================================
 ;;; The planning environment as Appendix III's programs read it
 ;;; ==================================================================
 ;;; WHERE-IS (the places the place predicate gives a thing), PASSABLE-CONNECTION? and

@@ -178,7 +178,8 @@
 
   (defn execute-class [self mgs]
     "Link and execute the class's plans one at a time (chapter 8)."
-    (setv source "INITIAL" rounds 0 looks 0 bound (* self.session.policy.link-rounds (len mgs)))
+    (setv source "INITIAL" rounds 0 looks 0 bound (* self.session.policy.link-rounds (len mgs))
+          reached (set))
     (while True
       (setv pending (lfor mg mgs :if (not (or mg.executed mg.failed)) mg))
       (when (not pending) (break))
@@ -202,6 +203,15 @@
         (+= looks 1)
         (-= rounds 1)
         (continue))
+      ;; Not in the thesis: the plan chosen would cut off a sure way to another plan's
+      ;; start; the robot first makes another way (each condition once in a class), and
+      ;; links again.
+      (setv way (when choice (next (gfor c choice.ways :if (not-in (.show self c) reached) c) None)))
+      (when way
+        (.add reached (.show self way))
+        (-= rounds 1)
+        (.make-way self choice way)
+        (continue))
       (when (and choice choice.broken (not (.replan-for-link self choice)))
         (continue))
       (when (is choice None)
@@ -210,6 +220,18 @@
         (continue))
       (when (.execute-choice self choice)
         (setv source choice.mg.name))))
+
+  (defn make-way [self choice way]
+    "Make way true before choice's plan, which would cut off a sure way that way keeps; True when it holds."
+    (when (.trace.on? self 1)
+      (.trace.say self 1 "CONTROLLER"
+                  f"{choice.mg.name} would cut off a sure way: {(.show self way)} first, to keep one"))
+    (with [(.nested self.trace)]
+      (try (do (.executor.achieve self way 0) True)
+           (except [err ExecutionError]
+             (when (.trace.on? self 1)
+               (.trace.say self 1 "CONTROLLER" f"{(.show self way)} not made: {err.message}"))
+             False))))
 
   (defn give-up [self mgs why]
     "Report that no link into the plans of mgs was found, and mark their goals unmet for why."

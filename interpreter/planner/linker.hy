@@ -7,6 +7,7 @@
 (import interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.planner.plan [walk-entries plan-actions SUB FACT ASSUMPTION SHORTCUT]
         interpreter.planner.hierarchical_planner [Planner]
+        interpreter.planner.domain [method-error]
         interpreter.conniver.matcher [instantiate]
         interpreter.lisp.data [Cons Symbol from-iter lisp-list equal]
         interpreter.lisp.errors [PlanningError]
@@ -20,6 +21,7 @@
   "The main goal linked next: its chosen subplan and the link plan to run first (or None)."
   (defn __init__ [self mg alt link [broken []] [goal None] [look-first False]]
     (setv self.mg mg self.alt alt self.link link
+          self.ways []              ; conditions that would keep a sure way it cuts off: one is made true first
           self.broken broken        ; assumptions whose LINKAIDs the link breaks: replan (7.3)
           self.goal goal            ; the link's goal, the LINKCONDITION a replan must keep
           self.look-first look-first) ; look for the facts other links lacked before running it
@@ -72,6 +74,8 @@
           self.saved {}             ; (from, to) -> link alternatives planned before (7.2)
           self.live {}              ; id of a main goal -> a link into it can be planned now
           self.cut-off {}           ; ids of the main goals a plan was found to cut off, in this choice
+          self.sure-now None        ; the places the robot is sure to reach now, in this choice
+          self.sure-cuts {}         ; id of a subplan -> the conditions that keep the sure way it cuts off
           self.wanted [])           ; the unknown facts the last link planning failed on
     None)
 
@@ -91,6 +95,16 @@
   (defn choose [self mgs source [pending None]]
     "Link one of mgs: a Choice (its broken LINKAIDs, if any, call for a replan, 7.3), or None."
     ;; pending: every plan of the class still to run (mgs are those that may run now)
+    (setv self.sure-now None self.sure-cuts {})
+    (setv choice (.choose-one self mgs source pending))
+    ;; Not in the thesis: the plan chosen cuts off a sure way to another plan's start
+    ;; (every plan strands the robot); the robot first makes another way, if it can.
+    (when choice
+      (setv choice.ways (.get self.sure-cuts (id choice.alt) [])))
+    choice)
+
+  (defn choose-one [self mgs source pending]
+    "The Choice of choose, before a sure way is looked at."
     (setv pending (or pending mgs) self.wanted [] self.live {} self.cut-off {})
     (setv #(free pairs) (.sort-subplans self mgs))
     (when (.trace.on? self 2)
@@ -303,6 +317,11 @@
     (setv ctx (.push (.session.initial self)) added (set))
     (when link (.replay planner link ctx added None None))
     (.replay planner alt.root ctx added None None)
+    ;; Not in the thesis: a plan after which the robot is no longer sure to reach a
+    ;; place another plan starts from, whatever the unknown facts are, when it is sure
+    ;; now, strands it for good (a door closed behind it, the others opening towards it).
+    (when (and policy.sure-way-on (.cuts-sure-way? self mg alt others ctx))
+      (return (if (or at-all (not policy.stranding-grades)) 1 2)))
     ;; The trial links are thrown away: their frames are dropped and the names they
     ;; took given out again, so that the run's names are those of the plans it keeps.
     (setv level 0)
@@ -318,6 +337,63 @@
           (when (or at-all (not policy.stranding-grades)) (return 1))
           (if (.linkable-now? self m goals) (return 2) (setv level 1)))))
     level)
+
+  (defn cuts-sure-way? [self mg alt others world]
+    "True when a place one of others starts from is sure to be reached now but not from world, left by mg's plan alt."
+    (when (is self.sure-now None)
+      (setv self.sure-now (or (.sure-places self (.session.initial self) []) #())))
+    (when (not self.sure-now) (return False))
+    (setv after (.sure-places self world [mg.goal]))
+    (when (is after None) (return False))
+    (for [m others]
+      (setv places (lfor a m.alts :setv p (.start-place self a) :if (is-not p None) (str p)))
+      (when (and places (any (gfor p places (in p self.sure-now)))
+                 (not (any (gfor p places (in p after)))))
+        (setv (get self.cut-off (id m)) True
+              (get self.sure-cuts (id alt))
+              (.ways-back self world [mg.goal] (next (gfor p places :if (in p self.sure-now) p))))
+        (when (.trace.on? self 2)
+          (.trace.say self 2 "LINKER" f"after {mg.name}, the robot is no longer sure to reach where {m.name} starts"))
+        (return True)))
+    False)
+
+  (defn start-place [self alt]
+    "The place alt starts from: its LINKCONDITION's, else the place of the robot it found as a fact; None if neither."
+    (setv lcs (.linkconditions self alt))
+    (if lcs
+        (.session.domain.agent-place self (. (get lcs 0) cond))
+        (next (gfor #(pcs _ e) (walk-entries alt.root)
+                    :if (= e.kind FACT)
+                    :setv p (.session.domain.agent-place self (instantiate e.cond pcs.bindings))
+                    :if (is-not p None)
+                    p)
+              None)))
+
+  (defn run-way-methods [self cls world keep [more {}]]
+    "The lists the domain's cls methods give for where world puts the robot, keep kept (more: other bindings); None if no method runs."
+    (setv db self.session.interp.db
+          pattern (.session.robot-in self (S "?PLACE")))
+    (when (is pattern None) (return None))
+    (setv hits (.getall db pattern world))
+    (when (not hits) (return None))
+    (setv fact (get (get hits 0) 0) out None)
+    (for [#(m mb) (.matching-methods db (S cls) fact {})]
+      (setv got (.run-method db m mb (| {(S "PRESENT") world (S "KEEP") (from-iter keep)} more)))
+      (when (and (is-not got None) (not (isinstance got Cons)))
+        (raise (method-error m got "it must give a list")))
+      (setv out (+ (or out []) (list (lisp-items got)))))
+    out)
+
+  (defn sure-places [self world keep]
+    "The names of the places the domain's REACHABLE methods say the robot is sure to reach from where world puts it, keep kept; None if none says."
+    (setv places (.run-way-methods self "REACHABLE" world keep))
+    (when (is-not places None) (set (map str places))))
+
+  (defn ways-back [self world keep place]
+    "The conditions the domain's WAY-BACK methods say would, made true now, keep the robot a sure way from world to place."
+    (or (.run-way-methods self "WAY-BACK" world keep {(S "TO") (S place)
+                                                       (S "NOW") (from-iter (map S (sorted self.sure-now)))})
+        []))
 
   (defn linkable-now? [self m goals]
     "True when a link into m (one of its LINKCONDITIONs goals) can be planned from the present world."

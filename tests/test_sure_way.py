@@ -1,0 +1,77 @@
+"""A plan that cuts off a sure way to another plan's start waits, and the robot first makes
+another way (docs/fidelity.md, "A plan that cuts off a sure way to another plan goes last";
+the boxes domain's REACHABLE and WAY-BACK methods, docs/domains.md)."""
+
+import os
+
+import hy  # noqa: F401  -- the planning system is written in Hy
+import pytest
+
+from interpreter.cli.solve import solve
+from interpreter.lisp.printer import to_string
+from interpreter.planner.policy import Policy
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+GOALS = ["(STATE D2-3 CLOSED)", "(STATE D1-2 CLOSED)"]
+
+
+KNOWN = "(STATE D2-3 OPEN) (STATE D1-2 OPEN) (STATE D2-4 OPEN)"
+
+
+def dead_end_world(tmp_path, known=KNOWN):
+    """(domain files, world file): the robot in R3.  D2-3 (to be closed, from R3) is its sure
+    way to R2 and on to R1, a dead end whose one door D1-2 (to be closed, from R1: it opens
+    into R1) shuts the robot in.  The other way back from R3, D3-4, opens towards R3, is unseen
+    and closed: from R3 it cannot be opened, from R4 it can.  D1-2, D2-3 and D2-4 are known open."""
+    from domains.floorgen import Door, FloorPlan
+
+    doors = [Door("D1-2", "R1", "R2", "R1"), Door("D2-3", "R2", "R3", "R3"),
+             Door("D2-4", "R2", "R4", "R2"), Door("D3-4", "R3", "R4", "R3")]
+    plan = FloorPlan(0, {}, ["R1", "R2", "R3", "R4"], doors, [], "R3", {}, ["D1-2", "D2-3", "D2-4"], {})
+    floor, w = plan.write(str(tmp_path))
+    with open(floor, "a", encoding="utf-8") as f:
+        f.write(f"(ADD-FACTS INITIAL '({known}))\n")
+    return [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w
+
+
+def actions(r):
+    return [to_string(a) for a in r.run.review]
+
+
+def test_the_robot_opens_another_way_before_closing_its_sure_one(tmp_path):
+    domain, w = dead_end_world(tmp_path)
+    r = solve(GOALS, domain, w)
+    assert r.satisfied() and not r.run.unmet
+    acts = actions(r)
+    # D3-4 is opened from R4 before D2-3 is closed; the dead end's door goes last.
+    assert acts.index("(OPEN D3-4)") < acts.index("(CLOSE D2-3)")
+    assert acts[-1] == "(CLOSE D1-2)"
+    assert len(acts) == 17
+
+
+def test_without_the_field_the_robot_shuts_itself_in(tmp_path):
+    """Both plans cut the other off; without the foresight the robot closes D1-2 behind
+    itself in R1 and D2-3 is left unmet."""
+    domain, w = dead_end_world(tmp_path)
+    r = solve(GOALS, domain, w, policy=Policy(sure_way_on=False))
+    assert actions(r)[-1] == "(CLOSE D1-2)" and "(OPEN D3-4)" not in actions(r)
+    assert [to_string(g) for g, _ in r.run.unmet] == ["(STATE D2-3 CLOSED)"]
+
+
+@pytest.mark.parametrize("known, rooms", [
+    # From R3: R2 by D2-3, then R1 by D1-2 and R4 by D2-4, all open; D3-4 opens towards R3.
+    (KNOWN, {"R1", "R2", "R3", "R4"}),
+    # D2-4 unseen: it opens into R2, so R4 is not sure from there.
+    ("(STATE D2-3 OPEN) (STATE D1-2 OPEN)", {"R1", "R2", "R3"}),
+    # D2-3 unseen and opening into R3: from R3 nothing is sure.
+    ("(STATE D1-2 OPEN)", {"R3"}),
+])
+def test_the_rooms_the_robot_is_sure_to_reach(tmp_path, known, rooms):
+    from interpreter.planner.controller import Run
+    from interpreter.planner.session import Session
+    from interpreter.planner.transcript import Transcript
+
+    domain, _ = dead_end_world(tmp_path, known)
+    session = Session(domain)
+    run = Run(session, None, Transcript(None, False))
+    assert run.linker.sure_places(session.initial(), []) == rooms
