@@ -317,17 +317,23 @@
     (setv ctx (.push (.session.initial self)) added (set))
     (when link (.replay planner link ctx added None None))
     (.replay planner alt.root ctx added None None)
-    ;; Not in the thesis: a plan after which the robot is no longer sure to reach a
-    ;; place another plan starts from, whatever the unknown facts are, when it is sure
-    ;; now, strands it for good (a door closed behind it, the others opening towards it).
-    (when (and policy.sure-way-on (.cuts-sure-way? self mg alt others ctx))
-      (return (if (or at-all (not policy.stranding-grades)) 1 2)))
     ;; The trial links are thrown away: their frames are dropped and the names they
     ;; took given out again, so that the run's names are those of the plans it keeps.
-    (setv level 0)
+    (setv level (.link-verdict self mg others ctx at-all))
+    ;; Not in the thesis: a plan that strands the robot and after which it is no longer
+    ;; sure to reach a place another plan starts from, whatever the unknown facts are,
+    ;; when it is sure now, strands it for good (a door closed behind it, the others
+    ;; opening towards it); the ways to keep one are noted (cuts-sure-way?).
+    (if (and level policy.sure-way-on (.cuts-sure-way? self mg alt others ctx))
+        (if (or at-all (not policy.stranding-grades)) 1 2)
+        level))
+
+  (defn link-verdict [self mg others ctx at-all]
+    "The verdict of strands? by trial links from ctx into others."
+    (setv level 0 policy self.session.policy)
     (with [_ (.fork self.session.interp.db.frames)]
       (for [m others]
-        (setv goals (lfor a m.alts :setv lcs (.linkconditions self a) :if lcs (. (get lcs 0) cond)))
+        (setv goals (.start-goals self m))
         ;; A link that cannot be planned now either only makes the verdict 1; one is enough.
         (when (and goals (or (= level 0) (.linkable-now? self m goals))
                    (not (any (gfor g goals (.session.interp.db.here-item self g ctx))))
@@ -337,6 +343,18 @@
           (when (or at-all (not policy.stranding-grades)) (return 1))
           (if (.linkable-now? self m goals) (return 2) (setv level 1)))))
     level)
+
+  (defn start-goals [self m]
+    "The LINKCONDITIONs of m's subplans; with sure_way_on, a subplan needing no link gives the robot's place its plan found."
+    ;; Not in the thesis (sure_way_on): a plan already linked is cut off too when the
+    ;; robot can no longer get back to where it starts.
+    (lfor a m.alts
+          :setv lcs (.linkconditions self a)
+          :setv g (cond lcs (. (get lcs 0) cond)
+                        self.session.policy.sure-way-on
+                        (let [p (.start-place self a)] (when (is-not p None) (.session.robot-in self p))))
+          :if (is-not g None)
+          g))
 
   (defn cuts-sure-way? [self mg alt others world]
     "True when a place one of others starts from is sure to be reached now but not from world, left by mg's plan alt."
