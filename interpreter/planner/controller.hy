@@ -179,7 +179,7 @@
   (defn execute-class [self mgs]
     "Link and execute the class's plans one at a time (chapter 8)."
     (setv source "INITIAL" rounds 0 looks 0 bound (* self.session.policy.link-rounds (len mgs))
-          reached (set))
+          ways-made (set))            ; the conditions made true to keep a sure way (make-way)
     (while True
       (setv pending (lfor mg mgs :if (not (or mg.executed mg.failed)) mg))
       (when (not pending) (break))
@@ -206,9 +206,9 @@
       ;; Not in the thesis: the plan chosen would cut off a sure way to another plan's
       ;; start; the robot first makes another way (each condition once in a class), and
       ;; links again.
-      (setv way (when choice (next (gfor c choice.ways :if (not-in (.show self c) reached) c) None)))
+      (setv way (when choice (next (gfor c choice.ways :if (not-in (.show self c) ways-made) c) None)))
       (when way
-        (.add reached (.show self way))
+        (.add ways-made (.show self way))
         (-= rounds 1)
         (.make-way self choice way)
         (continue))

@@ -319,7 +319,7 @@
     (.replay planner alt.root ctx added None None)
     ;; The trial links are thrown away: their frames are dropped and the names they
     ;; took given out again, so that the run's names are those of the plans it keeps.
-    (setv level (.link-verdict self mg others ctx at-all))
+    (setv level (.link-verdict self others ctx at-all))
     ;; Not in the thesis: a plan that strands the robot and after which it is no longer
     ;; sure to reach a place another plan starts from, whatever the unknown facts are,
     ;; when it is sure now, strands it for good (a door closed behind it, the others
@@ -328,7 +328,7 @@
         (if (or at-all (not policy.stranding-grades)) 1 2)
         level))
 
-  (defn link-verdict [self mg others ctx at-all]
+  (defn link-verdict [self others ctx at-all]
     "The verdict of strands? by trial links from ctx into others."
     (setv level 0 policy self.session.policy)
     (with [_ (.fork self.session.interp.db.frames)]

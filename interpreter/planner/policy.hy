@@ -74,7 +74,7 @@
            "a plan that strands the robot for good goes after one that strands it only blindly"
            "A plan that cuts off a link the robot could take goes last")
     (Field "sure_way_on" True False
-           "a plan after which the robot is no longer sure to reach where another plan of its class starts, as the domain's REACHABLE methods say, when it is sure now, strands the robot for good; run all the same, it waits until one of the conditions the domain's WAY-BACK methods give is made true"
+           "a plan that strands the robot and after which it is no longer sure to reach where another plan of its class starts, as the domain's REACHABLE methods say, when it is sure now, strands it for good; run all the same, it waits until one of the conditions the domain's WAY-BACK methods give is made true; a plan already linked is a trial link's goal too"
            "A plan that cuts off a sure way to another plan goes last")
     (Field "stale_saved_links" True False
            "a saved link is planned again when a fact it found in the real world is false now"
