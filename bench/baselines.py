@@ -614,11 +614,12 @@ class Replanning:
     # pruned: needless steps cut from plans; checks: searches that judged a closing safe or not
     # (in `cpu`, not in `replans`).
     stats: Dict[str, int] = field(default_factory=dict)
+    trace: List[Dict[str, Any]] = field(default_factory=list)     # every search: belief, goals, status, CPU, limit
 
 
 def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
                          cpu_limit: Optional[float] = 120.0, max_actions: int = 2000,
-                         max_replans: int = 500) -> Replanning:
+                         max_replans: int = 500, cpu_budget: Optional[float] = 7200.0) -> Replanning:
     """Plan on the free-space belief, execute in `truth`, look in each room entered, replan on contradiction.
 
     When the belief has no plan it tries the other beliefs consistent with what it has seen
@@ -639,39 +640,108 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
     seen = set(info.doors_of.get(room, [])) | set(info.known_state)
     goal_closed = door_goals(task.goals, S_CLOSED)
     deferred: List[Any] = []          # goals whose door it was not yet safe to close
-    stats = {"beliefs": 0, "deferred": 0, "trips": 0, "forced": 0, "pruned": 0, "checks": 0}
+    stats = {"beliefs": 0, "deferred": 0, "trips": 0, "forced": 0, "pruned": 0, "checks": 0,
+             "serialized": 0, "parts": 0, "limit_doubled": 0}
+    spent = [0.0]                     # CPU seconds of every search so far
+    trace: List[Dict[str, Any]] = []  # each search: belief, goals asked for, status, CPU, limit
     target: List[Any] = list(task.goals)
     exploring = False                 # every goal left waits: looking before a closing
 
+    limit = [cpu_limit]               # the search limit now: doubled when every search ran out of it
+    serial = [False]                  # a search for all the goals ran out of its limit: goals one at a time
+    stop: List[str] = []              # why planning gave up, once it has
+
+    def search(b: Sequence[Any], goals: Optional[Sequence[Any]], why: str) -> Search:
+        """One search from belief `b` for `goals` (None: all the task's), recorded in `trace`."""
+        r = task.plan_checked(b, config, limit[0], reground_unsolvable=False, goals=goals)
+        spent[0] += r.cpu
+        trace.append({"belief": why, "goals": len(task.goals) if goals is None else len(goals),
+                      "status": r.status, "cpu": round(r.cpu, 2), "limit": limit[0],
+                      "length": None if r.plan is None else len(r.plan)})
+        return r
+
+    def over_budget() -> bool:
+        if cpu_budget is not None and spent[0] >= cpu_budget:
+            stop[:] = [f"its overall budget of {cpu_budget:g} CPU s spent ({spent[0]:.0f} CPU s of searches)"]
+            return True
+        return False
+
+    def asks(tried: Sequence[Tuple[str, List[Any]]], sub: Optional[List[Any]]) -> Iterable[Tuple[int, Any, Any]]:
+        """The searches of one round, in order: (belief index, goals, True if all of `target`)."""
+        whole = [(k, sub, True) for k in range(len(tried))]
+        parts = []
+        for k, (_, b) in enumerate(tried):
+            w = World(b)
+            held = [g for g in target if w.holds(g)]
+            parts += [(k, held + [g], False) for g in target if g not in held and len(held) + 1 < len(target)]
+        # Serialized goals: each unmet goal with those the belief holds kept, a far smaller search than
+        # all of them at once; tried first once a search for all of them has run out of its limit.
+        return parts + whole if serial[0] else whole + parts
+
     def plan() -> Optional[List[Any]]:
-        """A plan for `target` from the first belief consistent with what was seen that has one."""
+        """A plan for `target` from the first belief consistent with what was seen that has one.
+
+        If no belief has a plan for all of `target` within the search limit, the unmet goals are
+        planned for one at a time; if every search for all of them ran out of the limit, the limit is
+        doubled and all is tried again, until the overall budget is spent."""
         nonlocal belief
-        sub = None if len(target) == len(task.goals) else target
+        sub = None if len(target) == len(task.goals) else list(target)
         tried = beliefs(belief, set(info.doors) - seen, task.goals)
-        cpu = 0.0
-        for again in (False, True):
-            if again:
-                # A task grounded again from a later state (a plan that did not replay) may lack atoms
-                # the free-space start reaches: ground from the start once more and try again.
-                if task._translated_from == start_belief:
+        cpu_before = spent[0]
+        stop.clear()
+        last_whole = "error"
+        r = Search("error", None, None, 0.0, config, log="no search made")
+        found = None
+        while found is None and not stop:
+            out_of_limit = False
+            for again in (False, True):
+                if again:
+                    # A task grounded again from a later state (a plan that did not replay) may lack atoms
+                    # the free-space start reaches: ground from the start once more and try again.
+                    if task._translated_from == start_belief:
+                        break
+                    task.why_translated.append("no belief has a plan on a task grounded from a later state")
+                    task.translate(start_belief)
+                whole_ran_out = False
+                for k, goals, whole in asks(tried, sub):
+                    if not whole and not (serial[0] or whole_ran_out):
+                        break                # parts only after a search for all the goals ran out
+                    if over_budget():
+                        break
+                    r = search(tried[k][1], goals, tried[k][0])
+                    if r.plan is not None:
+                        found = (k, goals)
+                        break
+                    if whole:
+                        last_whole = r.status
+                    if whole and r.status in ("timeout", "memout"):
+                        whole_ran_out = out_of_limit = True
+                        if not serial[0]:
+                            serial[0] = True
+                            stats["serialized"] += 1
+                if found or stop or out_of_limit:
                     break
-                task.why_translated.append("no belief has a plan on a task grounded from a later state")
-                task.translate(start_belief)
-            for k, (why, b) in enumerate(tried):
-                r = task.plan_checked(b, config, cpu_limit, reground_unsolvable=False, goals=sub)
-                cpu += r.cpu
-                if r.plan is not None or r.status not in ("unsolvable", "error"):
-                    break
-            if r.plan is not None or r.status not in ("unsolvable", "error"):
-                break
-        r.cpu = cpu
+            if found is None and not stop:
+                if not out_of_limit:
+                    stop[:] = [f"no plan from any belief consistent with what it has seen ({last_whole})"]
+                elif limit[0] is None:
+                    stop[:] = [f"a search without a limit ended {r.status}"]
+                else:
+                    limit[0] *= 2            # every search for all the goals ran out: allow them more
+                    stats["limit_doubled"] += 1
+        r.cpu = spent[0] - cpu_before
         searches.append(r)
-        if r.plan is None:
+        if found is None:
             return None
+        k, goals = found
         if k:
             stats["beliefs"] += 1
-        belief = b
+        belief = tried[k][1]
+        if goals is not None and len(goals) < len(target):
+            target[:] = goals                # a part of the goals: the plan is checked against that part
+            stats["parts"] += 1
         keep = [d for d, g in goal_closed.items() if g in target]
+        sub = None if len(target) == len(task.goals) else target
         pruned = prune_closes(task, belief, list(r.plan), keep, sub)
         stats["pruned"] += len(r.plan) - len(pruned)
         return pruned
@@ -690,7 +760,10 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
         b.execute(action, task.operators, task.interp)
         pessimistic = with_doors(b.facts(), set(info.doors) - seen, S_CLOSED)
         # No grounding again from this state: a task grounded from it would lack what the others need.
-        r = task.plan_checked(pessimistic, config, cpu_limit, reground_unsolvable=False)
+        r = task.plan_checked(pessimistic, config, limit[0], reground_unsolvable=False)
+        spent[0] += r.cpu
+        trace.append({"belief": "every unseen door closed", "goals": len(task.goals), "status": r.status,
+                      "cpu": round(r.cpu, 2), "limit": limit[0], "length": None if r.plan is None else len(r.plan)})
         searches.append(r)
         stats["checks"] += 1
         ok = r.plan is not None
@@ -719,7 +792,7 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
 
     def result(ok: bool, why: str = "") -> Replanning:
         return Replanning(done, max(0, len(searches) - stats["checks"] - 1), looks, sum(s.cpu for s in searches), ok, why,
-                          searches, dict(stats))
+                          searches, dict(stats), trace)
 
     def met(goals: Sequence[Any]) -> bool:
         return all(truth.holds(g) for g in goals)
@@ -737,12 +810,7 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
                 deferred.clear()
                 rest = replan()
                 continue
-            last = searches[-1].status
-            if last in ("unsolvable", "error"):
-                return result(False, f"no plan from any belief consistent with what it has seen ({last})")
-            # A search stopped by its limit is not a proof that no belief has a plan.
-            limit = "its limit" if cpu_limit is None else f"its limit of {cpu_limit:g} CPU s"
-            return result(False, f"a search reached {limit} ({last}), the beliefs after it untried")
+            return result(False, stop[0] if stop else "no plan")
         if not rest:
             if met(task.goals):
                 return result(True)
