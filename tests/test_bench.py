@@ -76,6 +76,72 @@ def test_baselines_plans_replay_in_the_simulator(tmp_path, seed, goals, optimum)
     assert task.translations == 1 and task.translate_cpu > 0
 
 
+def stand_in(task, answer):
+    """`task` whose searches answer `answer(state, goals asked for, limit)` with a status instead of
+    searching when it returns one ("timeout", "unsolvable"), and search for real when it returns None."""
+    real = task.plan_checked
+
+    def plan_checked(facts, config, cpu_limit=None, reground_unsolvable=True, goals=None):
+        asked = len(task.goals) if goals is None else len(goals)
+        status = answer(World(list(facts)), asked, cpu_limit)
+        if status is None:
+            return real(facts, config, cpu_limit, reground_unsolvable, goals)
+        return baselines.Search(status, None, None, 50.0, config)
+    task.plan_checked = plan_checked
+    return task
+
+
+def test_replanner_plans_the_goals_one_at_a_time_when_a_search_for_all_runs_out(tmp_path):
+    session, truth, parsed, task = setup(tmp_path, *CASES[0][:2])
+    # Out of its limit for both goals while the box is not in its room: a search too big for its limit.
+    stand_in(task, lambda w, asked, limit: "timeout" if asked == len(parsed) and not w.holds(parsed[0]) else None)
+    world = World(truth.facts())
+    rp = baselines.free_space_replanner(task, world)
+    assert rp.satisfied, rp.why
+    assert rp.stats["serialized"] == 1 and rp.stats["parts"] >= 1 and rp.stats["limit_doubled"] == 0
+    # Every belief's search for both goals ran out before a part was tried, and only once: then the
+    # goals one at a time came first.
+    first_part = next(i for i, t in enumerate(rp.trace) if t["goals"] < len(parsed))
+    assert first_part >= 1
+    assert all(t["status"] == "timeout" for t in rp.trace[:first_part])
+    assert rp.trace[first_part]["status"] == "solved"
+    after = replay(rp.actions, truth, session)
+    assert all(after.holds(g) for g in parsed)
+
+
+def test_replanner_doubles_the_search_limit_when_every_search_runs_out(tmp_path):
+    session, truth, parsed, task = setup(tmp_path, *CASES[0][:2])
+    stand_in(task, lambda w, asked, limit: "timeout" if limit < 400 else None)
+    world = World(truth.facts())
+    rp = baselines.free_space_replanner(task, world, cpu_limit=120)
+    assert rp.satisfied, rp.why
+    assert rp.stats["limit_doubled"] == 2                       # 120, 240, then 480 CPU s
+    assert {t["limit"] for t in rp.trace if t["status"] == "timeout"} == {120, 240}
+    assert all(t["limit"] == 480 for t in rp.trace if t["status"] == "solved")
+
+
+def test_replanner_stops_when_its_overall_budget_is_spent_and_says_so(tmp_path):
+    session, truth, parsed, task = setup(tmp_path, *CASES[0][:2])
+    stand_in(task, lambda w, asked, limit: "timeout")              # 50 CPU s a search
+    rp = baselines.free_space_replanner(task, World(truth.facts()), cpu_budget=300)
+    assert not rp.satisfied and not rp.actions
+    assert rp.why == "its overall budget of 300 CPU s spent (300 CPU s of searches)"
+    assert len(rp.trace) == 6 and rp.stats["limit_doubled"] >= 1
+
+
+def test_replanner_gives_up_only_when_no_belief_has_a_plan_and_says_so(tmp_path):
+    session, truth, parsed, task = setup(tmp_path, *CASES[0][:2])
+    stand_in(task, lambda w, asked, limit: "unsolvable")
+    rp = baselines.free_space_replanner(task, World(truth.facts()))
+    assert not rp.satisfied
+    assert rp.why == "no plan from any belief consistent with what it has seen (unsolvable)"
+    # Every belief was asked for all the goals once; a proof of no plan leaves no part to try.
+    tried = baselines.beliefs(baselines.free_space_belief(task.floor, parsed),
+                              baselines.FloorInfo(task.floor).doors, parsed)
+    assert [t["goals"] for t in rp.trace] == [len(parsed)] * len(rp.trace)
+    assert len(rp.trace) <= len(tried) and rp.stats["serialized"] == 0
+
+
 def test_belief_assumes_unknown_doors_open_and_looks(tmp_path):
     session, truth, parsed, task = setup(tmp_path, 4, CASES[0][1])
     floor = list(session.initial().facts())
