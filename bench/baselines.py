@@ -27,8 +27,13 @@ Two baselines:
   the belief.  A discovery that only helps (a box found next to its door) leaves
   a still valid plan alone.  When the belief has no plan it tries the other
   beliefs consistent with what it has seen (`beliefs`: every unseen door open;
-  then the unseen doors that goals want closed closed), and gives up only when
-  none has a plan.  It keeps out of the domain's dead ends (a door closed from
+  then the unseen doors that goals want closed closed).  A search that reaches
+  its CPU limit proves nothing: the next belief is tried, and once a search for
+  all the goals has run out, the unmet goals are planned for one at a time (each
+  with the goals the belief already holds, a far smaller search), first from then
+  on; when every search for all the goals runs out, the limit is doubled.  It
+  gives up only when every belief's search proves no plan, or when its overall
+  CPU budget is spent, and says which (`Replanning.why`).  It keeps out of the domain's dead ends (a door closed from
   the room it opens into cannot be opened from there): needless CLOSE steps are
   cut from its plans, and a door a goal wants closed is closed only if the goals
   still have a plan with every unseen door closed; else that goal waits while
@@ -623,7 +628,10 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
     """Plan on the free-space belief, execute in `truth`, look in each room entered, replan on contradiction.
 
     When the belief has no plan it tries the other beliefs consistent with what it has seen
-    (`beliefs`), and gives up only when none has one.  It keeps out of dead ends it can
+    (`beliefs`).  A search out of `cpu_limit` goes on to the next belief; then the unmet goals
+    are planned for one at a time; when every search for all the goals ran out, the limit is
+    doubled.  It gives up only when no belief has a plan (every search proved none) or when its
+    searches have spent `cpu_budget` CPU seconds, and `why` says which.  It keeps out of dead ends it can
     foresee: needless CLOSE steps are cut from each plan (`prune_closes`), and a door a goal
     wants closed is closed only when that is safe (`safe_close`); otherwise that goal waits
     while other goals are unmet.
@@ -760,10 +768,7 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
         b.execute(action, task.operators, task.interp)
         pessimistic = with_doors(b.facts(), set(info.doors) - seen, S_CLOSED)
         # No grounding again from this state: a task grounded from it would lack what the others need.
-        r = task.plan_checked(pessimistic, config, limit[0], reground_unsolvable=False)
-        spent[0] += r.cpu
-        trace.append({"belief": "every unseen door closed", "goals": len(task.goals), "status": r.status,
-                      "cpu": round(r.cpu, 2), "limit": limit[0], "length": None if r.plan is None else len(r.plan)})
+        r = search(pessimistic, None, "every unseen door closed")
         searches.append(r)
         stats["checks"] += 1
         ok = r.plan is not None
