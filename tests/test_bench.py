@@ -225,6 +225,16 @@ def test_growth_fits_the_exponent_of_planning_cpu_with_rooms():
     assert "left out, hairry's run stopped by an error: w400" in run.growth_lines(rows + [stopped], "lama-first")[0]
 
 
+def test_one_world_gives_the_replanner_the_search_limit_asked_for():
+    run = bench_run()
+    spec = next(s for s in worlds.FULL if s.name == "grid r14 s1 g1")
+    row = run.measure((spec, "quick", baselines.SATISFICING, ("replanner",), 7))
+    rp = row["replanner"]
+    assert rp["satisfied"] and rp["trace"] and {t["limit"] for t in rp["trace"]} == {7}
+    figures = run.figures(row, "replanner")
+    assert figures["satisfied"] == 1 and "stopped" not in figures
+
+
 def test_optimum_cell_says_proved_or_best_found():
     run = bench_run()
     row = {"name": "nowhere", "goals": ["(G)"], "replanner": {"satisfied": True, "actions": 40},
