@@ -658,6 +658,7 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
     limit = [cpu_limit]               # the search limit now: doubled when every search ran out of it
     serial = [False]                  # a search for all the goals ran out of its limit: goals one at a time
     stop: List[str] = []              # why planning gave up, once it has
+    part = [False]                    # `target` is a part of the goals that plan() chose to plan for alone
 
     def search(b: Sequence[Any], goals: Optional[Sequence[Any]], why: str) -> Search:
         """One search from belief `b` for `goals` (None: all the task's), recorded in `trace`."""
@@ -747,6 +748,7 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
         belief = tried[k][1]
         if goals is not None and len(goals) < len(target):
             target[:] = goals                # a part of the goals: the plan is checked against that part
+            part[0] = True
             stats["parts"] += 1
         keep = [d for d, g in goal_closed.items() if g in target]
         sub = None if len(target) == len(task.goals) else target
@@ -804,6 +806,7 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
 
     def replan() -> Optional[List[Any]]:
         target[:] = [g for g in task.goals if g not in deferred] or list(task.goals)
+        part[0] = False
         return plan()
 
     if met(task.goals):
@@ -837,7 +840,9 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
                     stats["deferred"] += 1
                     rest = replan()
                     continue
-                if not exploring or len(target) < len(task.goals):
+                # (A target made smaller by goals that wait; a part of the goals planned for alone is
+                # as small as it gets, and planning again would give the same part.)
+                if not exploring or (len(target) < len(task.goals) and not part[0]):
                     # Every goal left waits: plan for them all, and look before closing.
                     exploring = True
                     deferred.clear()
