@@ -694,7 +694,7 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
         planned for one at a time; if every search for all of them ran out of the limit, the limit is
         doubled and all is tried again, until the overall budget is spent."""
         nonlocal belief
-        sub = None if len(target) == len(task.goals) else list(target)
+        sub = None if target == task.goals else list(target)
         tried = beliefs(belief, set(info.doors) - seen, task.goals)
         cpu_before = spent[0]
         stop.clear()
@@ -751,7 +751,7 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
             part[0] = True
             stats["parts"] += 1
         keep = [d for d, g in goal_closed.items() if g in target]
-        sub = None if len(target) == len(task.goals) else target
+        sub = None if target == task.goals else target
         pruned = prune_closes(task, belief, list(r.plan), keep, sub)
         stats["pruned"] += len(r.plan) - len(pruned)
         return pruned
@@ -797,6 +797,16 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
                     rooms += info.rooms_of.get(d, [])
         return rooms
 
+    def look_trip(plan_rest: Sequence[Any]) -> Optional[List[Any]]:
+        """A plan to the first of `trip(plan_rest)`'s rooms (of its first four) that has one, or None."""
+        for room in trip(plan_rest)[:4]:
+            target[:] = [lisp_list(S_INROOM, ROBOT, room)]
+            trip_plan = plan()
+            if trip_plan:
+                stats["trips"] += 1
+                return trip_plan
+        return None
+
     def result(ok: bool, why: str = "") -> Replanning:
         return Replanning(done, max(0, len(searches) - stats["checks"] - 1), looks, sum(s.cpu for s in searches), ok, why,
                           searches, dict(stats), trace)
@@ -826,6 +836,12 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
                 return result(False, "too many replans")
             if met(target):
                 deferred.clear()
+            elif all(World(belief).holds(g) for g in target):
+                # The belief holds goals the world does not: doors a goal names, assumed as the goal
+                # wants them and not seen.  Planning again would give the same empty plan: go and see.
+                rest = look_trip([])
+                if rest:
+                    continue
             rest = replan()
             continue
         action = rest[0]
@@ -850,14 +866,8 @@ def free_space_replanner(task: Task, truth: World, config: str = SATISFICING,
                     continue
                 # Go and see a door the rest of the plan passes on an assumption, or a door a goal
                 # names that it has not seen, and plan again; with none left, close it anyway.
-                trip_plan = None
-                for room in trip(rest)[:4]:
-                    target[:] = [lisp_list(S_INROOM, ROBOT, room)]
-                    trip_plan = plan()
-                    if trip_plan:
-                        break
+                trip_plan = look_trip(rest)
                 if trip_plan:
-                    stats["trips"] += 1
                     rest = trip_plan
                     continue
                 target[:] = list(task.goals)

@@ -142,6 +142,24 @@ def test_replanner_gives_up_only_when_no_belief_has_a_plan_and_says_so(tmp_path)
     assert len(rp.trace) <= len(tried) and rp.stats["serialized"] == 0
 
 
+def test_replanner_goes_to_see_a_goal_door_it_takes_as_closed_unseen(tmp_path):
+    """A belief that holds the goals the world does not (a goal door assumed closed, not seen) gives an
+    empty plan: the robot goes to look at the door rather than plan the same nothing again."""
+    session, truth, parsed, task = setup(tmp_path, 4, ["(STATE D1-2 CLOSED)"])
+    # As if closing the door could not be planned: only a belief with it closed already has a plan.
+    stand_in(task, lambda w, asked, limit: None if w.holds(parsed[0]) else "unsolvable")
+    rp = baselines.free_space_replanner(task, World(truth.facts()))
+    assert rp.stats["trips"] >= 1 and rp.stats["beliefs"] == 1
+    assert [t["length"] for t in rp.trace if t["status"] == "solved"][0] == 0
+    # It went into a room of the door (a trip for one room is a search for that room, not for the goal).
+    info = baselines.FloorInfo(task.floor)
+    assert any(str(a.car) in ("GOTHRUDR", "PUSHTHRUDR") and a.cdr.cdr.car in info.rooms_of[parsed[0].cdr.car]
+               for a in rp.actions)
+    # Seen open, it leaves no belief with a plan: the stop says so, after a handful of searches.
+    assert rp.why == "no plan from any belief consistent with what it has seen (unsolvable)"
+    assert len(rp.trace) < 12
+
+
 def test_belief_assumes_unknown_doors_open_and_looks(tmp_path):
     session, truth, parsed, task = setup(tmp_path, 4, CASES[0][1])
     floor = list(session.initial().facts())
