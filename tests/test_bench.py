@@ -76,6 +76,90 @@ def test_baselines_plans_replay_in_the_simulator(tmp_path, seed, goals, optimum)
     assert task.translations == 1 and task.translate_cpu > 0
 
 
+def stand_in(task, answer):
+    """`task` whose searches answer `answer(state, goals asked for, limit)` with a status instead of
+    searching when it returns one ("timeout", "unsolvable"), and search for real when it returns None."""
+    real = task.plan_checked
+
+    def plan_checked(facts, config, cpu_limit=None, reground_unsolvable=True, goals=None):
+        asked = len(task.goals) if goals is None else len(goals)
+        status = answer(World(list(facts)), asked, cpu_limit)
+        if status is None:
+            return real(facts, config, cpu_limit, reground_unsolvable, goals)
+        return baselines.Search(status, None, None, 50.0, config)
+    task.plan_checked = plan_checked
+    return task
+
+
+def test_replanner_plans_the_goals_one_at_a_time_when_a_search_for_all_runs_out(tmp_path):
+    session, truth, parsed, task = setup(tmp_path, *CASES[0][:2])
+    # Out of its limit for both goals while the box is not in its room: a search too big for its limit.
+    stand_in(task, lambda w, asked, limit: "timeout" if asked == len(parsed) and not w.holds(parsed[0]) else None)
+    world = World(truth.facts())
+    rp = baselines.free_space_replanner(task, world)
+    assert rp.satisfied, rp.why
+    assert rp.stats["serialized"] == 1 and rp.stats["parts"] >= 1 and rp.stats["limit_doubled"] == 0
+    # Every belief's search for both goals ran out before a part was tried, and only once: then the
+    # goals one at a time came first.
+    first_part = next(i for i, t in enumerate(rp.trace) if t["goals"] < len(parsed))
+    assert first_part >= 1
+    assert all(t["status"] == "timeout" for t in rp.trace[:first_part])
+    assert rp.trace[first_part]["status"] == "solved"
+    after = replay(rp.actions, truth, session)
+    assert all(after.holds(g) for g in parsed)
+
+
+def test_replanner_doubles_the_search_limit_when_every_search_runs_out(tmp_path):
+    session, truth, parsed, task = setup(tmp_path, *CASES[0][:2])
+    stand_in(task, lambda w, asked, limit: "timeout" if limit < 400 else None)
+    world = World(truth.facts())
+    rp = baselines.free_space_replanner(task, world, cpu_limit=120)
+    assert rp.satisfied, rp.why
+    assert rp.stats["limit_doubled"] == 2                       # 120, 240, then 480 CPU s
+    assert {t["limit"] for t in rp.trace if t["status"] == "timeout"} == {120, 240}
+    assert all(t["limit"] == 480 for t in rp.trace if t["status"] == "solved")
+
+
+def test_replanner_stops_when_its_overall_budget_is_spent_and_says_so(tmp_path):
+    session, truth, parsed, task = setup(tmp_path, *CASES[0][:2])
+    stand_in(task, lambda w, asked, limit: "timeout")              # 50 CPU s a search
+    rp = baselines.free_space_replanner(task, World(truth.facts()), cpu_budget=300)
+    assert not rp.satisfied and not rp.actions
+    assert rp.why == "its overall budget of 300 CPU s spent (300 CPU s of searches)"
+    assert len(rp.trace) == 6 and rp.stats["limit_doubled"] >= 1
+
+
+def test_replanner_gives_up_only_when_no_belief_has_a_plan_and_says_so(tmp_path):
+    session, truth, parsed, task = setup(tmp_path, *CASES[0][:2])
+    stand_in(task, lambda w, asked, limit: "unsolvable")
+    rp = baselines.free_space_replanner(task, World(truth.facts()))
+    assert not rp.satisfied
+    assert rp.why == "no plan from any belief consistent with what it has seen (unsolvable)"
+    # Every belief was asked for all the goals once; a proof of no plan leaves no part to try.
+    tried = baselines.beliefs(baselines.free_space_belief(task.floor, parsed),
+                              baselines.FloorInfo(task.floor).doors, parsed)
+    assert [t["goals"] for t in rp.trace] == [len(parsed)] * len(rp.trace)
+    assert len(rp.trace) <= len(tried) and rp.stats["serialized"] == 0
+
+
+def test_replanner_goes_to_see_a_goal_door_it_takes_as_closed_unseen(tmp_path):
+    """A belief that holds the goals the world does not (a goal door assumed closed, not seen) gives an
+    empty plan: the robot goes to look at the door rather than plan the same nothing again."""
+    session, truth, parsed, task = setup(tmp_path, 4, ["(STATE D1-2 CLOSED)"])
+    # As if closing the door could not be planned: only a belief with it closed already has a plan.
+    stand_in(task, lambda w, asked, limit: None if w.holds(parsed[0]) else "unsolvable")
+    rp = baselines.free_space_replanner(task, World(truth.facts()))
+    assert rp.stats["trips"] >= 1 and rp.stats["beliefs"] == 1
+    assert [t["length"] for t in rp.trace if t["status"] == "solved"][0] == 0
+    # It went into a room of the door (a trip for one room is a search for that room, not for the goal).
+    info = baselines.FloorInfo(task.floor)
+    assert any(str(a.car) in ("GOTHRUDR", "PUSHTHRUDR") and a.cdr.cdr.car in info.rooms_of[parsed[0].cdr.car]
+               for a in rp.actions)
+    # Seen open, it leaves no belief with a plan: the stop says so, after a handful of searches.
+    assert rp.why == "no plan from any belief consistent with what it has seen (unsolvable)"
+    assert len(rp.trace) < 12
+
+
 def test_belief_assumes_unknown_doors_open_and_looks(tmp_path):
     session, truth, parsed, task = setup(tmp_path, 4, CASES[0][1])
     floor = list(session.initial().facts())
@@ -157,6 +241,16 @@ def test_growth_fits_the_exponent_of_planning_cpu_with_rooms():
     assert fit["left_out"] == ["w400"] and fit["hairry"]["worlds"] == fit["replanner"]["worlds"] == 5
     assert abs(fit["replanner"]["exponent"] - 1.0) < 1e-9
     assert "left out, hairry's run stopped by an error: w400" in run.growth_lines(rows + [stopped], "lama-first")[0]
+
+
+def test_one_world_gives_the_replanner_the_search_limit_asked_for():
+    run = bench_run()
+    spec = next(s for s in worlds.FULL if s.name == "grid r14 s1 g1")
+    row = run.measure((spec, "quick", baselines.SATISFICING, ("replanner",), 7))
+    rp = row["replanner"]
+    assert rp["satisfied"] and rp["trace"] and {t["limit"] for t in rp["trace"]} == {7}
+    figures = run.figures(row, "replanner")
+    assert figures["satisfied"] == 1 and "stopped" not in figures
 
 
 def test_optimum_cell_says_proved_or_best_found():
