@@ -40,7 +40,7 @@
     "Try the assumption programs on cond, entry e of pcs; True when one made it an ASSUMPTION."
     ;; missing: the UNKNOWN-TESTER's verdict on cond
     (setv planner self.planner)
-    (when (any (gfor f planner.options.forbid (equal f cond))) (return False))
+    (when (and planner.options.forbid (any (gfor f planner.options.forbid (equal f cond)))) (return False))
     (for [#(m mb) (.matching-methods self.db -ASSUMPTION cond {})]
       (.sync-frame planner pcs)
       (setv r (.run-method self.db m mb {-FRAME (S pcs.name) -PRESENT planner.current.world

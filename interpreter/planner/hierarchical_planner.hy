@@ -19,7 +19,7 @@
         interpreter.planner.unknown_tester [MISSING PROTECTED]
         interpreter.planner.assumption_maker [AssumptionMaker]
         interpreter.planner.shortcut_generator [add-shortcuts]
-        interpreter.conniver.matcher [match :as pmatch instantiate has-vars is-ground UNBOUND]
+        interpreter.conniver.matcher [match :as pmatch instantiate has-vars is-ground is-var UNBOUND]
         interpreter.planner.domain [method-error]
         interpreter.conniver.contexts [Context]
         interpreter.lisp.data [Symbol Cons from-iter equal]
@@ -418,7 +418,7 @@
     ;; pending entries, which change no world, so the world stays valid).
     (setv self.current (StepAt alt pcs e world.ctx))
     (setv results
-          (if (any (gfor o self.options.observed (equal o cond)))
+          (if (and self.options.observed (any (gfor o self.options.observed (equal o cond))))
               ;; A shortcut's condition: it will have been seen true when the plan runs.
               (do (.take self.assumption-maker e cond "OBSERVATION") [#("db" alt)])
               (.by-approaches self alt pcs i e cond world)))
@@ -456,7 +456,7 @@
             (setv found (.search self.assumption-maker alt pcs i e cond missing))
             (when found (return found)))
         (= approach "ACTION")
-        (when (not (.unbound-vars? self cond))
+        (when (not (has-vars cond))
           (return (.use-operators self alt pcs i e cond)))))
     (.unsatisfied self alt pcs e cond missing))
 
@@ -497,7 +497,7 @@
     "The APPROACH-LIST (6.2) of a condition in this phase."
     (cond
       (not (.domain.alterable? self cond)) ["FACT"]
-      (.unbound-vars? self cond) ["FACT" "ASSUMPTION"]
+      (has-vars cond) ["FACT" "ASSUMPTION"]
       True ["FACT" "ASSUMPTION" "ACTION"]))
 
   (defn next-pending [self alt]
@@ -510,13 +510,16 @@
   (defn find-facts [self cond world [labels None]]
     "Every (fact bindings label) that satisfies cond in the local world (labels: its model's, or the planning's)."
     (when (is labels None) (setv labels self.options.labels))
-    (setv out [])
+    ;; other: the label of a fact no model holds, which depends on cond alone: asked once.
+    (setv out [] other None)
     (for [#(fact b) (.db.getall self cond world.ctx)]
       (setv label (cond (in fact world.added) "PRESENT"
                         (in fact labels) (get labels fact)
                         (in fact self.session.learned) "REAL-PRESENT"
-                        (and (.unbound-vars? self cond) (.domain.alterable? self cond)) "REAL-PRESENT"
-                        True "INITIAL"))
+                        True (do (when (is other None)
+                                   (setv other (if (and (has-vars cond) (.domain.alterable? self cond))
+                                                   "REAL-PRESENT" "INITIAL")))
+                                 other)))
       (.append out #(fact b label)))
     out)
 
@@ -570,7 +573,8 @@
     ;; the information about eliminated paths, a backpoint is formed associated with
     ;; the choice point."  Their frames are made if the search takes them up again.
     (when (< (len hits) 2) (return hits))
-    (setv loops (lfor h hits (.looping? self alt pcs i h world))
+    (setv goals (.goal-chain self alt pcs)
+          loops (lfor h hits (.looping? self pcs i h world goals))
           rest (lfor #(h l) (zip hits loops) :if (not l) h))
     (when (or (= (len rest) (len hits)) (not rest)) (return hits))
     (setv c (.clone alt))
@@ -581,22 +585,35 @@
             f"backpoint: set aside {(- (len hits) (len rest))} possibilities of {pcs.name} that need a goal above it"))
     rest)
 
-  (defn looping? [self alt pcs i hit world]
-    "True when, hit taken, a later precondition of pcs is a goal above it that neither holds in world nor is missing."
+  (defn looping? [self pcs i hit world goals]
+    "True when, hit taken, a later precondition of pcs is one of goals (those above it) that neither holds in world nor is missing."
     ;; The plan would need that goal inside itself, as a box pushed out of the room a
     ;; goal above wants it in only to be pushed back: no operator is applied to a goal
     ;; above it (ancestor-goal?).  A goal about which information is missing (a box
     ;; whose room is unknown) would end in an unknown-failure worth having (6.7).
     (setv binds (| pcs.bindings (.bare-bindings self (get hit 1)))
-          goals (.goal-chain self alt pcs))
+          heads (.goal-heads self goals))
     (for [x (cut pcs.entries (+ i 1) None)]
       (when (!= x.kind PENDING) (continue))
+      ;; A condition whose predicate no goal has can equal none: not instantiated.
+      (setv h (if (isinstance x.cond Cons) x.cond.car None))
+      (when (and (is-not heads None) (isinstance h Symbol) (not-in h heads) (not (is-var h))) (continue))
       (setv c (instantiate x.cond binds))
-      (when (and (.ground? self c) (any (gfor g goals (equal g c)))
+      ;; A list's `in` is EQUAL's test (Cons.__eq__), without a generator.
+      (when (and (in c goals) (not (has-vars c))
                  (not (.db.getall self c world.ctx))
                  (is-not (. (.unknown self c pcs) verdict) MISSING))
         (return True)))
     False)
+
+  (defn goal-heads [self goals]
+    "The constant predicates of goals; None when some goal has none (any condition may equal it)."
+    (setv heads (set))
+    (for [g goals]
+      (setv h (if (isinstance g Cons) g.car None))
+      (when (or (not (isinstance h Symbol)) (is-var h)) (return None))
+      (.add heads h))
+    heads)
 
   (defn use-facts [self alt pcs i e hits [fresh False]]
     "Satisfy entry i by the first hit; each further hit becomes an EXTENSION (6.6.3); with fresh, the first as well."
@@ -690,13 +707,15 @@
 
   (defn violates? [self op mb [world None]]
     "True when op (bound by mb) deletes a protected condition it does not add back."
-    (setv adds (lfor #(_ a) op.additions (instantiate a mb)))
     ;; A satisfied main goal that no longer holds where the operator would be applied
     ;; (it is being planned for again) cannot be undone; the goals planned before this
     ;; one in its class are held wherever they are (their plans have not run yet).
     (setv held (+ (lfor p (.held-protections self)
                         :if (or (is world None) (.db.here-item self (car p) world)) p)
                   self.options.protect))
+    ;; Nothing held, nothing to undo; the additions are made only for a deletion that matches.
+    (when (not held) (return False))
+    (setv adds None)
     (for [#(_ d) op.deletions]
       (setv pattern (instantiate d mb))
       ;; A deletion about no particular object could match anything; only one
@@ -705,9 +724,10 @@
                        (and (isinstance x Symbol) (not (.startswith x "?")))))
         (for [p held]
           (setv c (car p))
-          (when (and (is-not (pmatch pattern c {} self.interp) None)
-                     (not (any (gfor a adds (equal a c)))))
-            (return True)))))
+          (when (is-not (pmatch pattern c {} self.interp) None)
+            (when (is adds None) (setv adds (lfor #(_ a) op.additions (instantiate a mb))))
+            (when (not (any (gfor a adds (equal a c))))
+              (return True))))))
     False)
 
   (defn held-protections [self]
@@ -773,7 +793,7 @@
         (= x.kind SUB) (.replay self x.sub ctx added None None)
         (= x.kind ASSUMPTION)
         (do (setv c (instantiate x.cond pcs.bindings))
-            (when (.ground? self c) (.add-assumed self ctx added c)))))
+            (when (not (has-vars c)) (.add-assumed self ctx added c)))))
     (LocalWorld ctx added))
 
   (defn replay [self node ctx added stop-pcs stop-i]
@@ -786,7 +806,7 @@
         (when (.replay self e.sub ctx added stop-pcs stop-i) (return True))
         (= e.kind ASSUMPTION)
         (do (setv c (instantiate e.cond p.bindings))
-            (when (.ground? self c) (.add-assumed self ctx added c)))))
+            (when (not (has-vars c)) (.add-assumed self ctx added c)))))
     ;; A stop point just after the frame's last entry is before the frame's own action.
     (when (is p stop-pcs) (return True))
     (.apply-effects self node.ex ctx added)
@@ -815,7 +835,7 @@
             (.remove ctx fact) (.discard added fact))))
     (for [#(_ a) ex.op.additions]
       (setv c (instantiate a b))
-      (when (.ground? self c) (.add ctx c) (.add added c))))
+      (when (not (has-vars c)) (.add ctx c) (.add added c))))
 
   ;; ------------------------------------------------------------------
   ;; The trace (trace.hy): PLANNER lines, level 1 a planning, 2 its steps, 3 its lookups
@@ -894,14 +914,6 @@
   (defn bare-bindings [self b]
     "Bindings with values only (links and unbound markers dropped)."
     (dict (lfor #(k v) (.items b) :if (and (is-not v UNBOUND) (not (hasattr v "root"))) #(k v))))
-
-  (defn unbound-vars? [self c]
-    "True when condition c still has a ?variable."
-    (has-vars c))
-
-  (defn ground? [self c]
-    "True when condition c has no variables and no wildcard."
-    (not (.unbound-vars? self c)))
 
   (defn show [self x]
     "The printed form of a datum."
