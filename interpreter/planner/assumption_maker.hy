@@ -41,10 +41,15 @@
     ;; missing: the UNKNOWN-TESTER's verdict on cond
     (setv planner self.planner)
     (when (and planner.options.forbid (any (gfor f planner.options.forbid (equal f cond)))) (return False))
+    ;; The frame's name and the condition, made once: no program changes the entry's
+    ;; condition or the frame's bindings (LINKAID only adds entries).
+    (setv frame None condition None)
     (for [#(m mb) (.matching-methods self.db -ASSUMPTION cond {})]
       (.sync-frame planner pcs)
-      (setv r (.run-method self.db m mb {-FRAME (S pcs.name) -PRESENT planner.current.world
-                                         -CONDITION (instantiate e.cond pcs.bindings)}))
+      (when (is frame None)
+        (setv frame (S pcs.name) condition (instantiate e.cond pcs.bindings)))
+      (setv r (.run-method self.db m mb {-FRAME frame -PRESENT planner.current.world
+                                         -CONDITION condition}))
       (when (is-not r None)
         ;; An assumption program returns (name TYPE frame).
         (.check-result self m r)

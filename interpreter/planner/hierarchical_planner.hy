@@ -715,8 +715,13 @@
                   self.options.protect))
     ;; Nothing held, nothing to undo; the additions are made only for a deletion that matches.
     (when (not held) (return False))
-    (setv adds None)
+    (setv adds None
+          heads (sfor p held :if (and (isinstance (car p) Cons) (isinstance (. (car p) car) Symbol))
+                      (. (car p) car)))
     (for [#(_ d) op.deletions]
+      ;; A deletion of a predicate no held condition has matches none of them.
+      (setv h (if (isinstance d Cons) d.car None))
+      (when (and (isinstance h Symbol) (not-in h heads) (not (is-var h)) (!= h "!R")) (continue))
       (setv pattern (instantiate d mb))
       ;; A deletion about no particular object could match anything; only one
       ;; naming an object is held against the protections.
