@@ -776,30 +776,64 @@
   (defn carry-world [self alt pcs i]
     "The world before entry i of pcs carried on from the one the alternative's last step had, or None."
     ;; Exactly what replay gives when only that step's entry (and its frame's
-    ;; bindings) changed the plan before i: i is later in the same frame, or in the
-    ;; new subplan that satisfied the entry.  Anything else, or a world or context
+    ;; bindings) changed the plan before i: i is later in the same frame, in the new
+    ;; subplan that satisfied the entry, or later in a frame above, the step's frame
+    ;; and those between complete before it.  Anything else, or a world or context
     ;; changed meanwhile (an observation, a Lisp program), is replayed from the root.
     (setv at alt.world-at)
     (when (is at None) (return None))
-    (setv p at.pcs e at.entry #(ctx added) at.local)
+    (setv p at.pcs e at.entry #(ctx added) at.local up None)
     (when (or (!= (.stamp ctx) at.stamp) (!= (.stamp (.world-of self alt)) at.world-stamp)) (return None))
     (setv j (next (gfor #(k x) (enumerate p.entries) :if (is x e) k) None))
     (cond (is j None) (return None)
           (and (is pcs p) (< j i)) (setv start j)
           (and (= e.kind SUB) (is pcs e.sub.ex.pcs)) (setv start 0)
-          True (return None))
+          True (do (setv up (.frames-above self alt.root p pcs i))
+                   (when (is up None) (return None))))
     ;; New bindings of e's frame may make an earlier assumption of it ground.
     (when (and (!= p.bindings at.bindings)
                (any (gfor x (cut p.entries 0 j) (= x.kind ASSUMPTION))))
       (return None))
-    (for [k (range start i)]
+    (when (is up None)
+      (.replay-entries self pcs start i ctx added)
+      (return (LocalWorld ctx added)))
+    ;; The rest of each frame from p's up, and its action, then pcs's entries up to i.
+    (setv from j)
+    (for [#(node k) up]
+      (.replay-entries self node.ex.pcs from (len node.ex.pcs.entries) ctx added)
+      (.apply-effects self node.ex ctx added)
+      (setv from (+ k 1)))
+    (.replay-entries self pcs from i ctx added)
+    (LocalWorld ctx added))
+
+  (defn frames-above [self root p pcs i]
+    "[#(node k) ...]: the plan nodes from p's up to below pcs's, each with the index of its entry in the frame above; None unless pcs is above p and i after p's subplan."
+    (setv path (.path-to self root p))
+    (when (is path None) (return None))
+    (setv n (next (gfor #(n #(node _)) (enumerate path) :if (is node.ex.pcs pcs) n) None))
+    (when (or (is n None) (= n (- (len path) 1)) (>= (get path n 1) i)) (return None))
+    ;; Each node's k is the index, in the frame above it, of the entry it is the subplan of.
+    (lfor m (range (- (len path) 1) n -1) #((get path m 0) (get path (- m 1) 1))))
+
+  (defn path-to [self node p]
+    "[#(node k) ...]: the plan nodes from node down to p's, each with the index of the entry leading down (p's None); None if p is not in node's plan."
+    (setv q node.ex.pcs)
+    (when (is q p) (return [#(node None)]))
+    (for [#(k x) (enumerate q.entries)]
+      (when (= x.kind SUB)
+        (setv below (.path-to self x.sub p))
+        (when (is-not below None) (return (+ [#(node k)] below)))))
+    None)
+
+  (defn replay-entries [self pcs start end ctx added]
+    "Apply the effects of pcs's entries start to end (not end): their subplans whole, their ground assumptions."
+    (for [k (range start end)]
       (setv x (get pcs.entries k))
       (cond
         (= x.kind SUB) (.replay self x.sub ctx added None None)
         (= x.kind ASSUMPTION)
         (do (setv c (instantiate x.cond pcs.bindings))
-            (when (not (has-vars c)) (.add-assumed self ctx added c)))))
-    (LocalWorld ctx added))
+            (when (not (has-vars c)) (.add-assumed self ctx added c))))))
 
   (defn replay [self node ctx added stop-pcs stop-i]
     "Apply the effects of everything before the stop point; True once it is reached."
