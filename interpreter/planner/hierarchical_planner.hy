@@ -511,11 +511,12 @@
     "Every (fact bindings label) that satisfies cond in the local world (labels: its model's, or the planning's)."
     (when (is labels None) (setv labels self.options.labels))
     ;; other: the label of a fact no model holds, which depends on cond alone: asked once.
-    (setv out [] other None)
+    ;; An empty set or dict is not asked: asking hashes the fact first, a walk of its cells.
+    (setv out [] other None added world.added learned self.session.learned)
     (for [#(fact b) (.db.getall self cond world.ctx)]
-      (setv label (cond (in fact world.added) "PRESENT"
-                        (in fact labels) (get labels fact)
-                        (in fact self.session.learned) "REAL-PRESENT"
+      (setv label (cond (and added (in fact added)) "PRESENT"
+                        (and labels (in fact labels)) (get labels fact)
+                        (and learned (in fact learned)) "REAL-PRESENT"
                         True (do (when (is other None)
                                    (setv other (if (and (has-vars cond) (.domain.alterable? self cond))
                                                    "REAL-PRESENT" "INITIAL")))
