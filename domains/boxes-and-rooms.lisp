@@ -440,10 +440,11 @@
 ;;; Places the robot is sure to reach (not in the thesis)
 ;;; ==================================================================
 ;;; A method filed under REACHABLE is invoked by the fact that places the agent and runs
-;;; with PRESENT (a world, as a plan expects to leave it) and KEEP (goals that will be
-;;; kept, beyond the protections) bound; it gives the places the agent is sure to reach
-;;; from there, whatever the facts not yet known turn out to be.  The LINKER lets a plan
-;;; wait when, after it, a place another plan starts from is no longer sure to be reached.
+;;; with PRESENT (a world, as a plan expects to leave it), KEEP (goals that will be kept,
+;;; beyond the protections) and HOPE bound; it gives the places the agent is sure to reach
+;;; from there, whatever the facts not yet known turn out to be, or with HOPE true, the
+;;; places it may reach if they turn out as hoped.  The LINKER lets a plan wait when, after
+;;; it, a place another plan starts from is no longer sure to be reached.
 
 ;; SURE-DOOR?: the robot in room R can pass door D in world WORLD whatever it learns:
 ;; D is open, or it opens away from R (so that it can be opened from R if closed) and no
@@ -454,8 +455,18 @@
            (NOT (PROTECTED? (LIST 'STATE D 'CLOSED)))
            (NOT (MEMBER (LIST 'STATE D 'CLOSED) KEEP)))))
 
-;; SURE-ROOMS: the rooms reached from room FROM by doors SURE-DOOR? passes (breadth first).
-(DEFUN SURE-ROOMS (FROM WORLD KEEP)
+;; HOPED-DOOR?: the robot in room R may pass door D in world WORLD if what it does not
+;; know is as hoped: SURE-DOOR? passes it, or it is not known closed and no goal kept
+;; holds it closed.
+(DEFUN HOPED-DOOR? (D R WORLD KEEP)
+  (OR (SURE-DOOR? D R WORLD KEEP)
+      (AND (NOT (HERE (LIST 'STATE D 'CLOSED) WORLD))
+           (NOT (PROTECTED? (LIST 'STATE D 'CLOSED)))
+           (NOT (MEMBER (LIST 'STATE D 'CLOSED) KEEP)))))
+
+;; SURE-ROOMS: the rooms reached from room FROM by doors SURE-DOOR? passes, or with HOPE
+;; true HOPED-DOOR? (breadth first).
+(DEFUN SURE-ROOMS (FROM WORLD KEEP &OPTIONAL HOPE)
   (PROG (SEEN FRONTIER NEXT)
     (SETQ SEEN (LIST FROM) FRONTIER (LIST FROM))
     LOOP
@@ -464,7 +475,8 @@
     (MAPC (FUNCTION (LAMBDA (R)
             (MAPC (FUNCTION (LAMBDA (E)
                     ((LAMBDA (D Y)
-                       (COND ((AND (NOT (MEMQ Y SEEN)) (SURE-DOOR? D R WORLD KEEP))
+                       (COND ((AND (NOT (MEMQ Y SEEN))
+                                   (COND (HOPE (HOPED-DOOR? D R WORLD KEEP)) (T (SURE-DOOR? D R WORLD KEEP))))
                               (SETQ SEEN (CONS Y SEEN) NEXT (CONS Y NEXT)))))
                      (CDR (ASSQ '?D (CADDR E))) (CDR (ASSQ '?Y (CADDR E))))))
                   (CDR (GETALL (LIST 'CONNECTS '?D R '?Y) INITIAL)))))
@@ -472,37 +484,49 @@
     (SETQ FRONTIER NEXT)
     (GO LOOP)))
 
-(ADD '(IF-NEEDED SURE-WAY (INROOM HAIRRY-REASONER ?FROM) (SURE-ROOMS ?FROM PRESENT KEEP)) 'REACHABLE)
+(ADD '(IF-NEEDED SURE-WAY (INROOM HAIRRY-REASONER ?FROM) (SURE-ROOMS ?FROM PRESENT KEEP HOPE)) 'REACHABLE)
 
 ;; WAY-BACK-DOORS: the doors that, opened now from their far side, would give the robot
 ;; in room FROM of world WORLD a sure way to room TO: each joins a room sure to be reached
 ;; from FROM to one that is not, opens into the former (so that it cannot be opened from
 ;; there), is not known open, and no goal kept holds it closed; its far room is one of
 ;; NOW (the rooms the robot is sure to reach now), and TO is sure to be reached from it.
-;; The doors of the rooms nearest FROM come first.
-(DEFUN WAY-BACK-DOORS (FROM TO WORLD KEEP NOW)
-  (PROG (NEAR OUT)
+;; When there is none, those whose far room is one of HOPED (the rooms the robot may reach
+;; now if what it does not know is as hoped) and from which TO may be reached so: going
+;; to open one, the robot sees whether the hope holds.  The doors of the rooms nearest
+;; FROM come first.
+(DEFUN WAY-BACK-DOORS (FROM TO WORLD KEEP NOW HOPED)
+  (PROG (NEAR)
     (SETQ NEAR (SURE-ROOMS FROM WORLD KEEP))
+    (RETURN (OR (WAY-BACK-FROM NEAR TO WORLD KEEP NOW NIL)
+                (WAY-BACK-FROM NEAR TO WORLD KEEP HOPED T)))))
+
+;; WAY-BACK-FROM: the doors of WAY-BACK-DOORS out of the rooms NEAR whose far room is one
+;; of REACH and from which TO is sure to be reached, or with HOPE true may be.
+(DEFUN WAY-BACK-FROM (NEAR TO WORLD KEEP REACH HOPE)
+  (PROG (OUT)
     (MAPC (FUNCTION (LAMBDA (R)
             (MAPC (FUNCTION (LAMBDA (E)
                     ((LAMBDA (D Y)
                        (COND ((AND (NOT (MEMQ Y NEAR))
-                                   (MEMQ Y NOW)
+                                   (MEMQ Y REACH)
                                    (HERE (LIST 'OPEN-INTO D R) INITIAL)
                                    (NOT (HERE (LIST 'STATE D 'OPEN) WORLD))
                                    (NOT (PROTECTED? (LIST 'STATE D 'CLOSED)))
                                    (NOT (MEMBER (LIST 'STATE D 'CLOSED) KEEP))
-                                   (MEMQ TO (SURE-ROOMS Y WORLD KEEP)))
+                                   (MEMQ TO (SURE-ROOMS Y WORLD KEEP HOPE)))
                               (SETQ OUT (CONS (LIST 'STATE D 'OPEN) OUT)))))
                      (CDR (ASSQ '?D (CADDR E))) (CDR (ASSQ '?Y (CADDR E))))))
                   (CDR (GETALL (LIST 'CONNECTS '?D R '?Y) INITIAL)))))
           (REVERSE NEAR))
     (RETURN (REVERSE OUT))))
 
-;; A method filed under WAY-BACK runs as a REACHABLE one, with TO (a place) and NOW (the
-;; places the REACHABLE methods give for the present world) bound too, and gives the
-;; conditions any one of which, made true now, would keep the agent a sure way to TO.
-(ADD '(IF-NEEDED WAY-BACK-DOOR (INROOM HAIRRY-REASONER ?FROM) (WAY-BACK-DOORS ?FROM TO PRESENT KEEP NOW))
+;; A method filed under WAY-BACK runs as a REACHABLE one, with TO (a place), NOW (the
+;; places the REACHABLE methods give for the present world) and HOPED (those they give
+;; with HOPE true) bound too, and gives the conditions any one of which, made true now,
+;; would keep the agent a sure way to TO, or failing those, may keep it one if what is
+;; not known is as hoped.
+(ADD '(IF-NEEDED WAY-BACK-DOOR (INROOM HAIRRY-REASONER ?FROM) (WAY-BACK-DOORS ?FROM TO PRESENT KEEP NOW HOPED))
      'WAY-BACK)
 
 ;;; ==================================================================

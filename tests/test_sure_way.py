@@ -18,7 +18,7 @@ GOALS = ["(STATE D2-3 CLOSED)", "(STATE D1-2 CLOSED)"]
 KNOWN = "(STATE D2-3 OPEN) (STATE D1-2 OPEN) (STATE D2-4 OPEN)"
 
 
-def dead_end_world(tmp_path, known=KNOWN):
+def dead_end_world(tmp_path, known=KNOWN, open_doors=("D1-2", "D2-3", "D2-4")):
     """(domain files, world file): the robot in R3.  D2-3 (to be closed, from R3) is its sure
     way to R2 and on to R1, a dead end whose one door D1-2 (to be closed, from R1: it opens
     into R1) shuts the robot in.  The other way back from R3, D3-4, opens towards R3, is unseen
@@ -27,7 +27,7 @@ def dead_end_world(tmp_path, known=KNOWN):
 
     doors = [Door("D1-2", "R1", "R2", "R1"), Door("D2-3", "R2", "R3", "R3"),
              Door("D2-4", "R2", "R4", "R2"), Door("D3-4", "R3", "R4", "R3")]
-    plan = FloorPlan(0, {}, ["R1", "R2", "R3", "R4"], doors, [], "R3", {}, ["D1-2", "D2-3", "D2-4"], {})
+    plan = FloorPlan(0, {}, ["R1", "R2", "R3", "R4"], doors, [], "R3", {}, list(open_doors), {})
     floor, w = plan.write(str(tmp_path))
     with open(floor, "a", encoding="utf-8") as f:
         f.write(f"(ADD-FACTS INITIAL '({known}))\n")
@@ -56,6 +56,54 @@ def test_without_the_field_the_robot_shuts_itself_in(tmp_path):
     r = solve(GOALS, domain, w, policy=Policy(sure_way_on=False))
     assert actions(r)[-1] == "(CLOSE D1-2)" and "(OPEN D3-4)" not in actions(r)
     assert [to_string(g) for g, _ in r.run.unmet] == ["(STATE D2-3 CLOSED)"]
+
+
+# D2-4, R4's door from R2, unseen: it opens into R2, so the way back by R4 is only hoped for.
+UNSEEN = "(STATE D2-3 OPEN) (STATE D1-2 OPEN)"
+
+
+def test_the_robot_goes_by_a_hoped_way_to_open_another(tmp_path):
+    """R4 is not sure from R3 (D2-4 unseen, opening towards R2); the robot goes to open D3-4
+    from R4 all the same, seeing D2-4 open on the way, before it closes D2-3."""
+    domain, w = dead_end_world(tmp_path, UNSEEN)
+    r = solve(GOALS, domain, w)
+    assert r.satisfied() and not r.run.unmet
+    acts = actions(r)
+    assert acts.index("(GOTHRUDR D2-4 R4)") < acts.index("(OPEN D3-4)") < acts.index("(CLOSE D2-3)")
+    assert acts[-1] == "(CLOSE D1-2)"
+
+
+def test_without_a_hoped_way_back_the_robot_shuts_itself_in(tmp_path):
+    domain, w = dead_end_world(tmp_path, UNSEEN)
+    r = solve(GOALS, domain, w, policy=Policy(hoped_way_back=False))
+    assert "(OPEN D3-4)" not in actions(r)
+    assert [to_string(g) for g, _ in r.run.unmet] == ["(STATE D1-2 CLOSED)"]
+
+
+def test_a_hope_seen_false_leaves_the_plan_to_run(tmp_path):
+    """D2-4 is closed in the true world: the robot sees it so from R2, makes no way by R4
+    and runs its plans as it would have without the hope."""
+    domain, w = dead_end_world(tmp_path, UNSEEN, open_doors=("D1-2", "D2-3"))
+    r = solve(GOALS, domain, w)
+    assert "(OPEN D3-4)" not in actions(r)
+    assert [to_string(g) for g, _ in r.run.unmet] == ["(STATE D1-2 CLOSED)"]
+
+
+@pytest.mark.parametrize("known, rooms", [
+    # D2-4 and D3-4 seen closed, both opening towards the robot on its way: no R4.
+    ("(STATE D2-4 CLOSED) (STATE D3-4 CLOSED)", {"R1", "R2", "R3"}),
+    # D2-3 unseen: hoped open, and everything beyond it.
+    ("(STATE D1-2 OPEN)", {"R1", "R2", "R3", "R4"}),
+])
+def test_the_rooms_the_robot_may_reach_as_hoped(tmp_path, known, rooms):
+    from interpreter.planner.controller import Run
+    from interpreter.planner.session import Session
+    from interpreter.planner.transcript import Transcript
+
+    domain, _ = dead_end_world(tmp_path, known)
+    session = Session(domain)
+    run = Run(session, None, Transcript(None, False))
+    assert run.linker.sure_places(session.initial(), [], hope=True) == rooms
 
 
 @pytest.mark.parametrize("known, rooms", [

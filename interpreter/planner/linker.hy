@@ -9,7 +9,7 @@
         interpreter.planner.hierarchical_planner [Planner]
         interpreter.planner.domain [method-error]
         interpreter.conniver.matcher [instantiate]
-        interpreter.lisp.data [Cons Symbol from-iter lisp-list equal]
+        interpreter.lisp.data [Cons Symbol T from-iter lisp-list equal]
         interpreter.lisp.errors [PlanningError]
         interpreter.lisp.printer [to-string])
 
@@ -75,6 +75,7 @@
           self.live {}              ; id of a main goal -> a link into it can be planned now
           self.cut-off {}           ; ids of the main goals a plan was found to cut off, in this choice
           self.sure-now None        ; the places the robot is sure to reach now, in this choice
+          self.hoped-now None       ; those it may reach now if the unknown is as hoped (hoped_way_back)
           self.sure-cuts {}         ; id of a subplan -> the conditions that keep the sure way it cuts off
           self.wanted [])           ; the unknown facts the last link planning failed on
     None)
@@ -95,7 +96,7 @@
   (defn choose [self mgs source [pending None]]
     "Link one of mgs: a Choice (its broken LINKAIDs, if any, call for a replan, 7.3), or None."
     ;; pending: every plan of the class still to run (mgs are those that may run now)
-    (setv self.sure-now None self.sure-cuts {})
+    (setv self.sure-now None self.hoped-now None self.sure-cuts {})
     (setv choice (.choose-one self mgs source pending))
     ;; Not in the thesis: the plan chosen cuts off a sure way to another plan's start
     ;; (every plan strands the robot); the robot first makes another way, if it can.
@@ -396,21 +397,29 @@
     (when (not hits) (return None))
     (setv fact (get (get hits 0) 0) out None)
     (for [#(m mb) (.matching-methods db (S cls) fact {})]
-      (setv got (.run-method db m mb (| {(S "PRESENT") world (S "KEEP") (from-iter keep)} more)))
+      (setv got (.run-method db m mb (| {(S "PRESENT") world (S "KEEP") (from-iter keep) (S "HOPE") None} more)))
       (when (and (is-not got None) (not (isinstance got Cons)))
         (raise (method-error m got "it must give a list")))
       (setv out (+ (or out []) (list (lisp-items got)))))
     out)
 
-  (defn sure-places [self world keep]
-    "The names of the places the domain's REACHABLE methods say the robot is sure to reach from where world puts it, keep kept; None if none says."
-    (setv places (.run-way-methods self "REACHABLE" world keep))
+  (defn sure-places [self world keep [hope False]]
+    "The names of the places the domain's REACHABLE methods say the robot is sure to reach from where world puts it, keep kept (hope: may reach, the unknown as hoped); None if none says."
+    (setv places (.run-way-methods self "REACHABLE" world keep {(S "HOPE") (if hope T None)}))
     (when (is-not places None) (set (map str places))))
 
   (defn ways-back [self world keep place]
     "The conditions the domain's WAY-BACK methods say would, made true now, keep the robot a sure way from world to place."
+    ;; Not in the thesis either (hoped_way_back): with no sure way to make, the methods
+    ;; may name ways through rooms the robot reaches only if the unknown is as hoped;
+    ;; making one, it goes and sees.
+    (when (is self.hoped-now None)
+      (setv self.hoped-now (if self.session.policy.hoped-way-back
+                               (or (.sure-places self (.session.initial self) [] :hope True) #())
+                               #())))
     (or (.run-way-methods self "WAY-BACK" world keep {(S "TO") (S place)
-                                                       (S "NOW") (from-iter (map S (sorted self.sure-now)))})
+                                                       (S "NOW") (from-iter (map S (sorted self.sure-now)))
+                                                       (S "HOPED") (from-iter (map S (sorted self.hoped-now)))})
         []))
 
   (defn linkable-now? [self m goals]

@@ -79,6 +79,9 @@
     (Field "sure_way_on" True False
            "a plan that strands the robot and after which it is no longer sure to reach where another plan of its class starts, as the domain's REACHABLE methods say, when it is sure now, strands it for good; run all the same, it waits until one of the conditions the domain's WAY-BACK methods give is made true; a plan already linked is a trial link's goal too"
            "A plan that cuts off a sure way to another plan goes last")
+    (Field "hoped_way_back" True False
+           "with sure_way_on, when no WAY-BACK condition can be made on what the robot knows, the domain's WAY-BACK methods may name one that keeps a way only if the facts not yet known are as hoped (HOPED: the places the REACHABLE methods give with HOPE true); making it, the robot goes and sees"
+           "A way back hoped for is made, and so seen")
     (Field "stale_saved_links" True False
            "a saved link is planned again when a fact it found in the real world is false now"
            "A saved link is stale when a fact it found is false now")
