@@ -446,14 +446,14 @@
 ;;; places it may reach if they turn out as hoped.  The LINKER lets a plan wait when, after
 ;;; it, a place another plan starts from is no longer sure to be reached.
 
-;; SURE-DOOR?: the robot in room R can pass door D in world WORLD whatever it learns:
-;; D is open, or it opens away from R (so that it can be opened from R if closed) and no
-;; goal kept holds it closed.
+;; SURE-DOOR?: the robot in room R can pass door D in world WORLD whatever it learns: no
+;; goal kept holds D closed, and D is open, or it opens away from R (so that it can be
+;; opened from R if closed) and no goal met holds it closed.
 (DEFUN SURE-DOOR? (D R WORLD KEEP)
-  (OR (HERE (LIST 'STATE D 'OPEN) WORLD)
-      (AND (NOT (HERE (LIST 'OPEN-INTO D R) INITIAL))
-           (NOT (PROTECTED? (LIST 'STATE D 'CLOSED)))
-           (NOT (MEMBER (LIST 'STATE D 'CLOSED) KEEP)))))
+  (AND (NOT (MEMBER (LIST 'STATE D 'CLOSED) KEEP))
+       (OR (HERE (LIST 'STATE D 'OPEN) WORLD)
+           (AND (NOT (HERE (LIST 'OPEN-INTO D R) INITIAL))
+                (NOT (PROTECTED? (LIST 'STATE D 'CLOSED)))))))
 
 ;; HOPED-DOOR?: the robot in room R may pass door D in world WORLD if what it does not
 ;; know is as hoped: SURE-DOOR? passes it, or it is not known closed and no goal kept

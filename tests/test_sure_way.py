@@ -123,3 +123,40 @@ def test_the_rooms_the_robot_is_sure_to_reach(tmp_path, known, rooms):
     session = Session(domain)
     run = Run(session, None, Transcript(None, False))
     assert run.linker.sure_places(session.initial(), []) == rooms
+
+
+def later_way_world(tmp_path):
+    """(domain files, world file): the robot in R4, every door known open.  D2-3 is closed from
+    R3 (it opens into R3), which leaves the robot in R3 with one way back to R2 and on to the dead
+    end R1: by D3-4, which is closed from R4, and D2-4.  So D3-4 must wait for D2-3."""
+    from domains.floorgen import Door, FloorPlan
+
+    doors = [Door("D1-2", "R1", "R2", "R1"), Door("D2-3", "R2", "R3", "R3"),
+             Door("D2-4", "R2", "R4", "R2"), Door("D3-4", "R3", "R4", "R4")]
+    names = ["D1-2", "D2-3", "D2-4", "D3-4"]
+    plan = FloorPlan(0, {}, ["R1", "R2", "R3", "R4"], doors, [], "R4", {}, names, {})
+    floor, w = plan.write(str(tmp_path))
+    with open(floor, "a", encoding="utf-8") as f:
+        f.write("(ADD-FACTS INITIAL '(" + " ".join(f"(STATE {d} OPEN)" for d in names) + "))\n")
+    return [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w
+
+
+LATER_GOALS = ["(STATE D3-4 CLOSED)", "(STATE D2-3 CLOSED)", "(STATE D1-2 CLOSED)"]
+
+
+def test_a_plan_that_cuts_the_way_another_will_need_waits(tmp_path):
+    domain, w = later_way_world(tmp_path)
+    r = solve(LATER_GOALS, domain, w)
+    assert r.satisfied() and not r.run.unmet
+    acts = actions(r)
+    assert acts.index("(CLOSE D2-3)") < acts.index("(CLOSE D3-4)")
+    assert acts[-1] == "(CLOSE D1-2)" and len(acts) == 14
+
+
+def test_without_looking_past_the_other_plan_the_robot_shuts_itself_in(tmp_path):
+    """D3-4, closed first, leaves every link plannable; the robot then shuts itself in R1."""
+    domain, w = later_way_world(tmp_path)
+    r = solve(LATER_GOALS, domain, w, policy=Policy(sure_way_after_others=False))
+    acts = actions(r)
+    assert acts[1] == "(CLOSE D3-4)" and acts[-1] == "(CLOSE D1-2)"
+    assert [to_string(g) for g, _ in r.run.unmet] == ["(STATE D2-3 CLOSED)"]

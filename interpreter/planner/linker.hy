@@ -76,6 +76,7 @@
           self.cut-off {}           ; ids of the main goals a plan was found to cut off, in this choice
           self.sure-now None        ; the places the robot is sure to reach now, in this choice
           self.hoped-now None       ; those it may reach now if the unknown is as hoped (hoped_way_back)
+          self.sure-from {}         ; (place, id of a main goal) -> the places sure from there now, its goal kept
           self.sure-cuts {}         ; id of a subplan -> the conditions that keep the sure way it cuts off
           self.wanted [])           ; the unknown facts the last link planning failed on
     None)
@@ -96,7 +97,7 @@
   (defn choose [self mgs source [pending None]]
     "Link one of mgs: a Choice (its broken LINKAIDs, if any, call for a replan, 7.3), or None."
     ;; pending: every plan of the class still to run (mgs are those that may run now)
-    (setv self.sure-now None self.hoped-now None self.sure-cuts {})
+    (setv self.sure-now None self.hoped-now None self.sure-from {} self.sure-cuts {})
     (setv choice (.choose-one self mgs source pending))
     ;; Not in the thesis: the plan chosen cuts off a sure way to another plan's start
     ;; (every plan strands the robot); the robot first makes another way, if it can.
@@ -325,9 +326,14 @@
     ;; sure to reach a place another plan starts from, whatever the unknown facts are,
     ;; when it is sure now, strands it for good (a door closed behind it, the others
     ;; opening towards it); the ways to keep one are noted (cuts-sure-way?).
-    (if (and level policy.sure-way-on (.cuts-sure-way? self mg alt others ctx))
-        (if (or at-all (not policy.stranding-grades)) 1 2)
-        level))
+    (cond (and level policy.sure-way-on (.cuts-sure-way? self mg alt others ctx))
+          (if (or at-all (not policy.stranding-grades)) 1 2)
+          ;; Not in the thesis either (sure_way_after_others): a plan that leaves every
+          ;; link plannable may still cut the way another plan will need once it has run.
+          (and (not level) policy.sure-way-on policy.sure-way-after-others
+               (.cuts-later-way? self mg others ctx))
+          1
+          True level))
 
   (defn link-verdict [self others ctx at-all]
     "The verdict of strands? by trial links from ctx into others."
@@ -376,6 +382,31 @@
         (return True)))
     False)
 
+  (defn cuts-later-way? [self mg others world]
+    "True when, from where one of others starts and with its goal kept, a place another starts from is sure now but not from world, left by mg's plan."
+    (setv starts (dfor m others :setv p (.first-start self m) :if (is-not p None) (id m) p))
+    (for [q others :if (in (id q) starts)]
+      (setv from (get starts (id q)) key #(from (id q)))
+      (when (not-in key self.sure-from)
+        (setv (get self.sure-from key) (or (.sure-places self (.session.initial self) [q.goal] :place from) #())))
+      (setv now (get self.sure-from key))
+      (setv cut (lfor m others :if (and (is-not m q) (in (id m) starts)
+                                        (in (str (get starts (id m))) now)) m))
+      (when (not cut) (continue))
+      (setv after (or (.sure-places self world [mg.goal q.goal] :place from) #()))
+      (for [m cut]
+        (when (not-in (str (get starts (id m))) after)
+          (setv (get self.cut-off (id m)) True)
+          (when (.trace.on? self 2)
+            (.trace.say self 2 "LINKER"
+                        f"after {mg.name} and then {q.name}, the robot is no longer sure to reach where {m.name} starts"))
+          (return True))))
+    False)
+
+  (defn first-start [self m]
+    "The place m's first subplan starts from (start-place), or None."
+    (next (gfor a m.alts :setv p (.start-place self a) :if (is-not p None) p) None))
+
   (defn start-place [self alt]
     "The place alt starts from: its LINKCONDITION's, else the place of the robot it found as a fact; None if neither."
     (setv lcs (.linkconditions self alt))
@@ -388,14 +419,17 @@
                     p)
               None)))
 
-  (defn run-way-methods [self cls world keep [more {}]]
-    "The lists the domain's cls methods give for where world puts the robot, keep kept (more: other bindings); None if no method runs."
+  (defn run-way-methods [self cls world keep [more {}] [place None]]
+    "The lists the domain's cls methods give for where world puts the robot (or for place), keep kept (more: other bindings); None if no method runs."
     (setv db self.session.interp.db
-          pattern (.session.robot-in self (S "?PLACE")))
+          pattern (.session.robot-in self (if (is place None) (S "?PLACE") place)))
     (when (is pattern None) (return None))
-    (setv hits (.getall db pattern world))
-    (when (not hits) (return None))
-    (setv fact (get (get hits 0) 0) out None)
+    (if (is place None)
+        (do (setv hits (.getall db pattern world))
+            (when (not hits) (return None))
+            (setv fact (get (get hits 0) 0)))
+        (setv fact pattern))
+    (setv out None)
     (for [#(m mb) (.matching-methods db (S cls) fact {})]
       (setv got (.run-method db m mb (| {(S "PRESENT") world (S "KEEP") (from-iter keep) (S "HOPE") None} more)))
       (when (and (is-not got None) (not (isinstance got Cons)))
@@ -403,9 +437,9 @@
       (setv out (+ (or out []) (list (lisp-items got)))))
     out)
 
-  (defn sure-places [self world keep [hope False]]
-    "The names of the places the domain's REACHABLE methods say the robot is sure to reach from where world puts it, keep kept (hope: may reach, the unknown as hoped); None if none says."
-    (setv places (.run-way-methods self "REACHABLE" world keep {(S "HOPE") (if hope T None)}))
+  (defn sure-places [self world keep [hope False] [place None]]
+    "The names of the places the domain's REACHABLE methods say the robot is sure to reach from where world puts it (or from place), keep kept (hope: may reach, the unknown as hoped); None if none says."
+    (setv places (.run-way-methods self "REACHABLE" world keep {(S "HOPE") (if hope T None)} place))
     (when (is-not places None) (set (map str places))))
 
   (defn ways-back [self world keep place]

@@ -82,6 +82,9 @@
     (Field "hoped_way_back" True False
            "with sure_way_on, when no WAY-BACK condition can be made on what the robot knows, the domain's WAY-BACK methods may name one that keeps a way only if the facts not yet known are as hoped (HOPED: the places the REACHABLE methods give with HOPE true); making it, the robot goes and sees"
            "A way back hoped for is made, and so seen")
+    (Field "sure_way_after_others" True False
+           "with sure_way_on, a plan that leaves every link plannable strands the robot blindly when, from where another plan of its class starts and with that plan's goal kept, a place a third starts from is sure to be reached now but not after it"
+           "A plan that cuts the way another plan will need waits")
     (Field "stale_saved_links" True False
            "a saved link is planned again when a fact it found in the real world is false now"
            "A saved link is stale when a fact it found is false now")
