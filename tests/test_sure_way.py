@@ -23,11 +23,18 @@ def dead_end_world(tmp_path, known=KNOWN, open_doors=("D1-2", "D2-3", "D2-4")):
     way to R2 and on to R1, a dead end whose one door D1-2 (to be closed, from R1: it opens
     into R1) shuts the robot in.  The other way back from R3, D3-4, opens towards R3, is unseen
     and closed: from R3 it cannot be opened, from R4 it can.  D1-2, D2-3 and D2-4 are known open."""
+    return four_rooms(tmp_path, "R3", "R3", known, open_doors)
+
+
+def four_rooms(tmp_path, robot, d34_into, known, open_doors):
+    """(domain files, world file) of R1 to R4, doors D1-2, D2-3, D2-4 and D3-4 (opening into
+    R1, R3, R2 and d34_into), the robot in robot, known and open_doors as the facts given and
+    the doors open in the true world."""
     from domains.floorgen import Door, FloorPlan
 
     doors = [Door("D1-2", "R1", "R2", "R1"), Door("D2-3", "R2", "R3", "R3"),
-             Door("D2-4", "R2", "R4", "R2"), Door("D3-4", "R3", "R4", "R3")]
-    plan = FloorPlan(0, {}, ["R1", "R2", "R3", "R4"], doors, [], "R3", {}, list(open_doors), {})
+             Door("D2-4", "R2", "R4", "R2"), Door("D3-4", "R3", "R4", d34_into)]
+    plan = FloorPlan(0, {}, ["R1", "R2", "R3", "R4"], doors, [], robot, {}, list(open_doors), {})
     floor, w = plan.write(str(tmp_path))
     with open(floor, "a", encoding="utf-8") as f:
         f.write(f"(ADD-FACTS INITIAL '({known}))\n")
@@ -38,11 +45,16 @@ def actions(r):
     return [to_string(a) for a in r.run.review]
 
 
+def all_met(goals, domain, w):
+    """The actions of a run of goals that meets them all."""
+    r = solve(goals, domain, w)
+    assert r.satisfied() and not r.run.unmet
+    return actions(r)
+
+
 def test_the_robot_opens_another_way_before_closing_its_sure_one(tmp_path):
     domain, w = dead_end_world(tmp_path)
-    r = solve(GOALS, domain, w)
-    assert r.satisfied() and not r.run.unmet
-    acts = actions(r)
+    acts = all_met(GOALS, domain, w)
     # D3-4 is opened from R4 before D2-3 is closed; the dead end's door goes last.
     assert acts.index("(OPEN D3-4)") < acts.index("(CLOSE D2-3)")
     assert acts[-1] == "(CLOSE D1-2)"
@@ -66,9 +78,7 @@ def test_the_robot_goes_by_a_hoped_way_to_open_another(tmp_path):
     """R4 is not sure from R3 (D2-4 unseen, opening towards R2); the robot goes to open D3-4
     from R4 all the same, seeing D2-4 open on the way, before it closes D2-3."""
     domain, w = dead_end_world(tmp_path, UNSEEN)
-    r = solve(GOALS, domain, w)
-    assert r.satisfied() and not r.run.unmet
-    acts = actions(r)
+    acts = all_met(GOALS, domain, w)
     assert acts.index("(GOTHRUDR D2-4 R4)") < acts.index("(OPEN D3-4)") < acts.index("(CLOSE D2-3)")
     assert acts[-1] == "(CLOSE D1-2)"
 
@@ -129,16 +139,8 @@ def later_way_world(tmp_path):
     """(domain files, world file): the robot in R4, every door known open.  D2-3 is closed from
     R3 (it opens into R3), which leaves the robot in R3 with one way back to R2 and on to the dead
     end R1: by D3-4, which is closed from R4, and D2-4.  So D3-4 must wait for D2-3."""
-    from domains.floorgen import Door, FloorPlan
-
-    doors = [Door("D1-2", "R1", "R2", "R1"), Door("D2-3", "R2", "R3", "R3"),
-             Door("D2-4", "R2", "R4", "R2"), Door("D3-4", "R3", "R4", "R4")]
     names = ["D1-2", "D2-3", "D2-4", "D3-4"]
-    plan = FloorPlan(0, {}, ["R1", "R2", "R3", "R4"], doors, [], "R4", {}, names, {})
-    floor, w = plan.write(str(tmp_path))
-    with open(floor, "a", encoding="utf-8") as f:
-        f.write("(ADD-FACTS INITIAL '(" + " ".join(f"(STATE {d} OPEN)" for d in names) + "))\n")
-    return [os.path.join(ROOT, "domains", "boxes-and-rooms.lisp"), floor], w
+    return four_rooms(tmp_path, "R4", "R4", " ".join(f"(STATE {d} OPEN)" for d in names), names)
 
 
 LATER_GOALS = ["(STATE D3-4 CLOSED)", "(STATE D2-3 CLOSED)", "(STATE D1-2 CLOSED)"]
@@ -146,9 +148,7 @@ LATER_GOALS = ["(STATE D3-4 CLOSED)", "(STATE D2-3 CLOSED)", "(STATE D1-2 CLOSED
 
 def test_a_plan_that_cuts_the_way_another_will_need_waits(tmp_path):
     domain, w = later_way_world(tmp_path)
-    r = solve(LATER_GOALS, domain, w)
-    assert r.satisfied() and not r.run.unmet
-    acts = actions(r)
+    acts = all_met(LATER_GOALS, domain, w)
     assert acts.index("(CLOSE D2-3)") < acts.index("(CLOSE D3-4)")
     assert acts[-1] == "(CLOSE D1-2)" and len(acts) == 14
 
