@@ -149,4 +149,10 @@ def main(argv: List[str]) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except BrokenPipeError:
+        # The reader of our output has gone (`goldens --help | head`): nothing is wrong.
+        from interpreter.cli.main import drop_stdout
+        drop_stdout()
+        sys.exit(0)

@@ -131,7 +131,7 @@ def main(argv: Optional[List[str]] = None) -> int:
         return EX_INTERRUPTED
     except BrokenPipeError:
         # The reader of our output has gone (`hairry example 1 | head`): nothing is wrong.
-        _drop_stdout()
+        drop_stdout()
         return EX_OK
 
 
@@ -171,7 +171,7 @@ def _internal_error(exc: Exception) -> int:
     return EX_SOFTWARE
 
 
-def _drop_stdout() -> None:
+def drop_stdout() -> None:
     """Point stdout at the null device, so that writing out what is left at exit cannot fail."""
     try:
         null = os.open(os.devnull, os.O_WRONLY)
