@@ -18,10 +18,12 @@ def interpreter_recursion_limit():
 
 @pytest.fixture(autouse=True)
 def python_recursion_limit(interpreter_recursion_limit):
-    """Before each test, Python's recursion limit at least what an Interpreter would raise it to."""
-    # Raised inside a Hypothesis test instead, it is not put back, and Hypothesis warns;
-    # some tests put a lower limit back, so this is checked before every test.
-    if sys.getrecursionlimit() < interpreter_recursion_limit:
+    """Before each test, Python's recursion limit exactly what an Interpreter with the default depth sets."""
+    # A Hypothesis test lowers the limit while it runs and warns when, on leaving, the
+    # limit is neither that nor the one it found: an Interpreter made inside it sets
+    # this one, so it must be the one found.  Some tests leave a lower limit behind,
+    # and some (a deeper depth limit) a higher one, so it is set before every test.
+    if sys.getrecursionlimit() != interpreter_recursion_limit:
         sys.setrecursionlimit(interpreter_recursion_limit)
 
 
