@@ -2,8 +2,8 @@
 
 import pytest
 
-from interpreter.conniver.matcher import (Link, MatchEnv, instantiate, match, match_two_way,
-                                          pattern_vars)
+from interpreter.conniver.matcher import (Link, MatchEnv, constant_head, constant_heads, instantiate, match,
+                                          match_two_way, other_predicate, pattern_vars)
 from interpreter.lisp.data import Symbol
 from interpreter.lisp.errors import LispRuntimeError
 from interpreter.lisp.reader import read_all
@@ -184,3 +184,22 @@ def test_two_way_fills_structures_whatever_the_order(mpat, goal, em, eg):
 ])
 def test_two_way_refuses_a_variable_inside_its_own_value(mpat, goal):
     assert match_two_way(R(mpat), R(goal), {}, {}, ENV) is None
+
+
+def test_a_predicate_is_a_constant_symbol_first():
+    """Only a list starting with a symbol that is neither a variable nor a restriction has a predicate."""
+    assert constant_head(R("(INROOM BOX1 R2)")) == "INROOM"
+    for x in ("(?P BOX1 R2)", "(=?P BOX1)", "((!R ?X (ATOM ?X)) R2)", "(!R ?X (ATOM ?X))", "INROOM", "((A) B)", "()"):
+        assert constant_head(R(x)) is None, x
+    assert constant_heads([R("(INROOM A B)"), R("(NEXTTO A B)")]) == {"INROOM", "NEXTTO"}
+    assert constant_heads([R("(INROOM A B)"), R("(?P A B)")]) is None
+
+
+def test_a_pattern_of_another_predicate_cannot_match():
+    """other_predicate is sure only when both sides name their predicates."""
+    heads = {Symbol("INROOM")}
+    assert other_predicate(R("(NEXTTO ?X ?Y)"), heads)
+    assert not other_predicate(R("(INROOM ?X ?Y)"), heads)
+    assert not other_predicate(R("(?P ?X ?Y)"), heads)
+    assert not other_predicate(R("(!R ?X (ATOM ?X))"), heads)
+    assert not other_predicate(R("(NEXTTO ?X ?Y)"), None)

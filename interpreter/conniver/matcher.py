@@ -431,12 +431,29 @@ def has_vars(x: Any) -> bool:
     return False
 
 
-def other_predicate(pattern: Any, head: Any) -> bool:
-    """True when pattern starts with a constant symbol other than head: it cannot match a list headed by head."""
-    if type(pattern) is not Cons:
-        return False
-    p = pattern.car
-    return type(p) is Symbol and not is_var(p) and p != head
+def constant_head(x: Any) -> Optional[Symbol]:
+    """The constant symbol a list starts with (its predicate: no variable, no restriction), else None."""
+    if type(x) is not Cons:
+        return None
+    p = x.car
+    return p if type(p) is Symbol and not is_var(p) and p != BANG_R else None
+
+
+def constant_heads(xs: Any) -> Optional[set]:
+    """The constant predicates of xs; None when one of them has none (it may match anything)."""
+    heads = set()
+    for x in xs:
+        h = constant_head(x)
+        if h is None:
+            return None
+        heads.add(h)
+    return heads
+
+
+def other_predicate(pattern: Any, heads: Any) -> bool:
+    """True when pattern starts with a constant symbol none of heads (a set, or None for any): it cannot match them."""
+    h = constant_head(pattern)
+    return h is not None and heads is not None and h not in heads
 
 
 PATTERN_CELLS = 10_000  # check_pattern looks for a loop only in patterns larger than this

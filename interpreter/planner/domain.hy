@@ -7,7 +7,7 @@
 
 (import interpreter.planner.lisp [car cdr S lisp-items]
         interpreter.lisp.data [Cons Symbol lisp-list]
-        interpreter.conniver.matcher [match :as pmatch is-var other-predicate instantiate var-name]
+        interpreter.conniver.matcher [match :as pmatch is-var constant-head other-predicate instantiate var-name]
         interpreter.conniver.contexts [item-key]
         interpreter.lisp.errors [LispRuntimeError PlanningError]
         interpreter.lisp.printer [show]
@@ -357,11 +357,11 @@
     "The operators, in order, whose pattern could match goal by its predicate alone."
     ;; An operator whose pattern starts with another constant cannot match: the
     ;; planner asks this for every condition, so the list is kept per predicate.
-    (setv head (if (isinstance goal Cons) (car goal) None))
-    (when (or (not (isinstance head Symbol)) (is-var head)) (return self.operators))
+    (setv head (constant-head goal))
+    (when (is head None) (return self.operators))
     (setv hit (.get self.-by-predicate head))
     (when (is hit None)
-      (setv hit (lfor op self.operators :if (not (other-predicate op.pattern head)) op))
+      (setv hit (lfor op self.operators :if (not (other-predicate op.pattern #{head})) op))
       (setv (get self.-by-predicate head) hit))
     hit)
 

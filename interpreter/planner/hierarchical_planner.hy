@@ -19,7 +19,7 @@
         interpreter.planner.unknown_tester [MISSING PROTECTED]
         interpreter.planner.assumption_maker [AssumptionMaker]
         interpreter.planner.shortcut_generator [add-shortcuts]
-        interpreter.conniver.matcher [match :as pmatch instantiate has-vars is-ground is-var UNBOUND]
+        interpreter.conniver.matcher [match :as pmatch instantiate has-vars is-ground constant-heads other-predicate UNBOUND]
         interpreter.planner.domain [method-error]
         interpreter.conniver.contexts [Context]
         interpreter.lisp.data [Symbol Cons from-iter equal]
@@ -593,12 +593,11 @@
     ;; above it (ancestor-goal?).  A goal about which information is missing (a box
     ;; whose room is unknown) would end in an unknown-failure worth having (6.7).
     (setv binds (| pcs.bindings (.bare-bindings self (get hit 1)))
-          heads (.goal-heads self goals))
+          heads (constant-heads goals))
     (for [x (cut pcs.entries (+ i 1) None)]
       (when (!= x.kind PENDING) (continue))
       ;; A condition whose predicate no goal has can equal none: not instantiated.
-      (setv h (if (isinstance x.cond Cons) x.cond.car None))
-      (when (and (is-not heads None) (isinstance h Symbol) (not-in h heads) (not (is-var h))) (continue))
+      (when (other-predicate x.cond heads) (continue))
       (setv c (instantiate x.cond binds))
       ;; A list's `in` is EQUAL's test (Cons.__eq__), without a generator.
       (when (and (in c goals) (not (has-vars c))
@@ -606,15 +605,6 @@
                  (is-not (. (.unknown self c pcs) verdict) MISSING))
         (return True)))
     False)
-
-  (defn goal-heads [self goals]
-    "The constant predicates of goals; None when some goal has none (any condition may equal it)."
-    (setv heads (set))
-    (for [g goals]
-      (setv h (if (isinstance g Cons) g.car None))
-      (when (or (not (isinstance h Symbol)) (is-var h)) (return None))
-      (.add heads h))
-    heads)
 
   (defn use-facts [self alt pcs i e hits [fresh False]]
     "Satisfy entry i by the first hit; each further hit becomes an EXTENSION (6.6.3); with fresh, the first as well."
@@ -717,12 +707,10 @@
     ;; Nothing held, nothing to undo; the additions are made only for a deletion that matches.
     (when (not held) (return False))
     (setv adds None
-          heads (sfor p held :if (and (isinstance (car p) Cons) (isinstance (. (car p) car) Symbol))
-                      (. (car p) car)))
+          heads (constant-heads (gfor p held (car p))))
     (for [#(_ d) op.deletions]
       ;; A deletion of a predicate no held condition has matches none of them.
-      (setv h (if (isinstance d Cons) d.car None))
-      (when (and (isinstance h Symbol) (not-in h heads) (not (is-var h)) (!= h "!R")) (continue))
+      (when (other-predicate d heads) (continue))
       (setv pattern (instantiate d mb))
       ;; A deletion about no particular object could match anything; only one
       ;; naming an object is held against the protections.
